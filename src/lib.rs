@@ -1,0 +1,6 @@
+//! ShiftRobot: the dynamics of a gear-shifter test robot with a passive joint, and the gear shifter
+//! it tests (see MODEL.md). Layers, with dependencies pointing one way:
+//! [`physics`] → [`ode`] → [`model`] → [`fmi2`].
+#![deny(unsafe_code)]
+
+pub mod physics;

@@ -1,0 +1,504 @@
+//! The gear shifter's detent: ball-centre radius R(alpha) by the tangency rule, its smooth
+//! interpolant, the gears, and the shift torque (MODEL.md sections 4 and 7).
+
+use super::params::DetentParams;
+use super::profile::{PlateSpline, Profile};
+use nalgebra::Vector2;
+
+/// Grid step of the precomputed R(alpha) table (rad). The cubic Hermite interpolant with exact
+/// node slopes has an error far below the integrator tolerance at this spacing (tested).
+pub const R_TABLE_STEP: f64 = 0.004 * std::f64::consts::PI / 180.0;
+
+/// Ball-centre radius of one contact: the distance along the ray `u` at which a ball of radius
+/// `r` first touches the plate point `p`, with its slope in alpha. `None` if the ray misses.
+#[inline]
+fn touch(u: Vector2<f64>, p: Vector2<f64>, r: f64) -> Option<(f64, f64)> {
+    let c = u.x * p.y - u.y * p.x; // u x p, and d(u.p)/d alpha
+    let d = u.dot(&p);
+    if c.abs() >= r || d <= 0.0 {
+        return None;
+    }
+    let w = (r * r - c * c).sqrt();
+    Some((d - w, c * (1.0 - d / w)))
+}
+
+/// R and dR/dalpha at one spring-lever angle, as the minimum over every plate contact
+/// (the largest radius at which the ball does not penetrate the plate, Eq. 8).
+fn radius_at(spline: &PlateSpline, r: f64, alpha: f64) -> Option<(f64, f64)> {
+    let u = Vector2::new(alpha.cos(), alpha.sin());
+    let pts = spline.points();
+    let knots = spline.knots();
+    let n = pts.len();
+    // Polar angles increase along the profile: find the knot nearest the ray.
+    let ang = |i: usize| pts[i].y.atan2(pts[i].x);
+    let (mut lo, mut hi) = (0usize, n - 1);
+    while hi - lo > 1 {
+        let mid = (lo + hi) / 2;
+        if ang(mid) < alpha {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    // Knot band within reach of the ball (plus one knot either side).
+    let f = |i: usize| touch(u, pts[i], r).map(|t| t.0).unwrap_or(f64::INFINITY);
+    let mut first = lo;
+    while first > 0 && f(first) < f64::INFINITY {
+        first -= 1;
+    }
+    let mut last = hi;
+    while last < n - 1 && f(last) < f64::INFINITY {
+        last += 1;
+    }
+    if first == 0 || last == n - 1 {
+        return None; // the ball would reach past the end of the plate
+    }
+    let fs = |s: f64| {
+        touch(u, spline.eval(s).0, r)
+            .map(|t| t.0)
+            .unwrap_or(f64::INFINITY)
+    };
+    let mut best: Option<(f64, f64)> = None;
+    for i in first + 1..last {
+        let (fm, f0, fp) = (f(i - 1), f(i), f(i + 1));
+        if !(f0 <= fm && f0 <= fp) || f0 == f64::INFINITY {
+            continue;
+        }
+        // Golden-section refinement on [s_{i-1}, s_{i+1}] (f is unimodal there).
+        let (mut a, mut b) = (knots[i - 1], knots[i + 1]);
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let mut x1 = b - g * (b - a);
+        let mut x2 = a + g * (b - a);
+        let (mut f1, mut f2) = (fs(x1), fs(x2));
+        for _ in 0..80 {
+            if f1 <= f2 {
+                b = x2;
+                x2 = x1;
+                f2 = f1;
+                x1 = b - g * (b - a);
+                f1 = fs(x1);
+            } else {
+                a = x1;
+                x1 = x2;
+                f1 = f2;
+                x2 = a + g * (b - a);
+                f2 = fs(x2);
+            }
+            if b - a < 1e-13 {
+                break;
+            }
+        }
+        let s = 0.5 * (a + b);
+        if let Some(t) = touch(u, spline.eval(s).0, r) {
+            if best.is_none_or(|bt| t.0 < bt.0) {
+                best = Some(t);
+            }
+        }
+    }
+    best
+}
+
+/// Exact R(alpha) by the tangency rule, without the table: for tests and validation.
+pub fn radius_exact(profile: &Profile, ball_radius: f64, alpha: f64) -> Option<(f64, f64)> {
+    radius_at(&PlateSpline::new(profile), ball_radius, alpha)
+}
+
+/// A gear notch or a crest between two gears, in lever angle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gear {
+    pub name: String,
+    /// Lever angle of the notch (rad).
+    pub notch: f64,
+}
+
+/// R(alpha) on a uniform grid with exact slopes, interpolated by cubic Hermite polynomials (C1).
+#[derive(Clone, Debug)]
+pub struct RadiusTable {
+    alpha0: f64,
+    step: f64,
+    r: Vec<f64>,
+    dr: Vec<f64>,
+}
+
+impl RadiusTable {
+    /// Tabulate R(alpha) over the part of the plate the ball can reach.
+    pub fn new(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
+        let spline = PlateSpline::new(profile);
+        let pts = spline.points();
+        let (p_first, p_last) = (pts[0], pts[pts.len() - 1]);
+        let margin = |p: Vector2<f64>| 3.0 * ball_radius / p.norm();
+        let a_lo = p_first.y.atan2(p_first.x) + margin(p_first);
+        let a_hi = p_last.y.atan2(p_last.x) - margin(p_last);
+        if a_hi <= a_lo + 10.0 * R_TABLE_STEP {
+            return Err(format!(
+                "{}: the profile spans too small an angle for ball radius {ball_radius} m",
+                profile.source
+            ));
+        }
+        let n = ((a_hi - a_lo) / R_TABLE_STEP).floor() as usize + 1;
+        let mut r = Vec::with_capacity(n);
+        let mut dr = Vec::with_capacity(n);
+        for i in 0..n {
+            let alpha = a_lo + i as f64 * R_TABLE_STEP;
+            let (ri, dri) = radius_at(&spline, ball_radius, alpha).ok_or_else(|| {
+                format!(
+                    "{}: no ball contact at spring-lever angle {:.4} deg",
+                    profile.source,
+                    alpha.to_degrees()
+                )
+            })?;
+            r.push(ri);
+            dr.push(dri);
+        }
+        Ok(RadiusTable {
+            alpha0: a_lo,
+            step: R_TABLE_STEP,
+            r,
+            dr,
+        })
+    }
+
+    /// Range of spring-lever angles covered.
+    pub fn alpha_range(&self) -> (f64, f64) {
+        (
+            self.alpha0,
+            self.alpha0 + (self.r.len() - 1) as f64 * self.step,
+        )
+    }
+
+    /// R, dR/dalpha, d2R/dalpha2 at `alpha`, or `None` outside the table.
+    #[inline]
+    pub fn eval(&self, alpha: f64) -> Option<(f64, f64, f64)> {
+        let x = (alpha - self.alpha0) / self.step;
+        if !(x >= 0.0 && x <= (self.r.len() - 1) as f64) {
+            return None;
+        }
+        let i = (x as usize).min(self.r.len() - 2);
+        let t = x - i as f64;
+        let h = self.step;
+        let (y0, y1) = (self.r[i], self.r[i + 1]);
+        let (m0, m1) = (self.dr[i] * h, self.dr[i + 1] * h);
+        let t2 = t * t;
+        let t3 = t2 * t;
+        let v = (2.0 * t3 - 3.0 * t2 + 1.0) * y0
+            + (t3 - 2.0 * t2 + t) * m0
+            + (-2.0 * t3 + 3.0 * t2) * y1
+            + (t3 - t2) * m1;
+        let d = (6.0 * t2 - 6.0 * t) * y0
+            + (3.0 * t2 - 4.0 * t + 1.0) * m0
+            + (-6.0 * t2 + 6.0 * t) * y1
+            + (3.0 * t2 - 2.0 * t) * m1;
+        let dd = (12.0 * t - 6.0) * y0
+            + (6.0 * t - 4.0) * m0
+            + (-12.0 * t + 6.0) * y1
+            + (6.0 * t - 2.0) * m1;
+        Some((v, d / h, dd / (h * h)))
+    }
+
+    /// Local extrema of R: `(alpha, is_max)`, located on the interpolant, in increasing alpha.
+    pub fn extrema(&self) -> Vec<(f64, bool)> {
+        let mut out = Vec::new();
+        for i in 0..self.r.len() - 1 {
+            let (d0, d1) = (self.dr[i], self.dr[i + 1]);
+            if d0 == 0.0 || (d0 > 0.0) == (d1 > 0.0) || d1 == 0.0 && i + 1 < self.r.len() - 1 {
+                if d0 == 0.0 && i > 0 && (self.dr[i - 1] > 0.0) != (d1 > 0.0) && d1 != 0.0 {
+                    out.push((self.alpha0 + i as f64 * self.step, self.dr[i - 1] > 0.0));
+                }
+                continue;
+            }
+            // bisection on the interpolant's slope inside cell i
+            let (mut a, mut b) = (
+                self.alpha0 + i as f64 * self.step,
+                self.alpha0 + (i + 1) as f64 * self.step,
+            );
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                let dm = self.eval(m).map(|e| e.1).unwrap_or(0.0);
+                if (dm > 0.0) == (d0 > 0.0) {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            out.push((0.5 * (a + b), d0 > 0.0));
+        }
+        out
+    }
+}
+
+/// Names of the gears in order of decreasing lever angle when the plate has five notches.
+const GEAR_NAMES: [&str; 5] = ["P", "R", "N", "D", "S"];
+
+/// The detent of a shifter: radius table, parameters, gears and crests.
+#[derive(Clone, Debug)]
+pub struct Detent {
+    pub params: DetentParams,
+    pub table: RadiusTable,
+    /// Gears in order of decreasing lever angle (P first).
+    pub gears: Vec<Gear>,
+    /// Lever angles of the crests between consecutive gears (decreasing).
+    pub crests: Vec<f64>,
+}
+
+/// Detent quantities at one lever angle (MODEL.md section 4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DetentState {
+    /// Ball-centre radius R (m).
+    pub r: f64,
+    /// dR/dq = dR/dalpha (m/rad).
+    pub dr: f64,
+    /// Spring force F (N).
+    pub force: f64,
+    /// Transmission angle lambda (rad).
+    pub lambda: f64,
+    /// Normal-force torque tau_e = F R' (N m).
+    pub tau_e: f64,
+    /// Friction torque bound mu N (r + R cos lambda) (N m).
+    pub tau_f_max: f64,
+    /// Spring energy U (J).
+    pub energy: f64,
+}
+
+impl Detent {
+    pub fn new(profile: &Profile, params: DetentParams) -> Result<Detent, String> {
+        params.validate().map_err(|e| e.to_string())?;
+        let table = RadiusTable::new(profile, params.ball_radius)?;
+        let ext = table.extrema();
+        // Notches are maxima of R, crests the minima between two notches; lever angle = alpha + delta.
+        let mut notches: Vec<f64> = ext
+            .iter()
+            .filter(|e| e.1)
+            .map(|e| e.0 + params.offset)
+            .collect();
+        notches.sort_by(|a, b| b.partial_cmp(a).unwrap());
+        let mut crests = Vec::new();
+        for w in notches.windows(2) {
+            let (hi, lo) = (w[0] - params.offset, w[1] - params.offset);
+            let crest = ext
+                .iter()
+                .filter(|e| !e.1 && e.0 < hi && e.0 > lo)
+                .min_by(|a, b| {
+                    table
+                        .eval(a.0)
+                        .unwrap()
+                        .0
+                        .partial_cmp(&table.eval(b.0).unwrap().0)
+                        .unwrap()
+                })
+                .map(|e| e.0 + params.offset)
+                .ok_or_else(|| format!("{}: no crest between two notches", profile.source))?;
+            crests.push(crest);
+        }
+        if notches.is_empty() {
+            return Err(format!(
+                "{}: the plate has no gear notch (no maximum of R)",
+                profile.source
+            ));
+        }
+        let gears = notches
+            .iter()
+            .enumerate()
+            .map(|(i, &notch)| Gear {
+                name: if notches.len() == GEAR_NAMES.len() {
+                    GEAR_NAMES[i].to_string()
+                } else {
+                    format!("G{i}")
+                },
+                notch,
+            })
+            .collect();
+        Ok(Detent {
+            params,
+            table,
+            gears,
+            crests,
+        })
+    }
+
+    /// Lever-angle range the detent covers (rad).
+    pub fn lever_range(&self) -> (f64, f64) {
+        let (a, b) = self.table.alpha_range();
+        (a + self.params.offset, b + self.params.offset)
+    }
+
+    /// Detent state at lever angle `q`, or `None` if q leaves the profile.
+    #[inline]
+    pub fn at(&self, q: f64) -> Option<DetentState> {
+        let p = &self.params;
+        let (r, dr, _) = self.table.eval(q - p.offset)?;
+        let compression = p.x0 + p.r0 - r;
+        let force = (p.k * compression).max(0.0);
+        let lambda = (dr / r).atan();
+        let cos_l = lambda.cos();
+        let normal = force / cos_l;
+        Some(DetentState {
+            r,
+            dr,
+            force,
+            lambda,
+            tau_e: force * dr,
+            tau_f_max: p.mu * normal * (p.ball_radius + r * cos_l),
+            energy: 0.5 * p.k * compression.max(0.0).powi(2),
+        })
+    }
+
+    /// Index of the gear basin containing lever angle q (0 = P).
+    pub fn gear_index(&self, q: f64) -> usize {
+        self.crests.iter().take_while(|&&c| q < c).count()
+    }
+
+    /// The first gear below `phi0` (the target of a passive process from phi0).
+    pub fn target_gear(&self, phi0: f64) -> usize {
+        self.gears
+            .iter()
+            .position(|g| g.notch < phi0)
+            .unwrap_or(self.gears.len() - 1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::params::DEG;
+
+    fn default_profile() -> Profile {
+        Profile::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/resources/detent_profile.csv"
+        )))
+        .unwrap()
+    }
+
+    fn arc_profile(radius_mm: f64, from_deg: f64, to_deg: f64, n: usize) -> Profile {
+        let pts: String = (0..n)
+            .map(|i| {
+                let a = (from_deg + (to_deg - from_deg) * i as f64 / (n - 1) as f64).to_radians();
+                format!("{},{}\n", radius_mm * a.cos(), radius_mm * a.sin())
+            })
+            .collect();
+        Profile::parse(&format!("x_mm,y_mm\n{pts}"), "arc").unwrap()
+    }
+
+    #[test]
+    fn circular_plate_gives_radius_rho_minus_r_and_zero_torque() {
+        let prof = arc_profile(115.0, 30.0, 80.0, 400);
+        let params = DetentParams::default();
+        let table = RadiusTable::new(&prof, params.ball_radius).unwrap();
+        for k in 0..50 {
+            let alpha = (40.0 + 0.5 * k as f64 * 0.7) * DEG;
+            let (r, dr, _) = table.eval(alpha).unwrap();
+            assert!((r - (0.115 - 0.0015)).abs() < 1e-9, "R = {r}");
+            assert!(dr.abs() < 1e-6, "R' = {dr}");
+        }
+        let table_free = Detent {
+            params,
+            table: table.clone(),
+            gears: vec![],
+            crests: vec![],
+        };
+        let st = table_free.at(60.0 * DEG + params.offset).unwrap();
+        assert!(
+            st.tau_e.abs() < 1e-4 * st.force * st.r,
+            "tau_e = {}",
+            st.tau_e
+        );
+    }
+
+    #[test]
+    fn notch_narrower_than_ball_gives_two_point_contact_kink_not_nan() {
+        // A circular plate with a V-notch 0.8 mm wide, 1 mm deep: narrower than the 3 mm ball.
+        let mut pts = String::from("x_mm,y_mm\n");
+        let n = 2001;
+        for i in 0..n {
+            let a = 40.0 + 20.0 * i as f64 / (n - 1) as f64;
+            let da = (a - 50.0) * DEG * 115.0; // arc length from the notch centre, mm
+            let depth = (1.0 - da.abs() / 0.4).max(0.0);
+            let rad = 115.0 + depth;
+            pts += &format!("{},{}\n", rad * (a * DEG).cos(), rad * (a * DEG).sin());
+        }
+        let prof = Profile::parse(&pts, "v-notch").unwrap();
+        let table = RadiusTable::new(&prof, 0.0015).unwrap();
+        let mut left = Vec::new();
+        let mut right = Vec::new();
+        for k in -40..=40 {
+            let alpha = 50.0 * DEG + k as f64 * 0.01 * DEG;
+            let (r, dr, _) = table.eval(alpha).unwrap();
+            assert!(r.is_finite() && dr.is_finite());
+            if k < 0 {
+                left.push(dr)
+            } else if k > 0 {
+                right.push(dr)
+            }
+        }
+        // The ball rests on both flanks: R peaks at the centre with a kink (slope jumps sign)
+        let (r_c, _, _) = table.eval(50.0 * DEG).unwrap();
+        let (r_far, _, _) = table.eval(52.0 * DEG).unwrap();
+        assert!(r_c > r_far, "centre sits deeper than the plain arc");
+        assert!(
+            r_c < 0.115 + 0.001 - 0.0015 - 1e-5,
+            "the ball cannot reach the notch bottom"
+        );
+        let near_left = left[left.len() - 2];
+        let near_right = right[1];
+        assert!(
+            near_left > 1e-3 && near_right < -1e-3,
+            "slope jumps across the kink: {near_left} {near_right}"
+        );
+    }
+
+    #[test]
+    fn radius_table_interpolant_matches_exact_tangency_between_nodes() {
+        let prof = default_profile();
+        let params = DetentParams::default();
+        let table = RadiusTable::new(&prof, params.ball_radius).unwrap();
+        let (a0, a1) = table.alpha_range();
+        let mut worst: f64 = 0.0;
+        for k in 0..997 {
+            let alpha = a0 + (a1 - a0) * (k as f64 + 0.5) / 997.0;
+            let exact = radius_exact(&prof, params.ball_radius, alpha).unwrap().0;
+            worst = worst.max((table.eval(alpha).unwrap().0 - exact).abs());
+        }
+        assert!(worst < 1e-11, "max interpolation error {worst} m");
+    }
+
+    #[test]
+    fn default_plate_has_the_notches_and_crests_of_model_md() {
+        let d = Detent::new(&default_profile(), DetentParams::default()).unwrap();
+        let names: Vec<&str> = d.gears.iter().map(|g| g.name.as_str()).collect();
+        assert_eq!(names, ["P", "R", "N", "D", "S"]);
+        let notches = [94.00, 86.00, 79.21, 72.95, 67.50];
+        for (g, want) in d.gears.iter().zip(notches) {
+            assert!(
+                (g.notch / DEG - want).abs() < 0.02,
+                "{} at {}",
+                g.name,
+                g.notch / DEG
+            );
+        }
+        let crests = [90.88, 82.70, 76.97, 70.76];
+        for (c, want) in d.crests.iter().zip(crests) {
+            assert!((c / DEG - want).abs() < 0.02, "crest at {}", c / DEG);
+        }
+        assert_eq!(d.target_gear(90.0 * DEG), 1);
+        assert_eq!(d.target_gear(76.3 * DEG), 3);
+        assert_eq!(d.gear_index(72.0 * DEG), 3);
+    }
+
+    #[test]
+    fn normal_force_torque_is_minus_the_spring_energy_gradient() {
+        let d = Detent::new(&default_profile(), DetentParams::default()).unwrap();
+        for k in 0..60 {
+            let q = (66.0 + 0.47 * k as f64) * DEG;
+            let h = 1e-6;
+            let du = (d.at(q + h).unwrap().energy - d.at(q - h).unwrap().energy) / (2.0 * h);
+            let st = d.at(q).unwrap();
+            assert!(
+                (st.tau_e + du).abs() < 1e-6 * (1.0 + st.tau_e.abs()),
+                "at {}: {} vs {}",
+                q / DEG,
+                st.tau_e,
+                -du
+            );
+        }
+    }
+}

@@ -1,0 +1,260 @@
+//! Physical parameters (MODEL.md sections 1, 4, 5; Table 1 of the paper) and their validation.
+
+use std::fmt;
+
+/// Degrees to radians.
+pub const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// Geometry and inertia of the shift lever and the robot links (MODEL.md section 1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotParams {
+    /// A to centroid of Link 1 (m).
+    pub rho1: f64,
+    /// Length of Link 1, A to B (m).
+    pub l1: f64,
+    /// Mass of Link 1 (kg).
+    pub m1: f64,
+    /// Inertia of Link 1 about its centroid (kg m^2).
+    pub j1: f64,
+    /// Centroid of Link 2 measured from C (m).
+    pub rho2: f64,
+    /// Length of Link 2, B to C (m).
+    pub l2: f64,
+    pub m2: f64,
+    pub j2: f64,
+    /// D to centroid of Link 3 (m).
+    pub rho3: f64,
+    pub m3: f64,
+    pub j3: f64,
+    /// Height of D above A (m).
+    pub h: f64,
+    /// Gravity (m/s^2).
+    pub g: f64,
+}
+
+impl Default for RobotParams {
+    fn default() -> Self {
+        RobotParams {
+            rho1: 0.2784325,
+            l1: 0.367,
+            m1: 1.321,
+            j1: 0.0,
+            rho2: 0.059091,
+            l2: 0.2105,
+            m2: 0.63,
+            j2: 0.0,
+            rho3: 0.067897,
+            m3: 0.252,
+            j3: 0.0,
+            h: 0.6779,
+            g: 9.81,
+        }
+    }
+}
+
+/// Detent (spring-loaded ball on the tooth-shaped plate) parameters (MODEL.md section 4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DetentParams {
+    /// Spring stiffness k (N/m).
+    pub k: f64,
+    /// Spring deformation with the ball in P, x0 (m).
+    pub x0: f64,
+    /// Ball-centre radius in P, R0 (m).
+    pub r0: f64,
+    /// Ball radius r (m).
+    pub ball_radius: f64,
+    /// Spring-lever offset delta (rad): alpha = q - delta.
+    pub offset: f64,
+    /// Friction coefficient mu.
+    pub mu: f64,
+    /// Restitution coefficient e of the passive-joint blocks.
+    pub restitution: f64,
+}
+
+impl Default for DetentParams {
+    /// The values of `data/detent_params.toml` (checked against the shipped file in tests).
+    fn default() -> Self {
+        DetentParams {
+            k: 12700.0,
+            x0: 0.004,
+            r0: 0.11911,
+            ball_radius: 0.0015,
+            offset: 23.08 * DEG,
+            mu: 0.15,
+            restitution: 0.55,
+        }
+    }
+}
+
+/// A parameter outside its physical range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    pub name: &'static str,
+    pub value: f64,
+    pub requirement: &'static str,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "parameter {} = {} is invalid: it must be {}",
+            self.name, self.value, self.requirement
+        )
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Check one value against a rule; used by every parameter check so the messages are uniform.
+pub fn check(name: &'static str, value: f64, rule: Rule) -> Result<(), ParamError> {
+    let ok = value.is_finite()
+        && match rule {
+            Rule::Positive => value > 0.0,
+            Rule::NonNegative => value >= 0.0,
+            Rule::Unit => (0.0..=1.0).contains(&value),
+            Rule::Finite => true,
+        };
+    if ok {
+        Ok(())
+    } else {
+        Err(ParamError {
+            name,
+            value,
+            requirement: rule.text(),
+        })
+    }
+}
+
+/// The physical range a parameter must lie in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rule {
+    Positive,
+    NonNegative,
+    Unit,
+    Finite,
+}
+
+impl Rule {
+    pub fn text(self) -> &'static str {
+        match self {
+            Rule::Positive => "finite and > 0",
+            Rule::NonNegative => "finite and >= 0",
+            Rule::Unit => "in [0, 1]",
+            Rule::Finite => "finite",
+        }
+    }
+}
+
+impl RobotParams {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        use Rule::*;
+        check("rho1", self.rho1, Positive)?;
+        check("l1", self.l1, Positive)?;
+        check("m1", self.m1, Positive)?;
+        check("J1", self.j1, NonNegative)?;
+        check("rho2", self.rho2, NonNegative)?;
+        check("l2", self.l2, Positive)?;
+        check("m2", self.m2, NonNegative)?;
+        check("J2", self.j2, NonNegative)?;
+        check("rho3", self.rho3, NonNegative)?;
+        check("m3", self.m3, NonNegative)?;
+        check("J3", self.j3, NonNegative)?;
+        check("H", self.h, Positive)?;
+        check("g", self.g, NonNegative)?;
+        if self.h <= self.l1 {
+            return Err(ParamError {
+                name: "H",
+                value: self.h,
+                requirement: "greater than l1 (D above the lever top)",
+            });
+        }
+        Ok(())
+    }
+}
+
+impl DetentParams {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        use Rule::*;
+        check("detent_k", self.k, Positive)?;
+        check("detent_x0", self.x0, Finite)?;
+        check("detent_R0", self.r0, Positive)?;
+        check("detent_ball_radius", self.ball_radius, Positive)?;
+        check("detent_offset", self.offset, Finite)?;
+        check("mu", self.mu, NonNegative)?;
+        check("restitution", self.restitution, Unit)?;
+        Ok(())
+    }
+
+    /// Parse `detent_params.toml` (the keys of `data/detent_params.toml`). Returns the parameters
+    /// and the profile file name it names.
+    pub fn from_toml(text: &str, file: &str) -> Result<(DetentParams, String), String> {
+        let table: toml::Table = text.parse().map_err(|e| format!("{file}: {e}"))?;
+        let num = |key: &str| -> Result<f64, String> {
+            match table.get(key) {
+                Some(toml::Value::Float(v)) => Ok(*v),
+                Some(toml::Value::Integer(v)) => Ok(*v as f64),
+                Some(other) => Err(format!(
+                    "{file}: key `{key}` must be a number, found {}",
+                    other.type_str()
+                )),
+                None => Err(format!("{file}: missing key `{key}`")),
+            }
+        };
+        let params = DetentParams {
+            k: num("spring_stiffness")?,
+            x0: num("spring_preload")?,
+            r0: num("ball_centre_radius_in_p")?,
+            ball_radius: num("ball_radius")?,
+            offset: num("lever_offset_deg")? * DEG,
+            mu: num("friction_coefficient")?,
+            restitution: num("restitution")?,
+        };
+        params.validate().map_err(|e| format!("{file}: {e}"))?;
+        let profile = match table.get("profile") {
+            Some(toml::Value::String(s)) => s.clone(),
+            _ => return Err(format!("{file}: missing string key `profile`")),
+        };
+        Ok((params, profile))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_detent_params_equal_the_shipped_toml() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/resources/detent_params.toml");
+        let text = std::fs::read_to_string(path).expect("resources/detent_params.toml");
+        let (p, profile) = DetentParams::from_toml(&text, path).unwrap();
+        assert_eq!(profile, "detent_profile.csv");
+        let d = DetentParams::default();
+        assert_eq!(p.k, d.k);
+        assert_eq!(p.x0, d.x0);
+        assert_eq!(p.r0, d.r0);
+        assert_eq!(p.ball_radius, d.ball_radius);
+        assert!((p.offset - d.offset).abs() < 1e-15);
+        assert_eq!(p.mu, d.mu);
+        assert_eq!(p.restitution, d.restitution);
+    }
+
+    #[test]
+    fn validation_rejects_negative_mass_and_restitution_above_one() {
+        let r = RobotParams {
+            m2: -1.0,
+            ..Default::default()
+        };
+        assert_eq!(r.validate().unwrap_err().name, "m2");
+        let d = DetentParams {
+            restitution: 1.5,
+            ..Default::default()
+        };
+        assert_eq!(d.validate().unwrap_err().name, "restitution");
+        let d = DetentParams {
+            k: f64::NAN,
+            ..Default::default()
+        };
+        assert_eq!(d.validate().unwrap_err().name, "detent_k");
+    }
+}

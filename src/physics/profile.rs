@@ -1,0 +1,272 @@
+//! Plate profile: CSV loading with errors that name the file and line, and the cubic spline in
+//! chord length through the points (MODEL.md section 4).
+
+use nalgebra::Vector2;
+use std::fmt;
+use std::path::Path;
+
+/// A profile that could not be loaded.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProfileError {
+    pub file: String,
+    /// 1-based line number, when the problem is on one line.
+    pub line: Option<usize>,
+    pub message: String,
+}
+
+impl fmt::Display for ProfileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(l) => write!(f, "{}:{}: {}", self.file, l, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+impl std::error::Error for ProfileError {}
+
+/// Plate points in metres, ordered by increasing polar angle about A.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Profile {
+    pub points: Vec<Vector2<f64>>,
+    /// Where the profile came from (file path or a label), for messages.
+    pub source: String,
+}
+
+impl Profile {
+    /// Read a profile CSV (`x_mm,y_mm` header, one point per line, millimetres).
+    pub fn load(path: &Path) -> Result<Profile, ProfileError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| ProfileError {
+            file: file.clone(),
+            line: None,
+            message: format!("cannot read profile: {e}"),
+        })?;
+        Profile::parse(&text, &file)
+    }
+
+    /// Parse profile CSV text; `file` names the source in error messages.
+    pub fn parse(text: &str, file: &str) -> Result<Profile, ProfileError> {
+        let err = |line: Option<usize>, message: String| ProfileError {
+            file: file.to_string(),
+            line,
+            message,
+        };
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty());
+        let (hline, header) = lines
+            .next()
+            .ok_or_else(|| err(None, "file is empty".into()))?;
+        let cols: Vec<&str> = header.split(',').map(str::trim).collect();
+        if cols != ["x_mm", "y_mm"] {
+            return Err(err(
+                Some(hline + 1),
+                format!("header must be `x_mm,y_mm`, found `{}`", header.trim()),
+            ));
+        }
+        let mut points = Vec::new();
+        let mut line_of = Vec::new();
+        for (i, line) in lines {
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            if cells.len() != 2 {
+                return Err(err(
+                    Some(i + 1),
+                    format!("expected 2 cells (x_mm,y_mm), found {}", cells.len()),
+                ));
+            }
+            let mut xy = [0.0; 2];
+            for (k, cell) in cells.iter().enumerate() {
+                xy[k] = cell
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| {
+                        err(Some(i + 1), format!("cell `{cell}` is not a finite number"))
+                    })?;
+            }
+            points.push(Vector2::new(xy[0] * 1e-3, xy[1] * 1e-3));
+            line_of.push(i + 1);
+        }
+        if points.len() < 4 {
+            return Err(err(
+                None,
+                format!("a profile needs at least 4 points, found {}", points.len()),
+            ));
+        }
+        // The plate must be a curve monotone in polar angle about the lever pivot A.
+        let angle = |p: &Vector2<f64>| p.y.atan2(p.x);
+        let increasing = angle(&points[1]) > angle(&points[0]);
+        for k in 1..points.len() {
+            let (a0, a1) = (angle(&points[k - 1]), angle(&points[k]));
+            if (a1 > a0) != increasing || a1 == a0 {
+                return Err(err(
+                    Some(line_of[k]),
+                    format!(
+                        "profile is not monotone in polar angle: {:.6} deg after {:.6} deg on the line before",
+                        a1.to_degrees(),
+                        a0.to_degrees()
+                    ),
+                ));
+            }
+            if points[k].norm() == 0.0 {
+                return Err(err(
+                    Some(line_of[k]),
+                    "point coincides with the lever pivot".into(),
+                ));
+            }
+        }
+        if !increasing {
+            points.reverse();
+        }
+        Ok(Profile {
+            points,
+            source: file.to_string(),
+        })
+    }
+}
+
+/// Natural cubic spline of the plate, parameterized by cumulative chord length `s` (m).
+#[derive(Clone, Debug)]
+pub struct PlateSpline {
+    s: Vec<f64>,
+    p: Vec<Vector2<f64>>,
+    /// Second derivatives d2p/ds2 at the knots.
+    m: Vec<Vector2<f64>>,
+}
+
+impl PlateSpline {
+    pub fn new(profile: &Profile) -> PlateSpline {
+        let p = profile.points.clone();
+        let n = p.len();
+        let mut s = vec![0.0; n];
+        for i in 1..n {
+            s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
+        }
+        // Tridiagonal system for the natural spline (m_0 = m_{n-1} = 0), Thomas algorithm.
+        let mut m = vec![Vector2::zeros(); n];
+        let mut c_prime = vec![0.0; n];
+        let mut d_prime = vec![Vector2::zeros(); n];
+        for i in 1..n - 1 {
+            let h0 = s[i] - s[i - 1];
+            let h1 = s[i + 1] - s[i];
+            let a = h0 / 6.0;
+            let b = (h0 + h1) / 3.0;
+            let c = h1 / 6.0;
+            let rhs = (p[i + 1] - p[i]) / h1 - (p[i] - p[i - 1]) / h0;
+            let denom = b - a * c_prime[i - 1];
+            c_prime[i] = c / denom;
+            d_prime[i] = (rhs - d_prime[i - 1] * a) / denom;
+        }
+        for i in (1..n - 1).rev() {
+            m[i] = d_prime[i] - m[i + 1] * c_prime[i];
+        }
+        PlateSpline { s, p, m }
+    }
+
+    pub fn knots(&self) -> &[f64] {
+        &self.s
+    }
+
+    pub fn points(&self) -> &[Vector2<f64>] {
+        &self.p
+    }
+
+    pub fn len(&self) -> usize {
+        self.s.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.s.is_empty()
+    }
+
+    /// Segment index containing `s` (clamped to the curve).
+    fn segment(&self, s: f64) -> usize {
+        let n = self.s.len();
+        match self
+            .s
+            .binary_search_by(|v| v.partial_cmp(&s).unwrap_or(std::cmp::Ordering::Less))
+        {
+            Ok(i) => i.min(n - 2),
+            Err(i) => i.saturating_sub(1).min(n - 2),
+        }
+    }
+
+    /// Point, first and second derivative with respect to chord length at `s`.
+    pub fn eval(&self, s: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
+        let i = self.segment(s);
+        let h = self.s[i + 1] - self.s[i];
+        let a = (self.s[i + 1] - s) / h;
+        let b = (s - self.s[i]) / h;
+        let (p0, p1, m0, m1) = (self.p[i], self.p[i + 1], self.m[i], self.m[i + 1]);
+        let p = p0 * a + p1 * b + (m0 * (a * a * a - a) + m1 * (b * b * b - b)) * (h * h / 6.0);
+        let dp = (p1 - p0) / h + (m1 * (3.0 * b * b - 1.0) - m0 * (3.0 * a * a - 1.0)) * (h / 6.0);
+        let ddp = m0 * a + m1 * b;
+        (p, dp, ddp)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn malformed_cell_is_reported_with_file_and_line() {
+        let text = "x_mm,y_mm\n90,70\n89,71\nabc,72\n88,73\n";
+        let e = Profile::parse(text, "plate.csv").unwrap_err();
+        assert_eq!(e.line, Some(4));
+        assert!(e.to_string().starts_with("plate.csv:4:"), "{e}");
+        assert!(e.to_string().contains("abc"));
+    }
+
+    #[test]
+    fn fewer_than_four_points_is_an_error() {
+        let e = Profile::parse("x_mm,y_mm\n90,70\n89,71\n88,72\n", "p.csv").unwrap_err();
+        assert!(e.message.contains("at least 4"), "{e}");
+    }
+
+    #[test]
+    fn non_monotone_polar_angle_names_the_offending_line() {
+        let text = "x_mm,y_mm\n90,70\n89,71\n88,72\n89.5,70.5\n87,73\n";
+        let e = Profile::parse(text, "p.csv").unwrap_err();
+        assert_eq!(e.line, Some(5), "{e}");
+        assert!(e.message.contains("monotone"));
+    }
+
+    #[test]
+    fn wrong_header_and_missing_file_are_errors() {
+        assert_eq!(
+            Profile::parse("x,y\n1,2\n", "p.csv").unwrap_err().line,
+            Some(1)
+        );
+        let e = Profile::load(Path::new("/nonexistent/plate.csv")).unwrap_err();
+        assert!(e.to_string().contains("/nonexistent/plate.csv"));
+    }
+
+    #[test]
+    fn spline_reproduces_knots_and_a_circle() {
+        let pts: String = (0..40)
+            .map(|i| {
+                let a = (30.0 + i as f64).to_radians();
+                format!("{},{}\n", 100.0 * a.cos(), 100.0 * a.sin())
+            })
+            .collect();
+        let prof = Profile::parse(&format!("x_mm,y_mm\n{pts}"), "circle").unwrap();
+        let sp = PlateSpline::new(&prof);
+        for (s, p) in sp.knots().iter().zip(prof.points.iter()) {
+            assert!((sp.eval(*s).0 - p).norm() < 1e-15);
+        }
+        // interior point halfway between knots lies on the circle to spline accuracy
+        let s = 0.5 * (sp.knots()[20] + sp.knots()[21]);
+        let (p, dp, _) = sp.eval(s);
+        assert!((p.norm() - 0.1).abs() < 1e-9);
+        // chord-length parameter: |dp/ds| = arc/chord = 1 + theta^2/24 for knots theta = 1 deg apart
+        let theta = 1f64.to_radians();
+        assert!(
+            (dp.norm() - (1.0 + theta * theta / 24.0)).abs() < 2e-6,
+            "{}",
+            dp.norm()
+        );
+    }
+}
