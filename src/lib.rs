@@ -3,4 +3,5 @@
 //! [`physics`] → [`ode`] → [`model`] → [`fmi2`].
 #![deny(unsafe_code)]
 
+pub mod ode;
 pub mod physics;
