@@ -3,5 +3,6 @@
 //! [`physics`] → [`ode`] → [`model`] → [`fmi2`].
 #![deny(unsafe_code)]
 
+pub mod model;
 pub mod ode;
 pub mod physics;

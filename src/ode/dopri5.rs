@@ -50,7 +50,10 @@ pub struct Tolerances {
 
 impl Default for Tolerances {
     fn default() -> Self {
-        Tolerances { rel: 1e-8, abs: 1e-10 }
+        Tolerances {
+            rel: 1e-8,
+            abs: 1e-10,
+        }
     }
 }
 
@@ -177,7 +180,8 @@ impl<const N: usize> Dopri5<N> {
 
     fn ensure_f<S: OdeSystem<N>>(&mut self, sys: &S) -> Result<(), SolverError<S::Error>> {
         if !self.f_valid {
-            sys.rhs(self.t, &self.y, &mut self.f).map_err(|error| SolverError::Rhs { t: self.t, error })?;
+            sys.rhs(self.t, &self.y, &mut self.f)
+                .map_err(|error| SolverError::Rhs { t: self.t, error })?;
             self.stats.rhs_evals += 1;
             self.f_valid = true;
         }
@@ -193,7 +197,11 @@ impl<const N: usize> Dopri5<N> {
             d1 += (self.f[i] / sc(self.y[i])).powi(2);
         }
         let (d0, d1) = ((d0 / N as f64).sqrt(), (d1 / N as f64).sqrt());
-        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         h0 = h0.min(span).min(self.h_max);
         let y1 = axpy(&self.y, h0, &[(1.0, &self.f)]);
         let mut f1 = [0.0; N];
@@ -207,7 +215,11 @@ impl<const N: usize> Dopri5<N> {
         } else {
             return h0;
         };
-        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        let h1 = if d1.max(d2) <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(0.2)
+        };
         (100.0 * h0).min(h1).min(span).min(self.h_max)
     }
 
@@ -227,16 +239,33 @@ impl<const N: usize> Dopri5<N> {
         let mut k7 = [0.0; N];
         sys.rhs(t + C2 * h, &axpy(&y, h, &[(A21, &k1)]), &mut k2)?;
         sys.rhs(t + C3 * h, &axpy(&y, h, &[(A31, &k1), (A32, &k2)]), &mut k3)?;
-        sys.rhs(t + C4 * h, &axpy(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]), &mut k4)?;
-        sys.rhs(t + C5 * h, &axpy(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]), &mut k5)?;
-        let y6 = axpy(&y, h, &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
+        sys.rhs(
+            t + C4 * h,
+            &axpy(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
+            &mut k4,
+        )?;
+        sys.rhs(
+            t + C5 * h,
+            &axpy(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+            &mut k5,
+        )?;
+        let y6 = axpy(
+            &y,
+            h,
+            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        );
         sys.rhs(t + h, &y6, &mut k6)?;
-        let y1 = axpy(&y, h, &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+        let y1 = axpy(
+            &y,
+            h,
+            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        );
         sys.rhs(t + h, &y1, &mut k7)?;
         self.stats.rhs_evals += 6;
         let mut err = [0.0; N];
         for i in 0..N {
-            err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            err[i] =
+                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
         }
         // dense output coefficients
         let mut cont = [[0.0; N]; 5];
@@ -247,14 +276,19 @@ impl<const N: usize> Dopri5<N> {
             cont[1][i] = ydiff;
             cont[2][i] = bspl;
             cont[3][i] = ydiff - h * k7[i] - bspl;
-            cont[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+            cont[4][i] =
+                h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
         }
         Ok((y1, k7, err, cont))
     }
 
     /// Take one accepted step toward `t_stop` (never beyond it; landing exactly on it).
     /// Returns the new time.
-    pub fn step<S: OdeSystem<N>>(&mut self, sys: &S, t_stop: f64) -> Result<f64, SolverError<S::Error>> {
+    pub fn step<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        t_stop: f64,
+    ) -> Result<f64, SolverError<S::Error>> {
         self.ensure_f(sys)?;
         let span = t_stop - self.t;
         if span <= 0.0 {
@@ -317,9 +351,15 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// One step of exactly `h`, without error control (for convergence-order tests).
-    pub fn step_fixed<S: OdeSystem<N>>(&mut self, sys: &S, h: f64) -> Result<f64, SolverError<S::Error>> {
+    pub fn step_fixed<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        h: f64,
+    ) -> Result<f64, SolverError<S::Error>> {
         self.ensure_f(sys)?;
-        let (y1, f1, _, cont) = self.attempt(sys, h).map_err(|error| SolverError::Rhs { t: self.t, error })?;
+        let (y1, f1, _, cont) = self
+            .attempt(sys, h)
+            .map_err(|error| SolverError::Rhs { t: self.t, error })?;
         self.t_prev = self.t;
         self.t += h;
         self.y = y1;
@@ -376,7 +416,10 @@ mod tests {
 
     #[test]
     fn adaptive_solution_of_oscillator_meets_tolerance_and_lands_on_output_times() {
-        let mut s = Dopri5::<2>::new(Tolerances { rel: 1e-10, abs: 1e-12 });
+        let mut s = Dopri5::<2>::new(Tolerances {
+            rel: 1e-10,
+            abs: 1e-12,
+        });
         s.reset(0.0, [1.0, 0.0]);
         for k in 1..=100 {
             let t_out = 0.1 * k as f64;
@@ -403,12 +446,18 @@ mod tests {
         let (e1, e2, e3) = (err(20), err(40), err(80));
         let p1 = (e1 / e2).log2();
         let p2 = (e2 / e3).log2();
-        assert!((4.7..5.5).contains(&p1) && (4.7..5.5).contains(&p2), "observed orders {p1} {p2}");
+        assert!(
+            (4.7..5.5).contains(&p1) && (4.7..5.5).contains(&p2),
+            "observed orders {p1} {p2}"
+        );
     }
 
     #[test]
     fn dense_output_is_accurate_inside_steps() {
-        let mut s = Dopri5::<2>::new(Tolerances { rel: 1e-10, abs: 1e-12 });
+        let mut s = Dopri5::<2>::new(Tolerances {
+            rel: 1e-10,
+            abs: 1e-12,
+        });
         s.reset(0.0, [1.0, 0.0]);
         let mut worst: f64 = 0.0;
         while s.t() < 5.0 {
@@ -424,7 +473,10 @@ mod tests {
     #[test]
     fn tighter_tolerance_costs_more_evaluations_and_reduces_error() {
         let run = |rel: f64| {
-            let mut s = Dopri5::<1>::new(Tolerances { rel, abs: rel * 1e-2 });
+            let mut s = Dopri5::<1>::new(Tolerances {
+                rel,
+                abs: rel * 1e-2,
+            });
             s.reset(0.0, [0.1]);
             while s.t() < 4.0 {
                 s.step(&Logistic, 4.0).unwrap();
@@ -458,6 +510,9 @@ mod tests {
             s.step(&Wall, 0.999).unwrap();
         }
         assert!((s.y()[0] - 0.999).abs() < 1e-12);
-        assert!(s.stats.rejected > 0, "a trial step past the wall was rejected and retried");
+        assert!(
+            s.stats.rejected > 0,
+            "a trial step past the wall was rejected and retried"
+        );
     }
 }

@@ -3,7 +3,14 @@
 /// Root of `f` in `[a, b]` where `f(a)` and `f(b)` have opposite signs (or one is zero), to an
 /// absolute tolerance `xtol` on the abscissa. Returns the end of the final bracket on the side
 /// where `f` has the sign of `f(b)` (so an event is never reported before it happened).
-pub fn brent_root<F: FnMut(f64) -> f64>(mut f: F, a: f64, b: f64, fa: f64, fb: f64, xtol: f64) -> f64 {
+pub fn brent_root<F: FnMut(f64) -> f64>(
+    mut f: F,
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+    xtol: f64,
+) -> f64 {
     if fb == 0.0 {
         return b;
     }

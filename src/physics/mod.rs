@@ -9,5 +9,5 @@ pub mod profile;
 
 pub use detent::{Detent, DetentState, Gear};
 pub use kinematics::{Inertia, Mechanism};
-pub use params::{DetentParams, RobotParams, DEG};
+pub use params::{DetentParams, ParamError, RobotParams, DEG};
 pub use profile::{Profile, ProfileError};

@@ -1,0 +1,699 @@
+//! The shift robot as a hybrid system: continuous passive dynamics integrated by Dormand–Prince,
+//! with every switching instant (stick, slip, impact, rest) located on the dense output.
+
+use crate::ode::{brent_root, Dopri5, OdeSystem, SolverError, Stats, Tolerances};
+use crate::physics::kinematics::{self, lever_inertia, Mechanism};
+use crate::physics::{Detent, DetentState, ParamError, RobotParams, DEG};
+use std::fmt;
+use std::sync::Arc;
+
+/// Event-location tolerance on time (s).
+pub const EVENT_TIME_TOL: f64 = 1e-13;
+
+/// Everything fixed for a run: parameters, options and tolerances.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Config {
+    pub robot: RobotParams,
+    /// false: the lever alone (Eq. 11), no blocks.
+    pub robot_attached: bool,
+    /// Start angle when starting locked (rad).
+    pub phi0: f64,
+    pub limit_block_enabled: bool,
+    /// Joint angle of the limit block (rad).
+    pub limit_block_joint_angle: f64,
+    pub tol: Tolerances,
+    /// Rebound speed below which the lever comes to rest on a stop (rad/s).
+    pub rest_speed: f64,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            robot: RobotParams::default(),
+            robot_attached: true,
+            phi0: 90.0 * DEG,
+            limit_block_enabled: false,
+            limit_block_joint_angle: 190.08 * DEG,
+            tol: Tolerances::default(),
+            rest_speed: 1e-4,
+        }
+    }
+}
+
+impl Config {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        use crate::physics::params::{check, Rule};
+        self.robot.validate()?;
+        check("phi0", self.phi0, Rule::Positive)?;
+        check(
+            "limit_block_joint_angle",
+            self.limit_block_joint_angle,
+            Rule::Positive,
+        )?;
+        check("rel_tol", self.tol.rel, Rule::Positive)?;
+        check("abs_tol", self.tol.abs, Rule::Positive)?;
+        check("rest_speed", self.rest_speed, Rule::Positive)?;
+        if self.tol.rel > 0.1 || self.tol.rel < 1e-14 {
+            return Err(ParamError {
+                name: "rel_tol",
+                value: self.tol.rel,
+                requirement: "in [1e-14, 0.1]",
+            });
+        }
+        if self.phi0 >= std::f64::consts::PI {
+            return Err(ParamError {
+                name: "phi0",
+                value: self.phi0,
+                requirement: "below 180 deg",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Inputs of the robot (MODEL.md section 6).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    /// X actuator position (m).
+    pub x: f64,
+    /// Y actuator position (m).
+    pub y: f64,
+    pub locked: bool,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Inputs {
+            x: 0.0,
+            y: 0.0,
+            locked: true,
+        }
+    }
+}
+
+/// Which block of the passive joint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    SelfLock,
+    Limit,
+}
+
+/// Motion of the lever in the passive process.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Motion {
+    /// Slipping with the sign of q_dot (+1 or -1).
+    Slip(f64),
+    /// Held by friction.
+    Stuck,
+    /// Resting on a block that the static torque pushes it into.
+    Resting(Stop),
+}
+
+/// Phase of the robot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Phase {
+    /// Position-controlled push; `q_hold` is the lowest angle reached in this phase.
+    Active { q_hold: f64 },
+    /// Actuators locked at `x_lock`, lever free (sections 3–5).
+    Passive,
+}
+
+/// Why the model could not go on.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ModelError {
+    /// The lever angle left the range the plate profile covers.
+    OutOfProfile { t: f64, q: f64, range: (f64, f64) },
+    /// The integrator failed.
+    Solver(String),
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelError::OutOfProfile { t, q, range } => write!(
+                f,
+                "at t = {t:.6} s the lever angle {:.4} deg leaves the plate profile's range [{:.4}, {:.4}] deg",
+                q / DEG,
+                range.0 / DEG,
+                range.1 / DEG
+            ),
+            ModelError::Solver(m) => write!(f, "integrator failure: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// The state that evolves: continuous part and discrete part. Plain data, `Copy`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State {
+    pub t: f64,
+    pub q: f64,
+    pub qd: f64,
+    /// Friction work since the start (J).
+    pub w_friction: f64,
+    /// Kinetic energy lost in impacts and in coming to rest on stops (J).
+    pub w_impact: f64,
+    pub phase: Phase,
+    pub motion: Motion,
+    /// Start angle and actuator lock position of the current (or last) passive process.
+    pub phi0: f64,
+    pub x_lock: f64,
+    /// Lever angle of the limit block in the current passive process (rad).
+    pub q_lim: f64,
+    pub lock_hits: u32,
+    pub limit_hits: u32,
+    pub settled: bool,
+    /// Time since the start of the passive process at which it settled (s), -1 before.
+    pub settle_time: f64,
+    pub process_start: f64,
+    pub target_gear: u32,
+    /// Inputs applied at the last communication point.
+    pub applied: Inputs,
+    /// In the active phase: the rod touches the lever and pushes it.
+    pub pushing: bool,
+}
+
+/// Outputs of MODEL.md section 10.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub time: f64,
+    pub phi1: f64,
+    pub phi1_dot: f64,
+    pub phi2: f64,
+    pub l3: f64,
+    pub joint_angle: f64,
+    pub gamma: f64,
+    pub shift_torque: f64,
+    pub detent_torque: f64,
+    pub friction_torque: f64,
+    pub spring_force: f64,
+    pub transmission_angle: f64,
+    pub robot_torque: f64,
+    pub energy: f64,
+    pub dissipated_energy: f64,
+    pub gear: i32,
+    pub target_gear: i32,
+    pub limit_hits: i32,
+    pub lock_hits: i32,
+    pub settled: bool,
+    pub gear_skip: bool,
+    pub settle_time: f64,
+    pub limit_block_lever_angle: f64,
+}
+
+/// Right-hand side of the passive process while slipping in direction `dir`.
+/// State: `[q, q_dot, friction work]`.
+struct PassiveSlip<'a> {
+    robot: &'a RobotParams,
+    detent: &'a Detent,
+    mech: Mechanism,
+    dir: f64,
+}
+
+impl OdeSystem<3> for PassiveSlip<'_> {
+    type Error = f64;
+    #[inline]
+    fn rhs(&self, _t: f64, y: &[f64; 3], dy: &mut [f64; 3]) -> Result<(), f64> {
+        let (q, qd) = (y[0], y[1]);
+        let d = self.detent.at(q).ok_or(q)?;
+        let inr = kinematics::inertia(self.robot, self.mech, q);
+        let tau_f = -self.dir * d.tau_f_max;
+        dy[0] = qd;
+        dy[1] = (d.tau_e + tau_f - inr.half_dm * qd * qd - inr.dv) / inr.m;
+        dy[2] = self.dir * d.tau_f_max * qd;
+        Ok(())
+    }
+}
+
+/// Events watched while slipping.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Event {
+    Reversal,
+    Hit(Stop),
+    LeavesProfile,
+}
+
+/// The shift robot and gear shifter: configuration, shifter data, state, integrator.
+#[derive(Clone, Debug)]
+pub struct ShiftRobot {
+    cfg: Config,
+    detent: Arc<Detent>,
+    state: State,
+    solver: Dopri5<3>,
+    /// A message for the importer's log (unlocking while moving), taken by [`Self::take_warning`].
+    warning: Option<String>,
+}
+
+impl ShiftRobot {
+    /// A robot in its starting state (MODEL.md section 6, "Starting state").
+    pub fn new(cfg: Config, detent: Arc<Detent>, inputs: Inputs) -> Result<ShiftRobot, ModelError> {
+        let solver = Dopri5::new(cfg.tol);
+        let (lo, hi) = detent.lever_range();
+        let state = State {
+            t: 0.0,
+            q: cfg.phi0,
+            qd: 0.0,
+            w_friction: 0.0,
+            w_impact: 0.0,
+            phase: Phase::Passive,
+            motion: Motion::Stuck,
+            phi0: cfg.phi0,
+            x_lock: kinematics::x_for_lever_angle(&cfg.robot, cfg.phi0),
+            q_lim: lo,
+            lock_hits: 0,
+            limit_hits: 0,
+            settled: false,
+            settle_time: -1.0,
+            process_start: 0.0,
+            target_gear: 0,
+            applied: inputs,
+            pushing: false,
+        };
+        let mut m = ShiftRobot {
+            cfg,
+            detent,
+            state,
+            solver,
+            warning: None,
+        };
+        let range = (lo, hi);
+        if inputs.locked {
+            if !(lo..=hi).contains(&m.cfg.phi0) {
+                return Err(ModelError::OutOfProfile {
+                    t: 0.0,
+                    q: m.cfg.phi0,
+                    range,
+                });
+            }
+            m.start_passive(m.state.x_lock);
+        } else {
+            let q = kinematics::lever_angle_for_x(&m.cfg.robot, inputs.x);
+            if !(lo..=hi).contains(&q) {
+                return Err(ModelError::OutOfProfile { t: 0.0, q, range });
+            }
+            m.state.q = q;
+            m.state.phase = Phase::Active { q_hold: q };
+        }
+        Ok(m)
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.cfg
+    }
+
+    pub fn detent(&self) -> &Detent {
+        &self.detent
+    }
+
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.t
+    }
+
+    pub fn stats(&self) -> Stats {
+        self.solver.stats
+    }
+
+    pub fn take_warning(&mut self) -> Option<String> {
+        self.warning.take()
+    }
+
+    /// Replace the whole evolving state (FMU state restore). The configuration must match.
+    pub fn restore(&mut self, state: State, solver: Dopri5<3>) {
+        self.state = state;
+        self.solver = solver;
+    }
+
+    pub fn solver(&self) -> &Dopri5<3> {
+        &self.solver
+    }
+
+    fn mechanism(&self) -> Mechanism {
+        if self.cfg.robot_attached {
+            Mechanism::Robot {
+                x_lock: self.state.x_lock,
+            }
+        } else {
+            Mechanism::LeverOnly
+        }
+    }
+
+    fn range_error(&self, t: f64, q: f64) -> ModelError {
+        ModelError::OutOfProfile {
+            t,
+            q,
+            range: self.detent.lever_range(),
+        }
+    }
+
+    fn detent_at(&self, t: f64, q: f64) -> Result<DetentState, ModelError> {
+        self.detent.at(q).ok_or_else(|| self.range_error(t, q))
+    }
+
+    /// Every non-friction generalized force at rest, tau_e - V' (section 4).
+    fn tau_static(&self, q: f64, d: &DetentState) -> f64 {
+        d.tau_e - kinematics::inertia(&self.cfg.robot, self.mechanism(), q).dv
+    }
+
+    /// Begin a passive process with the actuators locked at `x_lock`, lever at rest at q.
+    fn start_passive(&mut self, x_lock: f64) {
+        let s = &mut self.state;
+        s.phase = Phase::Passive;
+        s.x_lock = x_lock;
+        s.phi0 = kinematics::lever_angle_for_x(&self.cfg.robot, x_lock);
+        s.qd = 0.0;
+        s.lock_hits = 0;
+        s.limit_hits = 0;
+        s.settled = false;
+        s.settle_time = -1.0;
+        s.process_start = s.t;
+        s.pushing = false;
+        s.target_gear = self.detent.target_gear(s.phi0) as u32;
+        let (lo, _) = self.detent.lever_range();
+        s.q_lim = if self.cfg.robot_attached {
+            kinematics::lever_angle_for_joint_angle(
+                &self.cfg.robot,
+                s.phi0,
+                self.cfg.limit_block_joint_angle,
+                lo,
+            )
+            .unwrap_or(lo)
+        } else {
+            lo
+        };
+        let on = (self.cfg.robot_attached && s.q >= s.phi0).then_some(Stop::SelfLock);
+        let q = s.q;
+        self.set_rest(q, on);
+        self.solver
+            .reset(self.state.t, [self.state.q, 0.0, self.state.w_friction]);
+    }
+
+    fn limit_active(&self) -> bool {
+        self.cfg.robot_attached && self.cfg.limit_block_enabled
+    }
+
+    /// The lever is at rest at `q` (possibly on a block): stick, rest on the block, or slip off.
+    fn set_rest(&mut self, q: f64, on: Option<Stop>) {
+        let d = match self.detent.at(q) {
+            Some(d) => d,
+            None => return, // reported by the caller's range check
+        };
+        let ts = self.tau_static(q, &d);
+        let motion = if ts.abs() <= d.tau_f_max {
+            Motion::Stuck
+        } else {
+            match on {
+                Some(Stop::SelfLock) if ts > 0.0 => Motion::Resting(Stop::SelfLock),
+                Some(Stop::Limit) if ts < 0.0 => Motion::Resting(Stop::Limit),
+                _ => Motion::Slip(ts.signum()),
+            }
+        };
+        let s = &mut self.state;
+        s.q = q;
+        s.qd = 0.0;
+        s.motion = motion;
+        if !matches!(motion, Motion::Slip(_)) && !s.settled {
+            s.settled = true;
+            s.settle_time = s.t - s.process_start;
+        }
+    }
+
+    /// Store the inputs for the next communication interval and apply their edges now (at the
+    /// current communication point): locking starts a passive process, unlocking an active one.
+    /// In the active phase the lever follows the rod (quasi-static).
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
+        let t = self.state.t;
+        if let Phase::Active { q_hold } = self.state.phase {
+            let q_rod = kinematics::lever_angle_for_x(&self.cfg.robot, inputs.x);
+            let q = q_hold.min(q_rod);
+            self.detent_at(t, q)?;
+            self.state.pushing = q_rod <= q_hold;
+            self.state.q = q;
+            self.state.phase = Phase::Active { q_hold: q };
+            if inputs.locked {
+                self.start_passive(inputs.x);
+            }
+        } else if !inputs.locked {
+            if self.state.qd != 0.0 {
+                self.warning = Some(format!(
+                    "unlocked at t = {t:.6} s while the lever moves at {:.4} deg/s: the rod catches it (q_dot := 0)",
+                    self.state.qd / DEG
+                ));
+            }
+            let q = self.state.q;
+            self.state.qd = 0.0;
+            self.state.phase = Phase::Active { q_hold: q };
+            self.state.applied = inputs;
+            return self.set_inputs(inputs);
+        }
+        self.state.applied = inputs;
+        Ok(())
+    }
+
+    /// Advance to `t_end`, locating and handling every event on the way.
+    pub fn advance(&mut self, t_end: f64) -> Result<(), ModelError> {
+        self.advance_sampled(t_end, f64::INFINITY, |_| {})
+    }
+
+    /// Advance to `t_end`, calling `sample` with the outputs at every multiple of `dt` on the way
+    /// (from the dense output, without shortening the integrator's steps).
+    pub fn advance_sampled<F: FnMut(&Outputs)>(
+        &mut self,
+        t_end: f64,
+        dt: f64,
+        mut sample: F,
+    ) -> Result<(), ModelError> {
+        let mut next_sample = if dt.is_finite() {
+            (self.state.t / dt).floor() * dt + dt
+        } else {
+            f64::INFINITY
+        };
+        let mut emit = |m: &ShiftRobot, upto: f64, interp: Option<&Dopri5<3>>, next: &mut f64| {
+            while *next <= upto + 1e-12 * upto.abs().max(1.0) && *next <= t_end + 1e-12 {
+                let o = match interp {
+                    Some(s) => {
+                        let y = s.interpolate(next.min(s.t()));
+                        m.outputs_at(*next, y[0], y[1], y[2])
+                    }
+                    None => m.outputs_at(*next, m.state.q, m.state.qd, m.state.w_friction),
+                };
+                sample(&o);
+                *next += dt;
+            }
+        };
+        while self.state.t < t_end {
+            let dir = match (self.state.phase, self.state.motion) {
+                (Phase::Passive, Motion::Slip(dir)) => dir,
+                _ => {
+                    // nothing moves: the state is constant until the next input change
+                    emit(self, t_end, None, &mut next_sample);
+                    self.state.t = t_end;
+                    break;
+                }
+            };
+            let sys = PassiveSlip {
+                robot: &self.cfg.robot,
+                detent: &self.detent,
+                mech: self.mechanism(),
+                dir,
+            };
+            let y0 = [self.state.q, self.state.qd, self.state.w_friction];
+            if self.solver.t() != self.state.t || self.solver.y() != &y0 {
+                self.solver.restart_keep_step(self.state.t, y0);
+            }
+            let t0 = self.state.t;
+            let t1 = match self.solver.step(&sys, t_end) {
+                Ok(t1) => t1,
+                Err(SolverError::Rhs { t, error: q }) => return Err(self.range_error(t, q)),
+                Err(e) => return Err(ModelError::Solver(e.to_string())),
+            };
+            let y1 = *self.solver.y();
+            match self.first_event(dir, t0, &y0, t1, &y1) {
+                None => {
+                    emit(self, t1, Some(&self.solver), &mut next_sample);
+                    self.state.t = t1;
+                    self.state.q = y1[0];
+                    self.state.qd = y1[1];
+                    self.state.w_friction = y1[2];
+                }
+                Some((te, ev)) => {
+                    emit(self, te, Some(&self.solver), &mut next_sample);
+                    let y = self.solver.interpolate(te);
+                    self.state.t = te;
+                    self.state.w_friction = y[2];
+                    self.apply_event(ev, y[0], y[1])?;
+                    let s = &self.state;
+                    self.solver
+                        .restart_keep_step(s.t, [s.q, s.qd, s.w_friction]);
+                }
+            }
+        }
+        self.state.t = t_end;
+        Ok(())
+    }
+
+    fn event_values(&self, dir: f64, y: &[f64; 3]) -> [(Event, f64); 4] {
+        let (lo, hi) = self.detent.lever_range();
+        let lock = if self.cfg.robot_attached {
+            self.state.phi0 - y[0]
+        } else {
+            f64::INFINITY
+        };
+        let limit = if self.limit_active() {
+            y[0] - self.state.q_lim
+        } else {
+            f64::INFINITY
+        };
+        [
+            (Event::Reversal, dir * y[1]),
+            (Event::Hit(Stop::SelfLock), lock),
+            (Event::Hit(Stop::Limit), limit),
+            (Event::LeavesProfile, (y[0] - lo).min(hi - y[0])),
+        ]
+    }
+
+    /// The earliest event in the last step `[t0, t1]`: an event function that was positive at
+    /// t0 and is not at t1, located by Brent's method on the dense output.
+    fn first_event(
+        &self,
+        dir: f64,
+        t0: f64,
+        y0: &[f64; 3],
+        t1: f64,
+        y1: &[f64; 3],
+    ) -> Option<(f64, Event)> {
+        let g0 = self.event_values(dir, y0);
+        let g1 = self.event_values(dir, y1);
+        let mut best: Option<(f64, Event)> = None;
+        for k in 0..g0.len() {
+            let (ev, a) = g0[k];
+            let b = g1[k].1;
+            if !(a > 0.0 && b <= 0.0) {
+                continue;
+            }
+            let g = |t: f64| {
+                let y = self.solver.interpolate(t);
+                self.event_values(dir, &y)[k].1
+            };
+            let te = brent_root(g, t0, t1, a, b, EVENT_TIME_TOL);
+            if best.is_none_or(|(tb, _)| te < tb) {
+                best = Some((te, ev));
+            }
+        }
+        best
+    }
+
+    fn apply_event(&mut self, ev: Event, q: f64, qd: f64) -> Result<(), ModelError> {
+        match ev {
+            Event::LeavesProfile => Err(self.range_error(self.state.t, q)),
+            Event::Reversal => {
+                self.set_rest(q, None);
+                Ok(())
+            }
+            Event::Hit(stop) => {
+                let q_stop = match stop {
+                    Stop::SelfLock => self.state.phi0,
+                    Stop::Limit => self.state.q_lim,
+                };
+                match stop {
+                    Stop::SelfLock => self.state.lock_hits += 1,
+                    Stop::Limit => self.state.limit_hits += 1,
+                }
+                let m = kinematics::inertia(&self.cfg.robot, self.mechanism(), q_stop).m;
+                let e = self.cfg_restitution();
+                let qd_plus = -e * qd;
+                if qd_plus.abs() < self.cfg.rest_speed {
+                    self.state.w_impact += 0.5 * m * qd * qd;
+                    self.set_rest(q_stop, Some(stop));
+                } else {
+                    self.state.w_impact += 0.5 * m * (qd * qd - qd_plus * qd_plus);
+                    self.state.q = q_stop;
+                    self.state.qd = qd_plus;
+                    self.state.motion = Motion::Slip(qd_plus.signum());
+                }
+                Ok(())
+            }
+        }
+    }
+
+    fn cfg_restitution(&self) -> f64 {
+        self.detent.params.restitution
+    }
+
+    /// Outputs at the current state.
+    pub fn outputs(&self) -> Outputs {
+        let s = &self.state;
+        self.outputs_at(s.t, s.q, s.qd, s.w_friction)
+    }
+
+    /// Outputs for the discrete state of now and the continuous state `(q, qd, w)` at time `t`.
+    pub fn outputs_at(&self, t: f64, q: f64, qd: f64, w_friction: f64) -> Outputs {
+        let s = &self.state;
+        let p = &self.cfg.robot;
+        let x_rod = match s.phase {
+            Phase::Passive => s.x_lock,
+            Phase::Active { .. } => s.applied.x,
+        };
+        let pose = kinematics::robot_pose(p, x_rod, q);
+        let mech = match s.phase {
+            Phase::Passive => self.mechanism(),
+            Phase::Active { .. } if self.cfg.robot_attached => Mechanism::Robot { x_lock: x_rod },
+            Phase::Active { .. } => Mechanism::LeverOnly,
+        };
+        let inr = kinematics::inertia(p, mech, q);
+        let lever = lever_inertia(p, q);
+        let mut o = Outputs {
+            time: t,
+            phi1: q,
+            phi1_dot: qd,
+            phi2: pose.phi2.v,
+            l3: pose.l3.v,
+            joint_angle: pose.theta_j.v,
+            gamma: kinematics::gamma_for_y(p, s.applied.y),
+            gear: self.detent.gear_index(q) as i32,
+            target_gear: s.target_gear as i32,
+            limit_hits: s.limit_hits as i32,
+            lock_hits: s.lock_hits as i32,
+            settled: s.settled,
+            settle_time: s.settle_time,
+            limit_block_lever_angle: s.q_lim,
+            dissipated_energy: w_friction + s.w_impact,
+            ..Outputs::default()
+        };
+        o.gear_skip = s.settled && matches!(s.phase, Phase::Passive) && o.gear != o.target_gear;
+        let Some(d) = self.detent.at(q) else {
+            return o;
+        };
+        let tau_static = d.tau_e - inr.dv;
+        let (tau_f, qdd) = match (s.phase, s.motion) {
+            (Phase::Active { .. }, _) if s.pushing => (d.tau_f_max, 0.0),
+            (Phase::Active { .. }, _) => (
+                (-(d.tau_e - lever.dv)).clamp(-d.tau_f_max, d.tau_f_max),
+                0.0,
+            ),
+            (Phase::Passive, Motion::Slip(dir)) => {
+                let tf = -dir * d.tau_f_max;
+                (tf, (d.tau_e + tf - inr.half_dm * qd * qd - inr.dv) / inr.m)
+            }
+            (Phase::Passive, Motion::Stuck) => (-tau_static, 0.0),
+            (Phase::Passive, Motion::Resting(_)) => (0.0, 0.0),
+        };
+        let tau_s = d.tau_e + tau_f;
+        o.shift_torque = tau_s;
+        o.detent_torque = d.tau_e;
+        o.friction_torque = tau_f;
+        o.spring_force = d.force;
+        o.transmission_angle = d.lambda;
+        o.robot_torque = match (s.phase, self.cfg.robot_attached) {
+            (Phase::Active { .. }, _) if !s.pushing => 0.0,
+            (Phase::Passive, false) => 0.0,
+            _ => lever.m * qdd + lever.dv - tau_s,
+        };
+        o.energy = 0.5 * inr.m * qd * qd + inr.v + d.energy;
+        o
+    }
+}

@@ -1,0 +1,225 @@
+//! The paper's scenarios (MODEL.md section 8): the four passive shifting processes with and
+//! without the robot, and the limit-block sweep in ND (Fig. 11).
+
+use super::hybrid::{Config, Inputs, ModelError, Motion, Outputs, ShiftRobot, Stop};
+use crate::physics::kinematics::{robot_pose, x_for_lever_angle};
+use crate::physics::{Detent, DEG};
+use serde::Serialize;
+use std::sync::Arc;
+
+/// The four shifting processes and their start angles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Process {
+    PR,
+    RN,
+    ND,
+    DS,
+}
+
+impl Process {
+    pub const ALL: [Process; 4] = [Process::PR, Process::RN, Process::ND, Process::DS];
+
+    /// Start angle phi0 (rad): 90, 82, 76.3, 70.4 deg (Table 1).
+    pub fn phi0(self) -> f64 {
+        DEG * match self {
+            Process::PR => 90.0,
+            Process::RN => 82.0,
+            Process::ND => 76.3,
+            Process::DS => 70.4,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Process::PR => "PR",
+            Process::RN => "RN",
+            Process::ND => "ND",
+            Process::DS => "DS",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Process> {
+        Process::ALL
+            .into_iter()
+            .find(|p| p.name().eq_ignore_ascii_case(s))
+    }
+}
+
+/// How a passive process ended.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Outcome {
+    pub phi0_deg: f64,
+    pub robot_attached: bool,
+    pub settled: bool,
+    /// "stuck" (friction holds the lever), "held by self-lock block", "held by limit block", or
+    /// "moving" if it had not settled by the end time.
+    pub rest: &'static str,
+    pub final_gear: String,
+    pub target_gear: String,
+    pub gear_skip: bool,
+    pub final_angle_deg: f64,
+    pub settle_time: f64,
+    pub lock_hits: u32,
+    pub limit_hits: u32,
+    pub rhs_evals: u64,
+}
+
+fn outcome(m: &ShiftRobot) -> Outcome {
+    let o = m.outputs();
+    let s = m.state();
+    let gears = &m.detent().gears;
+    let name = |i: i32| {
+        gears
+            .get(i as usize)
+            .map(|g| g.name.clone())
+            .unwrap_or_else(|| i.to_string())
+    };
+    Outcome {
+        phi0_deg: s.phi0 / DEG,
+        robot_attached: m.config().robot_attached,
+        settled: s.settled,
+        rest: match s.motion {
+            _ if !s.settled => "moving",
+            Motion::Resting(Stop::SelfLock) => "held by self-lock block",
+            Motion::Resting(Stop::Limit) => "held by limit block",
+            _ => "stuck",
+        },
+        final_gear: name(o.gear),
+        target_gear: name(o.target_gear),
+        gear_skip: o.gear_skip,
+        final_angle_deg: o.phi1 / DEG,
+        settle_time: o.settle_time,
+        lock_hits: s.lock_hits,
+        limit_hits: s.limit_hits,
+        rhs_evals: m.stats().rhs_evals,
+    }
+}
+
+/// Run one passive process from `cfg.phi0` at rest until it settles or `t_max` passes.
+/// `sample` receives the outputs every `dt` seconds (pass `f64::INFINITY` for none).
+pub fn run_passive<F: FnMut(&Outputs)>(
+    cfg: &Config,
+    detent: Arc<Detent>,
+    t_max: f64,
+    dt: f64,
+    mut sample: F,
+) -> Result<Outcome, ModelError> {
+    let mut m = ShiftRobot::new(
+        cfg.clone(),
+        detent,
+        Inputs {
+            x: 0.0,
+            y: 0.0,
+            locked: true,
+        },
+    )?;
+    if dt.is_finite() {
+        sample(&m.outputs());
+    }
+    // advance in chunks so that the run ends soon after the lever settles
+    let chunk = 0.05;
+    while m.time() < t_max && !m.state().settled {
+        let t_next = (m.time() + chunk).min(t_max);
+        m.advance_sampled(t_next, dt, &mut sample)?;
+    }
+    Ok(outcome(&m))
+}
+
+/// One row of the paper's table: a process with or without the robot.
+pub fn run_process(
+    base: &Config,
+    detent: Arc<Detent>,
+    process: Process,
+    robot: bool,
+) -> Result<Outcome, ModelError> {
+    let cfg = Config {
+        phi0: process.phi0(),
+        robot_attached: robot,
+        limit_block_enabled: false,
+        ..base.clone()
+    };
+    run_passive(&cfg, detent, PAPER_T_MAX, f64::INFINITY, |_| {})
+}
+
+/// Longest a paper scenario runs before it is reported as not settled (s).
+pub const PAPER_T_MAX: f64 = 10.0;
+
+/// The section-8 table: PR, RN, ND, DS, each with and without the robot.
+pub fn paper_table(
+    base: &Config,
+    detent: Arc<Detent>,
+) -> Result<Vec<(Process, Outcome, Outcome)>, ModelError> {
+    Process::ALL
+        .iter()
+        .map(|&p| {
+            Ok((
+                p,
+                run_process(base, detent.clone(), p, true)?,
+                run_process(base, detent.clone(), p, false)?,
+            ))
+        })
+        .collect()
+}
+
+/// Joint angle of a block placed at lever angle `q` for a process starting at `phi0`.
+pub fn joint_angle_for_lever(base: &Config, phi0: f64, q: f64) -> f64 {
+    robot_pose(&base.robot, x_for_lever_angle(&base.robot, phi0), q)
+        .theta_j
+        .v
+}
+
+/// One limit-block position of the ND sweep (Fig. 11).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SweepRow {
+    pub lever_angle_deg: f64,
+    pub joint_angle_deg: f64,
+    /// More than one impact on the limit block.
+    pub secondary_collision: bool,
+    pub outcome: Outcome,
+}
+
+/// ND with the limit block at each lever angle in `lever_angles` (rad). `progress` is called
+/// after each run.
+pub fn sweep_limit<P: FnMut()>(
+    base: &Config,
+    detent: Arc<Detent>,
+    lever_angles: &[f64],
+    mut progress: P,
+) -> Result<Vec<SweepRow>, ModelError> {
+    let phi0 = Process::ND.phi0();
+    lever_angles
+        .iter()
+        .map(|&q| {
+            let theta = joint_angle_for_lever(base, phi0, q);
+            let cfg = Config {
+                phi0,
+                robot_attached: true,
+                limit_block_enabled: true,
+                limit_block_joint_angle: theta,
+                ..base.clone()
+            };
+            let outcome = run_passive(&cfg, detent.clone(), PAPER_T_MAX, f64::INFINITY, |_| {})?;
+            progress();
+            Ok(SweepRow {
+                lever_angle_deg: q / DEG,
+                joint_angle_deg: theta / DEG,
+                secondary_collision: outcome.limit_hits > 1,
+                outcome,
+            })
+        })
+        .collect()
+}
+
+/// The paper's rule: the block position closest to the target gear (largest lever angle, since
+/// the block sits below D) that is hit, settles in the target without gear-skip, and has no
+/// secondary collision.
+pub fn best_position(rows: &[SweepRow]) -> Option<&SweepRow> {
+    rows.iter()
+        .filter(|r| {
+            r.outcome.limit_hits >= 1
+                && !r.secondary_collision
+                && r.outcome.settled
+                && !r.outcome.gear_skip
+        })
+        .max_by(|a, b| a.lever_angle_deg.partial_cmp(&b.lever_angle_deg).unwrap())
+}
