@@ -4,5 +4,6 @@
 
 mod hybrid;
 pub mod scenario;
+pub mod variables;
 
 pub use hybrid::{Config, Inputs, ModelError, Motion, Outputs, Phase, ShiftRobot, Stop};

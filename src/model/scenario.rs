@@ -223,3 +223,65 @@ pub fn best_position(rows: &[SweepRow]) -> Option<&SweepRow> {
         })
         .max_by(|a, b| a.lever_angle_deg.partial_cmp(&b.lever_angle_deg).unwrap())
 }
+
+/// An active push: from lever angle `from` to `lock` (rad) at `speed` (rad/s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Push {
+    pub from: f64,
+    pub lock: f64,
+    pub speed: f64,
+}
+
+/// An active push followed by the passive process: start unlocked with the lever at `push.from`,
+/// drive the rod at `push.speed` toward smaller angles in 1 ms control steps until it reaches
+/// `push.lock`, lock, and run until settled or `t_max`. `sample` gets the outputs every `dt`.
+pub fn run_push<F: FnMut(&Outputs)>(
+    cfg: &Config,
+    detent: Arc<Detent>,
+    push: Push,
+    t_max: f64,
+    dt: f64,
+    mut sample: F,
+) -> Result<Outcome, ModelError> {
+    let Push {
+        from: q_from,
+        lock: q_lock,
+        speed,
+    } = push;
+    let p = cfg.robot;
+    let x = |q: f64| x_for_lever_angle(&p, q);
+    let mut m = ShiftRobot::new(
+        cfg.clone(),
+        detent,
+        Inputs {
+            x: x(q_from),
+            y: 0.0,
+            locked: false,
+        },
+    )?;
+    if dt.is_finite() {
+        sample(&m.outputs());
+    }
+    let dt_ctrl = 1e-3;
+    let mut q_rod = q_from;
+    while q_rod > q_lock {
+        q_rod = (q_rod - speed * dt_ctrl).max(q_lock);
+        m.set_inputs(Inputs {
+            x: x(q_rod),
+            y: 0.0,
+            locked: false,
+        })?;
+        let t = m.time() + dt_ctrl;
+        m.advance_sampled(t, dt, &mut sample)?;
+    }
+    m.set_inputs(Inputs {
+        x: x(q_lock),
+        y: 0.0,
+        locked: true,
+    })?;
+    while m.time() < t_max && !m.state().settled {
+        let t_next = (m.time() + 0.05).min(t_max);
+        m.advance_sampled(t_next, dt, &mut sample)?;
+    }
+    Ok(outcome(&m))
+}

@@ -208,8 +208,8 @@ impl<const N: usize> Dopri5<N> {
         let d2 = if sys.rhs(self.t + h0, &y1, &mut f1).is_ok() {
             self.stats.rhs_evals += 1;
             let mut d2 = 0.0;
-            for i in 0..N {
-                d2 += ((f1[i] - self.f[i]) / sc(self.y[i])).powi(2);
+            for ((fi1, fi0), yi) in f1.iter().zip(&self.f).zip(&self.y) {
+                d2 += ((fi1 - fi0) / sc(*yi)).powi(2);
             }
             (d2 / N as f64).sqrt() / h0
         } else {
@@ -490,8 +490,9 @@ mod tests {
     }
 
     #[test]
-    fn rhs_failure_in_trial_stages_shrinks_the_step() {
-        // y' = 1, but the right-hand side refuses y > 1: stepping to y = 0.999 must succeed
+    fn rhs_failure_shrinks_the_step_up_to_the_domain_edge_then_reports_it() {
+        // y' = 1, but the right-hand side refuses y > 1: integrating to t = 2 must creep up to the
+        // wall by shrinking steps and then fail with the right-hand side's error, not hang.
         struct Wall;
         impl OdeSystem<1> for Wall {
             type Error = &'static str;
@@ -505,14 +506,14 @@ mod tests {
         }
         let mut s = Dopri5::<1>::new(Tolerances::default());
         s.reset(0.0, [0.0]);
-        s.h_max = 0.6;
-        while s.t() < 0.999 {
-            s.step(&Wall, 0.999).unwrap();
-        }
-        assert!((s.y()[0] - 0.999).abs() < 1e-12);
-        assert!(
-            s.stats.rejected > 0,
-            "a trial step past the wall was rejected and retried"
-        );
+        let err = loop {
+            match s.step(&Wall, 2.0) {
+                Ok(_) => assert!(s.t() < 2.0),
+                Err(e) => break e,
+            }
+        };
+        assert!(matches!(err, SolverError::Rhs { error: "outside", .. }), "{err:?}");
+        assert!(s.y()[0] <= 1.0 && s.y()[0] > 1.0 - 1e-9, "crept up to the wall: {}", s.y()[0]);
+        assert!(s.stats.rejected > 10);
     }
 }

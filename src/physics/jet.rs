@@ -161,7 +161,13 @@ impl Div for Jet {
     type Output = Jet;
     #[inline]
     fn div(self, o: Jet) -> Jet {
-        self * o.recip()
+        // quotient rule through the reciprocal's jet
+        let r = o.recip();
+        Jet {
+            v: self.v * r.v,
+            d: self.d * r.v + self.v * r.d,
+            dd: self.dd * r.v + 2.0 * self.d * r.d + self.v * r.dd,
+        }
     }
 }
 

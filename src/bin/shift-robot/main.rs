@@ -1,0 +1,476 @@
+//! `shift-robot`: the native command-line tool. Runs the model without FMI: the paper's table,
+//! single simulations with a CSV time series, and the limit-block sweep of Fig. 11.
+
+mod plot;
+
+use clap::{Args, Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use shift_robot::model::scenario::{self, Outcome, Process, SweepRow};
+use shift_robot::model::variables::{Causality, Kind, VARIABLES};
+use shift_robot::model::{Config, Outputs};
+use shift_robot::physics::{default_resources_dir, load_detent, Detent, DetentParams, DEG};
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::Arc;
+
+#[derive(Parser)]
+#[command(
+    name = "shift-robot",
+    version,
+    about = "Shift robot with passive joint and gear shifter (native model, no FMI)"
+)]
+struct Cli {
+    /// Machine-readable JSON on stdout instead of a table.
+    #[arg(long, global = true)]
+    json: bool,
+    /// Plate profile CSV (x_mm,y_mm); default: the shipped resources/detent_profile.csv.
+    #[arg(long, global = true, value_name = "FILE")]
+    profile: Option<PathBuf>,
+    #[command(flatten)]
+    tol: TolArgs,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Args)]
+struct TolArgs {
+    /// Relative tolerance of the integrator.
+    #[arg(long, global = true, default_value_t = 1e-8, value_parser = positive)]
+    rel_tol: f64,
+    /// Absolute tolerance of the integrator.
+    #[arg(long, global = true, default_value_t = 1e-10, value_parser = positive)]
+    abs_tol: f64,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// The table of MODEL.md section 8: PR, RN, ND, DS with and without the robot.
+    Paper {
+        /// Write the lever-angle figures (the paper's Fig. 8 and 10) as PNG into DIR.
+        #[arg(long, value_name = "DIR")]
+        plot: Option<PathBuf>,
+    },
+    /// One passive process, or an active push followed by the passive process.
+    Simulate(SimulateArgs),
+    /// ND with the limit block at a range or list of lever angles (the paper's Fig. 11).
+    SweepLimit {
+        /// Lever angles (deg), comma separated; overrides --from/--to/--step.
+        #[arg(long, value_delimiter = ',', value_parser = finite)]
+        angles: Option<Vec<f64>>,
+        #[arg(long, default_value_t = 71.0, value_parser = finite)]
+        from: f64,
+        #[arg(long, default_value_t = 72.5, value_parser = finite)]
+        to: f64,
+        #[arg(long, default_value_t = 0.25, value_parser = positive)]
+        step: f64,
+        /// Write the sweep figure (Fig. 11) as PNG into DIR.
+        #[arg(long, value_name = "DIR")]
+        plot: Option<PathBuf>,
+    },
+}
+
+#[derive(Args)]
+struct SimulateArgs {
+    /// Shifting process (sets phi0): PR, RN, ND or DS.
+    #[arg(long, value_parser = parse_process)]
+    process: Option<Process>,
+    /// Start angle (deg); overrides --process.
+    #[arg(long, value_parser = finite)]
+    phi0: Option<f64>,
+    /// The lever alone (Eq. 11), without the robot.
+    #[arg(long)]
+    no_robot: bool,
+    /// Limit block at this lever angle (deg) for the process's phi0.
+    #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle")]
+    limit_lever_angle: Option<f64>,
+    /// Limit block at this passive-joint angle (deg).
+    #[arg(long, value_parser = finite)]
+    limit_joint_angle: Option<f64>,
+    /// Active push: start unlocked with the lever at this angle (deg), push to phi0, then lock.
+    #[arg(long, value_parser = finite)]
+    push_from: Option<f64>,
+    /// Push speed (deg/s).
+    #[arg(long, default_value_t = 20.0, value_parser = positive)]
+    push_speed: f64,
+    /// End time (s); the run also ends when the lever settles.
+    #[arg(long, default_value_t = 2.0, value_parser = positive)]
+    t_end: f64,
+    /// Write the time series of every output to FILE (CSV).
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Output interval of the CSV (s).
+    #[arg(long, default_value_t = 1e-3, value_parser = positive)]
+    dt: f64,
+    /// Write PNG figures (lever angle against time; effort against travel for a push) into DIR.
+    #[arg(long, value_name = "DIR")]
+    plot: Option<PathBuf>,
+}
+
+fn finite(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` is not finite"))
+    }
+}
+
+fn positive(s: &str) -> Result<f64, String> {
+    let v = finite(s)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` must be > 0"))
+    }
+}
+
+fn parse_process(s: &str) -> Result<Process, String> {
+    Process::parse(s).ok_or_else(|| format!("`{s}` is not a process (PR, RN, ND, DS)"))
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(&cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("shift-robot: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: &Cli) -> Result<(), String> {
+    let profile = cli
+        .profile
+        .clone()
+        .unwrap_or_else(|| default_resources_dir().join("detent_profile.csv"));
+    let detent = Arc::new(load_detent(&profile, DetentParams::default())?);
+    let mut base = Config::default();
+    base.tol.rel = cli.tol.rel_tol;
+    base.tol.abs = cli.tol.abs_tol;
+    base.validate().map_err(|e| e.to_string())?;
+    match &cli.command {
+        Command::Paper { plot } => paper(cli, &base, detent, plot.as_ref()),
+        Command::Simulate(args) => simulate(cli, &base, detent, args),
+        Command::SweepLimit {
+            angles,
+            from,
+            to,
+            step,
+            plot,
+        } => {
+            let list: Vec<f64> = match angles {
+                Some(a) => a.clone(),
+                None => {
+                    if to < from {
+                        return Err(format!("--to {to} is below --from {from}"));
+                    }
+                    let n = ((to - from) / step + 1e-9).floor() as usize;
+                    (0..=n).map(|i| from + i as f64 * step).collect()
+                }
+            };
+            sweep(cli, &base, detent, &list, plot.as_ref())
+        }
+    }
+}
+
+fn print_json<T: Serialize>(v: &T) -> Result<(), String> {
+    println!(
+        "{}",
+        serde_json::to_string_pretty(v).map_err(|e| e.to_string())?
+    );
+    Ok(())
+}
+
+fn row(o: &Outcome) -> String {
+    format!(
+        "{:>4}  {:>9.3}  {:>9.4}  {:>4} {:>5}  {:<4}",
+        o.final_gear,
+        o.final_angle_deg,
+        o.settle_time,
+        o.lock_hits,
+        o.limit_hits,
+        if o.gear_skip { "SKIP" } else { "-" }
+    )
+}
+
+#[derive(Serialize)]
+struct PaperRow<'a> {
+    process: &'a str,
+    phi0_deg: f64,
+    with_robot: &'a Outcome,
+    without_robot: &'a Outcome,
+}
+
+fn paper(
+    cli: &Cli,
+    base: &Config,
+    detent: Arc<Detent>,
+    plot: Option<&PathBuf>,
+) -> Result<(), String> {
+    let rows = scenario::paper_table(base, detent.clone()).map_err(|e| e.to_string())?;
+    if cli.json {
+        let out: Vec<PaperRow> = rows
+            .iter()
+            .map(|(p, a, b)| PaperRow {
+                process: p.name(),
+                phi0_deg: p.phi0() / DEG,
+                with_robot: a,
+                without_robot: b,
+            })
+            .collect();
+        print_json(&out)?;
+    } else {
+        print_paper_table(&rows);
+    }
+    if let Some(dir) = plot {
+        let mut series = Vec::new();
+        for robot in [true, false] {
+            for p in Process::ALL {
+                let cfg = Config {
+                    phi0: p.phi0(),
+                    robot_attached: robot,
+                    ..base.clone()
+                };
+                let mut pts = Vec::new();
+                scenario::run_passive(&cfg, detent.clone(), 1.5, 1e-3, |o| {
+                    pts.push((o.time, o.phi1 / DEG))
+                })
+                .map_err(|e| e.to_string())?;
+                series.push((robot, p, pts));
+            }
+        }
+        let files = plot::paper_figures(dir, &series, &detent)?;
+        for f in files {
+            eprintln!("wrote {}", f.display());
+        }
+    }
+    Ok(())
+}
+
+/// The section-8 table in text.
+pub fn print_paper_table(rows: &[(Process, Outcome, Outcome)]) {
+    println!("Shifting processes (MODEL.md section 8): final gear, final angle (deg), settle time (s), impacts on self-lock / limit block, gear-skip");
+    println!(
+        "{:<8} {:>6} | {:^43} | {:^43}",
+        "process", "phi0", "with robot", "without robot (Eq. 11)"
+    );
+    let h = format!(
+        "{:>4}  {:>9}  {:>9}  {:>4} {:>5}  {:<4}",
+        "gear", "final", "settle", "lock", "limit", "skip"
+    );
+    println!("{:<8} {:>6} | {h:<43} | {h:<43}", "", "deg");
+    for (p, a, b) in rows {
+        println!(
+            "{:<8} {:>6.1} | {:<43} | {:<43}",
+            p.name(),
+            p.phi0() / DEG,
+            row(a),
+            row(b)
+        );
+    }
+}
+
+fn simulate(cli: &Cli, base: &Config, detent: Arc<Detent>, a: &SimulateArgs) -> Result<(), String> {
+    let phi0 = match (a.phi0, a.process) {
+        (Some(d), _) => d * DEG,
+        (None, Some(p)) => p.phi0(),
+        (None, None) => Process::PR.phi0(),
+    };
+    let (lo, hi) = detent.lever_range();
+    if !(lo..=hi).contains(&phi0) {
+        return Err(format!(
+            "phi0 = {:.3} deg is outside the profile's range [{:.3}, {:.3}] deg",
+            phi0 / DEG,
+            lo / DEG,
+            hi / DEG
+        ));
+    }
+    let mut cfg = Config {
+        phi0,
+        robot_attached: !a.no_robot,
+        ..base.clone()
+    };
+    if let Some(q) = a.limit_lever_angle {
+        if q * DEG >= phi0 {
+            return Err(format!(
+                "--limit-lever-angle {q} must be below phi0 = {:.3} deg",
+                phi0 / DEG
+            ));
+        }
+        cfg.limit_block_enabled = true;
+        cfg.limit_block_joint_angle = scenario::joint_angle_for_lever(&cfg, phi0, q * DEG);
+    }
+    if let Some(th) = a.limit_joint_angle {
+        if th <= 180.0 {
+            return Err(format!(
+                "--limit-joint-angle {th} must exceed 180 deg (the self-lock angle)"
+            ));
+        }
+        cfg.limit_block_enabled = true;
+        cfg.limit_block_joint_angle = th * DEG;
+    }
+    if cfg.limit_block_enabled && a.no_robot {
+        return Err(
+            "a limit block needs the robot (it sits on the passive joint); drop --no-robot".into(),
+        );
+    }
+    cfg.validate().map_err(|e| e.to_string())?;
+    let mut samples: Vec<Outputs> = Vec::new();
+    let want_series = a.csv.is_some() || a.plot.is_some();
+    let dt = if want_series { a.dt } else { f64::INFINITY };
+    let collect = |o: &Outputs| samples.push(*o);
+    let outcome = match a.push_from {
+        Some(from) => {
+            if from * DEG <= phi0 {
+                return Err(format!("--push-from {from} must be above phi0 = {:.3} deg (the push goes toward smaller angles)", phi0 / DEG));
+            }
+            scenario::run_push(&cfg, detent.clone(), scenario::Push { from: from * DEG, lock: phi0, speed: a.push_speed * DEG }, a.t_end, dt, collect)
+        }
+        None => scenario::run_passive(&cfg, detent.clone(), a.t_end, dt, collect),
+    }
+    .map_err(|e| e.to_string())?;
+    if let Some(path) = &a.csv {
+        write_csv(path, &samples)?;
+        eprintln!("wrote {} ({} rows)", path.display(), samples.len());
+    }
+    if let Some(dir) = &a.plot {
+        for f in plot::simulate_figures(dir, &samples, a.push_from.is_some())? {
+            eprintln!("wrote {}", f.display());
+        }
+    }
+    if cli.json {
+        print_json(&outcome)
+    } else {
+        println!(
+            "phi0 {:.3} deg, robot {}: {} in {} (target {}), final angle {:.4} deg, settle time {:.4} s, impacts: self-lock {}, limit {}{}",
+            outcome.phi0_deg,
+            if outcome.robot_attached { "attached" } else { "detached" },
+            outcome.rest,
+            outcome.final_gear,
+            outcome.target_gear,
+            outcome.final_angle_deg,
+            outcome.settle_time,
+            outcome.lock_hits,
+            outcome.limit_hits,
+            if outcome.gear_skip { ", GEAR-SKIP" } else { "" }
+        );
+        Ok(())
+    }
+}
+
+/// CSV with the time and every output of the variable table, in SI units.
+fn write_csv(path: &PathBuf, samples: &[Outputs]) -> Result<(), String> {
+    let f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut w = std::io::BufWriter::new(f);
+    let outputs: Vec<_> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
+    let mut line = String::from("time");
+    for v in &outputs {
+        line.push(',');
+        line.push_str(v.name);
+    }
+    let io = |e: std::io::Error| format!("{}: {e}", path.display());
+    writeln!(w, "{line}").map_err(io)?;
+    for o in samples {
+        line.clear();
+        line.push_str(&format!("{:.9}", o.time));
+        for v in &outputs {
+            let cell = match v.kind {
+                Kind::RealOutput(g) => format!("{:.12e}", g(o)),
+                Kind::IntegerOutput(g) => g(o).to_string(),
+                Kind::BoolOutput(g) => (g(o) as u8).to_string(),
+                _ => unreachable!("outputs are Real, Integer or Boolean"),
+            };
+            line.push(',');
+            line.push_str(&cell);
+        }
+        writeln!(w, "{line}").map_err(io)?;
+    }
+    w.flush().map_err(io)
+}
+
+#[derive(Serialize)]
+struct SweepReport<'a> {
+    rows: &'a [SweepRow],
+    best_lever_angle_deg: Option<f64>,
+}
+
+fn sweep(
+    cli: &Cli,
+    base: &Config,
+    detent: Arc<Detent>,
+    angles: &[f64],
+    plot: Option<&PathBuf>,
+) -> Result<(), String> {
+    let (lo, _) = detent.lever_range();
+    let phi0 = Process::ND.phi0();
+    for &a in angles {
+        if a * DEG >= phi0 || a * DEG <= lo {
+            return Err(format!("limit-block lever angle {a} deg must lie between the profile's end {:.3} deg and phi0 = 76.3 deg", lo / DEG));
+        }
+    }
+    let bar = ProgressBar::new(angles.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} block positions")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let qs: Vec<f64> = angles.iter().map(|a| a * DEG).collect();
+    let rows = scenario::sweep_limit(base, detent.clone(), &qs, || bar.inc(1))
+        .map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    let best = scenario::best_position(&rows);
+    if cli.json {
+        print_json(&SweepReport {
+            rows: &rows,
+            best_lever_angle_deg: best.map(|b| b.lever_angle_deg),
+        })?;
+    } else {
+        println!("ND with the limit block (Fig. 11): lever angle and joint angle of the block (deg), impacts on it, secondary collision, settle time (s), final gear");
+        println!(
+            "{:>8} {:>9} {:>7} {:>9} {:>9} {:>5} {:>9}",
+            "lever", "joint", "impacts", "secondary", "settle", "gear", "final"
+        );
+        for r in &rows {
+            println!(
+                "{:>8.3} {:>9.3} {:>7} {:>9} {:>9.4} {:>5} {:>9.3}",
+                r.lever_angle_deg,
+                r.joint_angle_deg,
+                r.outcome.limit_hits,
+                if r.secondary_collision { "yes" } else { "no" },
+                r.outcome.settle_time,
+                r.outcome.final_gear,
+                r.outcome.final_angle_deg
+            );
+        }
+        match best {
+            Some(b) => println!("best position (closest to D without secondary collision): lever {:.3} deg, joint {:.3} deg", b.lever_angle_deg, b.joint_angle_deg),
+            None => println!("no position in the sweep is hit once and settles in D"),
+        }
+    }
+    if let Some(dir) = plot {
+        let mut series = Vec::new();
+        for r in &rows {
+            let cfg = Config {
+                phi0,
+                limit_block_enabled: true,
+                limit_block_joint_angle: r.joint_angle_deg * DEG,
+                ..base.clone()
+            };
+            let mut pts = Vec::new();
+            scenario::run_passive(&cfg, detent.clone(), 1.0, 1e-3, |o| pts.push(*o))
+                .map_err(|e| e.to_string())?;
+            series.push((r.lever_angle_deg, pts));
+        }
+        let f = plot::sweep_figure(dir, &series, &detent)?;
+        eprintln!("wrote {}", f.display());
+    }
+    Ok(())
+}

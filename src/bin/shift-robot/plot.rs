@@ -1,0 +1,290 @@
+//! PNG figures with plotters: lever angle against time (the paper's Fig. 8, 10 and 11) and shift
+//! effort against travel.
+
+use plotters::prelude::*;
+use shift_robot::model::scenario::Process;
+use shift_robot::model::Outputs;
+use shift_robot::physics::{Detent, DEG};
+use std::path::{Path, PathBuf};
+
+/// A lever-angle trace of one process: robot attached, process, (time s, angle deg) points.
+pub type ProcessTrace = (bool, Process, Vec<(f64, f64)>);
+
+const COLORS: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+];
+
+fn err<E: std::fmt::Display>(e: E) -> String {
+    format!("plot: {e}")
+}
+
+fn ensure_dir(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))
+}
+
+/// One panel per process: lever angle (deg) against time (s), gear notches as dashed lines.
+fn process_grid(
+    path: &Path,
+    title: &str,
+    series: &[(Process, &Vec<(f64, f64)>)],
+    detent: &Detent,
+) -> Result<(), String> {
+    let root = BitMapBackend::new(path, (1200, 900)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(title, ("sans-serif", 26)).map_err(err)?;
+    let panels = root.split_evenly((2, 2));
+    for (panel, (p, pts)) in panels.iter().zip(series) {
+        let t_max = pts.last().map(|v| v.0).unwrap_or(1.0).max(0.1);
+        let (mut lo, mut hi) = pts
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v.1), b.max(v.1)));
+        lo -= 1.0;
+        hi += 1.0;
+        let mut chart = ChartBuilder::on(panel)
+            .caption(
+                format!("{} (phi0 = {:.1} deg)", p.name(), p.phi0() / DEG),
+                ("sans-serif", 20),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..t_max, lo..hi)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("time (s)")
+            .y_desc("lever angle (deg)")
+            .draw()
+            .map_err(err)?;
+        for g in &detent.gears {
+            let a = g.notch / DEG;
+            if a > lo && a < hi {
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        vec![(0.0, a), (t_max, a)],
+                        6,
+                        4,
+                        BLACK.mix(0.4).stroke_width(1),
+                    ))
+                    .map_err(err)?
+                    .label(format!("{} notch", g.name));
+            }
+        }
+        chart
+            .draw_series(LineSeries::new(
+                pts.iter().copied(),
+                COLORS[0].stroke_width(2),
+            ))
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}
+
+/// Fig. 8 (with the robot) and Fig. 10 (without).
+pub fn paper_figures(
+    dir: &Path,
+    series: &[ProcessTrace],
+    detent: &Detent,
+) -> Result<Vec<PathBuf>, String> {
+    ensure_dir(dir)?;
+    let mut files = Vec::new();
+    for (robot, name, title) in [
+        (
+            true,
+            "fig8_lever_angle_with_robot.png",
+            "Lever angle in the four passive processes, robot attached (Fig. 8)",
+        ),
+        (
+            false,
+            "fig10_lever_angle_without_robot.png",
+            "Lever angle in the four passive processes, lever alone (Fig. 10)",
+        ),
+    ] {
+        let s: Vec<(Process, &Vec<(f64, f64)>)> = series
+            .iter()
+            .filter(|(r, _, _)| *r == robot)
+            .map(|(_, p, pts)| (*p, pts))
+            .collect();
+        let path = dir.join(name);
+        process_grid(&path, title, &s, detent)?;
+        files.push(path);
+    }
+    Ok(files)
+}
+
+/// Fig. 11: ND lever angle against time for each limit-block position; circles at impacts on
+/// the block, squares where the lever settles.
+pub fn sweep_figure(
+    dir: &Path,
+    series: &[(f64, Vec<Outputs>)],
+    detent: &Detent,
+) -> Result<PathBuf, String> {
+    ensure_dir(dir)?;
+    let path = dir.join("fig11_limit_block_sweep.png");
+    let root = BitMapBackend::new(&path, (1200, 800)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let t_max = series
+        .iter()
+        .flat_map(|s| s.1.last())
+        .map(|o| o.time)
+        .fold(0.1, f64::max);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "ND with the limit block at different lever angles (Fig. 11)",
+            ("sans-serif", 24),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t_max, 69.5..77.0)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("time (s)")
+        .y_desc("lever angle (deg)")
+        .draw()
+        .map_err(err)?;
+    let d = detent
+        .gears
+        .iter()
+        .find(|g| g.name == "D")
+        .map(|g| g.notch / DEG)
+        .unwrap_or(73.0);
+    chart
+        .draw_series(DashedLineSeries::new(
+            vec![(0.0, d), (t_max, d)],
+            6,
+            4,
+            BLACK.mix(0.4).stroke_width(1),
+        ))
+        .map_err(err)?
+        .label("D notch")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.4)));
+    for (i, (angle, pts)) in series.iter().enumerate() {
+        let c = COLORS[i % COLORS.len()];
+        chart
+            .draw_series(LineSeries::new(
+                pts.iter().map(|o| (o.time, o.phi1 / DEG)),
+                c.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(format!("block at {angle:.2} deg"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        let hits = pts
+            .windows(2)
+            .filter(|w| w[1].limit_hits > w[0].limit_hits)
+            .map(|w| (w[1].time, w[1].phi1 / DEG));
+        chart
+            .draw_series(hits.map(|p| Circle::new(p, 6, c.stroke_width(2))))
+            .map_err(err)?;
+        if let Some(o) = pts.iter().find(|o| o.settled) {
+            let p = (o.time, o.phi1 / DEG);
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(p.0 - 0.004, p.1 - 0.08), (p.0 + 0.004, p.1 + 0.08)],
+                    c.filled(),
+                )))
+                .map_err(err)?;
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)?;
+    drop(chart);
+    drop(root);
+    Ok(path)
+}
+
+/// Lever angle against time, and for a push the shift effort (robot torque) against travel.
+pub fn simulate_figures(
+    dir: &Path,
+    samples: &[Outputs],
+    push: bool,
+) -> Result<Vec<PathBuf>, String> {
+    ensure_dir(dir)?;
+    let mut files = Vec::new();
+    let path = dir.join("lever_angle.png");
+    {
+        let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let t_max = samples.last().map(|o| o.time).unwrap_or(1.0).max(1e-3);
+        let (lo, hi) = samples.iter().fold((f64::MAX, f64::MIN), |(a, b), o| {
+            (a.min(o.phi1 / DEG), b.max(o.phi1 / DEG))
+        });
+        let mut chart = ChartBuilder::on(&root)
+            .caption("Lever angle", ("sans-serif", 24))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..t_max, (lo - 0.5)..(hi + 0.5))
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("time (s)")
+            .y_desc("lever angle (deg)")
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(
+                samples.iter().map(|o| (o.time, o.phi1 / DEG)),
+                COLORS[0].stroke_width(2),
+            ))
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    files.push(path);
+    if push {
+        let path = dir.join("shift_effort_vs_travel.png");
+        let pushing: Vec<(f64, f64)> = samples
+            .iter()
+            .take_while(|o| o.settle_time < 0.0 && o.phi1_dot == 0.0)
+            .map(|o| (o.phi1 / DEG, o.robot_torque))
+            .collect();
+        if pushing.len() > 1 {
+            let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
+            root.fill(&WHITE).map_err(err)?;
+            let (a, b) = pushing
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+            let (c, d) = pushing
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+            let mut chart = ChartBuilder::on(&root)
+                .caption(
+                    "Shift effort against travel (active push)",
+                    ("sans-serif", 24),
+                )
+                .margin(15)
+                .x_label_area_size(45)
+                .y_label_area_size(60)
+                .build_cartesian_2d(b..a, (c - 0.1)..(d + 0.1))
+                .map_err(err)?;
+            chart
+                .configure_mesh()
+                .x_desc("lever angle (deg)")
+                .y_desc("robot torque (N m)")
+                .draw()
+                .map_err(err)?;
+            chart
+                .draw_series(LineSeries::new(pushing, COLORS[3].stroke_width(2)))
+                .map_err(err)?;
+            root.present().map_err(err)?;
+            drop(chart);
+            drop(root);
+            files.push(path);
+        }
+    }
+    Ok(files)
+}
