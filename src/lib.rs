@@ -3,6 +3,7 @@
 //! [`physics`] → [`ode`] → [`model`] → [`fmi2`].
 #![deny(unsafe_code)]
 
+pub mod fmi2;
 pub mod model;
 pub mod ode;
 pub mod physics;

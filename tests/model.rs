@@ -493,3 +493,17 @@ fn unlocking_while_moving_catches_the_lever_and_warns() {
         Motion::Slip(_) | Motion::Stuck | Motion::Resting(Stop::SelfLock)
     ));
 }
+
+#[test]
+fn sampled_outputs_fall_exactly_on_the_grid_across_chunks_and_events() {
+    let cfg = Config {
+        phi0: Process::ND.phi0(),
+        ..Default::default()
+    };
+    let mut times = Vec::new();
+    run_passive(&cfg, default_shifter(), 1.0, 1e-3, |o| times.push(o.time)).unwrap();
+    assert!(times.len() > 500);
+    for (k, t) in times.iter().enumerate() {
+        assert!((t - k as f64 * 1e-3).abs() < 1e-12, "sample {k} at {t}");
+    }
+}

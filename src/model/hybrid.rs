@@ -298,6 +298,15 @@ impl ShiftRobot {
         Ok(m)
     }
 
+    /// Move the starting state to time `t0` (before any step).
+    pub fn set_start_time(&mut self, t0: f64) {
+        let dt = t0 - self.state.t;
+        self.state.t = t0;
+        self.state.process_start += dt;
+        let s = &self.state;
+        self.solver.reset(s.t, [s.q, s.qd, s.w_friction]);
+    }
+
     pub fn config(&self) -> &Config {
         &self.cfg
     }
@@ -467,22 +476,31 @@ impl ShiftRobot {
         dt: f64,
         mut sample: F,
     ) -> Result<(), ModelError> {
-        let mut next_sample = if dt.is_finite() {
-            (self.state.t / dt).floor() * dt + dt
+        // sample times are k * dt for integer k (no accumulated rounding), strictly after now
+        let mut k_next = if dt.is_finite() {
+            (self.state.t / dt * (1.0 + 1e-12) + 1e-9).floor() as u64 + 1
         } else {
-            f64::INFINITY
+            u64::MAX
         };
-        let mut emit = |m: &ShiftRobot, upto: f64, interp: Option<&Dopri5<3>>, next: &mut f64| {
-            while *next <= upto + 1e-12 * upto.abs().max(1.0) && *next <= t_end + 1e-12 {
+        let mut emit = |m: &ShiftRobot, upto: f64, interp: Option<&Dopri5<3>>, k: &mut u64| {
+            if *k == u64::MAX {
+                return;
+            }
+            let slack = 1e-12 * upto.abs().max(1.0);
+            loop {
+                let ts = *k as f64 * dt;
+                if ts > upto + slack || ts > t_end + slack {
+                    break;
+                }
                 let o = match interp {
                     Some(s) => {
-                        let y = s.interpolate(next.min(s.t()));
-                        m.outputs_at(*next, y[0], y[1], y[2])
+                        let y = s.interpolate(ts.min(s.t()));
+                        m.outputs_at(ts, y[0], y[1], y[2])
                     }
-                    None => m.outputs_at(*next, m.state.q, m.state.qd, m.state.w_friction),
+                    None => m.outputs_at(ts, m.state.q, m.state.qd, m.state.w_friction),
                 };
                 sample(&o);
-                *next += dt;
+                *k += 1;
             }
         };
         while self.state.t < t_end {
@@ -490,7 +508,7 @@ impl ShiftRobot {
                 (Phase::Passive, Motion::Slip(dir)) => dir,
                 _ => {
                     // nothing moves: the state is constant until the next input change
-                    emit(self, t_end, None, &mut next_sample);
+                    emit(self, t_end, None, &mut k_next);
                     self.state.t = t_end;
                     break;
                 }
@@ -514,14 +532,14 @@ impl ShiftRobot {
             let y1 = *self.solver.y();
             match self.first_event(dir, t0, &y0, t1, &y1) {
                 None => {
-                    emit(self, t1, Some(&self.solver), &mut next_sample);
+                    emit(self, t1, Some(&self.solver), &mut k_next);
                     self.state.t = t1;
                     self.state.q = y1[0];
                     self.state.qd = y1[1];
                     self.state.w_friction = y1[2];
                 }
                 Some((te, ev)) => {
-                    emit(self, te, Some(&self.solver), &mut next_sample);
+                    emit(self, te, Some(&self.solver), &mut k_next);
                     let y = self.solver.interpolate(te);
                     self.state.t = te;
                     self.state.w_friction = y[2];

@@ -4,6 +4,7 @@
 
 mod hybrid;
 pub mod scenario;
+pub mod snapshot;
 pub mod variables;
 
 pub use hybrid::{Config, Inputs, ModelError, Motion, Outputs, Phase, ShiftRobot, Stop};

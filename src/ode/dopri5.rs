@@ -350,6 +350,59 @@ impl<const N: usize> Dopri5<N> {
         }
     }
 
+    /// Number of words [`Self::export`] writes.
+    pub const EXPORT_LEN: usize = 1 + N + N + 3 + 5 * N + 3 + 1;
+
+    /// The complete internal state as plain numbers (for FMU state serialization):
+    /// `t, y[N], f[N], f_valid, h, t_prev, cont[5][N], rhs_evals, accepted, rejected, h_max`.
+    pub fn export(&self) -> Vec<f64> {
+        let mut w = Vec::with_capacity(Self::EXPORT_LEN);
+        w.push(self.t);
+        w.extend_from_slice(&self.y);
+        w.extend_from_slice(&self.f);
+        w.push(if self.f_valid { 1.0 } else { 0.0 });
+        w.push(self.h);
+        w.push(self.t_prev);
+        for c in &self.cont {
+            w.extend_from_slice(c);
+        }
+        w.push(self.stats.rhs_evals as f64);
+        w.push(self.stats.accepted as f64);
+        w.push(self.stats.rejected as f64);
+        w.push(self.h_max);
+        w
+    }
+
+    /// Rebuild a stepper from [`Self::export`]'s words; `None` if the length is wrong.
+    pub fn import(tol: Tolerances, w: &[f64]) -> Option<Self> {
+        if w.len() != Self::EXPORT_LEN {
+            return None;
+        }
+        let mut it = w.iter().copied();
+        let mut next = || it.next().unwrap_or(f64::NAN);
+        let mut s = Dopri5::new(tol);
+        s.t = next();
+        for v in s.y.iter_mut() {
+            *v = next();
+        }
+        for v in s.f.iter_mut() {
+            *v = next();
+        }
+        s.f_valid = next() != 0.0;
+        s.h = next();
+        s.t_prev = next();
+        for c in s.cont.iter_mut() {
+            for v in c.iter_mut() {
+                *v = next();
+            }
+        }
+        s.stats.rhs_evals = next() as u64;
+        s.stats.accepted = next() as u64;
+        s.stats.rejected = next() as u64;
+        s.h_max = next();
+        Some(s)
+    }
+
     /// One step of exactly `h`, without error control (for convergence-order tests).
     pub fn step_fixed<S: OdeSystem<N>>(
         &mut self,
@@ -433,6 +486,22 @@ mod tests {
     }
 
     #[test]
+    fn export_import_round_trip_continues_with_identical_bits() {
+        let mut a = Dopri5::<2>::new(Tolerances::default());
+        a.reset(0.0, [1.0, 0.0]);
+        a.step(&Oscillator, 1.0).unwrap();
+        let words = a.export();
+        assert_eq!(words.len(), Dopri5::<2>::EXPORT_LEN);
+        let mut b = Dopri5::<2>::import(a.tol, &words).unwrap();
+        assert!(Dopri5::<2>::import(a.tol, &words[1..]).is_none());
+        for _ in 0..20 {
+            a.step(&Oscillator, 3.0).unwrap();
+            b.step(&Oscillator, 3.0).unwrap();
+            assert_eq!(a.y().map(f64::to_bits), b.y().map(f64::to_bits));
+        }
+    }
+
+    #[test]
     fn fixed_step_global_error_shows_order_five() {
         let err = |n: usize| {
             let mut s = Dopri5::<1>::new(Tolerances::default());
@@ -512,8 +581,21 @@ mod tests {
                 Err(e) => break e,
             }
         };
-        assert!(matches!(err, SolverError::Rhs { error: "outside", .. }), "{err:?}");
-        assert!(s.y()[0] <= 1.0 && s.y()[0] > 1.0 - 1e-9, "crept up to the wall: {}", s.y()[0]);
+        assert!(
+            matches!(
+                err,
+                SolverError::Rhs {
+                    error: "outside",
+                    ..
+                }
+            ),
+            "{err:?}"
+        );
+        assert!(
+            s.y()[0] <= 1.0 && s.y()[0] > 1.0 - 1e-9,
+            "crept up to the wall: {}",
+            s.y()[0]
+        );
         assert!(s.stats.rejected > 10);
     }
 }

@@ -1,0 +1,314 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{c939b0a1-8df8-683a-a416-f2c44de9506b}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ShiftRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Phase changes, impacts, sticking and resting"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="2" tolerance="1e-8" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="l1" valueReference="1" description="Length of Link 1 (shift lever), A to B" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.367" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="rho1" valueReference="2" description="A to centroid of Link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2784325" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="m1" valueReference="3" description="Mass of Link 1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.321" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="J1" valueReference="4" description="Inertia of Link 1 about its centroid" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="l2" valueReference="5" description="Length of Link 2, B to C" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2105" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="rho2" valueReference="6" description="Centroid of Link 2 measured from C" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.059091" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="m2" valueReference="7" description="Mass of Link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.63" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="J2" valueReference="8" description="Inertia of Link 2 about its centroid" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="rho3" valueReference="9" description="D to centroid of Link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.067897" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="m3" valueReference="10" description="Mass of Link 3" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.252" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="J3" valueReference="11" description="Inertia of Link 3 about its centroid" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="H" valueReference="12" description="Height of D (actuator carriage) above the lever pivot A" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.6779" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="g" valueReference="13" description="Gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real start="9.81" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="robot_attached" valueReference="30" description="Robot attached (false: the lever alone, Eq. 11)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="phi0" valueReference="14" description="Start lever angle when starting locked (passive process from rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.5707963267948966" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="detent_profile" valueReference="40" description="Plate profile CSV (x_mm,y_mm): a file name under resources/ or an absolute path" causality="parameter" variability="fixed" initial="exact">
+      <String start="detent_profile.csv"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="detent_k" valueReference="15" description="Detent spring stiffness k" causality="parameter" variability="fixed" initial="exact">
+      <Real start="12700" unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="detent_x0" valueReference="16" description="Spring deformation with the ball in P, x0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.004" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="detent_R0" valueReference="17" description="Ball-centre radius in P, R0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.11911" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="detent_ball_radius" valueReference="18" description="Ball radius r" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0015" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="detent_offset" valueReference="19" description="Spring-lever offset delta (alpha = phi1 - delta)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.40282199136029123" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="mu" valueReference="20" description="Friction coefficient between ball and plate" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.15"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="restitution" valueReference="21" description="Restitution coefficient e of the passive-joint blocks" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.55"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="limit_block_enabled" valueReference="31" description="Limit block on the passive joint fitted" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="limit_block_joint_angle" valueReference="22" description="Passive-joint angle at which the limit block stops Link 2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.3175218421908217" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="rel_tol" valueReference="23" description="Relative tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-8"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="abs_tol" valueReference="24" description="Absolute tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-10"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="rest_speed" valueReference="25" description="Rebound speed below which the lever comes to rest on a block" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0001" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="x" valueReference="100" description="X actuator position: D at (x, H)" causality="input" variability="continuous">
+      <Real start="0" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="y" valueReference="101" description="Y actuator position (transverse angle gamma = atan2(H, y))" causality="input" variability="continuous">
+      <Real start="0" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="locked" valueReference="102" description="Actuators locked: true = passive process, false = active push" causality="input" variability="discrete">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="phi1" valueReference="200" description="Shift-lever angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="phi1_dot" valueReference="201" description="Shift-lever angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="phi2" valueReference="202" description="Angle of the robot rod (B to D)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="l3" valueReference="203" description="Length D to C of the cylindrical pair" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="joint_angle" valueReference="204" description="Passive-joint angle ABC = phi2 - phi1 + pi" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="gamma" valueReference="205" description="Transverse angle atan2(H, y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="shift_torque" valueReference="206" description="Shift torque of the shifter on the lever, detent + friction" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="detent_torque" valueReference="207" description="Normal-force torque F R&apos;(alpha)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="friction_torque" valueReference="208" description="Friction torque of ball on plate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="spring_force" valueReference="209" description="Detent spring force F" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="transmission_angle" valueReference="210" description="Transmission angle lambda = atan(R&apos;/R)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="robot_torque" valueReference="211" description="Torque the robot applies to the lever (shift effort)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="energy" valueReference="212" description="Mechanical energy T + V + U" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="dissipated_energy" valueReference="213" description="Friction work plus impact losses (energy + this is constant)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="settle_time" valueReference="214" description="Time from the start of the passive process to settling (-1 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="limit_block_lever_angle" valueReference="215" description="Lever angle at which the limit block is met in this process" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="gear" valueReference="220" description="Gear basin containing the lever (0 = P ... 4 = S)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="target_gear" valueReference="221" description="First gear below phi0 of the passive process" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="limit_hits" valueReference="222" description="Impacts on the limit block in this passive process" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="lock_hits" valueReference="223" description="Impacts on the self-lock block in this passive process" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="settled" valueReference="230" description="The lever sticks or rests on a block" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="gear_skip" valueReference="231" description="Settled in a gear other than the target" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

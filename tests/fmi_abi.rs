@@ -1,0 +1,537 @@
+//! The FMU's C ABI driven as an importer would (libloading): the paper's table through
+//! fmi2DoStep, agreement with the native solver, FMU state, threads, and every error path.
+
+mod common;
+
+use common::*;
+use shift_robot::model::scenario::{self, Process};
+use shift_robot::model::Config;
+use shift_robot::physics::{default_resources_dir, load_detent, DetentParams, DEG};
+use std::sync::Arc;
+
+struct Run {
+    phi1: Vec<f64>,
+    gear: i32,
+    target: i32,
+    skip: bool,
+    settled: bool,
+    settle_time: f64,
+    final_angle: f64,
+    lock_hits: i32,
+    limit_hits: i32,
+}
+
+/// Start locked at phi0 and step with `h` until `t_end`.
+fn run_fmu(lib: &Lib, phi0: f64, robot: bool, limit_lever: Option<f64>, h: f64, t_end: f64) -> Run {
+    let (fmu, _log) = lib.instantiate();
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.set_real("phi0", phi0), OK);
+    assert_eq!(fmu.set_bool("robot_attached", robot), OK);
+    if let Some(q) = limit_lever {
+        assert_eq!(fmu.set_bool("limit_block_enabled", true), OK);
+        let theta = scenario::joint_angle_for_lever(&Config::default(), phi0, q);
+        assert_eq!(fmu.set_real("limit_block_joint_angle", theta), OK);
+    }
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(fmu.exit_init(), OK);
+    let n = (t_end / h).round() as usize;
+    let mut phi1 = vec![fmu.real("phi1")];
+    for k in 0..n {
+        assert_eq!(fmu.do_step(k as f64 * h, h), OK, "step {k}");
+        phi1.push(fmu.real("phi1"));
+    }
+    Run {
+        phi1,
+        gear: fmu.integer("gear"),
+        target: fmu.integer("target_gear"),
+        skip: fmu.boolean("gear_skip"),
+        settled: fmu.boolean("settled"),
+        settle_time: fmu.real("settle_time"),
+        final_angle: fmu.real("phi1"),
+        lock_hits: fmu.integer("lock_hits"),
+        limit_hits: fmu.integer("limit_hits"),
+    }
+}
+
+fn shifter() -> Arc<shift_robot::physics::Detent> {
+    Arc::new(
+        load_detent(
+            &default_resources_dir().join("detent_profile.csv"),
+            DetentParams::default(),
+        )
+        .unwrap(),
+    )
+}
+
+#[test]
+fn paper_table_through_do_step_at_1_ms_matches_the_native_solver_at_every_point() {
+    let lib = Lib::load();
+    let det = shifter();
+    for p in Process::ALL {
+        for robot in [true, false] {
+            let fmu = run_fmu(&lib, p.phi0(), robot, None, 1e-3, 1.5);
+            // the native path: one integration, sampled from the dense output every 1 ms
+            let cfg = Config {
+                phi0: p.phi0(),
+                robot_attached: robot,
+                ..Default::default()
+            };
+            let mut native = Vec::new();
+            let out = scenario::run_passive(&cfg, det.clone(), 1.5, 1e-3, |o| native.push(o.phi1))
+                .unwrap();
+            let worst = fmu
+                .phi1
+                .iter()
+                .zip(&native)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                worst < 1e-6,
+                "{p:?} robot {robot}: max |phi1 difference| {worst} rad"
+            );
+            assert!(fmu.settled && out.settled);
+            assert_eq!(
+                det.gears[fmu.gear as usize].name, out.final_gear,
+                "{p:?} {robot}"
+            );
+            assert!(
+                (fmu.settle_time - out.settle_time).abs() < 1e-6,
+                "{p:?} {robot}: {} vs {}",
+                fmu.settle_time,
+                out.settle_time
+            );
+            assert!((fmu.final_angle / DEG - out.final_angle_deg).abs() < 1e-5);
+            let skip_expected = robot && p == Process::ND;
+            assert_eq!(fmu.skip, skip_expected, "{p:?} robot {robot}");
+            assert_eq!(
+                fmu.gear,
+                if skip_expected {
+                    fmu.target + 1
+                } else {
+                    fmu.target
+                }
+            );
+        }
+    }
+}
+
+#[test]
+fn limit_block_in_nd_through_the_fmu_is_hit_once_and_settles_in_d() {
+    let lib = Lib::load();
+    let r = run_fmu(&lib, Process::ND.phi0(), true, Some(71.5 * DEG), 1e-3, 1.0);
+    assert_eq!(r.limit_hits, 1);
+    assert_eq!(r.lock_hits, 0);
+    assert!(r.settled && !r.skip);
+    assert_eq!(r.gear, 3);
+}
+
+#[test]
+fn variable_communication_steps_give_the_same_trajectory() {
+    let lib = Lib::load();
+    let (fmu, _) = lib.instantiate();
+    assert_eq!(fmu.set_real("phi0", Process::ND.phi0()), OK);
+    fmu.init();
+    let steps = [1e-3, 3e-3, 0.5e-3, 7e-3, 2e-3, 1e-2, 0.25e-3];
+    let mut t = 0.0;
+    let det = shifter();
+    let cfg = Config {
+        phi0: Process::ND.phi0(),
+        ..Default::default()
+    };
+    let mut m = shift_robot::model::ShiftRobot::new(cfg, det, Default::default()).unwrap();
+    for k in 0..300 {
+        let h = steps[k % steps.len()];
+        assert_eq!(fmu.do_step(t, h), OK);
+        t += h;
+        m.advance(t).unwrap();
+        assert!(
+            (fmu.real("phi1") - m.outputs().phi1).abs() < 1e-6,
+            "at t = {t}"
+        );
+    }
+}
+
+#[test]
+fn get_set_state_rollback_reproduces_identical_bits() {
+    let lib = Lib::load();
+    let (fmu, _) = lib.instantiate();
+    assert_eq!(fmu.set_real("phi0", Process::ND.phi0()), OK);
+    fmu.init();
+    let outs: Vec<u32> = shift_robot::model::variables::VARIABLES
+        .iter()
+        .filter(|v| {
+            v.causality == shift_robot::model::variables::Causality::Output
+                && v.var_type() == shift_robot::model::variables::VarType::Real
+        })
+        .map(|v| v.vr)
+        .collect();
+    for k in 0..50 {
+        assert_eq!(fmu.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    let s = fmu.get_state();
+    let run = |fmu: &Fmu| {
+        let mut trace = Vec::new();
+        for k in 50..150 {
+            assert_eq!(fmu.do_step(k as f64 * 1e-3, 1e-3), OK);
+            trace.push(
+                fmu.get_reals(&outs)
+                    .1
+                    .iter()
+                    .map(|v| v.to_bits())
+                    .collect::<Vec<_>>(),
+            );
+        }
+        trace
+    };
+    let first = run(&fmu);
+    assert_eq!(fmu.set_state(s), OK);
+    let second = run(&fmu);
+    assert_eq!(first, second, "identical bits after rollback");
+    assert_eq!(fmu.free_state(s), OK);
+}
+
+#[test]
+fn state_serialized_in_one_instance_restores_in_another() {
+    let lib = Lib::load();
+    let (a, _) = lib.instantiate();
+    let (b, _) = lib.instantiate();
+    assert_eq!(a.set_real("phi0", Process::ND.phi0()), OK);
+    assert_eq!(a.set_bool("limit_block_enabled", true), OK);
+    assert_eq!(a.set_real("limit_block_joint_angle", 190.08 * DEG), OK);
+    a.init();
+    b.init(); // b runs the default PR process until it takes a's state
+    for k in 0..80 {
+        assert_eq!(a.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    let s = a.get_state();
+    let bytes = a.serialize(s);
+    assert_eq!(&bytes[..8], b"SRFMUST\0");
+    let (r, sb) = b.deserialize(&bytes);
+    assert_eq!(r, OK);
+    assert_eq!(b.set_state(sb), OK);
+    assert_eq!(b.real("phi0").to_bits(), Process::ND.phi0().to_bits());
+    for k in 80..400 {
+        assert_eq!(a.do_step(k as f64 * 1e-3, 1e-3), OK);
+        assert_eq!(b.do_step(k as f64 * 1e-3, 1e-3), OK);
+        assert_eq!(
+            a.real("phi1").to_bits(),
+            b.real("phi1").to_bits(),
+            "step {k}"
+        );
+    }
+    assert_eq!(a.integer("limit_hits"), b.integer("limit_hits"));
+    assert_eq!(a.free_state(s), OK);
+    assert_eq!(b.free_state(sb), OK);
+}
+
+#[test]
+fn foreign_or_truncated_state_buffers_are_rejected_with_a_message() {
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate();
+    fmu.init();
+    let s = fmu.get_state();
+    let bytes = fmu.serialize(s);
+    for bad in [
+        &bytes[..bytes.len() - 3],
+        &bytes[..20],
+        b"not a state at all".as_slice(),
+    ] {
+        let (r, p) = fmu.deserialize(bad);
+        assert_eq!(r, ERROR);
+        assert!(p.is_null());
+    }
+    let mut other_guid = bytes.clone();
+    other_guid[17] ^= 0x01; // a byte of the GUID text
+    assert_eq!(fmu.deserialize(&other_guid).0, ERROR);
+    let msgs = log.messages.lock().unwrap();
+    assert!(msgs.iter().any(|m| m.2.contains("truncated")), "{msgs:?}");
+    assert!(msgs.iter().any(|m| m.2.contains("different FMU")));
+    drop(msgs);
+    // the instance is still usable
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK);
+    assert_eq!(fmu.free_state(s), OK);
+}
+
+#[test]
+fn two_instances_in_two_threads_are_independent() {
+    let lib = Lib::load();
+    let seq_nd = run_fmu(&lib, Process::ND.phi0(), true, None, 1e-3, 0.8).phi1;
+    let seq_pr = run_fmu(&lib, Process::PR.phi0(), false, None, 1e-3, 0.8).phi1;
+    let (nd, pr) = std::thread::scope(|s| {
+        let a = s.spawn(|| run_fmu(&lib, Process::ND.phi0(), true, None, 1e-3, 0.8).phi1);
+        let b = s.spawn(|| run_fmu(&lib, Process::PR.phi0(), false, None, 1e-3, 0.8).phi1);
+        (a.join().unwrap(), b.join().unwrap())
+    });
+    assert_eq!(nd, seq_nd);
+    assert_eq!(pr, seq_pr);
+}
+
+#[test]
+fn controller_pushes_from_n_past_the_crest_and_locks_into_the_nd_process() {
+    let lib = Lib::load();
+    let (fmu, _) = lib.instantiate();
+    let p = shift_robot::physics::RobotParams::default();
+    let x = |q: f64| shift_robot::physics::kinematics::x_for_lever_angle(&p, q);
+    assert_eq!(fmu.set_bool("locked", false), OK);
+    assert_eq!(fmu.set_real("x", x(79.2 * DEG)), OK);
+    fmu.init();
+    assert!((fmu.real("phi1") - 79.2 * DEG).abs() < 1e-12);
+    let mut t = 0.0;
+    let h = 1e-3;
+    let mut q = 79.2 * DEG;
+    let mut torque_signs = Vec::new();
+    while q > 76.3 * DEG {
+        q = (q - 10.0 * DEG * h).max(76.3 * DEG);
+        assert_eq!(fmu.set_real("x", x(q)), OK);
+        assert_eq!(fmu.do_step(t, h), OK);
+        t += h;
+        torque_signs.push(fmu.real("robot_torque").signum());
+    }
+    assert_eq!(torque_signs.first(), Some(&-1.0));
+    assert_eq!(torque_signs.last(), Some(&1.0));
+    assert_eq!(fmu.set_bool("locked", true), OK);
+    for _ in 0..1500 {
+        assert_eq!(fmu.do_step(t, h), OK);
+        t += h;
+    }
+    assert!(fmu.boolean("settled"));
+    assert_eq!(fmu.integer("target_gear"), 3);
+    assert_eq!(fmu.integer("gear"), 4, "the robot's ND gear-skip into S");
+    assert!(fmu.boolean("gear_skip"));
+}
+
+fn last_error(log: &Log) -> String {
+    log.messages
+        .lock()
+        .unwrap()
+        .last()
+        .map(|m| m.2.clone())
+        .unwrap_or_default()
+}
+
+#[test]
+fn calls_out_of_sequence_fail_with_a_message_naming_function_and_state() {
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate();
+    assert_eq!(fmu.do_step(0.0, 1e-3), ERROR);
+    let m = last_error(&log);
+    assert!(
+        m.contains("fmi2DoStep") && m.contains("instantiated"),
+        "{m}"
+    );
+    assert_eq!(fmu.exit_init(), ERROR);
+    assert!(last_error(&log).contains("fmi2ExitInitializationMode"));
+    fmu.init();
+    assert_eq!(fmu.setup(0.0), ERROR, "setup after initialization");
+    assert!(last_error(&log).contains("step complete"));
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK, "still usable");
+    assert_eq!(fmu.terminate(), OK);
+    assert_eq!(fmu.do_step(1e-3, 1e-3), ERROR);
+    assert!(last_error(&log).contains("terminated"));
+    assert_eq!(fmu.reset(), OK);
+    fmu.init();
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK, "usable after reset");
+}
+
+#[test]
+fn bad_values_are_rejected_and_leave_the_instance_unchanged_and_usable() {
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate();
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter_init(), OK); // parameters can be set and read back here
+    for (name, bad) in [
+        ("m1", -1.0),
+        ("restitution", 1.5),
+        ("mu", -0.1),
+        ("detent_k", f64::NAN),
+        ("rel_tol", f64::INFINITY),
+    ] {
+        let before = fmu.real(name);
+        assert_eq!(fmu.set_real(name, bad), ERROR, "{name} = {bad}");
+        assert!(last_error(&log).contains(name), "{}", last_error(&log));
+        assert_eq!(
+            fmu.real(name).to_bits(),
+            before.to_bits(),
+            "{name} unchanged"
+        );
+    }
+    // a batch with one bad value changes nothing
+    assert_eq!(fmu.set_reals(&[vr("m2"), vr("m3")], &[0.7, -2.0]), ERROR);
+    assert_eq!(fmu.real("m2"), 0.63);
+    assert_eq!(fmu.real("m3"), 0.252);
+    assert_eq!(fmu.set_reals(&[9999], &[1.0]), ERROR);
+    assert!(last_error(&log).contains("unknown value reference 9999"));
+    assert_eq!(
+        fmu.set_real_raw(std::ptr::null(), 2, std::ptr::null()),
+        ERROR
+    );
+    assert!(last_error(&log).contains("NULL"));
+    assert_eq!(fmu.set_string("detent_profile", "no_such_plate.csv"), ERROR);
+    assert!(last_error(&log).contains("no_such_plate.csv"));
+    assert_eq!(fmu.string("detent_profile"), "detent_profile.csv");
+    assert_eq!(fmu.set_real("phi1", 1.0), ERROR, "outputs cannot be set");
+    assert_eq!(fmu.set_real("m1", 1.5), OK, "valid values still accepted");
+    assert_eq!(fmu.real("m1"), 1.5);
+    assert_eq!(fmu.exit_init(), OK);
+    assert_eq!(
+        fmu.set_real("m1", 2.0),
+        ERROR,
+        "fixed parameter after initialization"
+    );
+    assert!(last_error(&log).contains("fixed"));
+    assert_eq!(fmu.set_real("x", f64::NAN), ERROR);
+    assert_eq!(fmu.do_step(0.5, 1e-3), ERROR, "wrong communication point");
+    assert!(last_error(&log).contains("does not match"));
+    assert_eq!(fmu.do_step(0.0, 0.0), ERROR);
+    assert_eq!(fmu.do_step(0.0, -1e-3), ERROR);
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK);
+    assert_eq!(fmu.call_me_function(), ERROR);
+    assert!(last_error(&log).contains("Model Exchange"));
+}
+
+#[test]
+fn a_profile_file_chosen_by_string_parameter_is_loaded() {
+    let lib = Lib::load();
+    let (fmu, _) = lib.instantiate();
+    let dir = std::env::temp_dir().join(format!("shift_robot_profile_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("plate copy.csv");
+    std::fs::copy(default_resources_dir().join("detent_profile.csv"), &path).unwrap();
+    assert_eq!(fmu.set_string("detent_profile", path.to_str().unwrap()), OK);
+    assert_eq!(fmu.set_real("phi0", Process::RN.phi0()), OK);
+    fmu.init();
+    for k in 0..800 {
+        assert_eq!(fmu.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    assert_eq!(fmu.integer("gear"), 2);
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "x_mm,y_mm\n1,2\nfoo,3\n").unwrap();
+    let (fmu2, log2) = lib.instantiate();
+    assert_eq!(
+        fmu2.set_string("detent_profile", bad.to_str().unwrap()),
+        ERROR
+    );
+    assert!(
+        last_error(&log2).contains("bad.csv:3"),
+        "{}",
+        last_error(&log2)
+    );
+}
+
+#[test]
+fn instantiate_rejects_wrong_guid_bad_resources_and_model_exchange_with_a_log_message() {
+    let lib = Lib::load();
+    let (f, log) = lib.instantiate_with(
+        "a",
+        1,
+        "{00000000-0000-0000-0000-000000000000}",
+        Some(&resources_uri()),
+        true,
+    );
+    assert!(f.is_none());
+    assert!(last_error(&log).contains("GUID"));
+    let (f, log) = lib.instantiate_with("b", 1, &guid(), Some("file:///no/such/dir"), true);
+    assert!(f.is_none());
+    assert!(last_error(&log).contains("/no/such/dir"));
+    let (f, log) = lib.instantiate_with("c", 1, &guid(), Some("ftp://host/x"), true);
+    assert!(f.is_none());
+    assert!(last_error(&log).contains("file URI"));
+    let (f, log) = lib.instantiate_with("d", 0, &guid(), Some(&resources_uri()), true);
+    assert!(f.is_none());
+    assert!(last_error(&log).contains("Co-Simulation"));
+    let (f, _) = lib.instantiate_with("e", 1, &guid(), None, true);
+    assert!(f.is_none());
+    // a NULL logger must not crash, neither on success nor on failure
+    let (f, _) = lib.instantiate_with("f", 1, "wrong", Some(&resources_uri()), false);
+    assert!(f.is_none());
+    let (f, _) = lib.instantiate_with("g", 1, &guid(), Some(&resources_uri()), false);
+    let f = f.unwrap();
+    assert_eq!(f.do_step(0.0, 1e-3), ERROR);
+    f.init();
+    assert_eq!(f.do_step(0.0, 1e-3), OK);
+}
+
+#[test]
+fn resource_location_with_percent_encoded_path_is_accepted() {
+    let lib = Lib::load();
+    let dir = std::env::temp_dir().join(format!("shift robot res {}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(
+        default_resources_dir().join("detent_profile.csv"),
+        dir.join("detent_profile.csv"),
+    )
+    .unwrap();
+    let uri = format!("file://{}/", dir.display()).replace(' ', "%20");
+    let (f, log) = lib.instantiate_with("p", 1, &guid(), Some(&uri), true);
+    assert!(f.is_some(), "{:?}", log.messages.lock().unwrap());
+}
+
+#[test]
+fn a_step_that_leaves_the_profile_fails_and_rollback_recovers() {
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate();
+    // frictionless lever alone under strong gravity from DS: thrown off the end of the plate
+    assert_eq!(fmu.set_real("mu", 0.0), OK);
+    assert_eq!(fmu.set_bool("robot_attached", false), OK);
+    assert_eq!(fmu.set_real("g", 60.0), OK);
+    assert_eq!(fmu.set_real("phi0", Process::DS.phi0()), OK);
+    fmu.init();
+    let s = fmu.get_state();
+    let mut t = 0.0;
+    let status = loop {
+        let r = fmu.do_step(t, 1e-2);
+        if r != OK {
+            break r;
+        }
+        t += 1e-2;
+        assert!(t < 5.0, "should leave the profile");
+    };
+    assert_eq!(status, ERROR);
+    assert!(
+        last_error(&log).contains("leaves the plate profile"),
+        "{}",
+        last_error(&log)
+    );
+    let (r, t_ok) = fmu.last_successful_time();
+    assert_eq!(r, OK);
+    assert!(
+        t_ok > t && t_ok < t + 1e-2,
+        "last successful time {t_ok} inside the failed step from {t}"
+    );
+    assert_eq!(
+        fmu.do_step(t, 1e-2),
+        ERROR,
+        "no stepping in the error state"
+    );
+    assert_eq!(fmu.set_state(s), OK, "rollback from the error state");
+    assert_eq!(fmu.do_step(0.0, 1e-2), OK);
+    assert_eq!(fmu.free_state(s), OK);
+}
+
+#[test]
+fn stop_time_is_enforced() {
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate();
+    assert_eq!(fmu.setup_stop(0.0, 0.01), OK);
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(fmu.exit_init(), OK);
+    assert_eq!(fmu.do_step(0.0, 0.01), OK);
+    assert_eq!(fmu.do_step(0.01, 0.01), ERROR);
+    assert!(last_error(&log).contains("stopTime"));
+}
+
+#[test]
+fn library_exports_only_fmi2_symbols() {
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(library_path())
+        .output()
+        .expect("nm");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let names: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
+    assert_eq!(names.len(), 44, "{names:?}");
+    assert!(names.iter().all(|n| n.starts_with("fmi2")), "{names:?}");
+}
