@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
-# The main job: the paper's scenarios (MODEL.md section 8) and figures.
+# The main job: build ShiftRobot.fmu and run the paper's scenarios (MODEL.md section 8, Fig. 8,
+# 10, 11) through it with fmpy; prints the tables and writes the figures to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=${OUT:-out}
-mkdir -p "$out"
-cargo build --release
-./target/release/shift-robot paper --plot "$out"
-./target/release/shift-robot sweep-limit --from 71 --to 72.5 --step 0.25 --plot "$out"
+source scripts/venv.sh
+cargo run --release -p fmu-build
+python scripts/paper_fmu.py --fmu target/fmu/ShiftRobot.fmu --out "${OUT:-out}"

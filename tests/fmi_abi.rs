@@ -21,10 +21,27 @@ struct Run {
     limit_hits: i32,
 }
 
-/// Start locked at phi0 and step with `h` until `t_end`.
+/// Start locked at phi0 and step with `h` until `t_end` (default tolerances).
 fn run_fmu(lib: &Lib, phi0: f64, robot: bool, limit_lever: Option<f64>, h: f64, t_end: f64) -> Run {
+    run_fmu_tol(lib, phi0, robot, limit_lever, h, t_end, None)
+}
+
+/// As [`run_fmu`], with `(rel_tol, abs_tol)` set as parameters when given.
+fn run_fmu_tol(
+    lib: &Lib,
+    phi0: f64,
+    robot: bool,
+    limit_lever: Option<f64>,
+    h: f64,
+    t_end: f64,
+    tol: Option<(f64, f64)>,
+) -> Run {
     let (fmu, _log) = lib.instantiate();
     assert_eq!(fmu.setup(0.0), OK);
+    if let Some((rel, abs)) = tol {
+        assert_eq!(fmu.set_real("rel_tol", rel), OK);
+        assert_eq!(fmu.set_real("abs_tol", abs), OK);
+    }
     assert_eq!(fmu.set_real("phi0", phi0), OK);
     assert_eq!(fmu.set_bool("robot_attached", robot), OK);
     if let Some(q) = limit_lever {
@@ -63,12 +80,17 @@ fn shifter() -> Arc<shift_robot::physics::Detent> {
     )
 }
 
+/// Cross-path comparisons of settle time and final angle run at this tolerance, where both
+/// paths are accurate to ~1e-8 s; at the default rel_tol = 1e-8 each is accurate to ~7e-7 s.
+const TIGHT: (f64, f64) = (1e-11, 1e-13);
+
 #[test]
 fn paper_table_through_do_step_at_1_ms_matches_the_native_solver_at_every_point() {
     let lib = Lib::load();
     let det = shifter();
     for p in Process::ALL {
         for robot in [true, false] {
+            // default tolerance: the lever angle agrees to 1e-6 rad at every communication point
             let fmu = run_fmu(&lib, p.phi0(), robot, None, 1e-3, 1.5);
             // the native path: one integration, sampled from the dense output every 1 ms
             let cfg = Config {
@@ -94,13 +116,6 @@ fn paper_table_through_do_step_at_1_ms_matches_the_native_solver_at_every_point(
                 det.gears[fmu.gear as usize].name, out.final_gear,
                 "{p:?} {robot}"
             );
-            assert!(
-                (fmu.settle_time - out.settle_time).abs() < 1e-6,
-                "{p:?} {robot}: {} vs {}",
-                fmu.settle_time,
-                out.settle_time
-            );
-            assert!((fmu.final_angle / DEG - out.final_angle_deg).abs() < 1e-5);
             let skip_expected = robot && p == Process::ND;
             assert_eq!(fmu.skip, skip_expected, "{p:?} robot {robot}");
             assert_eq!(
@@ -111,8 +126,51 @@ fn paper_table_through_do_step_at_1_ms_matches_the_native_solver_at_every_point(
                     fmu.target
                 }
             );
+            // tight tolerance: settle time and final angle are the same to 1e-7 s and 1e-6 deg
+            let fmu = run_fmu_tol(&lib, p.phi0(), robot, None, 1e-3, 1.5, Some(TIGHT));
+            let cfg = Config {
+                tol: shift_robot::ode::Tolerances {
+                    rel: TIGHT.0,
+                    abs: TIGHT.1,
+                },
+                ..cfg
+            };
+            let out = scenario::run_passive(&cfg, det.clone(), 1.5, f64::INFINITY, |_| {}).unwrap();
+            assert!(
+                (fmu.settle_time - out.settle_time).abs() < 1e-7,
+                "{p:?} {robot}: {} vs {}",
+                fmu.settle_time,
+                out.settle_time
+            );
+            assert!((fmu.final_angle / DEG - out.final_angle_deg).abs() < 1e-6);
         }
     }
+}
+
+#[test]
+fn explicit_rel_tol_parameter_wins_over_the_experiment_tolerance() {
+    let lib = Lib::load();
+    for order_param_first in [true, false] {
+        let (fmu, _) = lib.instantiate();
+        if order_param_first {
+            assert_eq!(fmu.set_real("rel_tol", 1e-11), OK);
+        }
+        // tolerance 1e-4 from the experiment must not replace the explicit 1e-11
+        assert_eq!(fmu.setup_with_tolerance(1e-4), OK);
+        if !order_param_first {
+            assert_eq!(fmu.set_real("rel_tol", 1e-11), OK);
+        }
+        assert_eq!(fmu.enter_init(), OK);
+        assert_eq!(fmu.real("rel_tol"), 1e-11);
+    }
+    let (fmu, _) = lib.instantiate();
+    assert_eq!(fmu.setup_with_tolerance(1e-6), OK);
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(
+        fmu.real("rel_tol"),
+        1e-6,
+        "without an explicit rel_tol the experiment tolerance applies"
+    );
 }
 
 #[test]

@@ -221,6 +221,8 @@ pub struct Instance<M: CoSimModel> {
     start_time: f64,
     stop_time: Option<f64>,
     last_successful_time: f64,
+    /// rel_tol was set by fmi2SetReal: it wins over fmi2SetupExperiment's tolerance.
+    rel_tol_explicit: bool,
     logging_on: bool,
     categories: Vec<&'static str>,
     pub log: Vec<LogMessage>,
@@ -263,6 +265,7 @@ impl<M: CoSimModel> Instance<M> {
             start_time: 0.0,
             stop_time: None,
             last_successful_time: 0.0,
+            rel_tol_explicit: false,
             logging_on,
             categories: xml::LOG_CATEGORIES.iter().map(|c| c.0).collect(),
             log: Vec::new(),
@@ -362,13 +365,16 @@ impl<M: CoSimModel> Instance<M> {
                     "fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"
                 )));
             }
-            let mut trial = self.settings.clone();
-            trial.config.tol.rel = tol;
-            trial
-                .validate()
-                .map_err(|e| error(format!("fmi2SetupExperiment: tolerance: {e}")))?;
-            self.settings = trial;
-            self.dirty = true;
+            // an explicitly set rel_tol parameter is the more specific setting and wins
+            if !self.rel_tol_explicit {
+                let mut trial = self.settings.clone();
+                trial.config.tol.rel = tol;
+                trial
+                    .validate()
+                    .map_err(|e| error(format!("fmi2SetupExperiment: tolerance: {e}")))?;
+                self.settings = trial;
+                self.dirty = true;
+            }
         }
         self.start_time = start;
         self.stop_time = stop;
@@ -411,6 +417,7 @@ impl<M: CoSimModel> Instance<M> {
 
     pub fn reset(&mut self) -> Result<(), CallError> {
         self.settings = Settings::default();
+        self.rel_tol_explicit = false;
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
@@ -548,6 +555,9 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), CallError> {
+        let sets_rel_tol = vrs
+            .iter()
+            .any(|vr| lookup(VarType::Real, *vr).is_some_and(|v| v.name == "rel_tol"));
         self.set_values(VarType::Real, "fmi2SetReal", vrs, values, |v, s, x| {
             if !x.is_finite() {
                 return Err(format!("value {x} is not finite"));
@@ -559,7 +569,9 @@ impl<M: CoSimModel> Instance<M> {
                 }
                 _ => Err("not a Real parameter or input".into()),
             }
-        })
+        })?;
+        self.rel_tol_explicit |= sets_rel_tol;
+        Ok(())
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), CallError> {

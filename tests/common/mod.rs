@@ -182,6 +182,12 @@ impl Fmu<'_> {
         // SAFETY: valid component.
         unsafe { f(self.c, 0, 0.0, start, 0, 0.0) }
     }
+    pub fn setup_with_tolerance(&self, tol: f64) -> Status {
+        let f: unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> Status =
+            self.lib.sym("fmi2SetupExperiment");
+        // SAFETY: valid component.
+        unsafe { f(self.c, 1, tol, 0.0, 0, 0.0) }
+    }
     pub fn setup_stop(&self, start: f64, stop: f64) -> Status {
         let f: unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> Status =
             self.lib.sym("fmi2SetupExperiment");

@@ -1,0 +1,85 @@
+"""Fixtures for the tests of the packed FMU in third-party importers.
+
+The FMU is built by `scripts/test.sh` (cargo run -p fmu-build) before pytest runs; its path can be
+overridden with SHIFT_ROBOT_FMU. Reference results come from the native command-line tool (the
+same physics without FMI), run here as a separate process.
+"""
+
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DEG = math.pi / 180.0
+GEARS = ["P", "R", "N", "D", "S"]
+PROCESSES = {"PR": 90.0, "RN": 82.0, "ND": 76.3, "DS": 70.4}
+# MODEL.md section 8: the final gear of each process with and without the robot
+PAPER = {
+    ("PR", True): "R", ("PR", False): "R",
+    ("RN", True): "N", ("RN", False): "N",
+    ("ND", True): "S", ("ND", False): "D",
+    ("DS", True): "S", ("DS", False): "S",
+}
+TARGET = {"PR": "R", "RN": "N", "ND": "D", "DS": "S"}
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    p = pathlib.Path(os.environ.get("SHIFT_ROBOT_FMU", ROOT / "target" / "fmu" / "ShiftRobot.fmu"))
+    assert p.exists(), f"{p} is missing: build it with `cargo run --release -p fmu-build`"
+    return str(p)
+
+
+def native(*args):
+    exe = ROOT / "target" / "release" / "shift-robot"
+    assert exe.exists(), f"{exe} is missing: cargo build --release"
+    out = subprocess.run([str(exe), "--json", *args], check=True, capture_output=True, text=True)
+    return json.loads(out.stdout)
+
+
+# Cross-path numerical comparisons (FMU against the native solver, 1 ms against 5 ms steps) run
+# at this tolerance, where both paths are accurate to ~1e-8 s in settle time, so the bounds can be
+# tight. At the default rel_tol = 1e-8 the measured error against rel_tol = 1e-12 is up to
+# 7e-7 s and 5e-8 rad (see the README's accuracy section).
+REL_TOL, ABS_TOL = 1e-11, 1e-13
+TOL_ARGS = ["--rel-tol", str(REL_TOL), "--abs-tol", str(ABS_TOL)]
+
+
+@pytest.fixture(scope="session")
+def native_table():
+    """{(process, robot): outcome} from `shift-robot paper --json`."""
+    rows = native(*TOL_ARGS, "paper")
+    table = {}
+    for r in rows:
+        table[(r["process"], True)] = r["with_robot"]
+        table[(r["process"], False)] = r["without_robot"]
+    return table
+
+
+@pytest.fixture(scope="session")
+def native_sweep():
+    return native(*TOL_ARGS, "sweep-limit", "--angles", "71.0,71.5,72.0,72.5")
+
+
+def joint_angle_for_lever(q_lever, phi0, l1=0.367, H=0.6779):
+    """Passive-joint angle with the lever at q_lever in a process started at phi0 (MODEL.md 2)."""
+    x_lock = H / math.tan(phi0)
+    bx, by = l1 * math.cos(q_lever), l1 * math.sin(q_lever)
+    phi2 = math.atan2(H - by, x_lock - bx)
+    return phi2 - q_lever + math.pi
+
+
+@pytest.fixture(scope="session")
+def controller_fmu(tmp_path_factory):
+    """The pythonfmu push controller, built once per session."""
+    dest = tmp_path_factory.mktemp("controller")
+    subprocess.run(
+        ["pythonfmu", "build", "-f", str(ROOT / "tests" / "python" / "push_controller.py"), "-d", str(dest)],
+        check=True,
+        capture_output=True,
+    )
+    return str(dest / "PushController.fmu")

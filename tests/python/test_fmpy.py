@@ -1,0 +1,99 @@
+"""ShiftRobot.fmu in fmpy: validation, the paper's table and the limit block through
+simulate_fmu with start_values, compared with the native solver."""
+
+import math
+
+import fmpy
+import pytest
+from fmpy.validation import validate_fmu
+
+from conftest import ABS_TOL, DEG, GEARS, PAPER, PROCESSES, REL_TOL, TARGET, joint_angle_for_lever
+
+OUTPUTS = ["phi1", "gear", "target_gear", "settled", "gear_skip", "settle_time", "limit_hits", "lock_hits",
+           "energy", "dissipated_energy"]
+
+
+def simulate(fmu_path, **start):
+    """fmpy passes relative_tolerance to fmi2SetupExperiment; the FMU uses it as rel_tol."""
+    return fmpy.simulate_fmu(
+        fmu_path,
+        start_values={"abs_tol": ABS_TOL, **start},
+        relative_tolerance=REL_TOL,
+        stop_time=1.5,
+        output_interval=1e-3,
+        output=OUTPUTS,
+    )
+
+
+def test_fmpy_validation_reports_no_problem(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_model_description_declares_co_simulation_with_truthful_flags(fmu_path):
+    md = fmpy.read_model_description(fmu_path)
+    cs = md.coSimulation
+    assert cs.modelIdentifier == "ShiftRobot"
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    assert not cs.providesDirectionalDerivative
+    assert md.defaultExperiment.stopTime == "2" and md.defaultExperiment.stepSize == "0.001"
+    units = {v.name: (v.unit, v.displayUnit) for v in md.modelVariables}
+    assert units["phi1"] == ("rad", "deg") and units["l1"] == ("m", "mm")
+
+
+@pytest.mark.parametrize("process", list(PROCESSES))
+@pytest.mark.parametrize("robot", [True, False])
+def test_simulate_fmu_reproduces_the_paper_table(fmu_path, native_table, process, robot):
+    r = simulate(fmu_path, phi0=PROCESSES[process] * DEG, robot_attached=robot)
+    last = r[-1]
+    ref = native_table[(process, robot)]
+    assert last["settled"]
+    assert GEARS[last["gear"]] == PAPER[(process, robot)] == ref["final_gear"]
+    assert GEARS[last["target_gear"]] == TARGET[process]
+    assert bool(last["gear_skip"]) == (process == "ND" and robot)
+    assert abs(last["settle_time"] - ref["settle_time"]) < 1e-7
+    assert abs(last["phi1"] / DEG - ref["final_angle_deg"]) < 1e-6
+    # energy balance: mechanical energy plus what was dissipated stays constant
+    total = r["energy"] + r["dissipated_energy"]
+    assert max(abs(total - total[0])) < 1e-9 * abs(total[0])
+
+
+@pytest.mark.parametrize("lever_deg", [71.0, 71.5, 72.0, 72.5])
+def test_limit_block_in_nd_with_start_values_matches_the_sweep(fmu_path, native_sweep, lever_deg):
+    phi0 = 76.3 * DEG
+    theta = joint_angle_for_lever(lever_deg * DEG, phi0)
+    r = simulate(fmu_path, phi0=phi0, limit_block_enabled=True, limit_block_joint_angle=theta)
+    last = r[-1]
+    ref = next(row for row in native_sweep["rows"] if abs(row["lever_angle_deg"] - lever_deg) < 1e-9)
+    assert abs(ref["joint_angle_deg"] - theta / DEG) < 1e-9
+    assert last["limit_hits"] == ref["outcome"]["limit_hits"]
+    assert GEARS[last["gear"]] == "D" and not last["gear_skip"]
+    assert abs(last["settle_time"] - ref["outcome"]["settle_time"]) < 1e-7
+    if lever_deg <= 72.0:
+        assert last["limit_hits"] == 1
+    else:
+        assert last["limit_hits"] >= 2, "secondary collision"
+
+
+def test_settle_time_falls_as_the_block_approaches_d(fmu_path):
+    times = []
+    for lever_deg in [71.0, 71.5, 72.0]:
+        theta = joint_angle_for_lever(lever_deg * DEG, 76.3 * DEG)
+        r = simulate(fmu_path, phi0=76.3 * DEG, limit_block_enabled=True, limit_block_joint_angle=theta)
+        times.append(r[-1]["settle_time"])
+    assert times[0] > times[1] > times[2]
+
+
+def test_model_exchange_is_refused_cleanly(fmu_path):
+    with pytest.raises(Exception):
+        fmpy.simulate_fmu(fmu_path, fmi_type="ModelExchange", stop_time=0.1)
+
+
+def test_bad_start_value_fails_with_the_fmus_message(fmu_path):
+    messages = []
+
+    def logger(*args):
+        messages.append(args)
+
+    with pytest.raises(Exception):
+        fmpy.simulate_fmu(fmu_path, start_values={"restitution": 1.5}, stop_time=0.01, logger=logger)
