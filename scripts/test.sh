@@ -10,5 +10,13 @@ cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 cargo test --release --workspace
-cargo run --release -p fmu-build
+# The FMU, with a win64 binary too when the cross toolchain can be installed here.
+if rustup target add x86_64-pc-windows-gnu >/dev/null 2>&1 && \
+   { command -v x86_64-w64-mingw32-gcc >/dev/null || \
+     { apt-get update -qq && apt-get install -y -qq gcc-mingw-w64-x86-64 >/dev/null; }; } 2>/dev/null; then
+    cargo run --release -p fmu-build -- --win64
+else
+    echo "win64 cross toolchain unavailable: building the linux64 FMU only"
+    cargo run --release -p fmu-build
+fi
 python -m pytest

@@ -593,3 +593,16 @@ fn library_exports_only_fmi2_symbols() {
     assert_eq!(names.len(), 44, "{names:?}");
     assert!(names.iter().all(|n| n.starts_with("fmi2")), "{names:?}");
 }
+
+#[test]
+fn checked_in_model_description_is_current() {
+    let kept = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ))
+    .unwrap();
+    assert!(
+        kept == shift_robot::fmi2::xml::model_description(),
+        "modelDescription/modelDescription.xml is stale: run `cargo run --release -p fmu-build`"
+    );
+}

@@ -97,3 +97,30 @@ def test_bad_start_value_fails_with_the_fmus_message(fmu_path):
 
     with pytest.raises(Exception):
         fmpy.simulate_fmu(fmu_path, start_values={"restitution": 1.5}, stop_time=0.01, logger=logger)
+
+
+def test_win64_binary_exports_exactly_the_fmi2_api_and_needs_only_system_dlls(fmu_path):
+    import shutil
+    import subprocess
+    import zipfile
+
+    with zipfile.ZipFile(fmu_path) as z:
+        if "binaries/win64/ShiftRobot.dll" not in z.namelist():
+            pytest.skip("FMU built without --win64 (x86_64-pc-windows-gnu toolchain not installed)")
+        objdump = shutil.which("x86_64-w64-mingw32-objdump")
+        if objdump is None:
+            pytest.skip("x86_64-w64-mingw32-objdump not installed")
+        import tempfile
+
+        with tempfile.TemporaryDirectory() as d:
+            z.extract("binaries/win64/ShiftRobot.dll", d)
+            text = subprocess.run([objdump, "-p", f"{d}/binaries/win64/ShiftRobot.dll"], capture_output=True,
+                                  text=True, check=True).stdout
+    table = text.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
+    exports = [line.split()[-1] for line in table.strip().splitlines()]
+    assert len(exports) == 44 and all(e.startswith("fmi2") for e in exports), exports
+    dlls = {line.split(":", 1)[1].strip().lower() for line in text.splitlines() if "DLL Name:" in line}
+    allowed = {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "userenv.dll", "ws2_32.dll", "bcryptprimitives.dll",
+               "api-ms-win-core-synch-l1-2-0.dll", "advapi32.dll"}
+    assert dlls <= allowed, dlls
+    assert "win64" in fmpy.supported_platforms(fmu_path)

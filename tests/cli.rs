@@ -1,0 +1,132 @@
+//! The native command-line tool as a user runs it: the paper table, JSON, CSV, sweep, and the
+//! errors for bad values and broken profiles.
+
+use std::process::Command;
+
+fn cli(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_shift-robot"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn paper_prints_the_section_8_table_with_the_nd_gear_skip() {
+    let (ok, out, _) = cli(&["paper"]);
+    assert!(ok);
+    let nd = out.lines().find(|l| l.starts_with("ND")).unwrap();
+    assert!(nd.contains("SKIP"), "{nd}");
+    assert_eq!(out.matches("SKIP").count(), 1, "{out}");
+}
+
+#[test]
+fn paper_json_has_eight_outcomes() {
+    let (ok, out, _) = cli(&["--json", "paper"]);
+    assert!(ok);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 4);
+    let nd = rows.iter().find(|r| r["process"] == "ND").unwrap();
+    assert_eq!(nd["with_robot"]["final_gear"], "S");
+    assert_eq!(nd["without_robot"]["final_gear"], "D");
+}
+
+#[test]
+fn simulate_writes_a_csv_with_every_output_column() {
+    let dir = std::env::temp_dir().join(format!("shift_robot_cli_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("nd.csv");
+    let (ok, out, err) = cli(&[
+        "simulate",
+        "--process",
+        "ND",
+        "--limit-lever-angle",
+        "71.5",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(out.contains("in D") && out.contains("limit 1"), "{out}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    for v in shift_robot::model::variables::VARIABLES
+        .iter()
+        .filter(|v| v.causality == shift_robot::model::variables::Causality::Output)
+    {
+        assert!(header.contains(&v.name), "{}", v.name);
+    }
+    let rows = text.lines().count() - 1;
+    assert!(rows > 300, "{rows}");
+    let first: Vec<&str> = text.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(first.len(), header.len());
+}
+
+#[test]
+fn simulate_active_push_then_lock_reports_the_nd_outcome() {
+    let (ok, out, err) = cli(&[
+        "simulate",
+        "--process",
+        "ND",
+        "--push-from",
+        "79.2",
+        "--push-speed",
+        "10",
+    ]);
+    assert!(ok, "{err}");
+    assert!(out.contains("GEAR-SKIP"), "{out}");
+}
+
+#[test]
+fn sweep_limit_reports_the_best_position() {
+    let (ok, out, _) = cli(&[
+        "--json",
+        "sweep-limit",
+        "--from",
+        "71",
+        "--to",
+        "72.5",
+        "--step",
+        "0.5",
+    ]);
+    assert!(ok);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["rows"].as_array().unwrap().len(), 4);
+    assert_eq!(v["best_lever_angle_deg"], 72.0);
+}
+
+#[test]
+fn bad_values_are_rejected_with_a_message() {
+    for args in [
+        vec!["simulate", "--process", "XY"],
+        vec!["simulate", "--phi0", "abc"],
+        vec!["simulate", "--phi0", "120"],
+        vec!["--rel-tol", "-1", "paper"],
+        vec!["simulate", "--t-end", "0"],
+        vec!["simulate", "--process", "ND", "--limit-lever-angle", "80"],
+        vec!["simulate", "--no-robot", "--limit-lever-angle", "71"],
+        vec!["sweep-limit", "--from", "72", "--to", "71"],
+        vec!["sweep-limit", "--angles", "71,inf"],
+    ] {
+        let (ok, _, err) = cli(&args);
+        assert!(!ok, "{args:?} must fail");
+        assert!(!err.trim().is_empty(), "{args:?}: a message");
+    }
+}
+
+#[test]
+fn malformed_profile_error_names_the_file_and_line() {
+    let dir = std::env::temp_dir().join(format!("shift_robot_cli_prof_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("broken.csv");
+    std::fs::write(&p, "x_mm,y_mm\n90,70\n89,71\n88,x72\n87,73\n").unwrap();
+    let (ok, _, err) = cli(&["--profile", p.to_str().unwrap(), "paper"]);
+    assert!(!ok);
+    assert!(err.contains("broken.csv:4:"), "{err}");
+    let (ok, _, err) = cli(&["--profile", "/no/such/file.csv", "paper"]);
+    assert!(!ok && err.contains("/no/such/file.csv"), "{err}");
+}
