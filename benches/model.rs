@@ -1,1 +1,101 @@
-fn main() {}
+//! Criterion benchmarks: one right-hand-side evaluation, one ND passive process at rel_tol 1e-8,
+//! the eight runs of the paper's table, and fmi2DoStep at 1 ms communication steps (through the
+//! FMI instance layer). Run with `cargo bench`; the README reports the figures as ratios.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use shift_robot::fmi2::instance::Instance;
+use shift_robot::model::scenario::{self, Process};
+use shift_robot::model::{Config, Inputs, ShiftRobot};
+use shift_robot::physics::{default_resources_dir, load_detent, Detent, DetentParams, DEG};
+use std::sync::Arc;
+use std::time::Instant;
+
+fn shifter() -> Arc<Detent> {
+    Arc::new(
+        load_detent(
+            &default_resources_dir().join("detent_profile.csv"),
+            DetentParams::default(),
+        )
+        .unwrap(),
+    )
+}
+
+fn model(c: &mut Criterion) {
+    let det = shifter();
+    let cfg = Config {
+        phi0: Process::ND.phi0(),
+        ..Default::default()
+    };
+    let m = ShiftRobot::new(cfg.clone(), det.clone(), Inputs::default()).unwrap();
+    let y = [74.0 * DEG, -1.0, 0.0];
+    c.bench_function("rhs_evaluation", |b| {
+        b.iter(|| m.passive_rhs(black_box(-1.0), black_box(&y)).unwrap())
+    });
+
+    let nd = scenario::run_process(&cfg, det.clone(), Process::ND, true).unwrap();
+    eprintln!(
+        "ND process with the robot: {} right-hand-side evaluations",
+        nd.rhs_evals
+    );
+    c.bench_function("nd_process_rel_tol_1e-8", |b| {
+        b.iter(|| scenario::run_process(black_box(&cfg), det.clone(), Process::ND, true).unwrap())
+    });
+    let total: u64 = scenario::paper_table(&cfg, det.clone())
+        .unwrap()
+        .iter()
+        .map(|(_, a, b)| a.rhs_evals + b.rhs_evals)
+        .sum();
+    eprintln!("paper table (8 runs): {total} right-hand-side evaluations");
+    c.bench_function("paper_table_8_runs", |b| {
+        b.iter(|| scenario::paper_table(black_box(&cfg), det.clone()).unwrap())
+    });
+}
+
+/// An initialized instance running ND, with the resources of the crate.
+fn nd_instance() -> Instance<ShiftRobot> {
+    let uri = format!("file://{}", default_resources_dir().display());
+    let mut inst =
+        Instance::<ShiftRobot>::new("bench", &shift_robot::fmi2::xml::guid(), Some(&uri), false)
+            .unwrap();
+    inst.set_real(&[14], &[Process::ND.phi0()]).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst
+}
+
+fn do_step(c: &mut Criterion) {
+    // worst case over a whole ND process: every step timed on its own
+    let mut inst = nd_instance();
+    let mut worst = 0.0f64;
+    let mut times = Vec::with_capacity(1000);
+    for k in 0..1000 {
+        let t0 = Instant::now();
+        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        let dt = t0.elapsed().as_secs_f64();
+        worst = worst.max(dt);
+        times.push(dt);
+    }
+    times.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    eprintln!(
+        "fmi2DoStep at 1 ms over the ND process: median {:.2} us, worst {:.2} us (moving and settled steps)",
+        times[500] * 1e6,
+        worst * 1e6
+    );
+    // criterion: the first 300 steps (the lever moves, events occur)
+    c.bench_function("do_step_1ms_x300_nd_moving", |b| {
+        b.iter_batched(
+            nd_instance,
+            |mut inst| {
+                for k in 0..300 {
+                    inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+                }
+                inst
+            },
+            criterion::BatchSize::SmallInput,
+        )
+    });
+}
+
+criterion_group!(benches, model, do_step);
+criterion_main!(benches);

@@ -341,6 +341,20 @@ impl ShiftRobot {
         &self.solver
     }
 
+    /// One evaluation of the passive right-hand side `[q_dot, q_ddot, friction power]` while
+    /// slipping in direction `dir` (for benchmarks and external checks); `Err(q)` off the profile.
+    pub fn passive_rhs(&self, dir: f64, y: &[f64; 3]) -> Result<[f64; 3], f64> {
+        let sys = PassiveSlip {
+            robot: &self.cfg.robot,
+            detent: &self.detent,
+            mech: self.mechanism(),
+            dir,
+        };
+        let mut dy = [0.0; 3];
+        sys.rhs(0.0, y, &mut dy)?;
+        Ok(dy)
+    }
+
     fn mechanism(&self) -> Mechanism {
         if self.cfg.robot_attached {
             Mechanism::Robot {
