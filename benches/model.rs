@@ -54,9 +54,14 @@ fn model(c: &mut Criterion) {
 /// An initialized instance running ND, with the resources of the crate.
 fn nd_instance() -> Instance<ShiftRobot> {
     let uri = format!("file://{}", default_resources_dir().display());
-    let mut inst =
-        Instance::<ShiftRobot>::new("bench", &shift_robot::fmi2::xml::guid(), Some(&uri), false)
-            .unwrap();
+    let mut inst = Instance::<ShiftRobot>::new(
+        "bench",
+        shift_robot::fmi2::instance::FmuKind::CoSimulation,
+        &shift_robot::fmi2::xml::guid(),
+        Some(&uri),
+        false,
+    )
+    .unwrap();
     inst.set_real(&[14], &[Process::ND.phi0()]).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();

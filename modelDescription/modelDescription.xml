@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{c939b0a1-8df8-683a-a416-f2c44de9506b}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{4576dd81-89b2-4567-3d88-46cc6dfab02b}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+  <ModelExchange modelIdentifier="ShiftRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ShiftRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -25,6 +26,12 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -178,114 +185,132 @@
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="phi1_dot" valueReference="201" description="Shift-lever angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real derivative="32" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 34 -->
+    <ScalarVariable name="phi1_ddot" valueReference="216" description="Shift-lever angular acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real derivative="33" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 35 -->
     <ScalarVariable name="phi2" valueReference="202" description="Angle of the robot rod (B to D)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="l3" valueReference="203" description="Length D to C of the cylindrical pair" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="joint_angle" valueReference="204" description="Passive-joint angle ABC = phi2 - phi1 + pi" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="gamma" valueReference="205" description="Transverse angle atan2(H, y)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="shift_torque" valueReference="206" description="Shift torque of the shifter on the lever, detent + friction" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="detent_torque" valueReference="207" description="Normal-force torque F R&apos;(alpha)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="friction_torque" valueReference="208" description="Friction torque of ball on plate" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="spring_force" valueReference="209" description="Detent spring force F" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="transmission_angle" valueReference="210" description="Transmission angle lambda = atan(R&apos;/R)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="robot_torque" valueReference="211" description="Torque the robot applies to the lever (shift effort)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="energy" valueReference="212" description="Mechanical energy T + V + U" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="dissipated_energy" valueReference="213" description="Friction work plus impact losses (energy + this is constant)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="settle_time" valueReference="214" description="Time from the start of the passive process to settling (-1 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="limit_block_lever_angle" valueReference="215" description="Lever angle at which the limit block is met in this process" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="gear" valueReference="220" description="Gear basin containing the lever (0 = P ... 4 = S)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="target_gear" valueReference="221" description="First gear below phi0 of the passive process" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="limit_hits" valueReference="222" description="Impacts on the limit block in this passive process" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="lock_hits" valueReference="223" description="Impacts on the self-lock block in this passive process" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="settled" valueReference="230" description="The lever sticks or rests on a block" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="gear_skip" valueReference="231" description="Settled in a gear other than the target" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="friction_work" valueReference="240" description="Work done by friction since the start (a continuous state)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="friction_power" valueReference="241" description="Power dissipated by friction" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="55" unit="W"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
+      <Unknown index="32" dependencies="32 33 55"/>
+      <Unknown index="33" dependencies="32 33 55"/>
+      <Unknown index="34" dependencies="32 33 55"/>
+      <Unknown index="35" dependencies="32 33 55"/>
+      <Unknown index="36" dependencies="32 33 55"/>
+      <Unknown index="37" dependencies="32 33 55"/>
+      <Unknown index="38" dependencies="32 33 55"/>
+      <Unknown index="39" dependencies="32 33 55"/>
+      <Unknown index="40" dependencies="32 33 55"/>
+      <Unknown index="41" dependencies="32 33 55"/>
+      <Unknown index="42" dependencies="32 33 55"/>
+      <Unknown index="43" dependencies="32 33 55"/>
+      <Unknown index="44" dependencies="32 33 55"/>
+      <Unknown index="45" dependencies="32 33 55"/>
+      <Unknown index="46" dependencies="32 33 55"/>
+      <Unknown index="47" dependencies="32 33 55"/>
+      <Unknown index="48" dependencies="32 33 55"/>
+      <Unknown index="49" dependencies="32 33 55"/>
+      <Unknown index="50" dependencies="32 33 55"/>
+      <Unknown index="51" dependencies="32 33 55"/>
+      <Unknown index="52" dependencies="32 33 55"/>
+      <Unknown index="53" dependencies="32 33 55"/>
+      <Unknown index="54" dependencies="32 33 55"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="33" dependencies="33"/>
+      <Unknown index="34" dependencies="32 33"/>
+      <Unknown index="56" dependencies="32 33"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="32"/>
       <Unknown index="33"/>
@@ -309,6 +334,9 @@
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -443,8 +443,16 @@ fn bad_values_are_rejected_and_leave_the_instance_unchanged_and_usable() {
     assert_eq!(fmu.do_step(0.0, 0.0), ERROR);
     assert_eq!(fmu.do_step(0.0, -1e-3), ERROR);
     assert_eq!(fmu.do_step(0.0, 1e-3), OK);
-    assert_eq!(fmu.call_me_function(), ERROR);
-    assert!(last_error(&log).contains("Model Exchange"));
+    assert_eq!(
+        fmu.call_me_function(),
+        ERROR,
+        "fmi2SetTime on a Co-Simulation instance"
+    );
+    assert!(
+        last_error(&log).contains("instantiated for CoSimulation"),
+        "{}",
+        last_error(&log)
+    );
 }
 
 #[test]
@@ -477,7 +485,7 @@ fn a_profile_file_chosen_by_string_parameter_is_loaded() {
 }
 
 #[test]
-fn instantiate_rejects_wrong_guid_bad_resources_and_model_exchange_with_a_log_message() {
+fn instantiate_rejects_wrong_guid_bad_resources_and_unknown_fmu_type_with_a_log_message() {
     let lib = Lib::load();
     let (f, log) = lib.instantiate_with(
         "a",
@@ -494,9 +502,9 @@ fn instantiate_rejects_wrong_guid_bad_resources_and_model_exchange_with_a_log_me
     let (f, log) = lib.instantiate_with("c", 1, &guid(), Some("ftp://host/x"), true);
     assert!(f.is_none());
     assert!(last_error(&log).contains("file URI"));
-    let (f, log) = lib.instantiate_with("d", 0, &guid(), Some(&resources_uri()), true);
+    let (f, log) = lib.instantiate_with("d", 7, &guid(), Some(&resources_uri()), true);
     assert!(f.is_none());
-    assert!(last_error(&log).contains("Co-Simulation"));
+    assert!(last_error(&log).contains("fmuType 7"));
     let (f, _) = lib.instantiate_with("e", 1, &guid(), None, true);
     assert!(f.is_none());
     // a NULL logger must not crash, neither on success nor on failure

@@ -6,7 +6,7 @@
 #![allow(non_snake_case, non_camel_case_types, non_upper_case_globals)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
-use super::instance::{Api, CallError, Instance, Snapshot, Status, SNAPSHOT_TAG};
+use super::instance::{Api, CallError, FmuKind, Instance, Snapshot, Status, SNAPSHOT_TAG};
 use crate::model::ShiftRobot;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -267,11 +267,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
             .map_err(|e| ("?".to_string(), e))?
             .to_string();
         let fail = |e: String| (name.clone(), format!("fmi2Instantiate: {e}"));
-        if fmuType != fmi2CoSimulation {
-            return Err(fail(format!(
-                "fmuType {fmuType} is not supported: this FMU implements Co-Simulation (fmi2CoSimulation = 1) only"
-            )));
-        }
+        let kind = match fmuType {
+            fmi2CoSimulation => FmuKind::CoSimulation,
+            fmi2ModelExchange => FmuKind::ModelExchange,
+            other => {
+                return Err(fail(format!(
+                    "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                )))
+            }
+        };
         // SAFETY: as above.
         let guid = unsafe { str_in(fmuGUID, "fmuGUID") }.map_err(fail)?;
         let uri = if fmuResourceLocation.is_null() {
@@ -280,7 +284,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             // SAFETY: as above.
             Some(unsafe { str_in(fmuResourceLocation, "fmuResourceLocation") }.map_err(fail)?)
         };
-        Instance::new(&name, guid, uri, loggingOn != 0).map_err(fail)
+        Instance::new(&name, kind, guid, uri, loggingOn != 0).map_err(fail)
     }));
     match result {
         Ok(Ok(inst)) => {
@@ -901,34 +905,179 @@ pub extern "C" fn fmi2GetStringStatus(
     })
 }
 
-// ---------------------------------------------------------------- Model Exchange (not offered)
+// ---------------------------------------------------------------- Model Exchange
 
-const NO_ME: &str = "Model Exchange is not implemented by this FMU (it offers Co-Simulation only)";
-
-macro_rules! model_exchange_unavailable {
-    ($( $name:ident ( $($arg:ident : $ty:ty),* ) ),* $(,)?) => {
-        $(
-            #[no_mangle]
-            pub extern "C" fn $name(c: fmi2Component $(, $arg: $ty)*) -> fmi2Status {
-                $( let _ = $arg; )*
-                call(c, stringify!($name), Api::ModelExchange, |_| Err(err(format!("{}: {NO_ME}", stringify!($name)))))
-            }
-        )*
-    };
+/// `fmi2EventInfo`.
+#[repr(C)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
 }
 
-model_exchange_unavailable!(
-    fmi2EnterEventMode(),
-    fmi2NewDiscreteStates(_info: *mut c_void),
-    fmi2EnterContinuousTimeMode(),
-    fmi2CompletedIntegratorStep(_no_set_prior: fmi2Boolean, _enter_event: *mut fmi2Boolean, _terminate: *mut fmi2Boolean),
-    fmi2SetTime(_time: fmi2Real),
-    fmi2SetContinuousStates(_x: *const fmi2Real, _nx: usize),
-    fmi2GetDerivatives(_dx: *mut fmi2Real, _nx: usize),
-    fmi2GetEventIndicators(_ind: *mut fmi2Real, _ni: usize),
-    fmi2GetContinuousStates(_x: *mut fmi2Real, _nx: usize),
-    fmi2GetNominalsOfContinuousStates(_x: *mut fmi2Real, _nx: usize),
-);
+#[no_mangle]
+pub extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterEventMode", Api::EnterEventMode, |inst| {
+        inst.enter_event_mode().map(|_| Status::Ok)
+    })
+}
+
+/// # Safety
+/// `fmi2eventInfo` must point to a writable fmi2EventInfo.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    fmi2eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    call(c, "fmi2NewDiscreteStates", Api::NewDiscreteStates, |inst| {
+        // SAFETY: a writable fmi2EventInfo by the FMI contract (checked for NULL).
+        let out = unsafe { slice_out(fmi2eventInfo, 1, "fmi2eventInfo") }?;
+        let info = inst.new_discrete_states()?;
+        out[0] = fmi2EventInfo {
+            newDiscreteStatesNeeded: info.new_discrete_states_needed as fmi2Boolean,
+            terminateSimulation: info.terminate_simulation as fmi2Boolean,
+            nominalsOfContinuousStatesChanged: info.nominals_changed as fmi2Boolean,
+            valuesOfContinuousStatesChanged: info.values_changed as fmi2Boolean,
+            nextEventTimeDefined: info.next_event_time.is_some() as fmi2Boolean,
+            nextEventTime: info.next_event_time.unwrap_or(0.0),
+        };
+        ok()
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2EnterContinuousTimeMode",
+        Api::EnterContinuousTimeMode,
+        |inst| inst.enter_continuous_time_mode().map(|_| Status::Ok),
+    )
+}
+
+/// # Safety
+/// `enterEventMode` and `terminateSimulation` must be writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2CompletedIntegratorStep",
+        Api::CompletedIntegratorStep,
+        |inst| {
+            // SAFETY: writable fmi2Booleans by the FMI contract (checked for NULL).
+            let (ev, term) = unsafe {
+                (
+                    slice_out(enterEventMode, 1, "enterEventMode")?,
+                    slice_out(terminateSimulation, 1, "terminateSimulation")?,
+                )
+            };
+            let (e, t) = inst.completed_integrator_step()?;
+            ev[0] = e as fmi2Boolean;
+            term[0] = t as fmi2Boolean;
+            ok()
+        },
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    call(c, "fmi2SetTime", Api::SetTime, |inst| {
+        inst.set_time(time).map(|_| Status::Ok)
+    })
+}
+
+/// # Safety
+/// `x` must point to `nx` values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetContinuousStates",
+        Api::SetContinuousStates,
+        |inst| {
+            // SAFETY: an array of nx values by the FMI contract.
+            let x = unsafe { slice_in(x, nx, "x") }?;
+            inst.set_continuous_states(x).map(|_| Status::Ok)
+        },
+    )
+}
+
+/// # Safety
+/// `derivatives` must point to `nx` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    call(c, "fmi2GetDerivatives", Api::GetDerivatives, |inst| {
+        // SAFETY: an array of nx writable values by the FMI contract.
+        let out = unsafe { slice_out(derivatives, nx, "derivatives") }?;
+        inst.get_derivatives(out).map(|_| Status::Ok)
+    })
+}
+
+/// # Safety
+/// `eventIndicators` must point to `ni` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    call(c, "fmi2GetEventIndicators", Api::GetDerivatives, |inst| {
+        // SAFETY: an array of ni writable values by the FMI contract.
+        let out = unsafe { slice_out(eventIndicators, ni, "eventIndicators") }?;
+        inst.get_event_indicators(out).map(|_| Status::Ok)
+    })
+}
+
+/// # Safety
+/// `x` must point to `nx` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    call(c, "fmi2GetContinuousStates", Api::GetDerivatives, |inst| {
+        // SAFETY: an array of nx writable values by the FMI contract.
+        let out = unsafe { slice_out(x, nx, "x") }?;
+        inst.get_continuous_states(out).map(|_| Status::Ok)
+    })
+}
+
+/// # Safety
+/// `x_nominal` must point to `nx` writable values.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetNominalsOfContinuousStates",
+        Api::GetNominals,
+        |inst| {
+            // SAFETY: an array of nx writable values by the FMI contract.
+            let out = unsafe { slice_out(x_nominal, nx, "x_nominal") }?;
+            inst.get_nominals(out).map(|_| Status::Ok)
+        },
+    )
+}
 
 const _: () = {
     // the status enum and the C constants agree
@@ -937,6 +1086,5 @@ const _: () = {
     assert!(Status::Discard as i32 == fmi2Discard);
     assert!(Status::Error as i32 == fmi2Error);
     assert!(Status::Fatal as i32 == fmi2Fatal);
-    let _ = fmi2ModelExchange;
     let _ = fmi2PendingStatus;
 };

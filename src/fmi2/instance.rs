@@ -5,7 +5,7 @@
 use super::model_api::{CoSimModel, StepError};
 use super::xml;
 use crate::model::snapshot::{read_settings, write_settings, RecordWriter, Records};
-use crate::model::variables::{lookup, Causality, Kind, Settings, VarType, Variable};
+use crate::model::variables::{lookup, Causality, Kind, Settings, VarType, Variability, Variable};
 use crate::model::Outputs;
 use std::path::PathBuf;
 
@@ -32,6 +32,8 @@ pub enum MachineState {
     Terminated = 16,
     Error = 32,
     Fatal = 64,
+    EventMode = 128,
+    ContinuousTimeMode = 256,
 }
 
 impl MachineState {
@@ -44,6 +46,8 @@ impl MachineState {
             MachineState::Terminated => "terminated",
             MachineState::Error => "error",
             MachineState::Fatal => "fatal",
+            MachineState::EventMode => "event mode",
+            MachineState::ContinuousTimeMode => "continuous-time mode",
         }
     }
 
@@ -69,8 +73,11 @@ const DONE: u32 = MachineState::StepComplete as u32;
 const FAIL: u32 = MachineState::StepFailed as u32;
 const TERM: u32 = MachineState::Terminated as u32;
 const ERR: u32 = MachineState::Error as u32;
+const EVT: u32 = MachineState::EventMode as u32;
+const CT: u32 = MachineState::ContinuousTimeMode as u32;
 
-/// The states in which each API function may be called.
+/// The states in which each API function may be called (Co-Simulation and Model Exchange
+/// states together; an instance only ever enters the states of its own kind).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Api {
     SetDebugLogging,
@@ -88,37 +95,77 @@ pub enum Api {
     InputDerivatives,
     OutputDerivatives,
     DirectionalDerivative,
-    ModelExchange,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetNominals,
 }
 
 impl Api {
     fn mask(self) -> u32 {
+        const ANY: u32 = INST | INIT | DONE | FAIL | TERM | ERR | EVT | CT;
         match self {
-            Api::SetDebugLogging | Api::Reset => INST | INIT | DONE | FAIL | TERM | ERR,
+            Api::SetDebugLogging | Api::Reset => ANY,
             Api::SetupExperiment | Api::EnterInitializationMode => INST,
             Api::ExitInitializationMode => INIT,
-            Api::Terminate => DONE | FAIL,
-            Api::Get | Api::FmuState => {
-                INIT | DONE
-                    | FAIL
-                    | TERM
-                    | ERR
-                    | if matches!(self, Api::FmuState) {
-                        INST
-                    } else {
-                        0
-                    }
-            }
-            Api::Set => INST | INIT | DONE,
+            Api::Terminate => DONE | FAIL | EVT | CT,
+            Api::Get | Api::GetDerivatives => INIT | DONE | FAIL | TERM | ERR | EVT | CT,
+            Api::FmuState => ANY,
+            Api::Set => INST | INIT | DONE | EVT | CT,
             Api::DoStep => DONE,
             Api::GetStatus => DONE | FAIL | TERM | ERR,
             Api::CancelStep | Api::InputDerivatives | Api::OutputDerivatives => {
                 INST | INIT | DONE | FAIL
             }
-            Api::DirectionalDerivative => INIT | DONE | FAIL | TERM | ERR,
-            Api::ModelExchange => INST | INIT | DONE | FAIL | TERM | ERR,
+            Api::DirectionalDerivative => INIT | DONE | FAIL | TERM | ERR | EVT | CT,
+            Api::EnterEventMode => EVT | CT,
+            Api::NewDiscreteStates | Api::EnterContinuousTimeMode => EVT,
+            Api::CompletedIntegratorStep | Api::SetContinuousStates => CT,
+            Api::SetTime => EVT | CT,
+            Api::GetNominals => INST | INIT | EVT | CT | TERM | ERR,
         }
     }
+
+    /// Functions that belong to one interface only.
+    fn kind(self) -> Option<FmuKind> {
+        match self {
+            Api::DoStep
+            | Api::CancelStep
+            | Api::GetStatus
+            | Api::InputDerivatives
+            | Api::OutputDerivatives => Some(FmuKind::CoSimulation),
+            Api::EnterEventMode
+            | Api::NewDiscreteStates
+            | Api::EnterContinuousTimeMode
+            | Api::CompletedIntegratorStep
+            | Api::SetTime
+            | Api::SetContinuousStates
+            | Api::GetDerivatives
+            | Api::GetNominals => Some(FmuKind::ModelExchange),
+            _ => None,
+        }
+    }
+}
+
+/// The interface an instance was created for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmuKind {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// What fmi2NewDiscreteStates reports (fmi2EventInfo).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_changed: bool,
+    pub values_changed: bool,
+    pub next_event_time: Option<f64>,
 }
 
 /// A message for the importer's logger.
@@ -210,6 +257,7 @@ pub const STATE_VERSION: u32 = 1;
 /// One FMU instance.
 pub struct Instance<M: CoSimModel> {
     pub name: String,
+    pub kind: FmuKind,
     pub state: MachineState,
     settings: Settings,
     resources: PathBuf,
@@ -231,9 +279,10 @@ pub struct Instance<M: CoSimModel> {
 }
 
 impl<M: CoSimModel> Instance<M> {
-    /// fmi2Instantiate for Co-Simulation: checks GUID and resources and loads the profile.
+    /// fmi2Instantiate: checks GUID and resources and loads the profile.
     pub fn new(
         name: &str,
+        kind: FmuKind,
         guid: &str,
         resource_uri: Option<&str>,
         logging_on: bool,
@@ -254,6 +303,7 @@ impl<M: CoSimModel> Instance<M> {
         }
         let mut inst = Instance {
             name: name.to_string(),
+            kind,
             state: MachineState::Instantiated,
             settings: Settings::default(),
             resources,
@@ -312,6 +362,14 @@ impl<M: CoSimModel> Instance<M> {
     pub fn check(&self, api: Api, function: &str) -> Result<(), CallError> {
         if self.state == MachineState::Fatal {
             return Err(CallError { status: Status::Fatal, text: format!("{function}: the instance is in the fatal state; only fmi2FreeInstance is allowed") });
+        }
+        if let Some(kind) = api.kind() {
+            if kind != self.kind {
+                return Err(error(format!(
+                    "{function}: not available: this instance was instantiated for {:?}",
+                    self.kind
+                )));
+            }
         }
         if api.mask() & self.state as u32 == 0 {
             return Err(error(format!(
@@ -406,7 +464,10 @@ impl<M: CoSimModel> Instance<M> {
         self.ensure_model("fmi2ExitInitializationMode")?;
         self.time = self.start_time;
         self.last_successful_time = self.start_time;
-        self.state = MachineState::StepComplete;
+        self.state = match self.kind {
+            FmuKind::CoSimulation => MachineState::StepComplete,
+            FmuKind::ModelExchange => MachineState::EventMode,
+        };
         Ok(())
     }
 
@@ -440,6 +501,142 @@ impl<M: CoSimModel> Instance<M> {
         if matches!(self.state, MachineState::InitializationMode) && self.dirty {
             self.ensure_model(function)?;
         }
+        if self.kind == FmuKind::ModelExchange {
+            // the importer moves time and states: outputs follow them
+            if let Some(m) = &self.model {
+                self.outputs = m.outputs();
+            }
+        }
+        Ok(())
+    }
+
+    // ------------------------------------------------------------------ Model Exchange
+
+    fn me_model(&mut self) -> &mut M {
+        self.model
+            .as_mut()
+            .expect("model exists after initialization")
+    }
+
+    fn model_error(&mut self, function: &str, e: StepError) -> CallError {
+        match e {
+            StepError::Error(m) => {
+                self.state = MachineState::Error;
+                error(format!("{function}: {m}"))
+            }
+            StepError::Discard(m) => CallError {
+                status: Status::Discard,
+                text: format!("{function}: {m}"),
+            },
+        }
+    }
+
+    pub fn enter_event_mode(&mut self) -> Result<(), CallError> {
+        self.state = MachineState::EventMode;
+        Ok(())
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), CallError> {
+        self.state = MachineState::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: apply the event at the current time and states.
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, CallError> {
+        let inputs = self.settings.inputs;
+        let m = self.me_model();
+        let result = m.update_discrete(inputs);
+        let warning = m.take_message();
+        if let Some(w) = warning {
+            self.log.push(LogMessage {
+                status: Status::Warning,
+                category: "logStatusWarning",
+                text: format!("fmi2NewDiscreteStates: {w}"),
+            });
+        }
+        let changed = result.map_err(|e| self.model_error("fmi2NewDiscreteStates", e))?;
+        self.outputs = self.me_model().outputs();
+        Ok(EventInfo {
+            values_changed: changed,
+            ..EventInfo::default()
+        })
+    }
+
+    /// fmi2CompletedIntegratorStep: `(enter event mode, terminate)`. An event is needed when a
+    /// continuous input changed that the model samples at events (the rod position in the active
+    /// phase).
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), CallError> {
+        let inputs = self.settings.inputs;
+        let m = self.me_model();
+        Ok((m.input_event_pending(inputs), false))
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Result<(), CallError> {
+        if !t.is_finite() {
+            return Err(error(format!("fmi2SetTime: time = {t} is not finite")));
+        }
+        self.time = t;
+        self.me_model().set_time(t);
+        Ok(())
+    }
+
+    fn check_nx(function: &str, n: usize, want: usize, what: &str) -> Result<(), CallError> {
+        if n != want {
+            return Err(error(format!(
+                "{function}: {what} has {n} elements, this FMU has {want}"
+            )));
+        }
+        Ok(())
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), CallError> {
+        Self::check_nx("fmi2SetContinuousStates", x.len(), M::STATES, "nx")?;
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(error(format!(
+                "fmi2SetContinuousStates: state value {v} is not finite"
+            )));
+        }
+        self.me_model().set_states(x);
+        Ok(())
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), CallError> {
+        Self::check_nx("fmi2GetContinuousStates", out.len(), M::STATES, "nx")?;
+        self.ensure_model("fmi2GetContinuousStates")?
+            .get_states(out);
+        Ok(())
+    }
+
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Result<(), CallError> {
+        Self::check_nx(
+            "fmi2GetNominalsOfContinuousStates",
+            out.len(),
+            M::STATES,
+            "nx",
+        )?;
+        out.fill(1.0);
+        Ok(())
+    }
+
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), CallError> {
+        Self::check_nx("fmi2GetDerivatives", out.len(), M::STATES, "nx")?;
+        let r = self.ensure_model("fmi2GetDerivatives")?.derivatives(out);
+        // outside the plate the derivatives do not exist: ask for a smaller step (fmi2Discard)
+        r.map_err(|m| CallError {
+            status: Status::Discard,
+            text: format!("fmi2GetDerivatives: {m}"),
+        })
+    }
+
+    pub fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), CallError> {
+        Self::check_nx(
+            "fmi2GetEventIndicators",
+            out.len(),
+            M::EVENT_INDICATORS,
+            "ni",
+        )?;
+        self.ensure_model("fmi2GetEventIndicators")?
+            .event_indicators(out);
         Ok(())
     }
 
@@ -496,9 +693,17 @@ impl<M: CoSimModel> Instance<M> {
     /// Legality of setting `v` now.
     fn check_settable(&self, v: &Variable, function: &str) -> Result<(), CallError> {
         match (self.state, v.causality) {
+            (_, Causality::Output | Causality::Local) => {
+                Err(error(format!("{function}: `{}` is computed by the model and cannot be set", v.name)))
+            }
             (MachineState::Instantiated | MachineState::InitializationMode, _) => Ok(()),
-            (MachineState::StepComplete, Causality::Input) => Ok(()),
-            (_, Causality::Output) => Err(error(format!("{function}: `{}` is an output and cannot be set", v.name))),
+            (MachineState::StepComplete | MachineState::EventMode, Causality::Input) => Ok(()),
+            (MachineState::ContinuousTimeMode, Causality::Input) if v.variability == Variability::Continuous => Ok(()),
+            (MachineState::ContinuousTimeMode, Causality::Input) => Err(error(format!(
+                "{function}: the discrete input `{}` can be set only in event mode (state `{}`)",
+                v.name,
+                self.state.name()
+            ))),
             _ => Err(error(format!(
                 "{function}: `{}` is a fixed {} and can be set only before fmi2ExitInitializationMode (state `{}`)",
                 v.name,
@@ -523,12 +728,6 @@ impl<M: CoSimModel> Instance<M> {
         for (vr, val) in vrs.iter().zip(values.iter()) {
             let v = Self::variable(ty, *vr, function)?;
             self.check_settable(v, function)?;
-            if v.causality == Causality::Output {
-                return Err(error(format!(
-                    "{function}: `{}` is an output and cannot be set",
-                    v.name
-                )));
-            }
             apply(v, &mut trial, *val)
                 .map_err(|e| error(format!("{function}: `{}`: {e}", v.name)))?;
             profile_changed |= v.name == "detent_profile";

@@ -38,6 +38,19 @@ pub trait CoSimModel: Clone + Sized {
     fn take_message(&mut self) -> Option<String>;
     fn save(&self, w: &mut RecordWriter);
     fn load(&mut self, r: &Records) -> Result<(), String>;
+
+    // Model Exchange: the importer integrates the continuous states.
+    const STATES: usize;
+    const EVENT_INDICATORS: usize;
+    fn set_time(&mut self, t: f64);
+    fn get_states(&self, out: &mut [f64]);
+    fn set_states(&mut self, x: &[f64]);
+    fn derivatives(&self, out: &mut [f64]) -> Result<(), String>;
+    fn event_indicators(&self, out: &mut [f64]);
+    /// Apply the events at the current time and states; true if the states changed.
+    fn update_discrete(&mut self, inputs: Inputs) -> Result<bool, StepError>;
+    /// Do these inputs need an event to take effect?
+    fn input_event_pending(&self, inputs: Inputs) -> bool;
 }
 
 /// The last detent built, by profile path and parameters.
@@ -104,6 +117,42 @@ impl CoSimModel for ShiftRobot {
     fn save(&self, w: &mut RecordWriter) {
         write_state(w, self.state());
         w.f64s("solver", &self.solver().export());
+    }
+
+    const STATES: usize = 3;
+    const EVENT_INDICATORS: usize = crate::model::EVENT_INDICATORS;
+
+    fn set_time(&mut self, t: f64) {
+        ShiftRobot::set_time(self, t)
+    }
+
+    fn get_states(&self, out: &mut [f64]) {
+        out.copy_from_slice(&self.continuous_states());
+    }
+
+    fn set_states(&mut self, x: &[f64]) {
+        self.set_continuous_states([x[0], x[1], x[2]]);
+    }
+
+    fn derivatives(&self, out: &mut [f64]) -> Result<(), String> {
+        out.copy_from_slice(&ShiftRobot::derivatives(self).map_err(|e| e.to_string())?);
+        Ok(())
+    }
+
+    fn event_indicators(&self, out: &mut [f64]) {
+        out.copy_from_slice(&ShiftRobot::event_indicators(self));
+    }
+
+    fn update_discrete(&mut self, inputs: Inputs) -> Result<bool, StepError> {
+        ShiftRobot::update_discrete(self, inputs).map_err(step_error)
+    }
+
+    fn input_event_pending(&self, inputs: Inputs) -> bool {
+        let applied = self.state().applied;
+        inputs.locked != applied.locked
+            || (matches!(self.state().phase, crate::model::Phase::Active { .. })
+                && inputs.x != applied.x)
+            || inputs.y != applied.y
     }
 
     fn load(&mut self, r: &Records) -> Result<(), String> {

@@ -1,7 +1,7 @@
 //! `modelDescription.xml`, generated with quick-xml from the variable table. The GUID is a hash
 //! of the interface (the XML with an empty GUID), so it changes exactly when the interface does.
 
-use crate::model::variables::{Causality, VarType, Variability, Variable, VARIABLES};
+use crate::model::variables::{states, Causality, VarType, Variable, VARIABLES};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
@@ -50,6 +50,16 @@ const UNITS: &[UnitDef] = &[
     UnitDef {
         name: "m/s2",
         base: &[("m", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "rad/s2",
+        base: &[("s", -2), ("rad", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "W",
+        base: &[("kg", 1), ("m", 2), ("s", -3)],
         display: None,
     },
     UnitDef {
@@ -147,8 +157,24 @@ fn render(guid: &str) -> String {
         concat!("shift_robot ", env!("CARGO_PKG_VERSION")),
     ));
     root.push_attribute(("variableNamingConvention", "flat"));
-    root.push_attribute(("numberOfEventIndicators", "0"));
+    let nz = crate::model::EVENT_INDICATORS.to_string();
+    root.push_attribute(("numberOfEventIndicators", nz.as_str()));
     ok(w.write_event(Event::Start(root)));
+
+    let mut me = BytesStart::new("ModelExchange");
+    for (k, v) in [
+        ("modelIdentifier", MODEL_IDENTIFIER),
+        ("needsExecutionTool", "false"),
+        ("completedIntegratorStepNotNeeded", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("providesDirectionalDerivative", "false"),
+    ] {
+        me.push_attribute((k, v));
+    }
+    ok(w.write_event(Event::Empty(me)));
 
     let mut cs = BytesStart::new("CoSimulation");
     for (k, v) in [
@@ -232,11 +258,18 @@ fn render(guid: &str) -> String {
         sv.push_attribute(("variability", v.variability.as_str()));
         match v.causality {
             Causality::Parameter => sv.push_attribute(("initial", "exact")),
-            Causality::Output => sv.push_attribute(("initial", "calculated")),
+            Causality::Output | Causality::Local => sv.push_attribute(("initial", "calculated")),
             Causality::Input => {}
         }
         ok(w.write_event(Event::Start(sv)));
         let mut t = BytesStart::new(type_tag(v.var_type()));
+        if let Some(state) = v.derivative_of {
+            let st = VARIABLES
+                .iter()
+                .find(|x| x.name == state)
+                .expect("state in table");
+            t.push_attribute(("derivative", index_of(st).to_string().as_str()));
+        }
         if let Some(s) = v.start_text() {
             t.push_attribute(("start", s.as_str()));
         }
@@ -252,29 +285,57 @@ fn render(guid: &str) -> String {
     ok(w.write_event(Event::End(BytesEnd::new("ModelVariables"))));
 
     ok(w.write_event(Event::Start(BytesStart::new("ModelStructure"))));
-    // Inputs act from the next communication step on (zero-order hold applied in fmi2DoStep),
-    // so no output depends directly on an input: empty dependency lists.
+    // Knowns: inputs, continuous states (Model Exchange) and time. Inputs act at the next
+    // communication step (Co-Simulation) or the next event (Model Exchange), so nothing depends
+    // directly on an input; outputs and derivatives depend on the continuous states.
+    let states = states();
+    let mut state_idx: Vec<usize> = states.iter().map(|(st, _)| index_of(st)).collect();
+    state_idx.sort_unstable();
+    let list = |ix: &[usize]| {
+        ix.iter()
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let unknown = |w: &mut Writer<Vec<u8>>, v: &Variable, deps: Option<&str>| {
+        let mut u = BytesStart::new("Unknown");
+        u.push_attribute(("index", index_of(v).to_string().as_str()));
+        if let Some(d) = deps {
+            u.push_attribute(("dependencies", d));
+        }
+        ok(w.write_event(Event::Empty(u)));
+    };
     ok(w.write_event(Event::Start(BytesStart::new("Outputs"))));
     for v in VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output)
     {
-        let mut u = BytesStart::new("Unknown");
-        u.push_attribute(("index", index_of(v).to_string().as_str()));
-        u.push_attribute(("dependencies", ""));
-        ok(w.write_event(Event::Empty(u)));
+        unknown(&mut w, v, Some(&list(&state_idx)));
     }
     ok(w.write_event(Event::End(BytesEnd::new("Outputs"))));
-    // At initialization the outputs depend on the parameters and the inputs (the start state);
-    // no dependencies attribute: "depends on all knowns".
+    ok(w.write_event(Event::Start(BytesStart::new("Derivatives"))));
+    // d(phi1)/dt is the state phi1_dot itself; the acceleration and the friction power depend
+    // on phi1 and phi1_dot (not on the friction work)
+    let index_by_name =
+        |n: &str| index_of(VARIABLES.iter().find(|v| v.name == n).expect("in table"));
+    let mechanical = [index_by_name("phi1"), index_by_name("phi1_dot")];
+    for (st, der) in &states {
+        let deps: Vec<usize> = if st.name == "phi1" {
+            vec![index_of(der)]
+        } else {
+            mechanical.to_vec()
+        };
+        unknown(&mut w, der, Some(&list(&deps)));
+    }
+    ok(w.write_event(Event::End(BytesEnd::new("Derivatives"))));
+    // At initialization everything calculated depends on the parameters and inputs (the start
+    // state): no dependencies attribute, "depends on all knowns".
     ok(w.write_event(Event::Start(BytesStart::new("InitialUnknowns"))));
     for v in VARIABLES
         .iter()
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| matches!(v.causality, Causality::Output | Causality::Local))
     {
-        let mut u = BytesStart::new("Unknown");
-        u.push_attribute(("index", index_of(v).to_string().as_str()));
-        ok(w.write_event(Event::Empty(u)));
+        unknown(&mut w, v, None);
     }
     ok(w.write_event(Event::End(BytesEnd::new("InitialUnknowns"))));
     ok(w.write_event(Event::End(BytesEnd::new("ModelStructure"))));
@@ -284,17 +345,31 @@ fn render(guid: &str) -> String {
     s
 }
 
-/// Is this a variable whose value may be set in the given phase?
-pub fn settable_after_init(v: &Variable) -> bool {
-    v.causality == Causality::Input
-        || (v.causality == Causality::Parameter && v.variability != Variability::Fixed)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use quick_xml::events::Event;
     use quick_xml::Reader;
+
+    #[test]
+    fn every_unit_and_display_unit_of_the_table_is_defined() {
+        for v in VARIABLES {
+            if let Some(u) = v.unit {
+                let def = UNITS
+                    .iter()
+                    .find(|d| d.name == u)
+                    .unwrap_or_else(|| panic!("unit {u} of {}", v.name));
+                if let Some(d) = v.display_unit {
+                    assert_eq!(
+                        def.display.map(|x| x.0),
+                        Some(d),
+                        "display unit {d} of {}",
+                        v.name
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn guid_changes_with_the_interface_and_is_stable_otherwise() {

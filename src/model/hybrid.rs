@@ -10,6 +10,9 @@ use std::sync::Arc;
 /// Event-location tolerance on time (s).
 pub const EVENT_TIME_TOL: f64 = 1e-13;
 
+/// Number of event indicators for external integration (Model Exchange).
+pub const EVENT_INDICATORS: usize = 6;
+
 /// Everything fixed for a run: parameters, options and tolerances.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Config {
@@ -192,6 +195,9 @@ pub struct Outputs {
     pub robot_torque: f64,
     pub energy: f64,
     pub dissipated_energy: f64,
+    pub phi1_ddot: f64,
+    pub friction_work: f64,
+    pub friction_power: f64,
     pub gear: i32,
     pub target_gear: i32,
     pub limit_hits: i32,
@@ -353,6 +359,127 @@ impl ShiftRobot {
         let mut dy = [0.0; 3];
         sys.rhs(0.0, y, &mut dy)?;
         Ok(dy)
+    }
+
+    // ------------------------------------------------------------------ external integration
+    // The same hybrid automaton, integrated by somebody else (FMI Model Exchange): the importer
+    // sets time and continuous states, reads derivatives and event indicators, and calls
+    // [`Self::update_discrete`] at events.
+
+    /// Continuous states `[q, q_dot, friction work]`.
+    pub fn continuous_states(&self) -> [f64; 3] {
+        [self.state.q, self.state.qd, self.state.w_friction]
+    }
+
+    pub fn set_time(&mut self, t: f64) {
+        self.state.t = t;
+    }
+
+    pub fn set_continuous_states(&mut self, y: [f64; 3]) {
+        self.state.q = y[0];
+        self.state.qd = y[1];
+        self.state.w_friction = y[2];
+    }
+
+    /// Derivatives of the continuous states in the current discrete mode (zero unless slipping).
+    pub fn derivatives(&self) -> Result<[f64; 3], ModelError> {
+        match (self.state.phase, self.state.motion) {
+            (Phase::Passive, Motion::Slip(dir)) => self
+                .passive_rhs(dir, &self.continuous_states())
+                .map_err(|q| self.range_error(self.state.t, q)),
+            _ => Ok([0.0; 3]),
+        }
+    }
+
+    /// Event indicators: a sign change of any of them is an event (a positive constant where an
+    /// indicator does not apply in the current mode). In order: velocity reversal, stick-to-slip
+    /// margin, self-lock contact, limit contact, release from a block, margin to the profile ends.
+    pub fn event_indicators(&self) -> [f64; EVENT_INDICATORS] {
+        let s = &self.state;
+        let mut z = [1.0; EVENT_INDICATORS];
+        let (lo, hi) = self.detent.lever_range();
+        z[5] = (s.q - lo).min(hi - s.q);
+        if s.phase != Phase::Passive {
+            return z;
+        }
+        let at_rest = |m: &ShiftRobot| {
+            m.detent
+                .at(s.q)
+                .map(|d| (m.tau_static(s.q, &d), d.tau_f_max))
+        };
+        match s.motion {
+            Motion::Slip(dir) => {
+                z[0] = dir * s.qd;
+                if self.cfg.robot_attached {
+                    z[2] = s.phi0 - s.q;
+                }
+                if self.limit_active() {
+                    z[3] = s.q - s.q_lim;
+                }
+            }
+            Motion::Stuck => {
+                if let Some((ts, fmax)) = at_rest(self) {
+                    z[1] = fmax - ts.abs();
+                }
+            }
+            Motion::Resting(stop) => {
+                if let Some((ts, _)) = at_rest(self) {
+                    z[4] = if stop == Stop::SelfLock { ts } else { -ts };
+                }
+            }
+        }
+        z
+    }
+
+    /// Apply what the event indicators (or new inputs) say happened at the current time and state:
+    /// impacts, reversals with stick or slip, release from a block, phase changes. Returns true if
+    /// the continuous states changed.
+    pub fn update_discrete(&mut self, inputs: Inputs) -> Result<bool, ModelError> {
+        let before = self.continuous_states();
+        self.set_inputs(inputs)?;
+        let mut changed = self.continuous_states() != before;
+        let (lo, hi) = self.detent.lever_range();
+        // At most one event at a time: an impact already includes coming to rest, and a
+        // reversal leaves q_dot = 0 with the stick/slip decision made. A root finder may land
+        // exactly on q_dot = 0: that is a reversal when the acceleration of the current mode
+        // points against the slip direction, and a slip just begun from rest when it points along.
+        let s = self.state;
+        if s.phase != Phase::Passive {
+            return Ok(changed);
+        }
+        if !(lo..=hi).contains(&s.q) {
+            return Err(self.range_error(s.t, s.q));
+        }
+        match s.motion {
+            Motion::Slip(dir) => {
+                let ev = if self.cfg.robot_attached && s.q >= s.phi0 && s.qd > 0.0 {
+                    Some(Event::Hit(Stop::SelfLock))
+                } else if self.limit_active() && s.q <= s.q_lim && s.qd < 0.0 {
+                    Some(Event::Hit(Stop::Limit))
+                } else if dir * s.qd < 0.0 || (s.qd == 0.0 && dir * self.derivatives()?[1] <= 0.0) {
+                    Some(Event::Reversal)
+                } else {
+                    None
+                };
+                if let Some(ev) = ev {
+                    self.apply_event(ev, s.q, s.qd)?;
+                    changed = true;
+                }
+            }
+            // stuck or resting: decide again if the torques no longer hold the lever
+            Motion::Stuck | Motion::Resting(_) => {
+                let z = self.event_indicators();
+                if z[1] < 0.0 || z[4] < 0.0 {
+                    let on = match s.motion {
+                        Motion::Resting(stop) => Some(stop),
+                        _ => None,
+                    };
+                    self.set_rest(s.q, on);
+                    changed = true;
+                }
+            }
+        }
+        Ok(changed)
     }
 
     fn mechanism(&self) -> Mechanism {
@@ -694,6 +821,7 @@ impl ShiftRobot {
             settle_time: s.settle_time,
             limit_block_lever_angle: s.q_lim,
             dissipated_energy: w_friction + s.w_impact,
+            friction_work: w_friction,
             ..Outputs::default()
         };
         o.gear_skip = s.settled && matches!(s.phase, Phase::Passive) && o.gear != o.target_gear;
@@ -726,6 +854,10 @@ impl ShiftRobot {
             _ => lever.m * qdd + lever.dv - tau_s,
         };
         o.energy = 0.5 * inr.m * qd * qd + inr.v + d.energy;
+        o.phi1_ddot = qdd;
+        if let (Phase::Passive, Motion::Slip(dir)) = (s.phase, s.motion) {
+            o.friction_power = dir * d.tau_f_max * qd;
+        }
         o
     }
 }

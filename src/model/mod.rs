@@ -7,4 +7,6 @@ pub mod scenario;
 pub mod snapshot;
 pub mod variables;
 
-pub use hybrid::{Config, Inputs, ModelError, Motion, Outputs, Phase, ShiftRobot, Stop};
+pub use hybrid::{
+    Config, Inputs, ModelError, Motion, Outputs, Phase, ShiftRobot, State, Stop, EVENT_INDICATORS,
+};

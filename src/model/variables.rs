@@ -56,6 +56,8 @@ pub enum Causality {
     Parameter,
     Input,
     Output,
+    /// Internal continuous state or derivative (Model Exchange), readable but not an output.
+    Local,
 }
 
 impl Causality {
@@ -64,6 +66,7 @@ impl Causality {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::Local => "local",
         }
     }
 }
@@ -126,6 +129,8 @@ pub struct Variable {
     pub display_unit: Option<&'static str>,
     pub description: &'static str,
     pub kind: Kind,
+    /// For a state derivative: the name of the continuous state it is the derivative of.
+    pub derivative_of: Option<&'static str>,
 }
 
 impl Variable {
@@ -167,6 +172,7 @@ macro_rules! real_setting {
             display_unit: $disp,
             description: $desc,
             kind: Kind::RealSetting { get: |s| s.$($path).+, set: |s, v| s.$($path).+ = v },
+            derivative_of: None,
         }
     };
 }
@@ -182,21 +188,26 @@ macro_rules! bool_setting {
             display_unit: None,
             description: $desc,
             kind: Kind::BoolSetting { get: |s| s.$($path).+, set: |s, v| s.$($path).+ = v },
+            derivative_of: None,
         }
     };
 }
 
 macro_rules! output {
     ($vr:expr, $name:expr, Real, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
+        output!($vr, $name, Output, $unit, $disp, $desc, $field, None)
+    };
+    ($vr:expr, $name:expr, $caus:ident, $unit:expr, $disp:expr, $desc:expr, $field:ident, $der:expr) => {
         Variable {
             vr: $vr,
             name: $name,
-            causality: Causality::Output,
+            causality: Causality::$caus,
             variability: Variability::Continuous,
             unit: $unit,
             display_unit: $disp,
             description: $desc,
             kind: Kind::RealOutput(|o| o.$field),
+            derivative_of: $der,
         }
     };
     ($vr:expr, $name:expr, Integer, $desc:expr, $field:ident) => {
@@ -209,6 +220,7 @@ macro_rules! output {
             display_unit: None,
             description: $desc,
             kind: Kind::IntegerOutput(|o| o.$field),
+            derivative_of: None,
         }
     };
     ($vr:expr, $name:expr, Boolean, $desc:expr, $field:ident) => {
@@ -221,6 +233,7 @@ macro_rules! output {
             display_unit: None,
             description: $desc,
             kind: Kind::BoolOutput(|o| o.$field),
+            derivative_of: None,
         }
     };
 }
@@ -403,6 +416,7 @@ pub static VARIABLES: &[Variable] = &[
             get: |s| &s.detent_profile,
             set: |s, v| s.detent_profile = v.to_string(),
         },
+        derivative_of: None,
     },
     real_setting!(
         15,
@@ -556,11 +570,22 @@ pub static VARIABLES: &[Variable] = &[
     output!(
         201,
         "phi1_dot",
-        Real,
+        Output,
         Some("rad/s"),
         Some("deg/s"),
         "Shift-lever angular velocity",
-        phi1_dot
+        phi1_dot,
+        Some("phi1")
+    ),
+    output!(
+        216,
+        "phi1_ddot",
+        Output,
+        Some("rad/s2"),
+        NONE,
+        "Shift-lever angular acceleration",
+        phi1_ddot,
+        Some("phi1_dot")
     ),
     output!(
         202,
@@ -730,6 +755,27 @@ pub static VARIABLES: &[Variable] = &[
         "Settled in a gear other than the target",
         gear_skip
     ),
+    // ---- continuous state of the friction work and its derivative (Model Exchange)
+    output!(
+        240,
+        "friction_work",
+        Local,
+        J,
+        NONE,
+        "Work done by friction since the start (a continuous state)",
+        friction_work,
+        None
+    ),
+    output!(
+        241,
+        "friction_power",
+        Local,
+        Some("W"),
+        NONE,
+        "Power dissipated by friction",
+        friction_power,
+        Some("friction_work")
+    ),
 ];
 
 /// The variable with value reference `vr` and type `ty`, if any (a linear scan over ~50 rows is
@@ -739,6 +785,25 @@ pub fn lookup(ty: VarType, vr: u32) -> Option<&'static Variable> {
 }
 
 /// Variables by causality, in table order.
+/// The continuous states (Model Exchange), in the order of the state vector, and their
+/// derivatives: `(state, derivative)`.
+pub fn states() -> Vec<(&'static Variable, &'static Variable)> {
+    VARIABLES
+        .iter()
+        .filter_map(|d| {
+            d.derivative_of.map(|s| {
+                (
+                    VARIABLES
+                        .iter()
+                        .find(|v| v.name == s)
+                        .expect("state in table"),
+                    d,
+                )
+            })
+        })
+        .collect()
+}
+
 pub fn with_causality(c: Causality) -> impl Iterator<Item = &'static Variable> {
     VARIABLES.iter().filter(move |v| v.causality == c)
 }
@@ -825,6 +890,19 @@ mod tests {
                 _ => {}
             }
         }
+    }
+
+    #[test]
+    fn continuous_states_are_phi1_phi1_dot_and_friction_work() {
+        let names: Vec<(&str, &str)> = states().iter().map(|(s, d)| (s.name, d.name)).collect();
+        assert_eq!(
+            names,
+            [
+                ("phi1", "phi1_dot"),
+                ("phi1_dot", "phi1_ddot"),
+                ("friction_work", "friction_power")
+            ]
+        );
     }
 
     #[test]

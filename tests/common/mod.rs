@@ -150,6 +150,11 @@ impl Lib {
         (fmu, log)
     }
 
+    pub fn instantiate_me(&self) -> (Fmu<'_>, Arc<Log>) {
+        let (f, log) = self.instantiate_with("me", 0, &guid(), Some(&resources_uri()), true);
+        (f.expect("instantiate ME"), log)
+    }
+
     pub fn instantiate(&self) -> (Fmu<'_>, Arc<Log>) {
         let (f, log) = self.instantiate_with("test", 1, &guid(), Some(&resources_uri()), true);
         (f.expect("instantiate"), log)
@@ -358,6 +363,79 @@ impl Fmu<'_> {
         let f: unsafe extern "C" fn(*mut c_void, f64) -> Status = self.lib.sym("fmi2SetTime");
         // SAFETY: valid component.
         unsafe { f(self.c, 0.0) }
+    }
+}
+
+/// fmi2EventInfo.
+#[repr(C)]
+#[derive(Default, Debug)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: c_int,
+    pub terminate: c_int,
+    pub nominals_changed: c_int,
+    pub values_changed: c_int,
+    pub next_event_time_defined: c_int,
+    pub next_event_time: f64,
+}
+
+/// Model Exchange calls.
+impl Fmu<'_> {
+    pub fn enter_event_mode(&self) -> Status {
+        self.simple("fmi2EnterEventMode")
+    }
+    pub fn enter_continuous_time_mode(&self) -> Status {
+        self.simple("fmi2EnterContinuousTimeMode")
+    }
+    pub fn new_discrete_states(&self) -> (Status, EventInfo) {
+        let f: unsafe extern "C" fn(*mut c_void, *mut EventInfo) -> Status =
+            self.lib.sym("fmi2NewDiscreteStates");
+        let mut info = EventInfo::default();
+        // SAFETY: valid component and out struct.
+        let s = unsafe { f(self.c, &mut info) };
+        (s, info)
+    }
+    pub fn completed_integrator_step(&self) -> (Status, bool) {
+        let f: unsafe extern "C" fn(*mut c_void, c_int, *mut c_int, *mut c_int) -> Status =
+            self.lib.sym("fmi2CompletedIntegratorStep");
+        let (mut ev, mut term) = (0, 0);
+        // SAFETY: valid component and out pointers.
+        let s = unsafe { f(self.c, 1, &mut ev, &mut term) };
+        (s, ev != 0)
+    }
+    pub fn set_time(&self, t: f64) -> Status {
+        let f: unsafe extern "C" fn(*mut c_void, f64) -> Status = self.lib.sym("fmi2SetTime");
+        // SAFETY: valid component.
+        unsafe { f(self.c, t) }
+    }
+    fn vec_call(&self, name: &str, x: &mut [f64]) -> Status {
+        let f: unsafe extern "C" fn(*mut c_void, *mut f64, usize) -> Status = self.lib.sym(name);
+        // SAFETY: valid component; an array of x.len() values.
+        unsafe { f(self.c, x.as_mut_ptr(), x.len()) }
+    }
+    pub fn set_states(&self, x: &[f64]) -> Status {
+        let f: unsafe extern "C" fn(*mut c_void, *const f64, usize) -> Status =
+            self.lib.sym("fmi2SetContinuousStates");
+        // SAFETY: valid component; an array of x.len() values.
+        unsafe { f(self.c, x.as_ptr(), x.len()) }
+    }
+    pub fn states(&self, n: usize) -> (Status, Vec<f64>) {
+        let mut x = vec![f64::NAN; n];
+        (self.vec_call("fmi2GetContinuousStates", &mut x), x)
+    }
+    pub fn derivatives(&self, n: usize) -> (Status, Vec<f64>) {
+        let mut x = vec![f64::NAN; n];
+        (self.vec_call("fmi2GetDerivatives", &mut x), x)
+    }
+    pub fn indicators(&self, n: usize) -> (Status, Vec<f64>) {
+        let mut x = vec![f64::NAN; n];
+        (self.vec_call("fmi2GetEventIndicators", &mut x), x)
+    }
+    pub fn nominals(&self, n: usize) -> (Status, Vec<f64>) {
+        let mut x = vec![f64::NAN; n];
+        (
+            self.vec_call("fmi2GetNominalsOfContinuousStates", &mut x),
+            x,
+        )
     }
 }
 

@@ -29,13 +29,18 @@ def test_fmpy_validation_reports_no_problem(fmu_path):
     assert validate_fmu(fmu_path) == []
 
 
-def test_model_description_declares_co_simulation_with_truthful_flags(fmu_path):
+def test_model_description_declares_co_simulation_and_model_exchange_with_truthful_flags(fmu_path):
     md = fmpy.read_model_description(fmu_path)
     cs = md.coSimulation
     assert cs.modelIdentifier == "ShiftRobot"
     assert cs.canHandleVariableCommunicationStepSize
     assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     assert not cs.providesDirectionalDerivative
+    me = md.modelExchange
+    assert me.modelIdentifier == "ShiftRobot" and me.canGetAndSetFMUstate and not me.providesDirectionalDerivative
+    assert md.numberOfEventIndicators == 6
+    assert [d.variable.name for d in md.derivatives] == ["phi1_dot", "phi1_ddot", "friction_power"]
+    assert [d.variable.derivative.name for d in md.derivatives] == ["phi1", "phi1_dot", "friction_work"]
     assert md.defaultExperiment.stopTime == "2" and md.defaultExperiment.stepSize == "0.001"
     units = {v.name: (v.unit, v.displayUnit) for v in md.modelVariables}
     assert units["phi1"] == ("rad", "deg") and units["l1"] == ("m", "mm")
@@ -82,11 +87,6 @@ def test_settle_time_falls_as_the_block_approaches_d(fmu_path):
         r = simulate(fmu_path, phi0=76.3 * DEG, limit_block_enabled=True, limit_block_joint_angle=theta)
         times.append(r[-1]["settle_time"])
     assert times[0] > times[1] > times[2]
-
-
-def test_model_exchange_is_refused_cleanly(fmu_path):
-    with pytest.raises(Exception):
-        fmpy.simulate_fmu(fmu_path, fmi_type="ModelExchange", stop_time=0.1)
 
 
 def test_bad_start_value_fails_with_the_fmus_message(fmu_path):

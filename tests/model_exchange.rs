@@ -1,0 +1,238 @@
+//! The Model Exchange interface through the C ABI, integrated by a driver written here:
+//! classical fixed-step RK4 with event location by bisection on the FMU's event indicators. It
+//! shares no code with the crate's solver, so agreement with Co-Simulation is evidence that the
+//! derivatives, indicators and event updates are right.
+
+mod common;
+
+use common::*;
+use shift_robot::model::scenario::{self, Process};
+use shift_robot::model::Config;
+use shift_robot::physics::{default_resources_dir, load_detent, DetentParams, DEG};
+use std::sync::Arc;
+
+const NX: usize = 3;
+const NZ: usize = 6;
+
+struct Me<'a> {
+    fmu: Fmu<'a>,
+    t: f64,
+    x: Vec<f64>,
+    events: usize,
+}
+
+impl<'a> Me<'a> {
+    fn start(fmu: Fmu<'a>) -> Me<'a> {
+        assert_eq!(fmu.enter_init(), OK);
+        assert_eq!(fmu.exit_init(), OK);
+        let (s, info) = fmu.new_discrete_states();
+        assert_eq!(s, OK);
+        assert_eq!(info.new_discrete_states_needed, 0);
+        assert_eq!(fmu.enter_continuous_time_mode(), OK);
+        let (s, x) = fmu.states(NX);
+        assert_eq!(s, OK);
+        Me {
+            fmu,
+            t: 0.0,
+            x,
+            events: 0,
+        }
+    }
+
+    fn f(&self, t: f64, x: &[f64]) -> Vec<f64> {
+        assert_eq!(self.fmu.set_time(t), OK);
+        assert_eq!(self.fmu.set_states(x), OK);
+        let (s, dx) = self.fmu.derivatives(NX);
+        assert_eq!(s, OK);
+        dx
+    }
+
+    fn rk4(&self, x: &[f64], h: f64) -> Vec<f64> {
+        let add = |a: &[f64], b: &[f64], k: f64| {
+            a.iter().zip(b).map(|(p, q)| p + k * q).collect::<Vec<_>>()
+        };
+        let k1 = self.f(self.t, x);
+        let k2 = self.f(self.t + h / 2.0, &add(x, &k1, h / 2.0));
+        let k3 = self.f(self.t + h / 2.0, &add(x, &k2, h / 2.0));
+        let k4 = self.f(self.t + h, &add(x, &k3, h));
+        (0..NX)
+            .map(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+            .collect()
+    }
+
+    fn z(&self, t: f64, x: &[f64]) -> Vec<f64> {
+        assert_eq!(self.fmu.set_time(t), OK);
+        assert_eq!(self.fmu.set_states(x), OK);
+        self.fmu.indicators(NZ).1
+    }
+
+    /// Integrate to `t_end` in steps of `h`, handling every state event.
+    fn run_to(&mut self, t_end: f64, h: f64) {
+        while self.t < t_end - 1e-12 {
+            let h = h.min(t_end - self.t);
+            let z0 = self.z(self.t, &self.x);
+            let x1 = self.rk4(&self.x, h);
+            let z1 = self.z(self.t + h, &x1);
+            let crossed = (0..NZ).any(|i| z0[i] > 0.0 && z1[i] <= 0.0);
+            if !crossed {
+                self.t += h;
+                self.x = x1;
+                continue;
+            }
+            // bisection on the step length for the first indicator crossing
+            let (mut lo, mut hi) = (0.0, h);
+            let mut x_hi = x1;
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                let xm = self.rk4(&self.x, mid);
+                let zm = self.z(self.t + mid, &xm);
+                if (0..NZ).any(|i| z0[i] > 0.0 && zm[i] <= 0.0) {
+                    hi = mid;
+                    x_hi = xm;
+                } else {
+                    lo = mid;
+                }
+            }
+            self.t += hi;
+            self.x = x_hi;
+            assert_eq!(self.fmu.set_time(self.t), OK);
+            assert_eq!(self.fmu.set_states(&self.x), OK);
+            assert_eq!(self.fmu.enter_event_mode(), OK);
+            let (s, info) = self.fmu.new_discrete_states();
+            assert_eq!(s, OK);
+            assert_eq!(self.fmu.enter_continuous_time_mode(), OK);
+            if info.values_changed != 0 {
+                self.x = self.fmu.states(NX).1;
+            }
+            self.events += 1;
+        }
+        assert_eq!(self.fmu.set_time(self.t), OK);
+        assert_eq!(self.fmu.set_states(&self.x), OK);
+        let (s, _) = self.fmu.completed_integrator_step();
+        assert_eq!(s, OK);
+    }
+}
+
+#[test]
+fn model_exchange_with_an_independent_rk4_driver_reproduces_the_paper_table() {
+    let lib = Lib::load();
+    let det = Arc::new(
+        load_detent(
+            &default_resources_dir().join("detent_profile.csv"),
+            DetentParams::default(),
+        )
+        .unwrap(),
+    );
+    for p in Process::ALL {
+        for robot in [true, false] {
+            let (fmu, _) = lib.instantiate_me();
+            assert_eq!(fmu.setup(0.0), OK);
+            assert_eq!(fmu.set_real("phi0", p.phi0()), OK);
+            assert_eq!(fmu.set_bool("robot_attached", robot), OK);
+            let mut me = Me::start(fmu);
+            let cfg = Config {
+                phi0: p.phi0(),
+                robot_attached: robot,
+                ..Default::default()
+            };
+            let mut native =
+                shift_robot::model::ShiftRobot::new(cfg.clone(), det.clone(), Default::default())
+                    .unwrap();
+            let mut worst: f64 = 0.0;
+            for k in 1..=1000 {
+                let t = k as f64 * 1e-3;
+                me.run_to(t, 1e-4);
+                native.advance(t).unwrap();
+                worst = worst.max((me.x[0] - native.outputs().phi1).abs());
+            }
+            let out = scenario::run_process(&cfg, det.clone(), p, robot).unwrap();
+            assert!(me.fmu.boolean("settled"), "{p:?} {robot}");
+            assert_eq!(
+                det.gears[me.fmu.integer("gear") as usize].name,
+                out.final_gear,
+                "{p:?} {robot}"
+            );
+            assert_eq!(me.fmu.boolean("gear_skip"), out.gear_skip);
+            assert!(me.events >= 2, "reversals and the stick are events");
+            // RK4 at 0.1 ms with events located by bisection: accurate to about 1e-6 rad
+            assert!(
+                worst < 1e-5,
+                "{p:?} {robot}: lever angle differs by up to {worst} rad"
+            );
+            assert!((me.fmu.real("settle_time") - out.settle_time).abs() < 1e-5);
+        }
+    }
+}
+
+#[test]
+fn model_exchange_limit_block_impact_reverses_velocity_with_restitution() {
+    let lib = Lib::load();
+    let (fmu, _) = lib.instantiate_me();
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.set_real("phi0", Process::ND.phi0()), OK);
+    assert_eq!(fmu.set_bool("limit_block_enabled", true), OK);
+    let theta = scenario::joint_angle_for_lever(&Config::default(), Process::ND.phi0(), 71.5 * DEG);
+    assert_eq!(fmu.set_real("limit_block_joint_angle", theta), OK);
+    let mut me = Me::start(fmu);
+    me.run_to(1.0, 1e-4);
+    assert_eq!(me.fmu.integer("limit_hits"), 1);
+    assert_eq!(me.fmu.integer("gear"), 3);
+    assert!(me.fmu.boolean("settled") && !me.fmu.boolean("gear_skip"));
+    // energy balance holds through the impact and the stick-slip events
+    let e = me.fmu.real("energy") + me.fmu.real("dissipated_energy");
+    let (fmu0, _) = lib.instantiate_me();
+    assert_eq!(fmu0.set_real("phi0", Process::ND.phi0()), OK);
+    let me0 = Me::start(fmu0);
+    let e0 = me0.fmu.real("energy");
+    assert!((e - e0).abs() < 1e-6 * e0.abs(), "{e} vs {e0}");
+}
+
+#[test]
+fn model_exchange_call_sequence_and_sizes_are_checked() {
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate_me();
+    assert_eq!(
+        fmu.do_step(0.0, 1e-3),
+        ERROR,
+        "fmi2DoStep on a Model Exchange instance"
+    );
+    assert!(log
+        .messages
+        .lock()
+        .unwrap()
+        .last()
+        .unwrap()
+        .2
+        .contains("instantiated for ModelExchange"));
+    assert_eq!(fmu.set_time(0.0), ERROR, "not before initialization");
+    assert_eq!(fmu.nominals(NX), (OK, vec![1.0; NX]));
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(fmu.exit_init(), OK);
+    assert_eq!(fmu.enter_continuous_time_mode(), OK);
+    assert_eq!(fmu.new_discrete_states().0, ERROR, "only in event mode");
+    assert_eq!(fmu.states(2).0, ERROR, "wrong nx");
+    assert_eq!(fmu.indicators(5).0, ERROR, "wrong ni");
+    assert_eq!(fmu.set_states(&[1.0, f64::NAN, 0.0]), ERROR);
+    assert_eq!(
+        fmu.set_bool("locked", false),
+        ERROR,
+        "discrete input outside event mode"
+    );
+    assert!(log
+        .messages
+        .lock()
+        .unwrap()
+        .last()
+        .unwrap()
+        .2
+        .contains("event mode"));
+    assert_eq!(
+        fmu.set_real("x", 0.1),
+        OK,
+        "continuous input in continuous-time mode"
+    );
+    let (s, x) = fmu.states(NX);
+    assert_eq!(s, OK);
+    assert_eq!(x, vec![90.0 * DEG, 0.0, 0.0]);
+    assert_eq!(fmu.derivatives(NX).0, OK);
+}

@@ -1,0 +1,69 @@
+"""Model Exchange in fmpy with CVode: the section-8 table, the limit-block sweep, and lever-angle
+trajectories that agree with the Co-Simulation interface."""
+
+import math
+
+import fmpy
+import numpy as np
+import pytest
+
+from conftest import DEG, GEARS, PAPER, PROCESSES, TARGET, joint_angle_for_lever
+
+OUT = ["phi1", "gear", "target_gear", "settled", "gear_skip", "settle_time", "limit_hits", "energy",
+       "dissipated_energy"]
+
+
+def me(fmu_path, stop=1.5, **start):
+    return fmpy.simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
+                             start_values=start, stop_time=stop, output_interval=1e-3, record_events=False,
+                             output=OUT)
+
+
+def cs(fmu_path, stop=1.5, **start):
+    return fmpy.simulate_fmu(fmu_path, fmi_type="CoSimulation", start_values=start, stop_time=stop,
+                             output_interval=1e-3, output=OUT)
+
+
+@pytest.mark.parametrize("process", list(PROCESSES))
+@pytest.mark.parametrize("robot", [True, False])
+def test_cvode_reproduces_the_paper_table_and_follows_the_co_simulation_trajectory(fmu_path, process, robot):
+    start = dict(phi0=PROCESSES[process] * DEG, robot_attached=robot)
+    a, b = me(fmu_path, **start), cs(fmu_path, **start)
+    last = a[-1]
+    assert last["settled"]
+    assert GEARS[last["gear"]] == PAPER[(process, robot)]
+    assert GEARS[last["target_gear"]] == TARGET[process]
+    assert bool(last["gear_skip"]) == (process == "ND" and robot)
+    assert np.array_equal(a["time"], b["time"])
+    assert np.max(np.abs(a["phi1"] - b["phi1"])) < 1e-4
+    assert abs(last["settle_time"] - b[-1]["settle_time"]) < 1e-4
+    total = a["energy"] + a["dissipated_energy"]
+    assert np.max(np.abs(total - total[0])) < 1e-6 * abs(total[0])
+
+
+@pytest.mark.parametrize("lever_deg", [71.0, 71.5, 72.0, 72.5])
+def test_cvode_reproduces_the_limit_block_sweep(fmu_path, lever_deg):
+    phi0 = 76.3 * DEG
+    start = dict(phi0=phi0, limit_block_enabled=True,
+                 limit_block_joint_angle=joint_angle_for_lever(lever_deg * DEG, phi0))
+    a, b = me(fmu_path, stop=1.0, **start), cs(fmu_path, stop=1.0, **start)
+    assert a[-1]["limit_hits"] == b[-1]["limit_hits"] == (1 if lever_deg <= 72.0 else 2)
+    assert GEARS[a[-1]["gear"]] == "D" and not a[-1]["gear_skip"]
+    assert np.max(np.abs(a["phi1"] - b["phi1"])) < 1e-4
+    assert abs(a[-1]["settle_time"] - b[-1]["settle_time"]) < 1e-4
+
+
+def test_limit_block_settle_time_falls_toward_d_in_model_exchange(fmu_path):
+    times = []
+    for lever_deg in [71.0, 71.5, 72.0]:
+        start = dict(phi0=76.3 * DEG, limit_block_enabled=True,
+                     limit_block_joint_angle=joint_angle_for_lever(lever_deg * DEG, 76.3 * DEG))
+        times.append(me(fmu_path, stop=1.0, **start)[-1]["settle_time"])
+    assert times[0] > times[1] > times[2]
+
+
+def test_model_exchange_with_fmpy_euler_solver_still_finds_the_gear_skip(fmu_path):
+    r = fmpy.simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="Euler", step_size=1e-5,
+                          start_values=dict(phi0=76.3 * DEG), stop_time=1.0, output_interval=1e-3,
+                          output=["gear", "gear_skip", "settled"])
+    assert r[-1]["settled"] and GEARS[r[-1]["gear"]] == "S" and r[-1]["gear_skip"]
