@@ -1,0 +1,301 @@
+"""An independent implementation of MODEL.md in Python, written from the specification and
+sharing no code with the Rust crate: the results of the FMU are checked against it.
+
+Deliberately different choices where the specification leaves room, so that agreement means
+the physics, not a shared implementation:
+- the plate spline is scipy's CubicSpline with its default not-a-knot end conditions (the Rust
+  code uses natural end conditions);
+- the ball-centre radius R(alpha) comes from the inward offset curve of the plate by the ball
+  radius (valid for the default plate, which has no notch narrower than the ball), not from a
+  minimum over contacts;
+- the generalized mass, its derivative and the gravity torque come from a symbolic Lagrangian
+  (sympy), not from forward-mode differentiation;
+- the integration is scipy's solve_ivp (DOP853, rtol 1e-10) with terminal events.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import pathlib
+import tomllib
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+from scipy.integrate import solve_ivp
+from scipy.interpolate import CubicSpline
+
+DEG = math.pi / 180.0
+DATA = pathlib.Path(__file__).resolve().parents[2] / "resources"
+
+
+@dataclass
+class Robot:
+    """Table 1 of the paper (MODEL.md section 1)."""
+
+    rho1: float = 0.2784325
+    l1: float = 0.367
+    m1: float = 1.321
+    rho2: float = 0.059091
+    l2: float = 0.2105
+    m2: float = 0.63
+    rho3: float = 0.067897
+    m3: float = 0.252
+    H: float = 0.6779
+    g: float = 9.81
+
+
+@dataclass
+class Detent:
+    k: float
+    x0: float
+    R0: float
+    r: float
+    delta: float
+    mu: float
+    e: float
+
+    @staticmethod
+    def from_toml(path: pathlib.Path = DATA / "detent_params.toml") -> "Detent":
+        d = tomllib.loads(path.read_text())
+        return Detent(
+            k=d["spring_stiffness"], x0=d["spring_preload"], R0=d["ball_centre_radius_in_p"], r=d["ball_radius"],
+            delta=d["lever_offset_deg"] * DEG, mu=d["friction_coefficient"], e=d["restitution"],
+        )
+
+
+class Plate:
+    """The plate profile and R(alpha) from its inward offset curve (MODEL.md section 4)."""
+
+    def __init__(self, path: pathlib.Path, ball_radius: float, samples: int = 40000):
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        pts = np.array([[float(r["x_mm"]), float(r["y_mm"])] for r in rows]) * 1e-3
+        if np.arctan2(pts[-1, 1], pts[-1, 0]) < np.arctan2(pts[0, 1], pts[0, 0]):
+            pts = pts[::-1]
+        chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
+        spline = CubicSpline(chord, pts)  # not-a-knot ends, chord-length parameter
+        s = np.linspace(chord[0], chord[-1], samples)
+        p = spline(s)
+        dp = spline(s, 1)
+        t = dp / np.linalg.norm(dp, axis=1)[:, None]
+        n = np.stack([-t[:, 1], t[:, 0]], axis=1)  # left normal of a counter-clockwise curve
+        if np.mean(np.sum(n * p, axis=1)) > 0:
+            n = -n  # point it toward the pivot
+        c = p + ball_radius * n  # ball centre when touching at p
+        theta = np.arctan2(c[:, 1], c[:, 0])
+        radius = np.linalg.norm(c, axis=1)
+        # keep the part of the offset curve well inside the plate's ends
+        margin = 3 * ball_radius / np.linalg.norm(p[0])
+        keep = (theta > theta[0] + margin) & (theta < theta[-1] - margin)
+        theta, radius = theta[keep], radius[keep]
+        assert np.all(np.diff(theta) > 0), "offset curve not monotone: a notch narrower than the ball"
+        self.R = CubicSpline(theta, radius)
+        self.dR = self.R.derivative()
+        self.alpha_range = (theta[0], theta[-1])
+
+    def extrema(self):
+        """(alpha, is_max) of R, from the roots of R'."""
+        roots = self.dR.roots(extrapolate=False)
+        return [(a, float(self.R(a, 2)) < 0) for a in roots]
+
+
+class Kinematics:
+    """phi2, theta_J, M(q), M'(q)/2, V(q), V'(q) from the symbolic Lagrangian (MODEL.md 2-3)."""
+
+    def __init__(self, robot: Robot):
+        q, xl = sp.symbols("q x_lock", real=True)
+        R = robot
+        B = sp.Matrix([R.l1 * sp.cos(q), R.l1 * sp.sin(q)])
+        D = sp.Matrix([xl, R.H])
+        v = D - B
+        L = sp.sqrt(v.dot(v))
+        e = v / L
+        G = [sp.Matrix([R.rho1 * sp.cos(q), R.rho1 * sp.sin(q)]), B + (R.l2 - R.rho2) * e, D - R.rho3 * e]
+        m = [R.m1, R.m2, R.m3]
+        M = sum(mi * Gi.diff(q).dot(Gi.diff(q)) for mi, Gi in zip(m, G))
+        V = R.g * sum(mi * Gi[1] for mi, Gi in zip(m, G))
+        phi2 = sp.atan2(v[1], v[0])
+        f = lambda expr: sp.lambdify((q, xl), expr, "math")  # noqa: E731
+        self.M, self.halfdM, self.V, self.dV = f(M), f(sp.diff(M, q) / 2), f(V), f(sp.diff(V, q))
+        self.theta_j = f(phi2 - q + sp.pi)
+        # the lever alone (Eq. 11)
+        self.M1 = R.m1 * R.rho1**2
+        self.robot = robot
+
+    def lever(self, q):
+        R = self.robot
+        return self.M1, 0.0, R.m1 * R.g * R.rho1 * math.sin(q), R.m1 * R.g * R.rho1 * math.cos(q)
+
+    def mech(self, q, x_lock, attached):
+        if not attached:
+            return self.lever(q)
+        return self.M(q, x_lock), self.halfdM(q, x_lock), self.V(q, x_lock), self.dV(q, x_lock)
+
+
+@dataclass
+class Result:
+    t: np.ndarray
+    q: np.ndarray
+    final_angle: float
+    settle_time: float | None
+    gear: int
+    target: int
+    lock_hits: int
+    limit_hits: int
+    rest: str
+    energy_error: float = 0.0
+    events: list = field(default_factory=list)
+
+    @property
+    def gear_skip(self):
+        return self.settle_time is not None and self.gear != self.target
+
+
+class Model:
+    def __init__(self, profile=DATA / "detent_profile.csv", robot: Robot | None = None, detent: Detent | None = None):
+        self.robot = robot or Robot()
+        self.detent = detent or Detent.from_toml()
+        self.plate = Plate(profile, self.detent.r)
+        self.kin = Kinematics(self.robot)
+        delta = self.detent.delta
+        ext = self.plate.extrema()
+        self.notches = sorted((a + delta for a, mx in ext if mx), reverse=True)
+        self.crests = []
+        for hi, lo in zip(self.notches, self.notches[1:]):
+            mins = [a + delta for a, mx in ext if not mx and lo < a + delta < hi]
+            self.crests.append(min(mins, key=lambda a: float(self.plate.R(a - delta))))
+        lo, hi = self.plate.alpha_range
+        self.q_range = (lo + delta, hi + delta)
+
+    # --- detent (MODEL.md section 4)
+    def detent_terms(self, q):
+        d = self.detent
+        a = q - d.delta
+        R, dR = float(self.plate.R(a)), float(self.plate.dR(a))
+        comp = d.x0 + d.R0 - R
+        F = max(d.k * comp, 0.0)
+        lam = math.atan(dR / R)
+        tau_e = F * dR
+        tau_fmax = d.mu * F / math.cos(lam) * (d.r + R * math.cos(lam))
+        U = 0.5 * d.k * max(comp, 0.0) ** 2
+        return tau_e, tau_fmax, U
+
+    def gear_of(self, q):
+        return sum(1 for c in self.crests if q < c)
+
+    def target_of(self, phi0):
+        return next(i for i, n in enumerate(self.notches) if n < phi0)
+
+    def energy(self, q, qd, x_lock, attached):
+        M, _, V, _ = self.kin.mech(q, x_lock, attached)
+        return 0.5 * M * qd * qd + V + self.detent_terms(q)[2]
+
+    def q_limit(self, phi0, theta_lim):
+        """Lever angle at which the joint reaches theta_lim (bisection)."""
+        x_lock = self.robot.H / math.tan(phi0)
+        lo, hi = self.q_range[0], phi0
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            if self.kin.theta_j(mid, x_lock) < theta_lim:
+                hi = mid
+            else:
+                lo = mid
+        return 0.5 * (lo + hi)
+
+    # --- the passive process (MODEL.md sections 3-5, 7)
+    def run(self, phi0, attached=True, limit_joint_angle=None, t_end=1.5, dt=1e-3, rest_speed=1e-4,
+            rtol=1e-10, atol=1e-12) -> Result:
+        x_lock = self.robot.H / math.tan(phi0)
+        q_lim = self.q_limit(phi0, limit_joint_angle) if (attached and limit_joint_angle is not None) else None
+        e = self.detent.e
+        grid = np.arange(0.0, t_end + dt / 2, dt)
+        qs = np.full(grid.shape, np.nan)
+        t, q, qd, w_fric, w_imp = 0.0, phi0, 0.0, 0.0, 0.0
+        e0 = self.energy(q, 0.0, x_lock, attached)
+        lock_hits = limit_hits = 0
+        settle, rest = None, "moving"
+        events = []
+
+        def static(q):
+            tau_e, fmax, _ = self.detent_terms(q)
+            return tau_e - self.kin.mech(q, x_lock, attached)[3], fmax
+
+        def decide(q, stop):
+            ts, fmax = static(q)
+            if abs(ts) <= fmax:
+                return "stuck"
+            if stop == "lock" and ts > 0:
+                return "held by self-lock block"
+            if stop == "limit" and ts < 0:
+                return "held by limit block"
+            return 1.0 if ts > 0 else -1.0
+
+        mode = decide(q, "lock" if attached else None)
+        worst = 0.0
+        while t < t_end and isinstance(mode, float):
+            s = mode
+
+            def rhs(_t, y, s=s):
+                q, qd, _w = y
+                tau_e, fmax, _ = self.detent_terms(q)
+                M, hdM, _, dV = self.kin.mech(q, x_lock, attached)
+                return [qd, (tau_e - s * fmax - hdM * qd * qd - dV) / M, s * fmax * qd]
+
+            def ev_rev(_t, y, s=s):
+                return s * y[1]
+
+            ev_rev.terminal, ev_rev.direction = True, -1
+            evs = [ev_rev]
+            if attached:
+                def ev_lock(_t, y):
+                    return phi0 - y[0]
+                ev_lock.terminal, ev_lock.direction = True, -1
+                evs.append(ev_lock)
+            if q_lim is not None:
+                def ev_limit(_t, y):
+                    return y[0] - q_lim
+                ev_limit.terminal, ev_limit.direction = True, -1
+                evs.append(ev_limit)
+            sol = solve_ivp(rhs, (t, t_end), [q, qd, w_fric], method="DOP853", rtol=rtol, atol=atol,
+                            events=evs, dense_output=True)
+            t1 = sol.t[-1]
+            sel = (grid >= t) & (grid <= t1)
+            qs[sel] = sol.sol(grid[sel])[0]
+            for tk, yk in zip(sol.t, sol.y.T):
+                en = self.energy(yk[0], yk[1], x_lock, attached) + yk[2] + w_imp
+                worst = max(worst, abs(en - e0) / abs(e0))
+            q, qd, w_fric = sol.y[:, -1]
+            t = t1
+            if sol.status != 1:
+                break
+            which = next(i for i, te in enumerate(sol.t_events) if len(te))
+            name = ["reversal", "lock", "limit"][which]  # the order of `evs`
+            events.append((t, name))
+            if name == "reversal":
+                qd = 0.0
+                mode = decide(q, None)
+            else:
+                stop_q = phi0 if name == "lock" else q_lim
+                M = self.kin.mech(stop_q, x_lock, attached)[0]
+                if name == "lock":
+                    lock_hits += 1
+                else:
+                    limit_hits += 1
+                q, qd_plus = stop_q, -e * qd
+                if abs(qd_plus) < rest_speed:
+                    w_imp += 0.5 * M * qd * qd
+                    qd = 0.0
+                    mode = decide(q, name)
+                else:
+                    w_imp += 0.5 * M * (qd * qd - qd_plus * qd_plus)
+                    qd = qd_plus
+                    mode = 1.0 if qd > 0 else -1.0
+            if not isinstance(mode, float):
+                settle, rest = t, mode
+        # constant after settling
+        qs[np.isnan(qs) & (grid >= t)] = q
+        return Result(t=grid, q=qs, final_angle=q, settle_time=settle, gear=self.gear_of(q),
+                      target=self.target_of(phi0), lock_hits=lock_hits, limit_hits=limit_hits, rest=rest,
+                      energy_error=worst, events=events)
