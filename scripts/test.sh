@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# All the tests: formatting, lints, docs, Rust unit and integration tests (including the C ABI
-# driven through the built cdylib), and the packed FMU in fmpy, libcosim, fmutool and pythonfmu.
-# Installs what it needs on a fresh machine.
+# All the tests: formatting, lints, docs, the FMU build, Rust unit and integration tests (the C
+# ABI through the built cdylib, Model Exchange with an independent driver, the rust-fmi
+# importer), and the packed FMU in fmpy, libcosim, fmutool and pythonfmu, against the
+# independent Python reference. Installs what it needs on a fresh machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rustup component add rustfmt clippy >/dev/null 2>&1 || true
+# libclang for the bindgen of the `fmi` importer crate (tests/rust-fmi)
+if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1; then
+    apt-get update -qq && apt-get install -y -qq libclang-dev >/dev/null
+fi
 source scripts/venv.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
-cargo test --release --workspace
-# The FMU, with a win64 binary too when the cross toolchain can be installed here.
+# The FMU first (the importer tests load it), with a win64 binary too when the cross toolchain
+# can be installed here.
 if rustup target add x86_64-pc-windows-gnu >/dev/null 2>&1 && \
    { command -v x86_64-w64-mingw32-gcc >/dev/null || \
      { apt-get update -qq && apt-get install -y -qq gcc-mingw-w64-x86-64 >/dev/null; }; } 2>/dev/null; then
@@ -19,4 +24,5 @@ else
     echo "win64 cross toolchain unavailable: building the linux64 FMU only"
     cargo run --release -p fmu-build
 fi
+cargo test --release --workspace
 python -m pytest

@@ -611,6 +611,6 @@ fn checked_in_model_description_is_current() {
     .unwrap();
     assert!(
         kept == shift_robot::fmi2::xml::model_description(),
-        "modelDescription/modelDescription.xml is stale: run `cargo run --release -p fmu-build`"
+        "modelDescription/modelDescription.xml is stale: run `cargo run --release -p fmu-build -- --update-model-description`"
     );
 }

@@ -23,6 +23,10 @@ pub struct Opts {
     /// Use the already built library instead of running cargo build.
     #[arg(long)]
     pub no_build: bool,
+    /// Rewrite the checked-in modelDescription/modelDescription.xml when the interface changed
+    /// (without it a stale copy is only reported; a test fails on it).
+    #[arg(long)]
+    pub update_model_description: bool,
 }
 
 pub fn workspace_root() -> PathBuf {
@@ -99,7 +103,7 @@ pub fn documentation() -> String {
     let mut h = String::new();
     h.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ShiftRobot FMU</title>\n");
     h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:.2em .5em;text-align:left}th{background:#eee}</style></head><body>\n");
-    h.push_str("<h1>ShiftRobot &mdash; FMI 2.0 Co-Simulation</h1>\n");
+    h.push_str("<h1>ShiftRobot &mdash; FMI 2.0 Co-Simulation and Model Exchange</h1>\n");
     h.push_str(&format!(
         "<p>GUID <code>{}</code>, version {}.</p>\n",
         xml::guid(),
@@ -114,7 +118,9 @@ actuators hold still and the lever moves <b>passively</b> under the shift torque
 four-bar mechanism; the passive joint has a self-lock block (joint angle 180&deg;) and an optional limit block. \
 Friction is Coulomb stick&ndash;slip; impacts on the blocks follow Newton's restitution law; every event is located \
 inside the communication step by the built-in Dormand&ndash;Prince 5(4) integrator (tolerances <code>rel_tol</code>, \
-<code>abs_tol</code>).</p>\n<p>Inputs are held over a communication step and act from the next <code>fmi2DoStep</code>. \
+<code>abs_tol</code>).</p>\n<p>In Model Exchange the importer integrates the states <code>phi1</code>, <code>phi1_dot</code> and \
+<code>friction_work</code>; six event indicators mark reversals, stick&ndash;slip, block contacts and the plate's ends, \
+and <code>fmi2NewDiscreteStates</code> applies them.</p>\n<p>Inputs are held over a communication step and act from the next <code>fmi2DoStep</code>. \
 The plate profile is read from <code>resources/detent_profile.csv</code> (millimetres, lever-pivot frame) or the file \
 named by <code>detent_profile</code>. Units are SI; angles display in degrees, lengths in millimetres.</p>\n",
     );
@@ -196,13 +202,21 @@ pub fn run(opts: &Opts) -> Result<(), String> {
         }
     }
     let model_description = xml::model_description();
-    // keep the checked-in copy current (a test fails when it is stale)
+    // the checked-in copy: rewritten only on request, so a stale one is caught by the tests
     let kept = root.join("modelDescription/modelDescription.xml");
     if std::fs::read_to_string(&kept).ok().as_deref() != Some(model_description.as_str()) {
-        std::fs::create_dir_all(kept.parent().expect("has parent")).map_err(|e| e.to_string())?;
-        std::fs::write(&kept, &model_description)
-            .map_err(|e| format!("{}: {e}", kept.display()))?;
-        eprintln!("updated {}", kept.display());
+        if opts.update_model_description {
+            std::fs::create_dir_all(kept.parent().expect("has parent"))
+                .map_err(|e| e.to_string())?;
+            std::fs::write(&kept, &model_description)
+                .map_err(|e| format!("{}: {e}", kept.display()))?;
+            eprintln!("updated {}", kept.display());
+        } else {
+            eprintln!(
+                "warning: {} is stale; rerun with --update-model-description",
+                kept.display()
+            );
+        }
     }
     let out = if opts.out.is_absolute() {
         opts.out.clone()

@@ -1,0 +1,1 @@
+//! Only tests: see `tests/load.rs` (ShiftRobot.fmu in the `fmi` importer crate).
