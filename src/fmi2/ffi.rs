@@ -1088,3 +1088,67 @@ const _: () = {
     assert!(Status::Fatal as i32 == fmi2Fatal);
     let _ = fmi2PendingStatus;
 };
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::xml;
+
+    fn component() -> *mut Component {
+        let uri = format!(
+            "file://{}",
+            crate::physics::default_resources_dir().display()
+        );
+        let inst = Instance::new(
+            "panic-test",
+            FmuKind::CoSimulation,
+            &xml::guid(),
+            Some(&uri),
+            false,
+        )
+        .unwrap();
+        Box::into_raw(Box::new(Component {
+            magic: COMPONENT_MAGIC,
+            inst,
+            logger: None,
+            env: std::ptr::null_mut(),
+            last_step: Status::Ok,
+        }))
+    }
+
+    #[test]
+    fn a_panic_inside_a_call_becomes_fatal_and_does_not_cross_the_boundary() {
+        let c = component();
+        let status = call(c as fmi2Component, "fmi2Test", Api::SetDebugLogging, |_| {
+            panic!("boom")
+        });
+        assert_eq!(status, fmi2Fatal);
+        // SAFETY: c is the live component made above.
+        let comp = unsafe { &mut *c };
+        assert_eq!(comp.inst.state, super::super::instance::MachineState::Fatal);
+        // every later call but fmi2FreeInstance is refused with fmi2Fatal
+        assert_eq!(fmi2EnterInitializationMode(c as fmi2Component), fmi2Fatal);
+        // SAFETY: c came from fmi2Instantiate's allocation path and is freed once.
+        unsafe { fmi2FreeInstance(c as fmi2Component) };
+    }
+
+    #[test]
+    fn null_component_and_null_callbacks_are_refused_without_crashing() {
+        assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 1), fmi2Error);
+        // SAFETY: NULL arguments are what is being tested; the FMU must check them.
+        let c = unsafe {
+            fmi2Instantiate(
+                c"x".as_ptr(),
+                fmi2CoSimulation,
+                c"g".as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0,
+            )
+        };
+        assert!(c.is_null());
+        // SAFETY: freeing NULL is a no-op.
+        unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
+    }
+}
