@@ -640,41 +640,57 @@ impl<M: CoSimModel> Instance<M> {
         Ok(())
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), CallError> {
-        self.refresh_for_get("fmi2GetReal")?;
+    /// The shared loop of the typed getters: look each value reference up in the table and
+    /// read it from the settings (parameters, inputs) or the outputs.
+    fn get_values<T>(
+        &mut self,
+        ty: VarType,
+        function: &str,
+        vrs: &[u32],
+        out: &mut [T],
+        read: impl Fn(&Kind, &Settings, &Outputs) -> T,
+    ) -> Result<(), CallError> {
+        self.refresh_for_get(function)?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = Self::variable(VarType::Real, *vr, "fmi2GetReal")?;
-            *o = match v.kind {
-                Kind::RealSetting { get, .. } => get(&self.settings),
-                Kind::RealOutput(get) => get(&self.outputs),
-                _ => unreachable!("Real variables are Real settings or outputs"),
-            };
+            let v = Self::variable(ty, *vr, function)?;
+            *o = read(&v.kind, &self.settings, &self.outputs);
         }
         Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), CallError> {
+        self.get_values(VarType::Real, "fmi2GetReal", vrs, out, |k, s, o| match k {
+            Kind::RealSetting { get, .. } => get(s),
+            Kind::RealOutput(get) => get(o),
+            _ => unreachable!("Real variables are Real settings or outputs"),
+        })
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), CallError> {
-        self.refresh_for_get("fmi2GetInteger")?;
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = Self::variable(VarType::Integer, *vr, "fmi2GetInteger")?;
-            if let Kind::IntegerOutput(get) = v.kind {
-                *o = get(&self.outputs);
-            }
-        }
-        Ok(())
+        self.get_values(
+            VarType::Integer,
+            "fmi2GetInteger",
+            vrs,
+            out,
+            |k, _, o| match k {
+                Kind::IntegerOutput(get) => get(o),
+                _ => unreachable!("Integer variables are outputs"),
+            },
+        )
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), CallError> {
-        self.refresh_for_get("fmi2GetBoolean")?;
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = Self::variable(VarType::Boolean, *vr, "fmi2GetBoolean")?;
-            *o = match v.kind {
-                Kind::BoolSetting { get, .. } => get(&self.settings),
-                Kind::BoolOutput(get) => get(&self.outputs),
+        self.get_values(
+            VarType::Boolean,
+            "fmi2GetBoolean",
+            vrs,
+            out,
+            |k, s, o| match k {
+                Kind::BoolSetting { get, .. } => get(s),
+                Kind::BoolOutput(get) => get(o),
                 _ => unreachable!("Boolean variables are Boolean settings or outputs"),
-            };
-        }
-        Ok(())
+            },
+        )
     }
 
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<(), CallError> {

@@ -194,6 +194,19 @@ macro_rules! bool_setting {
 }
 
 macro_rules! output {
+    (@discrete $vr:expr, $name:expr, $desc:expr, $kind:ident, $field:ident) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            unit: None,
+            display_unit: None,
+            description: $desc,
+            kind: Kind::$kind(|o| o.$field),
+            derivative_of: None,
+        }
+    };
     ($vr:expr, $name:expr, Real, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
         output!($vr, $name, Output, $unit, $disp, $desc, $field, None)
     };
@@ -211,30 +224,10 @@ macro_rules! output {
         }
     };
     ($vr:expr, $name:expr, Integer, $desc:expr, $field:ident) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            unit: None,
-            display_unit: None,
-            description: $desc,
-            kind: Kind::IntegerOutput(|o| o.$field),
-            derivative_of: None,
-        }
+        output!(@discrete $vr, $name, $desc, IntegerOutput, $field)
     };
     ($vr:expr, $name:expr, Boolean, $desc:expr, $field:ident) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            unit: None,
-            display_unit: None,
-            description: $desc,
-            kind: Kind::BoolOutput(|o| o.$field),
-            derivative_of: None,
-        }
+        output!(@discrete $vr, $name, $desc, BoolOutput, $field)
     };
 }
 
