@@ -37,10 +37,10 @@ struct Cli {
 #[derive(Args)]
 struct TolArgs {
     /// Relative tolerance of the integrator.
-    #[arg(long, global = true, default_value_t = 1e-8, value_parser = positive)]
+    #[arg(long, global = true, default_value = "1e-8", value_parser = positive)]
     rel_tol: f64,
     /// Absolute tolerance of the integrator.
-    #[arg(long, global = true, default_value_t = 1e-10, value_parser = positive)]
+    #[arg(long, global = true, default_value = "1e-10", value_parser = positive)]
     abs_tol: f64,
 }
 
