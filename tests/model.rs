@@ -2,7 +2,7 @@
 //! results, the active phase and convergence.
 
 use shift_robot::model::scenario::{self, run_passive, Process};
-use shift_robot::model::{Config, Inputs, Motion, ShiftRobot, Stop};
+use shift_robot::model::{Config, Inputs, Motion, Phase, ShiftRobot};
 use shift_robot::ode::Tolerances;
 use shift_robot::physics::detent::R_TABLE_STEP;
 use shift_robot::physics::kinematics::{self, x_for_lever_angle, Mechanism};
@@ -488,10 +488,18 @@ fn unlocking_while_moving_catches_the_lever_and_warns() {
     .unwrap();
     assert_eq!(m.outputs().phi1_dot, 0.0);
     assert!(m.take_warning().unwrap().contains("catches"));
-    assert!(matches!(
-        m.state().motion,
-        Motion::Slip(_) | Motion::Stuck | Motion::Resting(Stop::SelfLock)
-    ));
+    // the lever is held where it was caught: the active phase starts there, and the rod (at
+    // 80 deg, behind the lever) does not move it
+    let q = m.state().q;
+    assert_eq!(m.state().phase, Phase::Active { q_hold: q });
+    assert!(q < 76.3 * DEG);
+    m.advance(0.1).unwrap();
+    assert_eq!(m.state().q, q);
+    assert_eq!(
+        m.outputs().robot_torque,
+        0.0,
+        "the rod does not touch the lever"
+    );
 }
 
 #[test]
