@@ -358,13 +358,49 @@ fn controller_pushes_from_n_past_the_crest_and_locks_into_the_nd_process() {
     assert!(fmu.boolean("gear_skip"));
 }
 
+/// The last message of status Discard or worse.
 fn last_error(log: &Log) -> String {
     log.messages
         .lock()
         .unwrap()
-        .last()
+        .iter()
+        .rev()
+        .find(|m| m.0 >= 2)
         .map(|m| m.2.clone())
         .unwrap_or_default()
+}
+
+#[test]
+fn impacts_and_settling_are_logged_in_the_log_events_category() {
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate(); // loggingOn = true, all categories
+    assert_eq!(fmu.set_real("phi0", Process::ND.phi0()), OK);
+    assert_eq!(fmu.set_bool("limit_block_enabled", true), OK);
+    let theta = scenario::joint_angle_for_lever(&Config::default(), Process::ND.phi0(), 71.5 * DEG);
+    assert_eq!(fmu.set_real("limit_block_joint_angle", theta), OK);
+    fmu.init();
+    for k in 0..600 {
+        assert_eq!(fmu.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    let msgs = log.messages.lock().unwrap();
+    let events: Vec<&str> = msgs
+        .iter()
+        .filter(|m| m.1 == "logEvents" && m.0 == OK)
+        .map(|m| m.2.as_str())
+        .collect();
+    assert_eq!(events.len(), 2, "{events:?}");
+    assert!(
+        events[0].contains("1 impact(s) on the limit block"),
+        "{}",
+        events[0]
+    );
+    assert!(
+        events[1].contains("settled")
+            && events[1].contains("gear 3")
+            && !events[1].contains("gear-skip"),
+        "{}",
+        events[1]
+    );
 }
 
 #[test]

@@ -329,19 +329,53 @@ impl<M: CoSimModel> Instance<M> {
         Ok(inst)
     }
 
-    pub fn log_event(&mut self, text: String) {
-        if self.logging_on
+    fn events_logged(&self) -> bool {
+        self.logging_on
             && self
                 .categories
                 .iter()
                 .any(|c| *c == "logEvents" || *c == "logAll")
-        {
+    }
+
+    /// Log (category logEvents) the impacts and the settling that happened since `before`;
+    /// messages are formatted only when that category is on.
+    fn log_transitions(&mut self, function: &str, before: &Outputs) {
+        if !self.events_logged() {
+            return;
+        }
+        let o = self.outputs;
+        let mut push = |text: String| {
             self.log.push(LogMessage {
                 status: Status::Ok,
                 category: "logEvents",
                 text,
-            });
+            })
+        };
+        for (name, was, now) in [
+            ("self-lock", before.lock_hits, o.lock_hits),
+            ("limit", before.limit_hits, o.limit_hits),
+        ] {
+            if now > was {
+                push(format!("{function}: t = {:.6} s: {} impact(s) on the {name} block ({now} in this process)", o.time, now - was));
+            }
         }
+        if o.settled && !before.settled {
+            push(format!(
+                "{function}: the lever settled {:.6} s into the passive process at {:.4} deg in gear {}{}",
+                o.settle_time,
+                o.phi1.to_degrees(),
+                o.gear,
+                if o.gear_skip { " (gear-skip)" } else { "" }
+            ));
+        }
+    }
+
+    fn push_warning(&mut self, function: &str, w: String) {
+        self.log.push(LogMessage {
+            status: Status::Warning,
+            category: "logStatusWarning",
+            text: format!("{function}: {w}"),
+        });
     }
 
     /// Record a failed call (always forwarded: the importer filters).
@@ -544,18 +578,15 @@ impl<M: CoSimModel> Instance<M> {
     /// fmi2NewDiscreteStates: apply the event at the current time and states.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, CallError> {
         let inputs = self.settings.inputs;
+        let before = self.outputs;
         let m = self.me_model();
         let result = m.update_discrete(inputs);
-        let warning = m.take_message();
-        if let Some(w) = warning {
-            self.log.push(LogMessage {
-                status: Status::Warning,
-                category: "logStatusWarning",
-                text: format!("fmi2NewDiscreteStates: {w}"),
-            });
+        if let Some(w) = m.take_message() {
+            self.push_warning("fmi2NewDiscreteStates", w);
         }
         let changed = result.map_err(|e| self.model_error("fmi2NewDiscreteStates", e))?;
         self.outputs = self.me_model().outputs();
+        self.log_transitions("fmi2NewDiscreteStates", &before);
         Ok(EventInfo {
             values_changed: changed,
             ..EventInfo::default()
@@ -859,6 +890,7 @@ impl<M: CoSimModel> Instance<M> {
             }
         }
         let inputs = self.settings.inputs;
+        let before = self.outputs;
         let model = self
             .model
             .as_mut()
@@ -869,12 +901,9 @@ impl<M: CoSimModel> Instance<M> {
         let warning = model.take_message();
         self.outputs = model.outputs();
         if let Some(w) = warning {
-            self.log.push(LogMessage {
-                status: Status::Warning,
-                category: "logStatusWarning",
-                text: format!("fmi2DoStep: {w}"),
-            });
+            self.push_warning("fmi2DoStep", w);
         }
+        self.log_transitions("fmi2DoStep", &before);
         match result {
             Ok(()) => {
                 self.time = t_end;

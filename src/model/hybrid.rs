@@ -763,7 +763,7 @@ impl ShiftRobot {
                     Stop::Limit => self.state.limit_hits += 1,
                 }
                 let m = kinematics::inertia(&self.cfg.robot, self.mechanism(), q_stop).m;
-                let e = self.cfg_restitution();
+                let e = self.detent.params.restitution;
                 let qd_plus = -e * qd;
                 if qd_plus.abs() < self.cfg.rest_speed {
                     self.state.w_impact += 0.5 * m * qd * qd;
@@ -777,10 +777,6 @@ impl ShiftRobot {
                 Ok(())
             }
         }
-    }
-
-    fn cfg_restitution(&self) -> f64 {
-        self.detent.params.restitution
     }
 
     /// Outputs at the current state.

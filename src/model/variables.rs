@@ -3,7 +3,7 @@
 //! documentation page and the CLI's CSV columns are all generated from [`VARIABLES`].
 
 use super::hybrid::{Config, Inputs, Outputs};
-use crate::physics::{DetentParams, ParamError, DEG};
+use crate::physics::{DetentParams, ParamError};
 
 /// Everything a user can set: parameters and inputs.
 #[derive(Clone, Debug, PartialEq)]
@@ -797,13 +797,6 @@ pub fn states() -> Vec<(&'static Variable, &'static Variable)> {
         .collect()
 }
 
-pub fn with_causality(c: Causality) -> impl Iterator<Item = &'static Variable> {
-    VARIABLES.iter().filter(move |v| v.causality == c)
-}
-
-/// Degrees per radian, for display conversions.
-pub const RAD_TO_DEG: f64 = 1.0 / DEG;
-
 impl Settings {
     /// Load the shifter and build the robot in its starting state. Errors name the file or the
     /// parameter.
@@ -822,6 +815,7 @@ impl Settings {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::DEG;
     use std::collections::HashSet;
 
     #[test]

@@ -164,11 +164,6 @@ impl<const N: usize> Dopri5<N> {
         self.t_prev
     }
 
-    /// The current step-size estimate.
-    pub fn step_size(&self) -> f64 {
-        self.h
-    }
-
     fn err_norm(&self, y0: &[f64; N], y1: &[f64; N], err: &[f64; N]) -> f64 {
         let mut s = 0.0;
         for i in 0..N {
