@@ -57,7 +57,7 @@ fn nd_instance() -> Instance<ShiftRobot> {
     let mut inst = Instance::<ShiftRobot>::new(
         "bench",
         shift_robot::fmi2::instance::FmuKind::CoSimulation,
-        &shift_robot::fmi2::xml::guid(),
+        &shift_robot::fmi2::xml::guid::<shift_robot::model::ShiftRobot>(),
         Some(&uri),
         false,
     )

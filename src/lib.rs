@@ -1,9 +1,12 @@
-//! ShiftRobot: the dynamics of a gear-shifter test robot with a passive joint, and the gear shifter
-//! it tests (see MODEL.md). Layers, with dependencies pointing one way:
-//! [`physics`] → [`ode`] → [`model`] → [`fmi2`].
+//! ShiftRobot: the dynamics of a gear-shifter test robot with a passive joint, the gear shifter
+//! it tests, and the rig that runs its test sequence (docs/model.md). Layers, with dependencies
+//! pointing one way: [`physics`] → [`ode`] → [`model`] (and [`rig`]) → [`fmu`] → [`fmi2`];
+//! [`fmus`] joins each model to the export layer.
 #![deny(unsafe_code)]
 
 pub mod fmi2;
+pub mod fmu;
+pub mod fmus;
 pub mod model;
 pub mod ode;
 pub mod physics;

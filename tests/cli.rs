@@ -54,9 +54,9 @@ fn simulate_writes_a_csv_with_every_output_column() {
     assert!(out.contains("in D") && out.contains("limit 1"), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
     let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-    for v in shift_robot::model::variables::VARIABLES
+    for v in shift_robot::fmus::shift_robot::variables::VARIABLES
         .iter()
-        .filter(|v| v.causality == shift_robot::model::variables::Causality::Output)
+        .filter(|v| v.causality == shift_robot::fmu::schema::Causality::Output)
     {
         assert!(header.contains(&v.name), "{}", v.name);
     }

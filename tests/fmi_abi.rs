@@ -215,11 +215,11 @@ fn get_set_state_rollback_reproduces_identical_bits() {
     let (fmu, _) = lib.instantiate();
     assert_eq!(fmu.set_real("phi0", Process::ND.phi0()), OK);
     fmu.init();
-    let outs: Vec<u32> = shift_robot::model::variables::VARIABLES
+    let outs: Vec<u32> = shift_robot::fmus::shift_robot::variables::VARIABLES
         .iter()
         .filter(|v| {
-            v.causality == shift_robot::model::variables::Causality::Output
-                && v.var_type() == shift_robot::model::variables::VarType::Real
+            v.causality == shift_robot::fmu::schema::Causality::Output
+                && v.var_type() == shift_robot::fmu::schema::VarType::Real
         })
         .map(|v| v.vr)
         .collect();
@@ -642,11 +642,11 @@ fn library_exports_only_fmi2_symbols() {
 fn checked_in_model_description_is_current() {
     let kept = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/modelDescription.xml"
+        "/modelDescription/ShiftRobot/modelDescription.xml"
     ))
     .unwrap();
     assert!(
-        kept == shift_robot::fmi2::xml::model_description(),
-        "modelDescription/modelDescription.xml is stale: run `cargo run --release -p fmu-build -- --update-model-description`"
+        kept == shift_robot::fmi2::xml::model_description::<shift_robot::model::ShiftRobot>(),
+        "modelDescription/ShiftRobot/modelDescription.xml is stale: run `cargo run --release -p fmu-build -- --update-model-description`"
     );
 }

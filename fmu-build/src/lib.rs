@@ -1,33 +1,53 @@
-//! The FMU packager (library part): builds the cdylib and writes `ShiftRobot.fmu` with the
-//! generated `modelDescription.xml`, `binaries/<platform>/`, `resources/` and a generated
-//! `documentation/index.html`. The interface is taken from the crate as a library (the variable
+//! The FMU packager (library part), model-independent: builds the cdylibs and writes, for each
+//! exported model, `<modelIdentifier>.fmu` with the generated `modelDescription.xml`,
+//! `binaries/<platform>/`, `resources/` and a generated `documentation/index.html`; then the
+//! rig's SSP ([`ssp`]). The interface is taken from the crate as a library (the model's
 //! table), never from the built binary.
+
+pub mod ssp;
 
 use clap::Parser;
 use shift_robot::fmi2::xml;
-use shift_robot::model::variables::{Causality, Settings, VARIABLES};
+use shift_robot::fmu::schema::Causality;
+use shift_robot::fmu::FmuModel;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 #[derive(Parser)]
-#[command(about = "Build ShiftRobot.fmu (FMI 2.0 Co-Simulation)")]
+#[command(about = "Build ShiftRobot.fmu, RigController.fmu (FMI 2.0) and the rig's ShiftRig.ssp")]
 pub struct Opts {
-    /// Output file.
-    #[arg(long, default_value = "target/fmu/ShiftRobot.fmu")]
-    pub out: PathBuf,
+    /// Output directory.
+    #[arg(long, default_value = "target/fmu")]
+    pub out_dir: PathBuf,
     /// Also build and add a win64 binary (needs `rustup target add x86_64-pc-windows-gnu` and
     /// gcc-mingw-w64-x86-64).
     #[arg(long)]
     pub win64: bool,
-    /// Use the already built library instead of running cargo build.
+    /// Use the already built libraries instead of running cargo build.
     #[arg(long)]
     pub no_build: bool,
-    /// Rewrite the checked-in modelDescription/modelDescription.xml when the interface changed
-    /// (without it a stale copy is only reported; a test fails on it).
+    /// Rewrite the checked-in modelDescription/<model>/modelDescription.xml when the interface
+    /// changed (without it a stale copy is only reported; a test fails on it).
     #[arg(long)]
     pub update_model_description: bool,
 }
+
+/// One FMU to build: the cargo package of its cdylib and the library's file stem.
+#[derive(Clone, Copy, Debug)]
+pub struct Binary {
+    pub package: &'static str,
+    pub lib: &'static str,
+}
+
+pub const SHIFT_ROBOT: Binary = Binary {
+    package: "shift-robot-fmu",
+    lib: "shift_robot_fmu",
+};
+pub const RIG_CONTROLLER: Binary = Binary {
+    package: "rig-controller-fmu",
+    lib: "rig_controller_fmu",
+};
 
 pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -42,11 +62,13 @@ fn target_dir(root: &Path) -> PathBuf {
         .unwrap_or_else(|| root.join("target"))
 }
 
-fn cargo_build(root: &Path, target: Option<&str>) -> Result<(), String> {
+fn cargo_build(root: &Path, binaries: &[Binary], target: Option<&str>) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
-    cmd.current_dir(root)
-        .args(["build", "--release", "--lib", "-p", "shift_robot"]);
+    cmd.current_dir(root).args(["build", "--release"]);
+    for b in binaries {
+        cmd.args(["-p", b.package]);
+    }
     if let Some(t) = target {
         cmd.args(["--target", t]);
         if t == "x86_64-pc-windows-gnu" {
@@ -91,41 +113,17 @@ fn win64_available() -> Result<(), String> {
     Ok(())
 }
 
-fn escape(s: &str) -> String {
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
 
-/// The generated documentation page: model summary and the variable table.
-pub fn documentation() -> String {
-    let mut h = String::new();
-    h.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ShiftRobot FMU</title>\n");
-    h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:.2em .5em;text-align:left}th{background:#eee}</style></head><body>\n");
-    h.push_str("<h1>ShiftRobot &mdash; FMI 2.0 Co-Simulation and Model Exchange</h1>\n");
-    h.push_str(&format!(
-        "<p>GUID <code>{}</code>, version {}.</p>\n",
-        xml::guid(),
-        env!("CARGO_PKG_VERSION")
-    ));
-    h.push_str(
-        "<p>A gear-shifter test robot with a passive joint and the gear shifter it tests. The shift lever \
-(angle <code>phi1</code>) carries a spring-loaded ball that rolls on a tooth-shaped plate; the plate's notches are the \
-gears P, R, N, D, S. In the <b>active</b> phase (<code>locked = false</code>) the robot's X actuator pushes the lever \
-toward smaller angles and <code>robot_torque</code> is the shift effort. On locking (<code>locked = true</code>) the \
-actuators hold still and the lever moves <b>passively</b> under the shift torque, carrying the robot's links as a \
-four-bar mechanism; the passive joint has a self-lock block (joint angle 180&deg;) and an optional limit block. \
-Friction is Coulomb stick&ndash;slip; impacts on the blocks follow Newton's restitution law; every event is located \
-inside the communication step by the built-in Dormand&ndash;Prince 5(4) integrator (tolerances <code>rel_tol</code>, \
-<code>abs_tol</code>).</p>\n<p>In Model Exchange the importer integrates the states <code>phi1</code>, <code>phi1_dot</code> and \
-<code>friction_work</code>; six event indicators mark reversals, stick&ndash;slip, block contacts and the plate's ends, \
-and <code>fmi2NewDiscreteStates</code> applies them.</p>\n<p>Inputs are held over a communication step and act from the next <code>fmi2DoStep</code>. \
-The plate profile is read from <code>resources/detent_profile.csv</code> (millimetres, lever-pivot frame) or the file \
-named by <code>detent_profile</code>. Units are SI; angles display in degrees, lengths in millimetres.</p>\n",
-    );
-    h.push_str("<h2>Variables</h2>\n<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>start</th><th>unit</th><th>description</th></tr>\n");
-    for v in VARIABLES {
+/// The HTML table of a model's variables (the FMU's documentation page and docs/).
+pub fn variable_table<M: FmuModel>() -> String {
+    let mut h = String::from("<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th><th>start</th><th>unit</th><th>description</th></tr>\n");
+    for v in M::VARIABLES {
         h.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(v.name),
@@ -139,18 +137,46 @@ named by <code>detent_profile</code>. Units are SI; angles display in degrees, l
         ));
     }
     h.push_str("</table>\n");
-    let outputs = VARIABLES
+    h
+}
+
+/// The generated documentation page: the model's prose and its variable table.
+pub fn documentation<M: FmuModel>() -> String {
+    let mut h = String::new();
+    h.push_str(&format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{} FMU</title>\n",
+        M::MODEL_NAME
+    ));
+    h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:.2em .5em;text-align:left}th{background:#eee}</style></head><body>\n");
+    h.push_str(&format!(
+        "<h1>{} &mdash; FMI 2.0 {}</h1>\n",
+        M::MODEL_NAME,
+        if M::MODEL_EXCHANGE {
+            "Co-Simulation and Model Exchange"
+        } else {
+            "Co-Simulation"
+        }
+    ));
+    h.push_str(&format!(
+        "<p>GUID <code>{}</code>, version {}.</p>\n",
+        xml::guid::<M>(),
+        env!("CARGO_PKG_VERSION")
+    ));
+    h.push_str(M::DOCUMENTATION);
+    h.push_str("\n<h2>Variables</h2>\n");
+    h.push_str(&variable_table::<M>());
+    let outputs = M::VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .count();
     h.push_str(&format!(
         "<p>{} variables, {outputs} outputs.</p>\n</body></html>\n",
-        VARIABLES.len()
+        M::VARIABLES.len()
     ));
     h
 }
 
-fn add_file(
+pub fn add_file(
     zip: &mut zip::ZipWriter<std::fs::File>,
     name: &str,
     bytes: &[u8],
@@ -163,53 +189,57 @@ fn add_file(
     zip.write_all(bytes).map_err(|e| format!("zip {name}: {e}"))
 }
 
-fn read(path: &Path) -> Result<Vec<u8>, String> {
+pub fn read(path: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The C header of the exported FMI 2.0 ABI, generated by cbindgen from `src/fmi2/ffi.rs`.
+/// The C header of the exported FMI 2.0 ABI, generated by cbindgen: the types of
+/// `src/fmi2/abi.rs` and the prototypes of every exported function (the export macro's list).
+/// The ABI is the same for every model.
 pub fn generate_header(crate_dir: &Path, out: &Path) -> Result<(), String> {
+    let abi = std::fs::read_to_string(crate_dir.join("src/fmi2/abi.rs"))
+        .map_err(|e| format!("src/fmi2/abi.rs: {e}"))?;
+    let src = out.with_extension("rs");
+    std::fs::write(
+        &src,
+        format!(
+            "{abi}\n{}",
+            shift_robot::fmi2::ffi::EXPORTED_FUNCTIONS_SOURCE
+        ),
+    )
+    .map_err(|e| format!("{}: {e}", src.display()))?;
     let config = cbindgen::Config {
         usize_is_size_t: true,
         ..Default::default()
     };
     let bindings = cbindgen::Builder::new()
         .with_config(config)
-        .with_crate(crate_dir)
+        .with_src(&src)
         .with_language(cbindgen::Language::C)
         .with_include_guard("SHIFT_ROBOT_FMI2_H")
-        .with_header("/* FMI 2.0 C ABI exported by ShiftRobot, generated by cbindgen from src/fmi2/ffi.rs */")
+        .with_header("/* The FMI 2.0 C ABI exported by every FMU of this project, generated by cbindgen from\n   src/fmi2/abi.rs and the export macro's list of functions in src/fmi2/ffi.rs */")
         .with_sys_include("stddef.h")
         .with_sys_include("stdint.h")
-        .with_parse_deps(false)
         .generate()
-        .map_err(|e| format!("cbindgen: {e}"))?;
-    bindings.write_to_file(out);
+        .map_err(|e| format!("cbindgen: {e}"));
+    let _ = std::fs::remove_file(&src);
+    bindings?.write_to_file(out);
     Ok(())
 }
 
-/// Build the FMU as `opts` says.
-pub fn run(opts: &Opts) -> Result<(), String> {
-    let root = workspace_root();
-    let target = target_dir(&root);
-    if opts.win64 {
-        win64_available()?;
-    }
-    if !opts.no_build {
-        cargo_build(&root, None)?;
-        if opts.win64 {
-            cargo_build(&root, Some("x86_64-pc-windows-gnu"))?;
-        }
-    }
-    let model_description = xml::model_description();
-    // the checked-in copy: rewritten only on request, so a stale one is caught by the tests
-    let kept = root.join("modelDescription/modelDescription.xml");
-    if std::fs::read_to_string(&kept).ok().as_deref() != Some(model_description.as_str()) {
-        if opts.update_model_description {
+/// The checked-in copy of a model description: rewritten only on request, so a stale one is
+/// caught by the tests.
+fn keep_model_description<M: FmuModel>(root: &Path, update: bool) -> Result<(), String> {
+    let text = xml::model_description::<M>();
+    let kept = root.join(format!(
+        "modelDescription/{}/modelDescription.xml",
+        M::MODEL_IDENTIFIER
+    ));
+    if std::fs::read_to_string(&kept).ok().as_deref() != Some(text.as_str()) {
+        if update {
             std::fs::create_dir_all(kept.parent().expect("has parent"))
                 .map_err(|e| e.to_string())?;
-            std::fs::write(&kept, &model_description)
-                .map_err(|e| format!("{}: {e}", kept.display()))?;
+            std::fs::write(&kept, &text).map_err(|e| format!("{}: {e}", kept.display()))?;
             eprintln!("updated {}", kept.display());
         } else {
             eprintln!(
@@ -218,35 +248,45 @@ pub fn run(opts: &Opts) -> Result<(), String> {
             );
         }
     }
-    let out = if opts.out.is_absolute() {
-        opts.out.clone()
-    } else {
-        root.join(&opts.out)
-    };
-    std::fs::create_dir_all(out.parent().expect("output has a parent"))
-        .map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// Write `<out_dir>/<modelIdentifier>.fmu` for model `M` from the built library `bin`.
+pub fn package<M: FmuModel>(
+    root: &Path,
+    bin: Binary,
+    out_dir: &Path,
+    win64: bool,
+) -> Result<PathBuf, String> {
+    let target = target_dir(root);
+    let id = M::MODEL_IDENTIFIER;
+    let out = out_dir.join(format!("{id}.fmu"));
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     add_file(
         &mut zip,
         "modelDescription.xml",
-        model_description.as_bytes(),
+        xml::model_description::<M>().as_bytes(),
     )?;
     add_file(
         &mut zip,
-        "binaries/linux64/ShiftRobot.so",
-        &read(&target.join("release/libshift_robot.so"))?,
+        &format!("binaries/linux64/{id}.so"),
+        &read(&target.join(format!("release/lib{}.so", bin.lib)))?,
     )?;
-    if opts.win64 {
+    if win64 {
         add_file(
             &mut zip,
-            "binaries/win64/ShiftRobot.dll",
-            &read(&target.join("x86_64-pc-windows-gnu/release/shift_robot.dll"))?,
+            &format!("binaries/win64/{id}.dll"),
+            &read(&target.join(format!("x86_64-pc-windows-gnu/release/{}.dll", bin.lib)))?,
         )?;
     }
+    // resources/ always exists: fmuResourceLocation points there
     let resources = root.join("resources");
-    let defaults = Settings::default();
-    for name in [defaults.detent_profile.as_str(), "detent_params.toml"] {
+    if M::RESOURCE_FILES.is_empty() {
+        zip.add_directory("resources/", zip::write::SimpleFileOptions::default())
+            .map_err(|e| format!("zip resources/: {e}"))?;
+    }
+    for name in M::RESOURCE_FILES {
         add_file(
             &mut zip,
             &format!("resources/{name}"),
@@ -256,15 +296,39 @@ pub fn run(opts: &Opts) -> Result<(), String> {
     add_file(
         &mut zip,
         "documentation/index.html",
-        documentation().as_bytes(),
+        documentation::<M>().as_bytes(),
     )?;
     zip.finish().map_err(|e| format!("zip: {e}"))?;
-    // the C header of the exported ABI, next to the FMU
-    let header = out.with_file_name("ShiftRobot_fmi2.h");
+    Ok(out)
+}
+
+/// Build everything as `opts` says: both FMUs, the C header and the SSP.
+pub fn run(opts: &Opts) -> Result<(), String> {
+    use shift_robot::model::ShiftRobot;
+    let root = workspace_root();
+    if opts.win64 {
+        win64_available()?;
+    }
+    let binaries = [SHIFT_ROBOT];
+    if !opts.no_build {
+        cargo_build(&root, &binaries, None)?;
+        if opts.win64 {
+            cargo_build(&root, &binaries, Some("x86_64-pc-windows-gnu"))?;
+        }
+    }
+    keep_model_description::<ShiftRobot>(&root, opts.update_model_description)?;
+    let out_dir = if opts.out_dir.is_absolute() {
+        opts.out_dir.clone()
+    } else {
+        root.join(&opts.out_dir)
+    };
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let robot = package::<ShiftRobot>(&root, SHIFT_ROBOT, &out_dir, opts.win64)?;
+    let header = out_dir.join("fmi2_exports.h");
     generate_header(&root, &header)?;
     eprintln!(
         "wrote {} ({} binaries) and {}",
-        out.display(),
+        robot.display(),
         if opts.win64 {
             "linux64, win64"
         } else {

@@ -1,78 +1,27 @@
-//! The exported FMI 2.0 C ABI: thin `extern "C"` shims over [`Instance`]. This is the only
-//! module with `unsafe`. Every shim runs in the same order: null checks, length checks, slice
+//! The exported FMI 2.0 C ABI: one generic shim per function over [`Instance`], and the
+//! [`export_fmi2!`](crate::export_fmi2) macro that exports them for one model from one list of
+//! signatures. This is the only module with `unsafe`. Every shim runs in the same order: null checks, length checks, slice
 //! conversion, `catch_unwind`, the call-sequence check, the safe call, the status; log messages
 //! are passed to the importer's variadic logger through a `"%s"` format.
 #![allow(unsafe_code)]
 #![allow(non_snake_case, non_camel_case_types, non_upper_case_globals)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
-use super::instance::{Api, CallError, FmuKind, Instance, Snapshot, Status, SNAPSHOT_TAG};
-use crate::model::ShiftRobot;
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+pub use super::abi::*;
+use super::fmu_state::{Snapshot, SNAPSHOT_TAG};
+use super::instance::{Api, CallError, FmuKind, Instance, Status};
+use crate::fmu::FmuModel;
+use std::ffi::{c_char, c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-
-pub type fmi2Component = *mut c_void;
-pub type fmi2ComponentEnvironment = *mut c_void;
-pub type fmi2FMUstate = *mut c_void;
-pub type fmi2ValueReference = c_uint;
-pub type fmi2Real = f64;
-pub type fmi2Integer = c_int;
-pub type fmi2Boolean = c_int;
-pub type fmi2Char = c_char;
-pub type fmi2String = *const fmi2Char;
-pub type fmi2Byte = c_char;
-pub type fmi2Status = c_int;
-pub type fmi2Type = c_int;
-pub type fmi2StatusKind = c_int;
-
-pub const fmi2OK: fmi2Status = 0;
-pub const fmi2Warning: fmi2Status = 1;
-pub const fmi2Discard: fmi2Status = 2;
-pub const fmi2Error: fmi2Status = 3;
-pub const fmi2Fatal: fmi2Status = 4;
-pub const fmi2ModelExchange: fmi2Type = 0;
-pub const fmi2CoSimulation: fmi2Type = 1;
-pub const fmi2DoStepStatus: fmi2StatusKind = 0;
-pub const fmi2PendingStatus: fmi2StatusKind = 1;
-pub const fmi2LastSuccessfulTime: fmi2StatusKind = 2;
-pub const fmi2Terminated: fmi2StatusKind = 3;
-
-/// `void logger(env, instanceName, status, category, message, ...)`.
-pub type fmi2CallbackLogger = Option<
-    unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    ),
->;
-pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
-pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
-pub type fmi2StepFinished = Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>;
-
-/// The importer's callbacks (FMI 2.0 `fmi2CallbackFunctions`).
-#[repr(C)]
-pub struct fmi2CallbackFunctions {
-    pub logger: fmi2CallbackLogger,
-    pub allocateMemory: fmi2CallbackAllocateMemory,
-    pub freeMemory: fmi2CallbackFreeMemory,
-    pub stepFinished: fmi2StepFinished,
-    pub componentEnvironment: fmi2ComponentEnvironment,
-}
 
 const COMPONENT_MAGIC: u64 = 0x5352_464d_555f_4932; // "SRFMU_I2"
 /// Largest array length accepted from an importer (guards against garbage lengths).
 const MAX_LEN: usize = 1 << 24;
 
-type Inst = Instance<ShiftRobot>;
-type Snap = Snapshot<ShiftRobot>;
-
 /// What `fmi2Component` points to.
-struct Component {
+struct Component<M: FmuModel> {
     magic: u64,
-    inst: Inst,
+    inst: Instance<M>,
     logger: fmi2CallbackLogger,
     env: fmi2ComponentEnvironment,
     last_step: Status,
@@ -107,7 +56,7 @@ fn send_log(
     };
 }
 
-impl Component {
+impl<M: FmuModel> Component<M> {
     fn flush_log(&mut self) {
         for m in std::mem::take(&mut self.inst.log) {
             send_log(
@@ -131,18 +80,18 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 
 /// The common shim: validate the component, check the call sequence, run `body` with panics
 /// caught, log failures and return the status.
-fn call(
+fn call<M: FmuModel>(
     c: fmi2Component,
     function: &'static str,
     api: Api,
-    body: impl FnOnce(&mut Inst) -> Result<Status, CallError>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<Status, CallError>,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Error;
     }
     // SAFETY: a non-null fmi2Component is, by the FMI contract, a pointer this library returned
     // from fmi2Instantiate and has not freed; the magic number catches the common misuse.
-    let comp = unsafe { &mut *(c as *mut Component) };
+    let comp = unsafe { &mut *(c as *mut Component<M>) };
     if comp.magic != COMPONENT_MAGIC {
         return fmi2Error;
     }
@@ -232,13 +181,15 @@ fn ok() -> Result<Status, CallError> {
 
 // ---------------------------------------------------------------- inquiry
 
-#[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2GetTypesPlatform<M: FmuModel>() -> *const c_char {
     c"default".as_ptr()
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2GetVersion<M: FmuModel>() -> *const c_char {
     c"2.0".as_ptr()
 }
 
@@ -246,8 +197,7 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 
 /// # Safety
 /// String arguments must be NULL or NUL-terminated; `functions` must be NULL or valid.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: FmuModel>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -261,31 +211,33 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }
     // SAFETY: non-null, and by the FMI contract a valid fmi2CallbackFunctions for this call.
     let (logger, env) = unsafe { ((*functions).logger, (*functions).componentEnvironment) };
-    let result = catch_unwind(AssertUnwindSafe(|| -> Result<Inst, (String, String)> {
-        // SAFETY: NUL-terminated strings by the FMI contract, or NULL (checked).
-        let name = unsafe { str_in(instanceName, "instanceName") }
-            .map_err(|e| ("?".to_string(), e))?
-            .to_string();
-        let fail = |e: String| (name.clone(), format!("fmi2Instantiate: {e}"));
-        let kind = match fmuType {
-            fmi2CoSimulation => FmuKind::CoSimulation,
-            fmi2ModelExchange => FmuKind::ModelExchange,
-            other => {
-                return Err(fail(format!(
-                    "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
-                )))
-            }
-        };
-        // SAFETY: as above.
-        let guid = unsafe { str_in(fmuGUID, "fmuGUID") }.map_err(fail)?;
-        let uri = if fmuResourceLocation.is_null() {
-            None
-        } else {
+    let result = catch_unwind(AssertUnwindSafe(
+        || -> Result<Instance<M>, (String, String)> {
+            // SAFETY: NUL-terminated strings by the FMI contract, or NULL (checked).
+            let name = unsafe { str_in(instanceName, "instanceName") }
+                .map_err(|e| ("?".to_string(), e))?
+                .to_string();
+            let fail = |e: String| (name.clone(), format!("fmi2Instantiate: {e}"));
+            let kind = match fmuType {
+                fmi2CoSimulation => FmuKind::CoSimulation,
+                fmi2ModelExchange => FmuKind::ModelExchange,
+                other => {
+                    return Err(fail(format!(
+                        "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                    )))
+                }
+            };
             // SAFETY: as above.
-            Some(unsafe { str_in(fmuResourceLocation, "fmuResourceLocation") }.map_err(fail)?)
-        };
-        Instance::new(&name, kind, guid, uri, loggingOn != 0).map_err(fail)
-    }));
+            let guid = unsafe { str_in(fmuGUID, "fmuGUID") }.map_err(fail)?;
+            let uri = if fmuResourceLocation.is_null() {
+                None
+            } else {
+                // SAFETY: as above.
+                Some(unsafe { str_in(fmuResourceLocation, "fmuResourceLocation") }.map_err(fail)?)
+            };
+            Instance::new(&name, kind, guid, uri, loggingOn != 0).map_err(fail)
+        },
+    ));
     match result {
         Ok(Ok(inst)) => {
             let comp = Box::new(Component {
@@ -317,32 +269,30 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 /// # Safety
 /// `c` must be NULL or a component from fmi2Instantiate not yet freed.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: fmi2Component) {
     if c.is_null() {
         return;
     }
     // SAFETY: a live component from fmi2Instantiate (magic checked before taking ownership).
-    let comp = unsafe { &mut *(c as *mut Component) };
+    let comp = unsafe { &mut *(c as *mut Component<M>) };
     if comp.magic != COMPONENT_MAGIC {
         return;
     }
     comp.magic = 0;
     // SAFETY: the pointer came from Box::into_raw in fmi2Instantiate and is freed once.
-    let boxed = unsafe { Box::from_raw(c as *mut Component) };
+    let boxed = unsafe { Box::from_raw(c as *mut Component<M>) };
     let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
 }
 
 /// # Safety
 /// `categories` must point to `nCategories` NUL-terminated strings (or be NULL when 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2SetDebugLogging", Api::SetDebugLogging, |inst| {
+    call::<M>(c, "fmi2SetDebugLogging", Api::SetDebugLogging, |inst| {
         // SAFETY: array of nCategories strings by the FMI contract.
         let cats = unsafe { slice_in(categories, nCategories, "categories") }?;
         let mut names = Vec::with_capacity(cats.len());
@@ -355,8 +305,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2SetupExperiment(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2SetupExperiment<M: FmuModel>(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
     tolerance: fmi2Real,
@@ -364,7 +315,7 @@ pub extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2SetupExperiment", Api::SetupExperiment, |inst| {
+    call::<M>(c, "fmi2SetupExperiment", Api::SetupExperiment, |inst| {
         inst.setup_experiment(
             (toleranceDefined != 0).then_some(tolerance),
             startTime,
@@ -374,9 +325,10 @@ pub extern "C" fn fmi2SetupExperiment(
     })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(
         c,
         "fmi2EnterInitializationMode",
         Api::EnterInitializationMode,
@@ -384,9 +336,10 @@ pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     )
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(
         c,
         "fmi2ExitInitializationMode",
         Api::ExitInitializationMode,
@@ -394,16 +347,18 @@ pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     )
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Terminate", Api::Terminate, |inst| {
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2Terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2Terminate", Api::Terminate, |inst| {
         inst.terminate().map(|_| Status::Ok)
     })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Reset", Api::Reset, |inst| {
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2Reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2Reset", Api::Reset, |inst| {
         inst.reset().map(|_| Status::Ok)
     })
 }
@@ -412,14 +367,13 @@ pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (or be NULL when 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetReal", Api::Get, |inst| {
+    call::<M>(c, "fmi2GetReal", Api::Get, |inst| {
         // SAFETY: arrays of nvr elements by the FMI contract.
         let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?) };
         inst.get_real(vrs, out)?;
@@ -429,14 +383,13 @@ pub unsafe extern "C" fn fmi2GetReal(
 
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (or be NULL when 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2GetInteger", Api::Get, |inst| {
+    call::<M>(c, "fmi2GetInteger", Api::Get, |inst| {
         // SAFETY: arrays of nvr elements by the FMI contract.
         let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?) };
         inst.get_integer(vrs, out)?;
@@ -446,14 +399,13 @@ pub unsafe extern "C" fn fmi2GetInteger(
 
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (or be NULL when 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe fn fmi2GetBoolean<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2GetBoolean", Api::Get, |inst| {
+    call::<M>(c, "fmi2GetBoolean", Api::Get, |inst| {
         // SAFETY: arrays of nvr elements by the FMI contract.
         let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?) };
         let mut tmp = vec![false; vrs.len()];
@@ -467,14 +419,13 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (or be NULL when 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe fn fmi2GetString<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2GetString", Api::Get, |inst| {
+    call::<M>(c, "fmi2GetString", Api::Get, |inst| {
         // SAFETY: arrays of nvr elements by the FMI contract.
         let (vrs, out) = unsafe { (slice_in(vr, nvr, "vr")?, slice_out(value, nvr, "value")?) };
         inst.get_string(vrs)?;
@@ -487,14 +438,13 @@ pub unsafe extern "C" fn fmi2GetString(
 
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (or be NULL when 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2SetReal", Api::Set, |inst| {
+    call::<M>(c, "fmi2SetReal", Api::Set, |inst| {
         // SAFETY: arrays of nvr elements by the FMI contract.
         let (vrs, vals) = unsafe { (slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?) };
         inst.set_real(vrs, vals)?;
@@ -504,14 +454,13 @@ pub unsafe extern "C" fn fmi2SetReal(
 
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (or be NULL when 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe fn fmi2SetInteger<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2SetInteger", Api::Set, |inst| {
+    call::<M>(c, "fmi2SetInteger", Api::Set, |inst| {
         // SAFETY: arrays of nvr elements by the FMI contract.
         let (vrs, vals) = unsafe { (slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?) };
         inst.set_integer(vrs, vals)?;
@@ -521,14 +470,13 @@ pub unsafe extern "C" fn fmi2SetInteger(
 
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (or be NULL when 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe fn fmi2SetBoolean<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2SetBoolean", Api::Set, |inst| {
+    call::<M>(c, "fmi2SetBoolean", Api::Set, |inst| {
         // SAFETY: arrays of nvr elements by the FMI contract.
         let (vrs, vals) = unsafe { (slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?) };
         let bools: Vec<bool> = vals.iter().map(|v| *v != 0).collect();
@@ -539,14 +487,13 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 
 /// # Safety
 /// `vr` and `value` must point to `nvr` elements (or be NULL when 0), each string NUL-terminated.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString<M: FmuModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2SetString", Api::Set, |inst| {
+    call::<M>(c, "fmi2SetString", Api::Set, |inst| {
         // SAFETY: arrays of nvr elements by the FMI contract.
         let (vrs, vals) = unsafe { (slice_in(vr, nvr, "vr")?, slice_in(value, nvr, "value")?) };
         let mut strs = Vec::with_capacity(vals.len());
@@ -565,12 +512,12 @@ pub unsafe extern "C" fn fmi2SetString(
 ///
 /// # Safety
 /// A non-null `s` must be a state from fmi2GetFMUstate/fmi2DeSerializeFMUstate not yet freed.
-unsafe fn snapshot_ref<'a>(s: fmi2FMUstate) -> Result<&'a mut Snap, CallError> {
+unsafe fn snapshot_ref<'a, M: FmuModel>(s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, CallError> {
     if s.is_null() {
         return Err(err("FMUstate is NULL"));
     }
     // SAFETY: by the caller's contract a live Box<Snap>; the tag catches common misuse.
-    let snap = unsafe { &mut *(s as *mut Snap) };
+    let snap = unsafe { &mut *(s as *mut Snapshot<M>) };
     if snap.tag != SNAPSHOT_TAG {
         return Err(err(
             "FMUstate was not created by this FMU or was already freed",
@@ -581,12 +528,11 @@ unsafe fn snapshot_ref<'a>(s: fmi2FMUstate) -> Result<&'a mut Snap, CallError> {
 
 /// # Safety
 /// `FMUstate` must point to a writable fmi2FMUstate (NULL or a live state of this FMU).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe fn fmi2GetFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2GetFMUstate", Api::FmuState, |inst| {
+    call::<M>(c, "fmi2GetFMUstate", Api::FmuState, |inst| {
         if FMUstate.is_null() {
             return Err(err("fmi2GetFMUstate: FMUstate is NULL"));
         }
@@ -597,7 +543,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
             *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
         } else {
             // SAFETY: a non-null *FMUstate is a live state of this FMU to be overwritten.
-            *unsafe { snapshot_ref(*slot) }? = snap;
+            *unsafe { snapshot_ref::<M>(*slot) }? = snap;
         }
         ok()
     })
@@ -605,11 +551,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 
 /// # Safety
 /// `FMUstate` must be a live state of this FMU.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    call(c, "fmi2SetFMUstate", Api::FmuState, |inst| {
+pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, "fmi2SetFMUstate", Api::FmuState, |inst| {
         // SAFETY: a live state of this FMU by the FMI contract (checked for NULL and tag).
-        let snap = unsafe { snapshot_ref(FMUstate) }
+        let snap = unsafe { snapshot_ref::<M>(FMUstate) }
             .map_err(|e| err(format!("fmi2SetFMUstate: {}", e.text)))?;
         inst.restore(snap)?;
         ok()
@@ -618,12 +563,11 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 
 /// # Safety
 /// `FMUstate` must be NULL or point to NULL or to a live state of this FMU.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2FreeFMUstate", Api::FmuState, |_| {
+    call::<M>(c, "fmi2FreeFMUstate", Api::FmuState, |_| {
         if FMUstate.is_null() {
             return ok();
         }
@@ -633,11 +577,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             return ok();
         }
         // SAFETY: a live state of this FMU (checked by tag) ...
-        let snap = unsafe { snapshot_ref(*slot) }
+        let snap = unsafe { snapshot_ref::<M>(*slot) }
             .map_err(|e| err(format!("fmi2FreeFMUstate: {}", e.text)))?;
         snap.tag = 0;
         // SAFETY: ... that came from Box::into_raw and is freed once.
-        drop(unsafe { Box::from_raw(*slot as *mut Snap) });
+        drop(unsafe { Box::from_raw(*slot as *mut Snapshot<M>) });
         *slot = std::ptr::null_mut();
         ok()
     })
@@ -645,15 +589,14 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 
 /// # Safety
 /// `FMUstate` must be a live state of this FMU; `size` must be writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializedFMUstateSize", Api::FmuState, |inst| {
+    call::<M>(c, "fmi2SerializedFMUstateSize", Api::FmuState, |inst| {
         // SAFETY: a live state of this FMU by the FMI contract (checked).
-        let snap = unsafe { snapshot_ref(FMUstate) }
+        let snap = unsafe { snapshot_ref::<M>(FMUstate) }
             .map_err(|e| err(format!("fmi2SerializedFMUstateSize: {}", e.text)))?;
         // SAFETY: a writable size_t by the FMI contract (length 1).
         let out = unsafe { slice_out(size, 1, "size") }?;
@@ -664,16 +607,15 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 
 /// # Safety
 /// `FMUstate` must be a live state of this FMU; `serializedState` must hold `size` bytes.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializeFMUstate", Api::FmuState, |inst| {
+    call::<M>(c, "fmi2SerializeFMUstate", Api::FmuState, |inst| {
         // SAFETY: a live state of this FMU by the FMI contract (checked).
-        let snap = unsafe { snapshot_ref(FMUstate) }
+        let snap = unsafe { snapshot_ref::<M>(FMUstate) }
             .map_err(|e| err(format!("fmi2SerializeFMUstate: {}", e.text)))?;
         let bytes = inst.serialize(snap);
         if size < bytes.len() {
@@ -691,14 +633,13 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 
 /// # Safety
 /// `serializedState` must hold `size` bytes; `FMUstate` must be writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2DeSerializeFMUstate", Api::FmuState, |inst| {
+    call::<M>(c, "fmi2DeSerializeFMUstate", Api::FmuState, |inst| {
         // SAFETY: a buffer of `size` bytes by the FMI contract.
         let bytes = unsafe { slice_in(serializedState as *const u8, size, "serializedState") }?;
         if FMUstate.is_null() {
@@ -711,14 +652,15 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
         } else {
             // SAFETY: a non-null *FMUstate is a live state of this FMU to be overwritten.
-            *unsafe { snapshot_ref(*slot) }? = snap;
+            *unsafe { snapshot_ref::<M>(*slot) }? = snap;
         }
         ok()
     })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetDirectionalDerivative(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
     _nUnknown: usize,
@@ -727,7 +669,7 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         "fmi2GetDirectionalDerivative",
         Api::DirectionalDerivative,
@@ -739,15 +681,16 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
 
 // ---------------------------------------------------------------- Co-Simulation
 
-#[no_mangle]
-pub extern "C" fn fmi2SetRealInputDerivatives(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         "fmi2SetRealInputDerivatives",
         Api::InputDerivatives,
@@ -757,15 +700,16 @@ pub extern "C" fn fmi2SetRealInputDerivatives(
     )
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetRealOutputDerivatives(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         "fmi2GetRealOutputDerivatives",
         Api::OutputDerivatives,
@@ -777,22 +721,24 @@ pub extern "C" fn fmi2GetRealOutputDerivatives(
     )
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2DoStep(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2DoStep<M: FmuModel>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2DoStep", Api::DoStep, |inst| {
+    call::<M>(c, "fmi2DoStep", Api::DoStep, |inst| {
         inst.do_step(currentCommunicationPoint, communicationStepSize)?;
         ok()
     })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2CancelStep", Api::CancelStep, |_| {
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2CancelStep", Api::CancelStep, |_| {
         Err(err(
             "fmi2CancelStep: no step is pending (fmi2DoStep is synchronous)",
         ))
@@ -801,8 +747,7 @@ pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 
 /// # Safety
 /// `value` must be writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe fn fmi2GetStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Status,
@@ -811,14 +756,14 @@ pub unsafe extern "C" fn fmi2GetStatus(
         Status::Ok
     } else {
         // SAFETY: a live component (validated again inside `call`).
-        let comp = unsafe { &*(c as *const Component) };
+        let comp = unsafe { &*(c as *const Component<M>) };
         if comp.magic == COMPONENT_MAGIC {
             comp.last_step
         } else {
             Status::Ok
         }
     };
-    call(c, "fmi2GetStatus", Api::GetStatus, |_| {
+    call::<M>(c, "fmi2GetStatus", Api::GetStatus, |_| {
         // SAFETY: a writable fmi2Status by the FMI contract.
         let out = unsafe { slice_out(value, 1, "value") }?;
         match s {
@@ -835,13 +780,12 @@ pub unsafe extern "C" fn fmi2GetStatus(
 
 /// # Safety
 /// `value` must be writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe fn fmi2GetRealStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetRealStatus", Api::GetStatus, |inst| {
+    call::<M>(c, "fmi2GetRealStatus", Api::GetStatus, |inst| {
         // SAFETY: a writable fmi2Real by the FMI contract.
         let out = unsafe { slice_out(value, 1, "value") }?;
         match s {
@@ -856,13 +800,14 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetIntegerStatus(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2GetIntegerStatus", Api::GetStatus, |_| {
+    call::<M>(c, "fmi2GetIntegerStatus", Api::GetStatus, |_| {
         Err(err(format!(
             "fmi2GetIntegerStatus: status kind {s} has no Integer value"
         )))
@@ -871,13 +816,12 @@ pub extern "C" fn fmi2GetIntegerStatus(
 
 /// # Safety
 /// `value` must be writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2GetBooleanStatus", Api::GetStatus, |_| {
+    call::<M>(c, "fmi2GetBooleanStatus", Api::GetStatus, |_| {
         // SAFETY: a writable fmi2Boolean by the FMI contract.
         let out = unsafe { slice_out(value, 1, "value") }?;
         match s {
@@ -892,13 +836,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetStringStatus(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2GetStringStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2GetStringStatus", Api::GetStatus, |_| {
+    call::<M>(c, "fmi2GetStringStatus", Api::GetStatus, |_| {
         Err(err(format!(
             "fmi2GetStringStatus: status kind {s}: no asynchronous step is pending"
         )))
@@ -907,32 +852,21 @@ pub extern "C" fn fmi2GetStringStatus(
 
 // ---------------------------------------------------------------- Model Exchange
 
-/// `fmi2EventInfo`.
-#[repr(C)]
-pub struct fmi2EventInfo {
-    pub newDiscreteStatesNeeded: fmi2Boolean,
-    pub terminateSimulation: fmi2Boolean,
-    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
-    pub valuesOfContinuousStatesChanged: fmi2Boolean,
-    pub nextEventTimeDefined: fmi2Boolean,
-    pub nextEventTime: fmi2Real,
-}
-
-#[no_mangle]
-pub extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2EnterEventMode", Api::EnterEventMode, |inst| {
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2EnterEventMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, "fmi2EnterEventMode", Api::EnterEventMode, |inst| {
         inst.enter_event_mode().map(|_| Status::Ok)
     })
 }
 
 /// # Safety
 /// `fmi2eventInfo` must point to a writable fmi2EventInfo.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2NewDiscreteStates(
+pub unsafe fn fmi2NewDiscreteStates<M: FmuModel>(
     c: fmi2Component,
     fmi2eventInfo: *mut fmi2EventInfo,
 ) -> fmi2Status {
-    call(c, "fmi2NewDiscreteStates", Api::NewDiscreteStates, |inst| {
+    call::<M>(c, "fmi2NewDiscreteStates", Api::NewDiscreteStates, |inst| {
         // SAFETY: a writable fmi2EventInfo by the FMI contract (checked for NULL).
         let out = unsafe { slice_out(fmi2eventInfo, 1, "fmi2eventInfo") }?;
         let info = inst.new_discrete_states()?;
@@ -948,9 +882,10 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
     })
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-    call(
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2EnterContinuousTimeMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(
         c,
         "fmi2EnterContinuousTimeMode",
         Api::EnterContinuousTimeMode,
@@ -960,14 +895,13 @@ pub extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
 
 /// # Safety
 /// `enterEventMode` and `terminateSimulation` must be writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+pub unsafe fn fmi2CompletedIntegratorStep<M: FmuModel>(
     c: fmi2Component,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
     enterEventMode: *mut fmi2Boolean,
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         "fmi2CompletedIntegratorStep",
         Api::CompletedIntegratorStep,
@@ -987,22 +921,22 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     )
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    call(c, "fmi2SetTime", Api::SetTime, |inst| {
+/// # Safety
+/// `c` must be NULL or a live component of this FMU (the FMI 2.0 contract).
+pub unsafe fn fmi2SetTime<M: FmuModel>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    call::<M>(c, "fmi2SetTime", Api::SetTime, |inst| {
         inst.set_time(time).map(|_| Status::Ok)
     })
 }
 
 /// # Safety
 /// `x` must point to `nx` values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetContinuousStates(
+pub unsafe fn fmi2SetContinuousStates<M: FmuModel>(
     c: fmi2Component,
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         "fmi2SetContinuousStates",
         Api::SetContinuousStates,
@@ -1016,13 +950,12 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
 
 /// # Safety
 /// `derivatives` must point to `nx` writable values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDerivatives(
+pub unsafe fn fmi2GetDerivatives<M: FmuModel>(
     c: fmi2Component,
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    call(c, "fmi2GetDerivatives", Api::GetDerivatives, |inst| {
+    call::<M>(c, "fmi2GetDerivatives", Api::GetDerivatives, |inst| {
         // SAFETY: an array of nx writable values by the FMI contract.
         let out = unsafe { slice_out(derivatives, nx, "derivatives") }?;
         inst.get_derivatives(out).map(|_| Status::Ok)
@@ -1031,13 +964,12 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
 
 /// # Safety
 /// `eventIndicators` must point to `ni` writable values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetEventIndicators(
+pub unsafe fn fmi2GetEventIndicators<M: FmuModel>(
     c: fmi2Component,
     eventIndicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
-    call(c, "fmi2GetEventIndicators", Api::GetDerivatives, |inst| {
+    call::<M>(c, "fmi2GetEventIndicators", Api::GetDerivatives, |inst| {
         // SAFETY: an array of ni writable values by the FMI contract.
         let out = unsafe { slice_out(eventIndicators, ni, "eventIndicators") }?;
         inst.get_event_indicators(out).map(|_| Status::Ok)
@@ -1046,13 +978,12 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
 
 /// # Safety
 /// `x` must point to `nx` writable values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetContinuousStates(
+pub unsafe fn fmi2GetContinuousStates<M: FmuModel>(
     c: fmi2Component,
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    call(c, "fmi2GetContinuousStates", Api::GetDerivatives, |inst| {
+    call::<M>(c, "fmi2GetContinuousStates", Api::GetDerivatives, |inst| {
         // SAFETY: an array of nx writable values by the FMI contract.
         let out = unsafe { slice_out(x, nx, "x") }?;
         inst.get_continuous_states(out).map(|_| Status::Ok)
@@ -1061,13 +992,12 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
 
 /// # Safety
 /// `x_nominal` must point to `nx` writable values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+pub unsafe fn fmi2GetNominalsOfContinuousStates<M: FmuModel>(
     c: fmi2Component,
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         "fmi2GetNominalsOfContinuousStates",
         Api::GetNominals,
@@ -1078,6 +1008,113 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
         },
     )
 }
+
+// ---------------------------------------------------------------- export
+
+/// Every function of the FMI 2.0 ABI, once: name, parameters and return type. The export macro
+/// turns the list into the `#[no_mangle]` shims; the same list, as source text, gives cbindgen
+/// the prototypes of the C header ([`EXPORTED_FUNCTIONS_SOURCE`]).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_functions {
+    ($then:ident ($($pre:tt)*)) => {
+        $crate::$then! { ($($pre)*)
+            fn fmi2GetTypesPlatform() -> *const c_char;
+            fn fmi2GetVersion() -> *const c_char;
+            fn fmi2Instantiate(instanceName: fmi2String, fmuType: fmi2Type, fmuGUID: fmi2String, fmuResourceLocation: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, loggingOn: fmi2Boolean) -> fmi2Component;
+            fn fmi2FreeInstance(c: fmi2Component);
+            fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status;
+            fn fmi2SetupExperiment(c: fmi2Component, toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) -> fmi2Status;
+            fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status;
+            fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status;
+            fn fmi2Terminate(c: fmi2Component) -> fmi2Status;
+            fn fmi2Reset(c: fmi2Component) -> fmi2Status;
+            fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status;
+            fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status;
+            fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status;
+            fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status;
+            fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status;
+            fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status;
+            fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status;
+            fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status;
+            fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status;
+            fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status;
+            fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status;
+            fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status;
+            fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status;
+            fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status;
+            fn fmi2GetDirectionalDerivative(c: fmi2Component, vUnknown_ref: *const fmi2ValueReference, nUnknown: usize, vKnown_ref: *const fmi2ValueReference, nKnown: usize, dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real) -> fmi2Status;
+            fn fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status;
+            fn fmi2GetRealOutputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> fmi2Status;
+            fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status;
+            fn fmi2CancelStep(c: fmi2Component) -> fmi2Status;
+            fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status;
+            fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status;
+            fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status;
+            fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status;
+            fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status;
+            fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status;
+            fn fmi2NewDiscreteStates(c: fmi2Component, fmi2eventInfo: *mut fmi2EventInfo) -> fmi2Status;
+            fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status;
+            fn fmi2CompletedIntegratorStep(c: fmi2Component, noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean) -> fmi2Status;
+            fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status;
+            fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status;
+            fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status;
+            fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status;
+            fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status;
+            fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status;
+        }
+    };
+}
+
+/// Export model `$model` (a full path to a type implementing [`FmuModel`]) as an FMI 2.0 FMU:
+/// invoke once, in the crate root of a cdylib whose library file is the FMU's binary.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:path) => {
+        $crate::__fmi2_functions!(__fmi2_shims($model));
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_shims {
+    (($model:path) $(fn $name:ident($($arg:ident: $ty:ty),*) $(-> $ret:ty)?;)*) => {
+        #[doc(hidden)]
+        #[allow(non_snake_case)]
+        mod __fmi2_exports {
+            use $crate::fmi2::abi::*;
+            #[allow(unused_imports)]
+            use std::ffi::c_char;
+            $(
+                /// # Safety
+                /// The FMI 2.0 contract of this function.
+                #[no_mangle]
+                pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+                    // SAFETY: the importer's arguments are passed on unchanged, under the same
+                    // FMI 2.0 contract that the generic shim documents and checks.
+                    unsafe { $crate::fmi2::ffi::$name::<$model>($($arg),*) }
+                }
+            )*
+        }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_c_source {
+    (() $(fn $name:ident($($arg:ident: $ty:ty),*) $(-> $ret:ty)?;)*) => {
+        concat!($(
+            "#[no_mangle]\npub unsafe extern \"C\" fn ", stringify!($name), "(",
+            $(stringify!($arg), ": ", stringify!($ty), ", ",)*
+            ")", $(" -> ", stringify!($ret),)? " {}\n",
+        )*)
+    };
+}
+
+/// The exported functions as Rust source (empty bodies), for cbindgen to write the header's
+/// prototypes from; `src/fmi2/abi.rs` gives it the types.
+pub const EXPORTED_FUNCTIONS_SOURCE: &str = __fmi2_functions!(__fmi2_c_source());
 
 const _: () = {
     // the status enum and the C constants agree
@@ -1093,8 +1130,9 @@ const _: () = {
 mod tests {
     use super::*;
     use crate::fmi2::xml;
+    use crate::model::ShiftRobot;
 
-    fn component() -> *mut Component {
+    fn component() -> *mut Component<ShiftRobot> {
         let uri = format!(
             "file://{}",
             crate::physics::default_resources_dir().display()
@@ -1102,7 +1140,7 @@ mod tests {
         let inst = Instance::new(
             "panic-test",
             FmuKind::CoSimulation,
-            &xml::guid(),
+            &xml::guid::<ShiftRobot>(),
             Some(&uri),
             false,
         )
@@ -1119,25 +1157,31 @@ mod tests {
     #[test]
     fn a_panic_inside_a_call_becomes_fatal_and_does_not_cross_the_boundary() {
         let c = component();
-        let status = call(c as fmi2Component, "fmi2Test", Api::SetDebugLogging, |_| {
-            panic!("boom")
-        });
+        let status =
+            call::<ShiftRobot>(c as fmi2Component, "fmi2Test", Api::SetDebugLogging, |_| {
+                panic!("boom")
+            });
         assert_eq!(status, fmi2Fatal);
         // SAFETY: c is the live component made above.
         let comp = unsafe { &mut *c };
         assert_eq!(comp.inst.state, super::super::instance::MachineState::Fatal);
         // every later call but fmi2FreeInstance is refused with fmi2Fatal
-        assert_eq!(fmi2EnterInitializationMode(c as fmi2Component), fmi2Fatal);
+        // SAFETY: c is the live component made above.
+        let status = unsafe { fmi2EnterInitializationMode::<ShiftRobot>(c as fmi2Component) };
+        assert_eq!(status, fmi2Fatal);
         // SAFETY: c came from fmi2Instantiate's allocation path and is freed once.
-        unsafe { fmi2FreeInstance(c as fmi2Component) };
+        unsafe { fmi2FreeInstance::<ShiftRobot>(c as fmi2Component) };
     }
 
     #[test]
     fn null_component_and_null_callbacks_are_refused_without_crashing() {
-        assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 1), fmi2Error);
         // SAFETY: NULL arguments are what is being tested; the FMU must check them.
-        let c = unsafe {
-            fmi2Instantiate(
+        unsafe {
+            assert_eq!(
+                fmi2DoStep::<ShiftRobot>(std::ptr::null_mut(), 0.0, 1e-3, 1),
+                fmi2Error
+            );
+            let c = fmi2Instantiate::<ShiftRobot>(
                 c"x".as_ptr(),
                 fmi2CoSimulation,
                 c"g".as_ptr(),
@@ -1145,10 +1189,18 @@ mod tests {
                 std::ptr::null(),
                 0,
                 0,
-            )
-        };
-        assert!(c.is_null());
-        // SAFETY: freeing NULL is a no-op.
-        unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
+            );
+            assert!(c.is_null());
+            fmi2FreeInstance::<ShiftRobot>(std::ptr::null_mut());
+        }
+    }
+
+    #[test]
+    fn the_header_source_lists_every_exported_function() {
+        let n = EXPORTED_FUNCTIONS_SOURCE
+            .matches("extern \"C\" fn fmi2")
+            .count();
+        assert_eq!(n, 44);
+        assert!(EXPORTED_FUNCTIONS_SOURCE.contains("fn fmi2FreeInstance(c: fmi2Component, ) {}"));
     }
 }

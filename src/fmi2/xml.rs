@@ -1,102 +1,26 @@
-//! `modelDescription.xml`, generated with quick-xml from the variable table. The GUID is a hash
-//! of the interface (the XML with an empty GUID), so it changes exactly when the interface does.
+//! `modelDescription.xml`, generated with quick-xml from a model's variable table. The GUID is
+//! a hash of the interface (the XML with an empty GUID), so it changes exactly when the
+//! interface does.
 
-use crate::model::variables::{states, Causality, VarType, Variable, VARIABLES};
+use crate::fmu::schema::{by_name, format_real, states, Causality, Deps, VarType, Variable};
+use crate::fmu::FmuModel;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
-pub const MODEL_IDENTIFIER: &str = "ShiftRobot";
-pub const MODEL_NAME: &str = "ShiftRobot";
-
-/// Units in the XML: name, SI base-unit exponents (kg, m, s, rad), display units (name, factor).
-struct UnitDef {
-    name: &'static str,
-    base: &'static [(&'static str, i32)],
-    display: Option<(&'static str, f64)>,
-}
-
-const UNITS: &[UnitDef] = &[
-    UnitDef {
-        name: "m",
-        base: &[("m", 1)],
-        display: Some(("mm", 1000.0)),
-    },
-    UnitDef {
-        name: "rad",
-        base: &[("rad", 1)],
-        display: Some(("deg", 180.0 / std::f64::consts::PI)),
-    },
-    UnitDef {
-        name: "rad/s",
-        base: &[("s", -1), ("rad", 1)],
-        display: Some(("deg/s", 180.0 / std::f64::consts::PI)),
-    },
-    UnitDef {
-        name: "s",
-        base: &[("s", 1)],
-        display: None,
-    },
-    UnitDef {
-        name: "kg",
-        base: &[("kg", 1)],
-        display: None,
-    },
-    UnitDef {
-        name: "kg.m2",
-        base: &[("kg", 1), ("m", 2)],
-        display: None,
-    },
-    UnitDef {
-        name: "m/s2",
-        base: &[("m", 1), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "rad/s2",
-        base: &[("s", -2), ("rad", 1)],
-        display: None,
-    },
-    UnitDef {
-        name: "W",
-        base: &[("kg", 1), ("m", 2), ("s", -3)],
-        display: None,
-    },
-    UnitDef {
-        name: "N",
-        base: &[("kg", 1), ("m", 1), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "N/m",
-        base: &[("kg", 1), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "N.m",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "J",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: None,
-    },
-];
-
-/// Log categories the FMU understands (`fmi2SetDebugLogging`).
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logEvents", "Phase changes, impacts, sticking and resting"),
+/// The log categories every FMU of this layer understands, after the model's own.
+pub const STATUS_LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusWarning", "Calls that returned fmi2Warning"),
     ("logStatusError", "Calls that returned fmi2Error"),
     ("logStatusFatal", "Calls that returned fmi2Fatal"),
     ("logAll", "Everything"),
 ];
 
-/// The default experiment: 0 to 2 s, 1 ms communication step.
-pub const DEFAULT_STOP_TIME: f64 = 2.0;
-pub const DEFAULT_STEP: f64 = 1e-3;
-pub const DEFAULT_TOLERANCE: f64 = 1e-8;
+/// All log categories of model `M` (`fmi2SetDebugLogging`).
+pub fn log_categories<M: FmuModel>() -> impl Iterator<Item = &'static (&'static str, &'static str)>
+{
+    M::LOG_CATEGORIES.iter().chain(STATUS_LOG_CATEGORIES)
+}
 
 fn type_tag(t: VarType) -> &'static str {
     match t {
@@ -108,8 +32,8 @@ fn type_tag(t: VarType) -> &'static str {
 }
 
 /// 1-based index of each variable in `<ModelVariables>`.
-pub fn index_of(v: &Variable) -> usize {
-    VARIABLES
+pub fn index_of<S, O>(table: &[Variable<S, O>], v: &Variable<S, O>) -> usize {
+    table
         .iter()
         .position(|w| w.vr == v.vr && w.var_type() == v.var_type())
         .expect("variable in table")
@@ -129,41 +53,72 @@ fn guid_from_hash(xml: &str) -> String {
     )
 }
 
-/// The GUID of this build's interface.
-pub fn guid() -> String {
-    guid_from_hash(&render(""))
+/// The GUID of this build's interface of model `M`.
+pub fn guid<M: FmuModel>() -> String {
+    guid_from_hash(&render::<M>(""))
 }
 
-/// The complete model description.
-pub fn model_description() -> String {
-    render(&guid())
+/// The complete model description of model `M`.
+pub fn model_description<M: FmuModel>() -> String {
+    render::<M>(&guid::<M>())
 }
 
-fn render(guid: &str) -> String {
+/// The indices of what `deps` names, ascending, as the text of a `dependencies` attribute.
+fn dependencies<M: FmuModel>(deps: Deps) -> String {
+    let table = M::VARIABLES;
+    let mut ix: Vec<usize> = match deps {
+        Deps::None => Vec::new(),
+        Deps::States => states(table)
+            .iter()
+            .map(|(s, _, _)| index_of(table, s))
+            .collect(),
+        Deps::On(names) => names
+            .iter()
+            .map(|n| {
+                index_of(
+                    table,
+                    by_name(table, n)
+                        .unwrap_or_else(|| panic!("dependency `{n}` is not in the table")),
+                )
+            })
+            .collect(),
+    };
+    ix.sort_unstable();
+    ix.iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// An unknown of `ModelStructure` and its dependencies (None: on every known).
+type UnknownRow<M> = (
+    &'static Variable<<M as FmuModel>::Settings, <M as FmuModel>::Outputs>,
+    Option<Deps>,
+);
+
+fn render<M: FmuModel>(guid: &str) -> String {
+    let table = M::VARIABLES;
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     let ok = |r: std::io::Result<()>| r.expect("writing XML to memory cannot fail");
     ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
     let mut root = BytesStart::new("fmiModelDescription");
     root.push_attribute(("fmiVersion", "2.0"));
-    root.push_attribute(("modelName", MODEL_NAME));
+    root.push_attribute(("modelName", M::MODEL_NAME));
     root.push_attribute(("guid", guid));
-    root.push_attribute((
-        "description",
-        "Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)",
-    ));
+    root.push_attribute(("description", M::DESCRIPTION));
     root.push_attribute(("version", env!("CARGO_PKG_VERSION")));
     root.push_attribute((
         "generationTool",
         concat!("shift_robot ", env!("CARGO_PKG_VERSION")),
     ));
     root.push_attribute(("variableNamingConvention", "flat"));
-    let nz = crate::model::EVENT_INDICATORS.to_string();
+    let nz = M::EVENT_INDICATORS.to_string();
     root.push_attribute(("numberOfEventIndicators", nz.as_str()));
     ok(w.write_event(Event::Start(root)));
 
     let mut me = BytesStart::new("ModelExchange");
     for (k, v) in [
-        ("modelIdentifier", MODEL_IDENTIFIER),
+        ("modelIdentifier", M::MODEL_IDENTIFIER),
         ("needsExecutionTool", "false"),
         ("completedIntegratorStepNotNeeded", "false"),
         ("canBeInstantiatedOnlyOncePerProcess", "false"),
@@ -174,11 +129,13 @@ fn render(guid: &str) -> String {
     ] {
         me.push_attribute((k, v));
     }
-    ok(w.write_event(Event::Empty(me)));
+    if M::MODEL_EXCHANGE {
+        ok(w.write_event(Event::Empty(me)));
+    }
 
     let mut cs = BytesStart::new("CoSimulation");
     for (k, v) in [
-        ("modelIdentifier", MODEL_IDENTIFIER),
+        ("modelIdentifier", M::MODEL_IDENTIFIER),
         ("needsExecutionTool", "false"),
         ("canHandleVariableCommunicationStepSize", "true"),
         ("canInterpolateInputs", "false"),
@@ -195,7 +152,7 @@ fn render(guid: &str) -> String {
     ok(w.write_event(Event::Empty(cs)));
 
     ok(w.write_event(Event::Start(BytesStart::new("UnitDefinitions"))));
-    for u in UNITS {
+    for u in M::UNITS {
         let mut e = BytesStart::new("Unit");
         e.push_attribute(("name", u.name));
         ok(w.write_event(Event::Start(e)));
@@ -207,10 +164,7 @@ fn render(guid: &str) -> String {
         if let Some((name, factor)) = u.display {
             let mut d = BytesStart::new("DisplayUnit");
             d.push_attribute(("name", name));
-            d.push_attribute((
-                "factor",
-                crate::model::variables::format_real(factor).as_str(),
-            ));
+            d.push_attribute(("factor", format_real(factor).as_str()));
             ok(w.write_event(Event::Empty(d)));
         }
         ok(w.write_event(Event::End(BytesEnd::new("Unit"))));
@@ -218,7 +172,7 @@ fn render(guid: &str) -> String {
     ok(w.write_event(Event::End(BytesEnd::new("UnitDefinitions"))));
 
     ok(w.write_event(Event::Start(BytesStart::new("LogCategories"))));
-    for (name, desc) in LOG_CATEGORIES {
+    for (name, desc) in log_categories::<M>() {
         let mut c = BytesStart::new("Category");
         c.push_attribute(("name", *name));
         c.push_attribute(("description", *desc));
@@ -228,22 +182,13 @@ fn render(guid: &str) -> String {
 
     let mut de = BytesStart::new("DefaultExperiment");
     de.push_attribute(("startTime", "0"));
-    de.push_attribute((
-        "stopTime",
-        crate::model::variables::format_real(DEFAULT_STOP_TIME).as_str(),
-    ));
-    de.push_attribute((
-        "tolerance",
-        crate::model::variables::format_real(DEFAULT_TOLERANCE).as_str(),
-    ));
-    de.push_attribute((
-        "stepSize",
-        crate::model::variables::format_real(DEFAULT_STEP).as_str(),
-    ));
+    de.push_attribute(("stopTime", format_real(M::EXPERIMENT.stop_time).as_str()));
+    de.push_attribute(("tolerance", format_real(M::EXPERIMENT.tolerance).as_str()));
+    de.push_attribute(("stepSize", format_real(M::EXPERIMENT.step).as_str()));
     ok(w.write_event(Event::Empty(de)));
 
     ok(w.write_event(Event::Start(BytesStart::new("ModelVariables"))));
-    for (i, v) in VARIABLES.iter().enumerate() {
+    for (i, v) in table.iter().enumerate() {
         ok(
             w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
                 " index {} ",
@@ -263,12 +208,9 @@ fn render(guid: &str) -> String {
         }
         ok(w.write_event(Event::Start(sv)));
         let mut t = BytesStart::new(type_tag(v.var_type()));
-        if let Some(state) = v.derivative_of {
-            let st = VARIABLES
-                .iter()
-                .find(|x| x.name == state)
-                .expect("state in table");
-            t.push_attribute(("derivative", index_of(st).to_string().as_str()));
+        if let Some((state, _)) = v.derivative_of {
+            let st = by_name(table, state).expect("state in table");
+            t.push_attribute(("derivative", index_of(table, st).to_string().as_str()));
         }
         if let Some(s) = v.start_text() {
             t.push_attribute(("start", s.as_str()));
@@ -285,59 +227,47 @@ fn render(guid: &str) -> String {
     ok(w.write_event(Event::End(BytesEnd::new("ModelVariables"))));
 
     ok(w.write_event(Event::Start(BytesStart::new("ModelStructure"))));
-    // Knowns: inputs, continuous states (Model Exchange) and time. Inputs act at the next
-    // communication step (Co-Simulation) or the next event (Model Exchange), so nothing depends
-    // directly on an input; outputs and derivatives depend on the continuous states.
-    let states = states();
-    let mut state_idx: Vec<usize> = states.iter().map(|(st, _)| index_of(st)).collect();
-    state_idx.sort_unstable();
-    let list = |ix: &[usize]| {
-        ix.iter()
-            .map(|i| i.to_string())
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
-    let unknown = |w: &mut Writer<Vec<u8>>, v: &Variable, deps: Option<&str>| {
-        let mut u = BytesStart::new("Unknown");
-        u.push_attribute(("index", index_of(v).to_string().as_str()));
-        if let Some(d) = deps {
-            u.push_attribute(("dependencies", d));
+    // Each unknown's dependencies come from its row: the knowns are the inputs, the continuous
+    // states (Model Exchange) and time.
+    let unknown =
+        |w: &mut Writer<Vec<u8>>, v: &Variable<M::Settings, M::Outputs>, deps: Option<Deps>| {
+            let mut u = BytesStart::new("Unknown");
+            u.push_attribute(("index", index_of(table, v).to_string().as_str()));
+            if let Some(d) = deps {
+                u.push_attribute(("dependencies", dependencies::<M>(d).as_str()));
+            }
+            ok(w.write_event(Event::Empty(u)));
+        };
+    let section = |w: &mut Writer<Vec<u8>>, name: &str, rows: &[UnknownRow<M>]| {
+        // an empty section is left out (the schema wants at least one Unknown)
+        if rows.is_empty() {
+            return;
         }
-        ok(w.write_event(Event::Empty(u)));
+        ok(w.write_event(Event::Start(BytesStart::new(name))));
+        for (v, d) in rows {
+            unknown(w, v, *d);
+        }
+        ok(w.write_event(Event::End(BytesEnd::new(name))));
     };
-    ok(w.write_event(Event::Start(BytesStart::new("Outputs"))));
-    for v in VARIABLES
+    let outputs: Vec<_> = table
         .iter()
         .filter(|v| v.causality == Causality::Output)
-    {
-        unknown(&mut w, v, Some(&list(&state_idx)));
-    }
-    ok(w.write_event(Event::End(BytesEnd::new("Outputs"))));
-    ok(w.write_event(Event::Start(BytesStart::new("Derivatives"))));
-    // d(phi1)/dt is the state phi1_dot itself; the acceleration and the friction power depend
-    // on phi1 and phi1_dot (not on the friction work)
-    let index_by_name =
-        |n: &str| index_of(VARIABLES.iter().find(|v| v.name == n).expect("in table"));
-    let mechanical = [index_by_name("phi1"), index_by_name("phi1_dot")];
-    for (st, der) in &states {
-        let deps: Vec<usize> = if st.name == "phi1" {
-            vec![index_of(der)]
-        } else {
-            mechanical.to_vec()
-        };
-        unknown(&mut w, der, Some(&list(&deps)));
-    }
-    ok(w.write_event(Event::End(BytesEnd::new("Derivatives"))));
+        .map(|v| (v, Some(v.deps)))
+        .collect();
+    section(&mut w, "Outputs", &outputs);
+    let derivatives: Vec<_> = states(table)
+        .into_iter()
+        .map(|(_, der, deps)| (der, Some(deps)))
+        .collect();
+    section(&mut w, "Derivatives", &derivatives);
     // At initialization everything calculated depends on the parameters and inputs (the start
     // state): no dependencies attribute, "depends on all knowns".
-    ok(w.write_event(Event::Start(BytesStart::new("InitialUnknowns"))));
-    for v in VARIABLES
+    let initial: Vec<_> = table
         .iter()
         .filter(|v| matches!(v.causality, Causality::Output | Causality::Local))
-    {
-        unknown(&mut w, v, None);
-    }
-    ok(w.write_event(Event::End(BytesEnd::new("InitialUnknowns"))));
+        .map(|v| (v, None))
+        .collect();
+    section(&mut w, "InitialUnknowns", &initial);
     ok(w.write_event(Event::End(BytesEnd::new("ModelStructure"))));
     ok(w.write_event(Event::End(BytesEnd::new("fmiModelDescription"))));
     let mut s = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
@@ -348,42 +278,23 @@ fn render(guid: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::ShiftRobot;
     use quick_xml::events::Event;
     use quick_xml::Reader;
 
     #[test]
-    fn every_unit_and_display_unit_of_the_table_is_defined() {
-        for v in VARIABLES {
-            if let Some(u) = v.unit {
-                let def = UNITS
-                    .iter()
-                    .find(|d| d.name == u)
-                    .unwrap_or_else(|| panic!("unit {u} of {}", v.name));
-                if let Some(d) = v.display_unit {
-                    assert_eq!(
-                        def.display.map(|x| x.0),
-                        Some(d),
-                        "display unit {d} of {}",
-                        v.name
-                    );
-                }
-            }
-        }
-    }
-
-    #[test]
     fn guid_changes_with_the_interface_and_is_stable_otherwise() {
-        assert_eq!(guid(), guid());
+        assert_eq!(guid::<ShiftRobot>(), guid::<ShiftRobot>());
         assert_ne!(
-            guid_from_hash(&render("")),
-            guid_from_hash(&render("").replace("phi1_dot", "phi1_rate"))
+            guid_from_hash(&render::<ShiftRobot>("")),
+            guid_from_hash(&render::<ShiftRobot>("").replace("phi1_dot", "phi1_rate"))
         );
-        assert!(model_description().contains(&guid()));
+        assert!(model_description::<ShiftRobot>().contains(&guid::<ShiftRobot>()));
     }
 
     #[test]
     fn xml_lists_every_table_variable_with_its_value_reference_in_order() {
-        let xml = model_description();
+        let xml = model_description::<ShiftRobot>();
         let mut reader = Reader::from_str(&xml);
         let mut seen = Vec::new();
         loop {
@@ -404,7 +315,7 @@ mod tests {
                 _ => {}
             }
         }
-        let want: Vec<(String, u32)> = VARIABLES
+        let want: Vec<(String, u32)> = <ShiftRobot as FmuModel>::VARIABLES
             .iter()
             .map(|v| (v.name.to_string(), v.vr))
             .collect();

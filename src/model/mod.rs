@@ -1,12 +1,12 @@
-//! The hybrid automaton of MODEL.md sections 5–7 (phases, stick/slip, stops, outcomes), the
-//! paper's scenarios, and the variable table. Joins [`crate::physics`] and [`crate::ode`];
-//! knows nothing of FMI.
+//! The hybrid automaton of the shift robot (phases, stick/slip, stops, outcomes; docs/model.md
+//! sections 5–7), its settings, and the paper's scenarios. Joins [`crate::physics`] and
+//! [`crate::ode`]; knows nothing of FMI.
 
 mod hybrid;
 pub mod scenario;
-pub mod snapshot;
-pub mod variables;
+mod settings;
 
 pub use hybrid::{
     Config, Inputs, ModelError, Motion, Outputs, Phase, ShiftRobot, State, Stop, EVENT_INDICATORS,
 };
+pub use settings::{Settings, DEFAULT_PROFILE};

@@ -66,12 +66,12 @@ pub fn library_path() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let deps = exe.parent().unwrap();
     for dir in [deps.to_path_buf(), deps.parent().unwrap().to_path_buf()] {
-        let p = dir.join("libshift_robot.so");
+        let p = dir.join("libshift_robot_fmu.so");
         if p.exists() {
             return p;
         }
     }
-    panic!("libshift_robot.so not found next to {}", exe.display());
+    panic!("libshift_robot_fmu.so not found next to {}", exe.display());
 }
 
 pub fn resources_uri() -> String {
@@ -79,7 +79,7 @@ pub fn resources_uri() -> String {
 }
 
 pub fn guid() -> String {
-    shift_robot::fmi2::xml::guid()
+    shift_robot::fmi2::xml::guid::<shift_robot::model::ShiftRobot>()
 }
 
 impl Lib {
@@ -173,7 +173,7 @@ pub struct Fmu<'a> {
 unsafe impl Send for Fmu<'_> {}
 
 pub fn vr(name: &str) -> u32 {
-    shift_robot::model::variables::VARIABLES
+    shift_robot::fmus::shift_robot::variables::VARIABLES
         .iter()
         .find(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}"))

@@ -3,7 +3,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
-#include "ShiftRobot_fmi2.h"
+#include "fmi2_exports.h"
 
 static int errors_logged = 0;
 

@@ -1,9 +1,9 @@
-//! A self-describing, little-endian record format for saving and restoring the model's state:
+//! A self-describing, little-endian record format for saving and restoring a model's state:
 //! a sequence of named, typed fields. Readers look fields up by name, so a field added in a later
 //! format version does not break older readers, and a missing or mistyped field is a clear error.
+//! The settings of any model are written and read through its variable table.
 
-use super::hybrid::{Inputs, Motion, Phase, State, Stop};
-use super::variables::{Kind, Settings, VARIABLES};
+use super::schema::{Kind, Variable};
 use std::collections::HashMap;
 
 const T_F64: u8 = 1;
@@ -158,9 +158,9 @@ impl Records {
     }
 }
 
-/// Write every parameter and input of the variable table by name.
-pub fn write_settings(w: &mut RecordWriter, s: &Settings) {
-    for v in VARIABLES {
+/// Write every parameter and input of `table` by name.
+pub fn write_settings<S, O>(w: &mut RecordWriter, table: &'static [Variable<S, O>], s: &S) {
+    for v in table {
         let key = format!("setting.{}", v.name);
         match v.kind {
             Kind::RealSetting { get, .. } => w.f64(&key, get(s)),
@@ -171,9 +171,13 @@ pub fn write_settings(w: &mut RecordWriter, s: &Settings) {
     }
 }
 
-pub fn read_settings(r: &Records) -> Result<Settings, String> {
-    let mut s = Settings::default();
-    for v in VARIABLES {
+/// Read every parameter and input of `table` by name, starting from the defaults.
+pub fn read_settings<S: Default, O>(
+    r: &Records,
+    table: &'static [Variable<S, O>],
+) -> Result<S, String> {
+    let mut s = S::default();
+    for v in table {
         let key = format!("setting.{}", v.name);
         match v.kind {
             Kind::RealSetting { set, .. } => set(&mut s, r.f64(&key)?),
@@ -185,127 +189,9 @@ pub fn read_settings(r: &Records) -> Result<Settings, String> {
     Ok(s)
 }
 
-/// Write the model state.
-pub fn write_state(w: &mut RecordWriter, s: &State) {
-    w.f64("t", s.t);
-    w.f64("q", s.q);
-    w.f64("qd", s.qd);
-    w.f64("w_friction", s.w_friction);
-    w.f64("w_impact", s.w_impact);
-    match s.phase {
-        Phase::Active { q_hold } => {
-            w.u64("phase", 0);
-            w.f64("q_hold", q_hold);
-        }
-        Phase::Passive => w.u64("phase", 1),
-    }
-    match s.motion {
-        Motion::Slip(dir) => {
-            w.u64("motion", 0);
-            w.f64("slip_dir", dir);
-        }
-        Motion::Stuck => w.u64("motion", 1),
-        Motion::Resting(Stop::SelfLock) => w.u64("motion", 2),
-        Motion::Resting(Stop::Limit) => w.u64("motion", 3),
-    }
-    w.f64("phi0", s.phi0);
-    w.f64("x_lock", s.x_lock);
-    w.f64("q_lim", s.q_lim);
-    w.u64("lock_hits", s.lock_hits as u64);
-    w.u64("limit_hits", s.limit_hits as u64);
-    w.bool("settled", s.settled);
-    w.f64("settle_time", s.settle_time);
-    w.f64("process_start", s.process_start);
-    w.u64("target_gear", s.target_gear as u64);
-    w.f64("applied.x", s.applied.x);
-    w.f64("applied.y", s.applied.y);
-    w.bool("applied.locked", s.applied.locked);
-    w.bool("pushing", s.pushing);
-}
-
-pub fn read_state(r: &Records) -> Result<State, String> {
-    let phase = match r.u64("phase")? {
-        0 => Phase::Active {
-            q_hold: r.f64("q_hold")?,
-        },
-        1 => Phase::Passive,
-        p => return Err(format!("state field `phase` has unknown value {p}")),
-    };
-    let motion = match r.u64("motion")? {
-        0 => Motion::Slip(r.f64("slip_dir")?),
-        1 => Motion::Stuck,
-        2 => Motion::Resting(Stop::SelfLock),
-        3 => Motion::Resting(Stop::Limit),
-        m => return Err(format!("state field `motion` has unknown value {m}")),
-    };
-    let count = |k: &str| -> Result<u32, String> {
-        u32::try_from(r.u64(k)?).map_err(|_| format!("state field `{k}` out of range"))
-    };
-    Ok(State {
-        t: r.f64("t")?,
-        q: r.f64("q")?,
-        qd: r.f64("qd")?,
-        w_friction: r.f64("w_friction")?,
-        w_impact: r.f64("w_impact")?,
-        phase,
-        motion,
-        phi0: r.f64("phi0")?,
-        x_lock: r.f64("x_lock")?,
-        q_lim: r.f64("q_lim")?,
-        lock_hits: count("lock_hits")?,
-        limit_hits: count("limit_hits")?,
-        settled: r.bool("settled")?,
-        settle_time: r.f64("settle_time")?,
-        process_start: r.f64("process_start")?,
-        target_gear: count("target_gear")?,
-        applied: Inputs {
-            x: r.f64("applied.x")?,
-            y: r.f64("applied.y")?,
-            locked: r.bool("applied.locked")?,
-        },
-        pushing: r.bool("pushing")?,
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Config, ShiftRobot};
-    use crate::physics::{default_resources_dir, load_detent, DetentParams};
-    use std::sync::Arc;
-
-    #[test]
-    fn state_and_settings_round_trip_through_records() {
-        let det = Arc::new(
-            load_detent(
-                &default_resources_dir().join("detent_profile.csv"),
-                DetentParams::default(),
-            )
-            .unwrap(),
-        );
-        let mut m = ShiftRobot::new(
-            Config {
-                phi0: 1.33,
-                ..Default::default()
-            },
-            det,
-            Inputs::default(),
-        )
-        .unwrap();
-        m.advance(0.123).unwrap();
-        let mut w = RecordWriter::default();
-        write_state(&mut w, m.state());
-        let settings = Settings {
-            detent_profile: "x.csv".into(),
-            ..Default::default()
-        };
-        write_settings(&mut w, &settings);
-        w.f64s("solver", &m.solver().export());
-        let r = Records::parse(&w.buf).unwrap();
-        assert_eq!(&read_state(&r).unwrap(), m.state());
-        assert_eq!(read_settings(&r).unwrap(), settings);
-        assert_eq!(r.f64s("solver").unwrap(), m.solver().export().as_slice());
-    }
 
     #[test]
     fn truncated_or_corrupt_records_are_rejected_with_a_message() {

@@ -1,165 +1,13 @@
-//! The variable table: every parameter, input and output of MODEL.md section 10, declared once
-//! with a pinned value reference. Getters, setters, start values, the model description, the
-//! documentation page and the CLI's CSV columns are all generated from [`VARIABLES`].
+//! The variable table of the ShiftRobot FMU: every parameter, input and output of the model
+//! (docs/model.md, "Variables"), declared once with a pinned value reference. Getters, setters,
+//! start values, the model description, the documentation page and the CLI's CSV columns are
+//! all generated from [`VARIABLES`].
 
-use super::hybrid::{Config, Inputs, Outputs};
-use crate::physics::{DetentParams, ParamError};
+use crate::fmu::schema::{Causality, Deps, Kind, UnitDef, Variability, Variable};
+use crate::model::{Outputs, Settings};
 
-/// Everything a user can set: parameters and inputs.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Settings {
-    pub config: Config,
-    pub detent: DetentParams,
-    /// File name under the resources directory, or an absolute path.
-    pub detent_profile: String,
-    pub inputs: Inputs,
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        Settings {
-            config: Config::default(),
-            detent: DetentParams::default(),
-            detent_profile: DEFAULT_PROFILE.to_string(),
-            inputs: Inputs::default(),
-        }
-    }
-}
-
-/// The default plate profile file name.
-pub const DEFAULT_PROFILE: &str = "detent_profile.csv";
-
-impl Settings {
-    /// Check every parameter and input against its physical range.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        use crate::physics::params::{check, Rule};
-        self.config.validate()?;
-        self.detent.validate()?;
-        check("x", self.inputs.x, Rule::Finite)?;
-        check("y", self.inputs.y, Rule::Finite)?;
-        Ok(())
-    }
-
-    /// Resolve the profile file: an absolute path as it is, otherwise under `resources`.
-    pub fn profile_path(&self, resources: &std::path::Path) -> std::path::PathBuf {
-        let p = std::path::Path::new(&self.detent_profile);
-        if p.is_absolute() {
-            p.to_path_buf()
-        } else {
-            resources.join(p)
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-    /// Internal continuous state or derivative (Model Exchange), readable but not an output.
-    Local,
-}
-
-impl Causality {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Discrete,
-    Continuous,
-}
-
-impl Variability {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Variability::Fixed => "fixed",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
-
-/// The value type of a variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-/// How a variable is read and written.
-#[derive(Clone, Copy)]
-pub enum Kind {
-    /// A Real parameter or input, stored in [`Settings`].
-    RealSetting {
-        get: fn(&Settings) -> f64,
-        set: fn(&mut Settings, f64),
-    },
-    BoolSetting {
-        get: fn(&Settings) -> bool,
-        set: fn(&mut Settings, bool),
-    },
-    StringSetting {
-        get: fn(&Settings) -> &str,
-        set: fn(&mut Settings, &str),
-    },
-    RealOutput(fn(&Outputs) -> f64),
-    IntegerOutput(fn(&Outputs) -> i32),
-    BoolOutput(fn(&Outputs) -> bool),
-}
-
-/// One row of the table.
-#[derive(Clone, Copy)]
-pub struct Variable {
-    pub vr: u32,
-    pub name: &'static str,
-    pub causality: Causality,
-    pub variability: Variability,
-    pub unit: Option<&'static str>,
-    pub display_unit: Option<&'static str>,
-    pub description: &'static str,
-    pub kind: Kind,
-    /// For a state derivative: the name of the continuous state it is the derivative of.
-    pub derivative_of: Option<&'static str>,
-}
-
-impl Variable {
-    pub fn var_type(&self) -> VarType {
-        match self.kind {
-            Kind::RealSetting { .. } | Kind::RealOutput(_) => VarType::Real,
-            Kind::IntegerOutput(_) => VarType::Integer,
-            Kind::BoolSetting { .. } | Kind::BoolOutput(_) => VarType::Boolean,
-            Kind::StringSetting { .. } => VarType::String,
-        }
-    }
-
-    /// Start value as XML text (parameters and inputs), from [`Settings::default`].
-    pub fn start_text(&self) -> Option<String> {
-        let d = Settings::default();
-        match self.kind {
-            Kind::RealSetting { get, .. } => Some(format_real(get(&d))),
-            Kind::BoolSetting { get, .. } => Some(get(&d).to_string()),
-            Kind::StringSetting { get, .. } => Some(get(&d).to_string()),
-            _ => None,
-        }
-    }
-}
-
-/// Shortest text that parses back to the same f64.
-pub fn format_real(v: f64) -> String {
-    let s = format!("{v:?}");
-    s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
-}
+/// A row of this table.
+pub type Row = Variable<Settings, Outputs>;
 
 macro_rules! real_setting {
     ($vr:expr, $name:expr, $caus:ident, $var:ident, $unit:expr, $disp:expr, $desc:expr, $($path:ident).+) => {
@@ -172,6 +20,7 @@ macro_rules! real_setting {
             display_unit: $disp,
             description: $desc,
             kind: Kind::RealSetting { get: |s| s.$($path).+, set: |s, v| s.$($path).+ = v },
+            deps: Deps::None,
             derivative_of: None,
         }
     };
@@ -188,6 +37,7 @@ macro_rules! bool_setting {
             display_unit: None,
             description: $desc,
             kind: Kind::BoolSetting { get: |s| s.$($path).+, set: |s, v| s.$($path).+ = v },
+            deps: Deps::None,
             derivative_of: None,
         }
     };
@@ -204,6 +54,7 @@ macro_rules! output {
             display_unit: None,
             description: $desc,
             kind: Kind::$kind(|o| o.$field),
+            deps: Deps::States,
             derivative_of: None,
         }
     };
@@ -220,6 +71,7 @@ macro_rules! output {
             display_unit: $disp,
             description: $desc,
             kind: Kind::RealOutput(|o| o.$field),
+            deps: Deps::States,
             derivative_of: $der,
         }
     };
@@ -243,9 +95,13 @@ const J: Option<&str> = Some("J");
 const S: Option<&str> = Some("s");
 const NONE: Option<&str> = None;
 
+/// The acceleration and the friction power depend on the lever's angle and speed, not on the
+/// friction work.
+const MECHANICAL: Deps = Deps::On(&["phi1", "phi1_dot"]);
+
 /// The variables of the FMU, in the order of the model description. Value references are
 /// pinned here and never follow the order.
-pub static VARIABLES: &[Variable] = &[
+pub static VARIABLES: &[Row] = &[
     // ---- robot geometry and inertia (MODEL.md section 1)
     real_setting!(
         1,
@@ -409,6 +265,7 @@ pub static VARIABLES: &[Variable] = &[
             get: |s| &s.detent_profile,
             set: |s, v| s.detent_profile = v.to_string(),
         },
+        deps: Deps::None,
         derivative_of: None,
     },
     real_setting!(
@@ -568,7 +425,7 @@ pub static VARIABLES: &[Variable] = &[
         Some("deg/s"),
         "Shift-lever angular velocity",
         phi1_dot,
-        Some("phi1")
+        Some(("phi1", Deps::On(&["phi1_dot"])))
     ),
     output!(
         216,
@@ -578,7 +435,7 @@ pub static VARIABLES: &[Variable] = &[
         NONE,
         "Shift-lever angular acceleration",
         phi1_ddot,
-        Some("phi1_dot")
+        Some(("phi1_dot", MECHANICAL))
     ),
     output!(
         202,
@@ -767,69 +624,94 @@ pub static VARIABLES: &[Variable] = &[
         NONE,
         "Power dissipated by friction",
         friction_power,
-        Some("friction_work")
+        Some(("friction_work", MECHANICAL))
     ),
 ];
 
-/// The variable with value reference `vr` and type `ty`, if any (a linear scan over ~50 rows is
-/// faster than hashing at this size and needs no allocation).
-pub fn lookup(ty: VarType, vr: u32) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.vr == vr && v.var_type() == ty)
-}
-
-/// Variables by causality, in table order.
-/// The continuous states (Model Exchange), in the order of the state vector, and their
-/// derivatives: `(state, derivative)`.
-pub fn states() -> Vec<(&'static Variable, &'static Variable)> {
-    VARIABLES
-        .iter()
-        .filter_map(|d| {
-            d.derivative_of.map(|s| {
-                (
-                    VARIABLES
-                        .iter()
-                        .find(|v| v.name == s)
-                        .expect("state in table"),
-                    d,
-                )
-            })
-        })
-        .collect()
-}
-
-impl Settings {
-    /// Load the shifter and build the robot in its starting state. Errors name the file or the
-    /// parameter.
-    pub fn build(&self, resources: &std::path::Path) -> Result<super::ShiftRobot, String> {
-        self.validate().map_err(|e| e.to_string())?;
-        let detent = crate::physics::load_detent(&self.profile_path(resources), self.detent)?;
-        super::ShiftRobot::new(
-            self.config.clone(),
-            std::sync::Arc::new(detent),
-            self.inputs,
-        )
-        .map_err(|e| e.to_string())
-    }
-}
+/// The units the table names: SI base-unit exponents (kg, m, s, rad) and display units.
+pub static UNITS: &[UnitDef] = &[
+    UnitDef {
+        name: "m",
+        base: &[("m", 1)],
+        display: Some(("mm", 1000.0)),
+    },
+    UnitDef {
+        name: "rad",
+        base: &[("rad", 1)],
+        display: Some(("deg", 180.0 / std::f64::consts::PI)),
+    },
+    UnitDef {
+        name: "rad/s",
+        base: &[("s", -1), ("rad", 1)],
+        display: Some(("deg/s", 180.0 / std::f64::consts::PI)),
+    },
+    UnitDef {
+        name: "s",
+        base: &[("s", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "kg",
+        base: &[("kg", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "kg.m2",
+        base: &[("kg", 1), ("m", 2)],
+        display: None,
+    },
+    UnitDef {
+        name: "m/s2",
+        base: &[("m", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "rad/s2",
+        base: &[("s", -2), ("rad", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "W",
+        base: &[("kg", 1), ("m", 2), ("s", -3)],
+        display: None,
+    },
+    UnitDef {
+        name: "N",
+        base: &[("kg", 1), ("m", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "N/m",
+        base: &[("kg", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "N.m",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "J",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: None,
+    },
+];
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmu::schema::{lookup, states, table_problems, VarType};
+    use crate::model::DEFAULT_PROFILE;
     use crate::physics::DEG;
     use std::collections::HashSet;
 
     #[test]
-    fn value_references_and_names_are_unique() {
-        let mut vrs = HashSet::new();
-        let mut names = HashSet::new();
-        for v in VARIABLES {
-            assert!(vrs.insert(v.vr), "duplicate value reference {}", v.vr);
-            assert!(names.insert(v.name), "duplicate name {}", v.name);
-        }
+    fn table_has_unique_references_defined_units_and_faithful_setters() {
+        assert_eq!(table_problems(VARIABLES, UNITS), Vec::<String>::new());
     }
 
     #[test]
-    fn table_declares_every_name_of_model_md_section_10() {
+    fn table_declares_every_name_of_the_model_interface() {
         let names: HashSet<&str> = VARIABLES.iter().map(|v| v.name).collect();
         let contract = "l1 rho1 m1 J1 l2 rho2 m2 J2 rho3 m3 J3 H g robot_attached phi0 detent_profile detent_k \
             detent_x0 detent_R0 detent_ball_radius detent_offset mu restitution limit_block_enabled \
@@ -843,45 +725,11 @@ mod tests {
     }
 
     #[test]
-    fn setters_write_the_field_their_getter_reads() {
-        for v in VARIABLES {
-            let mut s = Settings::default();
-            match v.kind {
-                Kind::RealSetting { get, set } => {
-                    set(&mut s, 0.123456);
-                    assert_eq!(get(&s), 0.123456, "{}", v.name);
-                    // and no other real setting changed
-                    for w in VARIABLES {
-                        if let Kind::RealSetting { get: g2, .. } = w.kind {
-                            if w.vr != v.vr {
-                                assert_eq!(
-                                    g2(&s),
-                                    g2(&Settings::default()),
-                                    "{} changed {}",
-                                    v.name,
-                                    w.name
-                                );
-                            }
-                        }
-                    }
-                }
-                Kind::BoolSetting { get, set } => {
-                    let d = get(&s);
-                    set(&mut s, !d);
-                    assert_eq!(get(&s), !d);
-                }
-                Kind::StringSetting { get, set } => {
-                    set(&mut s, "other.csv");
-                    assert_eq!(get(&s), "other.csv");
-                }
-                _ => {}
-            }
-        }
-    }
-
-    #[test]
     fn continuous_states_are_phi1_phi1_dot_and_friction_work() {
-        let names: Vec<(&str, &str)> = states().iter().map(|(s, d)| (s.name, d.name)).collect();
+        let names: Vec<(&str, &str)> = states(VARIABLES)
+            .iter()
+            .map(|(s, d, _)| (s.name, d.name))
+            .collect();
         assert_eq!(
             names,
             [
@@ -894,19 +742,28 @@ mod tests {
 
     #[test]
     fn start_values_come_from_the_defaults() {
-        let phi0 = lookup(VarType::Real, 14).unwrap();
+        let phi0 = lookup(VARIABLES, VarType::Real, 14).unwrap();
         assert_eq!(
             phi0.start_text().unwrap().parse::<f64>().unwrap(),
             90.0 * DEG
         );
         assert_eq!(
-            lookup(VarType::Boolean, 102).unwrap().start_text().unwrap(),
+            lookup(VARIABLES, VarType::Boolean, 102)
+                .unwrap()
+                .start_text()
+                .unwrap(),
             "true"
         );
         assert_eq!(
-            lookup(VarType::String, 40).unwrap().start_text().unwrap(),
+            lookup(VARIABLES, VarType::String, 40)
+                .unwrap()
+                .start_text()
+                .unwrap(),
             DEFAULT_PROFILE
         );
-        assert!(lookup(VarType::Real, 200).unwrap().start_text().is_none());
+        assert!(lookup(VARIABLES, VarType::Real, 200)
+            .unwrap()
+            .start_text()
+            .is_none());
     }
 }

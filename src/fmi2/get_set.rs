@@ -1,0 +1,216 @@
+//! fmi2Get*/fmi2Set* of the instance, generated from the model's variable table: each value
+//! reference is looked up in the table, checked for legality in the current state, and read from
+//! the settings or the outputs. A rejected set call changes nothing.
+
+use super::instance::{error, CallError, FmuKind, Instance, MachineState};
+use crate::fmu::schema::{lookup, Causality, Kind, VarType, Variability, Variable};
+use crate::fmu::FmuModel;
+
+type Row<M> = Variable<<M as FmuModel>::Settings, <M as FmuModel>::Outputs>;
+
+impl<M: FmuModel> Instance<M> {
+    fn variable(ty: VarType, vr: u32, function: &str) -> Result<&'static Row<M>, CallError> {
+        lookup(M::VARIABLES, ty, vr).ok_or_else(|| {
+            error(format!(
+                "{function}: unknown value reference {vr} for type {ty:?}"
+            ))
+        })
+    }
+
+    fn refresh_for_get(&mut self, function: &str) -> Result<(), CallError> {
+        if matches!(self.state, MachineState::InitializationMode) && self.dirty {
+            self.ensure_model(function)?;
+        }
+        if self.kind == FmuKind::ModelExchange {
+            // the importer moves time and states: outputs follow them
+            if let Some(m) = &self.model {
+                self.outputs = m.outputs();
+            }
+        }
+        Ok(())
+    }
+
+    /// The shared loop of the typed getters: look each value reference up in the table and
+    /// read it from the settings (parameters, inputs) or the outputs.
+    fn get_values<T>(
+        &mut self,
+        ty: VarType,
+        function: &str,
+        vrs: &[u32],
+        out: &mut [T],
+        read: impl Fn(&Kind<M::Settings, M::Outputs>, &M::Settings, &M::Outputs) -> T,
+    ) -> Result<(), CallError> {
+        self.refresh_for_get(function)?;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = Self::variable(ty, *vr, function)?;
+            *o = read(&v.kind, &self.settings, &self.outputs);
+        }
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), CallError> {
+        self.get_values(VarType::Real, "fmi2GetReal", vrs, out, |k, s, o| match k {
+            Kind::RealSetting { get, .. } => get(s),
+            Kind::RealOutput(get) => get(o),
+            _ => unreachable!("Real variables are Real settings or outputs"),
+        })
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), CallError> {
+        self.get_values(
+            VarType::Integer,
+            "fmi2GetInteger",
+            vrs,
+            out,
+            |k, _, o| match k {
+                Kind::IntegerOutput(get) => get(o),
+                _ => unreachable!("Integer variables are outputs"),
+            },
+        )
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), CallError> {
+        self.get_values(
+            VarType::Boolean,
+            "fmi2GetBoolean",
+            vrs,
+            out,
+            |k, s, o| match k {
+                Kind::BoolSetting { get, .. } => get(s),
+                Kind::BoolOutput(get) => get(o),
+                _ => unreachable!("Boolean variables are Boolean settings or outputs"),
+            },
+        )
+    }
+
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<(), CallError> {
+        self.strings.clear();
+        for vr in vrs {
+            let v = Self::variable(VarType::String, *vr, "fmi2GetString")?;
+            if let Kind::StringSetting { get, .. } = v.kind {
+                let s = std::ffi::CString::new(get(&self.settings))
+                    .map_err(|_| error("fmi2GetString: value contains a NUL byte"))?;
+                self.strings.push(s);
+            }
+        }
+        Ok(())
+    }
+
+    /// Legality of setting `v` now.
+    fn check_settable(&self, v: &Row<M>, function: &str) -> Result<(), CallError> {
+        match (self.state, v.causality) {
+            (_, Causality::Output | Causality::Local) => {
+                Err(error(format!("{function}: `{}` is computed by the model and cannot be set", v.name)))
+            }
+            (MachineState::Instantiated | MachineState::InitializationMode, _) => Ok(()),
+            (MachineState::StepComplete | MachineState::EventMode, Causality::Input) => Ok(()),
+            (MachineState::ContinuousTimeMode, Causality::Input) if v.variability == Variability::Continuous => Ok(()),
+            (MachineState::ContinuousTimeMode, Causality::Input) => Err(error(format!(
+                "{function}: the discrete input `{}` can be set only in event mode (state `{}`)",
+                v.name,
+                self.state.name()
+            ))),
+            _ => Err(error(format!(
+                "{function}: `{}` is a fixed {} and can be set only before fmi2ExitInitializationMode (state `{}`)",
+                v.name,
+                v.causality.as_str(),
+                self.state.name()
+            ))),
+        }
+    }
+
+    /// Apply a batch of settings to a trial copy; commit only if every value is valid, so a
+    /// rejected call changes nothing.
+    fn set_values<T: Copy>(
+        &mut self,
+        ty: VarType,
+        function: &str,
+        vrs: &[u32],
+        values: &[T],
+        apply: impl Fn(&Row<M>, &mut M::Settings, T) -> Result<(), String>,
+    ) -> Result<(), CallError> {
+        let mut trial = self.settings.clone();
+        for (vr, val) in vrs.iter().zip(values.iter()) {
+            let v = Self::variable(ty, *vr, function)?;
+            self.check_settable(v, function)?;
+            apply(v, &mut trial, *val)
+                .map_err(|e| error(format!("{function}: `{}`: {e}", v.name)))?;
+        }
+        M::validate(&trial, &self.settings, &self.resources)
+            .map_err(|e| error(format!("{function}: {e}")))?;
+        let params_changed = Self::settings_differ(&trial, &self.settings, Causality::Parameter);
+        let init_inputs_changed = Self::settings_differ(&trial, &self.settings, Causality::Input)
+            && self.state != MachineState::StepComplete;
+        self.settings = trial;
+        if params_changed || init_inputs_changed {
+            self.dirty = true;
+        }
+        Ok(())
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), CallError> {
+        let sets_tolerance = vrs.iter().any(|vr| {
+            lookup(M::VARIABLES, VarType::Real, *vr)
+                .is_some_and(|v| Some(v.name) == M::TOLERANCE_VARIABLE)
+        });
+        self.set_values(VarType::Real, "fmi2SetReal", vrs, values, |v, s, x| {
+            if !x.is_finite() {
+                return Err(format!("value {x} is not finite"));
+            }
+            match v.kind {
+                Kind::RealSetting { set, .. } => {
+                    set(s, x);
+                    Ok(())
+                }
+                _ => Err("not a Real parameter or input".into()),
+            }
+        })?;
+        self.tolerance_explicit |= sets_tolerance;
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), CallError> {
+        self.set_values(
+            VarType::Integer,
+            "fmi2SetInteger",
+            vrs,
+            values,
+            |_, _, _| Err("not settable".into()),
+        )
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), CallError> {
+        self.set_values(
+            VarType::Boolean,
+            "fmi2SetBoolean",
+            vrs,
+            values,
+            |v, s, b| match v.kind {
+                Kind::BoolSetting { set, .. } => {
+                    set(s, b);
+                    Ok(())
+                }
+                _ => Err("not a Boolean parameter or input".into()),
+            },
+        )
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), CallError> {
+        self.set_values(
+            VarType::String,
+            "fmi2SetString",
+            vrs,
+            values,
+            |v, s, t| match v.kind {
+                Kind::StringSetting { set, .. } => {
+                    if t.is_empty() {
+                        return Err("empty file name".into());
+                    }
+                    set(s, t);
+                    Ok(())
+                }
+                _ => Err("not a String parameter".into()),
+            },
+        )
+    }
+}

@@ -1,0 +1,135 @@
+//! Model Exchange of the instance: the importer integrates the continuous states, reads the
+//! derivatives and event indicators, and applies events through fmi2NewDiscreteStates.
+
+use super::instance::{error, CallError, EventInfo, Instance, MachineState, Status};
+use crate::fmu::{FmuModel, StepError};
+
+impl<M: FmuModel> Instance<M> {
+    fn me_model(&mut self) -> &mut M {
+        self.model
+            .as_mut()
+            .expect("model exists after initialization")
+    }
+
+    fn model_error(&mut self, function: &str, e: StepError) -> CallError {
+        match e {
+            StepError::Error(m) => {
+                self.state = MachineState::Error;
+                error(format!("{function}: {m}"))
+            }
+            StepError::Discard(m) => CallError {
+                status: Status::Discard,
+                text: format!("{function}: {m}"),
+            },
+        }
+    }
+
+    pub fn enter_event_mode(&mut self) -> Result<(), CallError> {
+        self.state = MachineState::EventMode;
+        Ok(())
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), CallError> {
+        self.state = MachineState::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: apply the event at the current time and states.
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, CallError> {
+        let before = self.outputs;
+        let settings = self.settings.clone();
+        let m = self.me_model();
+        let result = m.update_discrete(&settings);
+        if let Some(w) = m.take_message() {
+            self.push_warning("fmi2NewDiscreteStates", w);
+        }
+        let changed = result.map_err(|e| self.model_error("fmi2NewDiscreteStates", e))?;
+        self.outputs = self.me_model().outputs();
+        self.log_transitions("fmi2NewDiscreteStates", &before);
+        Ok(EventInfo {
+            values_changed: changed,
+            ..EventInfo::default()
+        })
+    }
+
+    /// fmi2CompletedIntegratorStep: `(enter event mode, terminate)`. An event is needed when a
+    /// continuous input changed that the model samples at events (the rod position in the active
+    /// phase).
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), CallError> {
+        let pending = self
+            .model
+            .as_ref()
+            .expect("model exists after initialization")
+            .input_event_pending(&self.settings);
+        Ok((pending, false))
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Result<(), CallError> {
+        if !t.is_finite() {
+            return Err(error(format!("fmi2SetTime: time = {t} is not finite")));
+        }
+        self.time = t;
+        self.me_model().set_time(t);
+        Ok(())
+    }
+
+    fn check_nx(function: &str, n: usize, want: usize, what: &str) -> Result<(), CallError> {
+        if n != want {
+            return Err(error(format!(
+                "{function}: {what} has {n} elements, this FMU has {want}"
+            )));
+        }
+        Ok(())
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), CallError> {
+        Self::check_nx("fmi2SetContinuousStates", x.len(), M::STATES, "nx")?;
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(error(format!(
+                "fmi2SetContinuousStates: state value {v} is not finite"
+            )));
+        }
+        self.me_model().set_states(x);
+        Ok(())
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), CallError> {
+        Self::check_nx("fmi2GetContinuousStates", out.len(), M::STATES, "nx")?;
+        self.ensure_model("fmi2GetContinuousStates")?
+            .get_states(out);
+        Ok(())
+    }
+
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Result<(), CallError> {
+        Self::check_nx(
+            "fmi2GetNominalsOfContinuousStates",
+            out.len(),
+            M::STATES,
+            "nx",
+        )?;
+        out.fill(1.0);
+        Ok(())
+    }
+
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), CallError> {
+        Self::check_nx("fmi2GetDerivatives", out.len(), M::STATES, "nx")?;
+        let r = self.ensure_model("fmi2GetDerivatives")?.derivatives(out);
+        // outside the plate the derivatives do not exist: ask for a smaller step (fmi2Discard)
+        r.map_err(|m| CallError {
+            status: Status::Discard,
+            text: format!("fmi2GetDerivatives: {m}"),
+        })
+    }
+
+    pub fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), CallError> {
+        Self::check_nx(
+            "fmi2GetEventIndicators",
+            out.len(),
+            M::EVENT_INDICATORS,
+            "ni",
+        )?;
+        self.ensure_model("fmi2GetEventIndicators")?
+            .event_indicators(out);
+        Ok(())
+    }
+}

@@ -1,0 +1,113 @@
+//! The model-independent export layer: what any exported model provides ([`FmuModel`]), the
+//! generic variable schema ([`schema`]) and the record format of saved states ([`records`]).
+//! The FMI version layers ([`crate::fmi2`]) know a model only through this trait and its table;
+//! the models know nothing of FMI.
+
+pub mod records;
+pub mod schema;
+
+use records::{RecordWriter, Records};
+use schema::{UnitDef, Variable};
+use std::path::Path;
+
+/// Why a communication step or an event update failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// The model cannot go on (fmi2Error).
+    Error(String),
+    /// A numerical failure the importer may retry with a smaller step (fmi2Discard).
+    Discard(String),
+}
+
+/// The default experiment of the model description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Experiment {
+    pub stop_time: f64,
+    pub step: f64,
+    pub tolerance: f64,
+}
+
+/// Everything the FMI layer needs from a model. Exporting a model means implementing this trait
+/// (with its variable table in [`FmuModel::VARIABLES`]) and invoking `export_fmi2!` in a cdylib.
+pub trait FmuModel: Clone + Sized + 'static {
+    /// Parameters and inputs: everything a user sets. Start values are `Settings::default()`.
+    type Settings: Clone + Default + PartialEq + 'static;
+    /// What the model computes.
+    type Outputs: Copy + Default + 'static;
+    /// Expensive data kept between builds of the same instance.
+    type Cache: Default;
+
+    /// `modelIdentifier`: the binary's name and the FMU's file name.
+    const MODEL_IDENTIFIER: &'static str;
+    const MODEL_NAME: &'static str;
+    /// One sentence for the model description.
+    const DESCRIPTION: &'static str;
+    /// HTML paragraphs describing the model for `documentation/index.html`.
+    const DOCUMENTATION: &'static str;
+    /// The variable table.
+    const VARIABLES: &'static [Variable<Self::Settings, Self::Outputs>];
+    /// Every unit the table names.
+    const UNITS: &'static [UnitDef];
+    /// The model's own log categories (name, description); the FMI layer adds the status ones.
+    const LOG_CATEGORIES: &'static [(&'static str, &'static str)];
+    const EXPERIMENT: Experiment;
+    /// Files shipped under `resources/`, from the repository's `resources/` directory.
+    const RESOURCE_FILES: &'static [&'static str];
+    /// The Real parameter that `fmi2SetupExperiment`'s tolerance sets, if any (unless the user
+    /// set it explicitly, which wins).
+    const TOLERANCE_VARIABLE: Option<&'static str>;
+    /// Does the model offer Model Exchange (continuous states and event indicators)?
+    const MODEL_EXCHANGE: bool;
+    /// Number of continuous states and event indicators (Model Exchange).
+    const STATES: usize;
+    const EVENT_INDICATORS: usize;
+
+    /// Check settings about to replace `current` (a set call); errors name the variable.
+    fn validate(
+        trial: &Self::Settings,
+        current: &Self::Settings,
+        resources: &Path,
+    ) -> Result<(), String>;
+    /// Build the model in its starting state from the settings; errors name the cause.
+    fn build(
+        settings: &Self::Settings,
+        resources: &Path,
+        cache: &mut Self::Cache,
+    ) -> Result<Self, String>;
+    fn set_start_time(&mut self, t0: f64);
+    /// The inputs in `settings` are held over the next communication step; edges act now.
+    fn apply_inputs(&mut self, settings: &Self::Settings) -> Result<(), StepError>;
+    fn advance(&mut self, t_end: f64) -> Result<(), StepError>;
+    fn outputs(&self) -> Self::Outputs;
+    fn time(&self) -> f64;
+    /// A warning for the log, if the last call produced one.
+    fn take_message(&mut self) -> Option<String>;
+    /// Messages for the `logEvents` category about what happened between two outputs; called
+    /// only when that category is on.
+    fn event_messages(
+        _before: &Self::Outputs,
+        _after: &Self::Outputs,
+        _push: &mut dyn FnMut(String),
+    ) {
+    }
+    fn save(&self, w: &mut RecordWriter);
+    fn load(&mut self, r: &Records) -> Result<(), String>;
+
+    // Model Exchange: the importer integrates the continuous states. The defaults serve a
+    // Co-Simulation-only model ([`FmuModel::MODEL_EXCHANGE`] false), which never reaches them.
+    fn set_time(&mut self, _t: f64) {}
+    fn get_states(&self, _out: &mut [f64]) {}
+    fn set_states(&mut self, _x: &[f64]) {}
+    fn derivatives(&self, _out: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+    fn event_indicators(&self, _out: &mut [f64]) {}
+    /// Apply the events at the current time and states; true if the states changed.
+    fn update_discrete(&mut self, _settings: &Self::Settings) -> Result<bool, StepError> {
+        Ok(false)
+    }
+    /// Do the inputs in `settings` need an event to take effect?
+    fn input_event_pending(&self, _settings: &Self::Settings) -> bool {
+        false
+    }
+}

@@ -1,0 +1,283 @@
+//! The generic variable schema: one row per variable of an exported model, with a pinned value
+//! reference, its causality, variability, unit, description, how it is read and written, and its
+//! dependencies. A model's table is a `static` slice of these rows; the FMI layer generates the
+//! getters, setters, start values, the model description, `ModelStructure` and the documentation
+//! page from it, and never names a variable itself.
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    /// Internal continuous state or derivative (Model Exchange), readable but not an output.
+    Local,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// The value type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// How a variable is read and written: settings `S` (parameters and inputs) and outputs `O`.
+pub enum Kind<S: 'static, O: 'static> {
+    RealSetting {
+        get: fn(&S) -> f64,
+        set: fn(&mut S, f64),
+    },
+    BoolSetting {
+        get: fn(&S) -> bool,
+        set: fn(&mut S, bool),
+    },
+    StringSetting {
+        get: fn(&S) -> &str,
+        set: fn(&mut S, &str),
+    },
+    RealOutput(fn(&O) -> f64),
+    IntegerOutput(fn(&O) -> i32),
+    BoolOutput(fn(&O) -> bool),
+}
+
+impl<S, O> Clone for Kind<S, O> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<S, O> Copy for Kind<S, O> {}
+
+/// What an unknown depends on, for `ModelStructure` (by variable name).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Deps {
+    /// On no known: no direct feedthrough (`dependencies=""`).
+    None,
+    /// On every continuous state of the model (and on nothing else).
+    States,
+    /// On the named variables.
+    On(&'static [&'static str]),
+}
+
+/// One row of a model's table.
+pub struct Variable<S: 'static, O: 'static> {
+    pub vr: u32,
+    pub name: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub description: &'static str,
+    pub kind: Kind<S, O>,
+    /// For an output: what it depends on.
+    pub deps: Deps,
+    /// For a state derivative: the continuous state it is the derivative of, and what the
+    /// derivative depends on.
+    pub derivative_of: Option<(&'static str, Deps)>,
+}
+
+impl<S, O> Clone for Variable<S, O> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<S, O> Copy for Variable<S, O> {}
+
+impl<S, O> Variable<S, O> {
+    pub fn var_type(&self) -> VarType {
+        match self.kind {
+            Kind::RealSetting { .. } | Kind::RealOutput(_) => VarType::Real,
+            Kind::IntegerOutput(_) => VarType::Integer,
+            Kind::BoolSetting { .. } | Kind::BoolOutput(_) => VarType::Boolean,
+            Kind::StringSetting { .. } => VarType::String,
+        }
+    }
+
+    /// A parameter or input: a value the user sets.
+    pub fn is_setting(&self) -> bool {
+        matches!(
+            self.kind,
+            Kind::RealSetting { .. } | Kind::BoolSetting { .. } | Kind::StringSetting { .. }
+        )
+    }
+
+    /// The value of a setting in `s` as XML text (start values come from `S::default()`).
+    pub fn setting_text(&self, s: &S) -> Option<String> {
+        match self.kind {
+            Kind::RealSetting { get, .. } => Some(format_real(get(s))),
+            Kind::BoolSetting { get, .. } => Some(get(s).to_string()),
+            Kind::StringSetting { get, .. } => Some(get(s).to_string()),
+            _ => None,
+        }
+    }
+
+    /// Does this setting have the same value in `a` and `b`?
+    pub fn same_setting(&self, a: &S, b: &S) -> bool {
+        match self.kind {
+            Kind::RealSetting { get, .. } => get(a).to_bits() == get(b).to_bits(),
+            Kind::BoolSetting { get, .. } => get(a) == get(b),
+            Kind::StringSetting { get, .. } => get(a) == get(b),
+            _ => true,
+        }
+    }
+}
+
+impl<S: Default, O> Variable<S, O> {
+    /// Start value as XML text (parameters and inputs), from `S::default()`.
+    pub fn start_text(&self) -> Option<String> {
+        self.setting_text(&S::default())
+    }
+}
+
+/// Shortest text that parses back to the same f64.
+pub fn format_real(v: f64) -> String {
+    let s = format!("{v:?}");
+    s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
+}
+
+/// The row with value reference `vr` and type `ty`, if any (a linear scan over a few dozen rows
+/// is faster than hashing at this size and needs no allocation).
+pub fn lookup<S, O>(
+    table: &'static [Variable<S, O>],
+    ty: VarType,
+    vr: u32,
+) -> Option<&'static Variable<S, O>> {
+    table.iter().find(|v| v.vr == vr && v.var_type() == ty)
+}
+
+/// The row named `name`.
+pub fn by_name<S, O>(
+    table: &'static [Variable<S, O>],
+    name: &str,
+) -> Option<&'static Variable<S, O>> {
+    table.iter().find(|v| v.name == name)
+}
+
+/// A continuous state, its derivative and what the derivative depends on.
+pub type StateRow<S, O> = (&'static Variable<S, O>, &'static Variable<S, O>, Deps);
+
+/// The continuous states (Model Exchange), in the order of the state vector, with their
+/// derivatives and the derivatives' dependencies.
+pub fn states<S, O>(table: &'static [Variable<S, O>]) -> Vec<StateRow<S, O>> {
+    table
+        .iter()
+        .filter_map(|d| {
+            d.derivative_of.map(|(s, deps)| {
+                let state = by_name(table, s)
+                    .unwrap_or_else(|| panic!("state `{s}` of `{}` is not in the table", d.name));
+                (state, d, deps)
+            })
+        })
+        .collect()
+}
+
+/// A unit of the model description: name, SI base-unit exponents, optional display unit
+/// (name, factor from the unit to the display unit).
+#[derive(Clone, Copy, Debug)]
+pub struct UnitDef {
+    pub name: &'static str,
+    pub base: &'static [(&'static str, i32)],
+    pub display: Option<(&'static str, f64)>,
+}
+
+/// Checks every table should pass: unique value references per type and unique names, every
+/// unit defined with the display unit it names, every setter writing the field its getter
+/// reads, every state of a derivative in the table. Returns the problems found.
+pub fn table_problems<S: Default, O>(
+    table: &'static [Variable<S, O>],
+    units: &[UnitDef],
+) -> Vec<String> {
+    let mut problems = Vec::new();
+    for (i, v) in table.iter().enumerate() {
+        for w in &table[..i] {
+            if w.vr == v.vr && w.var_type() == v.var_type() {
+                problems.push(format!(
+                    "`{}` and `{}` share value reference {}",
+                    w.name, v.name, v.vr
+                ));
+            }
+            if w.name == v.name {
+                problems.push(format!("the name `{}` appears twice", v.name));
+            }
+        }
+        if let Some(u) = v.unit {
+            match units.iter().find(|d| d.name == u) {
+                None => problems.push(format!("unit `{u}` of `{}` is not defined", v.name)),
+                Some(d) => {
+                    if v.display_unit.is_some() && d.display.map(|x| x.0) != v.display_unit {
+                        problems.push(format!(
+                            "display unit of `{}` is not the one of `{u}`",
+                            v.name
+                        ));
+                    }
+                }
+            }
+        }
+        if let Some((s, _)) = v.derivative_of {
+            if by_name(table, s).is_none() {
+                problems.push(format!("state `{s}` of `{}` is not in the table", v.name));
+            }
+        }
+        let mut s = S::default();
+        let written = match v.kind {
+            Kind::RealSetting { get, set } => {
+                set(&mut s, 0.123456);
+                get(&s) == 0.123456
+            }
+            Kind::BoolSetting { get, set } => {
+                let d = get(&s);
+                set(&mut s, !d);
+                get(&s) != d
+            }
+            Kind::StringSetting { get, set } => {
+                set(&mut s, "other value");
+                get(&s) == "other value"
+            }
+            _ => continue,
+        };
+        if !written {
+            problems.push(format!(
+                "the setter of `{}` does not write what its getter reads",
+                v.name
+            ));
+        }
+        // and no other setting changed
+        for w in table
+            .iter()
+            .filter(|w| w.is_setting() && !std::ptr::eq(*w, v))
+        {
+            if !w.same_setting(&s, &S::default()) {
+                problems.push(format!("the setter of `{}` changes `{}`", v.name, w.name));
+            }
+        }
+    }
+    problems
+}

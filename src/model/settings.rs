@@ -1,0 +1,66 @@
+//! Everything a user sets for one run of the shift robot: parameters, the plate file and the
+//! inputs, with their validation and the build of the model from them.
+
+use super::hybrid::{Config, Inputs, ShiftRobot};
+use crate::physics::{DetentParams, ParamError};
+
+/// Everything a user can set: parameters and inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    pub config: Config,
+    pub detent: DetentParams,
+    /// File name under the resources directory, or an absolute path.
+    pub detent_profile: String,
+    pub inputs: Inputs,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            config: Config::default(),
+            detent: DetentParams::default(),
+            detent_profile: DEFAULT_PROFILE.to_string(),
+            inputs: Inputs::default(),
+        }
+    }
+}
+
+/// The default plate profile file name.
+pub const DEFAULT_PROFILE: &str = "detent_profile.csv";
+
+impl Settings {
+    /// Check every parameter and input against its physical range.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        use crate::physics::params::{check, Rule};
+        self.config.validate()?;
+        self.detent.validate()?;
+        check("x", self.inputs.x, Rule::Finite)?;
+        check("y", self.inputs.y, Rule::Finite)?;
+        Ok(())
+    }
+
+    /// Resolve the profile file: an absolute path as it is, otherwise under `resources`.
+    pub fn profile_path(&self, resources: &std::path::Path) -> std::path::PathBuf {
+        let p = std::path::Path::new(&self.detent_profile);
+        if p.is_absolute() {
+            p.to_path_buf()
+        } else {
+            resources.join(p)
+        }
+    }
+}
+
+impl Settings {
+    /// Load the shifter and build the robot in its starting state. Errors name the file or the
+    /// parameter.
+    pub fn build(&self, resources: &std::path::Path) -> Result<ShiftRobot, String> {
+        self.validate().map_err(|e| e.to_string())?;
+        let detent = crate::physics::load_detent(&self.profile_path(resources), self.detent)?;
+        ShiftRobot::new(
+            self.config.clone(),
+            std::sync::Arc::new(detent),
+            self.inputs,
+        )
+        .map_err(|e| e.to_string())
+    }
+}
