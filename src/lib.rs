@@ -10,3 +10,4 @@ pub mod fmus;
 pub mod model;
 pub mod ode;
 pub mod physics;
+pub mod rig;

@@ -309,7 +309,8 @@ pub fn run(opts: &Opts) -> Result<(), String> {
     if opts.win64 {
         win64_available()?;
     }
-    let binaries = [SHIFT_ROBOT];
+    use shift_robot::fmus::rig_controller::RigControllerFmu;
+    let binaries = [SHIFT_ROBOT, RIG_CONTROLLER];
     if !opts.no_build {
         cargo_build(&root, &binaries, None)?;
         if opts.win64 {
@@ -317,6 +318,7 @@ pub fn run(opts: &Opts) -> Result<(), String> {
         }
     }
     keep_model_description::<ShiftRobot>(&root, opts.update_model_description)?;
+    keep_model_description::<RigControllerFmu>(&root, opts.update_model_description)?;
     let out_dir = if opts.out_dir.is_absolute() {
         opts.out_dir.clone()
     } else {
@@ -324,16 +326,20 @@ pub fn run(opts: &Opts) -> Result<(), String> {
     };
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let robot = package::<ShiftRobot>(&root, SHIFT_ROBOT, &out_dir, opts.win64)?;
+    let controller = package::<RigControllerFmu>(&root, RIG_CONTROLLER, &out_dir, opts.win64)?;
+    let ssp = ssp::write_rig(&out_dir)?;
     let header = out_dir.join("fmi2_exports.h");
     generate_header(&root, &header)?;
     eprintln!(
-        "wrote {} ({} binaries) and {}",
+        "wrote {}, {} ({} binaries), {} and {}",
         robot.display(),
+        controller.display(),
         if opts.win64 {
             "linux64, win64"
         } else {
             "linux64"
         },
+        ssp.display(),
         header.display()
     );
     Ok(())

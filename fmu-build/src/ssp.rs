@@ -1,1 +1,249 @@
-//! The rig SSP.
+//! The rig's SSP 1.0 package `ShiftRig.ssp`: both FMUs under `resources/`, and a
+//! `SystemStructure.ssd` with the robot (component `robot`) and the controller (component
+//! `controller`), their connectors and connections, and inline parameter sets: the default
+//! shifter's start in P, the limit block at the best position of the limit-block sweep, and
+//! the controller's crests from the same plate. Connectors come from the models' tables.
+
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+use shift_robot::fmu::schema::{format_real, Causality, VarType, Variable};
+use shift_robot::fmu::FmuModel;
+use shift_robot::fmus::rig_controller::RigControllerFmu;
+use shift_robot::model::scenario::{best_position, sweep_limit};
+use shift_robot::model::{Config, ShiftRobot};
+use shift_robot::physics::{default_resources_dir, load_detent, DetentParams, DEG};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// A parameter value of a set.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Boolean(bool),
+    String(String),
+}
+
+/// One component of the system.
+pub struct Component {
+    pub name: &'static str,
+    pub fmu: &'static str,
+    /// (variable name, causality, type, unit) of each connector.
+    pub connectors: Vec<(&'static str, Causality, VarType, Option<&'static str>)>,
+    pub parameters: Vec<(&'static str, Value)>,
+}
+
+/// The connectors of a model: its inputs and outputs, from its table.
+fn connectors_of<S, O>(
+    table: &'static [Variable<S, O>],
+) -> Vec<(&'static str, Causality, VarType, Option<&'static str>)> {
+    table
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Input | Causality::Output))
+        .map(|v| (v.name, v.causality, v.var_type(), v.unit))
+        .collect()
+}
+
+/// The rig's connections: controller outputs to robot inputs and robot outputs (the rig's
+/// sensors) to controller inputs, as (start component, connector, end component, connector).
+pub const CONNECTIONS: &[(&str, &str, &str, &str)] = &[
+    ("controller", "x", "robot", "x"),
+    ("controller", "y", "robot", "y"),
+    ("controller", "locked", "robot", "locked"),
+    ("robot", "phi1", "controller", "phi1"),
+    ("robot", "joint_angle", "controller", "joint_angle"),
+    ("robot", "robot_torque", "controller", "robot_torque"),
+];
+
+/// The block position chosen by the paper's rule on the limit-block sweep in ND (71° to
+/// 72.5° in steps of 0.25°), as a joint angle, with its lever angle.
+pub fn best_limit_block() -> Result<(f64, f64), String> {
+    let det = Arc::new(load_detent(
+        &default_resources_dir().join("detent_profile.csv"),
+        DetentParams::default(),
+    )?);
+    let cfg = Config::default();
+    let angles: Vec<f64> = (0..7).map(|k| (71.0 + 0.25 * k as f64) * DEG).collect();
+    let rows = sweep_limit(&cfg, det, &angles, || {}).map_err(|e| e.to_string())?;
+    let best = best_position(&rows).ok_or("the limit-block sweep has no admissible position")?;
+    Ok((best.joint_angle_deg * DEG, best.lever_angle_deg * DEG))
+}
+
+/// The two components of the shift rig with their parameter sets.
+pub fn rig_components() -> Result<Vec<Component>, String> {
+    let det = load_detent(
+        &default_resources_dir().join("detent_profile.csv"),
+        DetentParams::default(),
+    )?;
+    if det.gears.len() != 5 {
+        return Err("the default plate must have the five gears P, R, N, D, S".into());
+    }
+    let (limit_joint, _) = best_limit_block()?;
+    let crest_names = ["crest_PR", "crest_RN", "crest_ND", "crest_DS"];
+    let mut ctrl_params: Vec<(&'static str, Value)> = crest_names
+        .iter()
+        .zip(&det.crests)
+        .map(|(n, c)| (*n, Value::Real(*c)))
+        .collect();
+    ctrl_params.push(("H", Value::Real(Config::default().robot.h)));
+    ctrl_params.push(("shift_order", Value::String("PRNDS".into())));
+    Ok(vec![
+        Component {
+            name: "robot",
+            fmu: "resources/ShiftRobot.fmu",
+            connectors: connectors_of(<ShiftRobot as FmuModel>::VARIABLES),
+            parameters: vec![
+                ("phi0", Value::Real(det.gears[0].notch)),
+                ("limit_block_enabled", Value::Boolean(true)),
+                ("limit_block_joint_angle", Value::Real(limit_joint)),
+            ],
+        },
+        Component {
+            name: "controller",
+            fmu: "resources/RigController.fmu",
+            connectors: connectors_of(<RigControllerFmu as FmuModel>::VARIABLES),
+            parameters: ctrl_params,
+        },
+    ])
+}
+
+fn type_tag(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// `SystemStructure.ssd` for `components`, `connections` and a default experiment to
+/// `stop_time`.
+pub fn system_structure(
+    name: &str,
+    components: &[Component],
+    connections: &[(&str, &str, &str, &str)],
+    stop_time: f64,
+) -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    let ok = |r: std::io::Result<()>| r.expect("writing XML to memory cannot fail");
+    ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
+    let mut root = BytesStart::new("ssd:SystemStructureDescription");
+    for (k, v) in [
+        (
+            "xmlns:ssc",
+            "http://ssp-standard.org/SSP1/SystemStructureCommon",
+        ),
+        (
+            "xmlns:ssd",
+            "http://ssp-standard.org/SSP1/SystemStructureDescription",
+        ),
+        (
+            "xmlns:ssv",
+            "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+        ),
+        ("version", "1.0"),
+        ("name", name),
+        (
+            "generationTool",
+            concat!("shift_robot fmu-build ", env!("CARGO_PKG_VERSION")),
+        ),
+    ] {
+        root.push_attribute((k, v));
+    }
+    ok(w.write_event(Event::Start(root)));
+    let mut sys = BytesStart::new("ssd:System");
+    sys.push_attribute(("name", name));
+    ok(w.write_event(Event::Start(sys)));
+    ok(w.write_event(Event::Start(BytesStart::new("ssd:Elements"))));
+    for c in components {
+        let mut e = BytesStart::new("ssd:Component");
+        e.push_attribute(("name", c.name));
+        e.push_attribute(("type", "application/x-fmu-sharedlibrary"));
+        e.push_attribute(("source", c.fmu));
+        ok(w.write_event(Event::Start(e)));
+        ok(w.write_event(Event::Start(BytesStart::new("ssd:Connectors"))));
+        for (n, caus, ty, unit) in &c.connectors {
+            let mut k = BytesStart::new("ssd:Connector");
+            k.push_attribute(("name", *n));
+            k.push_attribute(("kind", caus.as_str()));
+            ok(w.write_event(Event::Start(k)));
+            let mut t = BytesStart::new(format!("ssc:{}", type_tag(*ty)));
+            if let Some(u) = unit {
+                t.push_attribute(("unit", *u));
+            }
+            ok(w.write_event(Event::Empty(t)));
+            ok(w.write_event(Event::End(BytesEnd::new("ssd:Connector"))));
+        }
+        ok(w.write_event(Event::End(BytesEnd::new("ssd:Connectors"))));
+        if !c.parameters.is_empty() {
+            ok(w.write_event(Event::Start(BytesStart::new("ssd:ParameterBindings"))));
+            ok(w.write_event(Event::Start(BytesStart::new("ssd:ParameterBinding"))));
+            ok(w.write_event(Event::Start(BytesStart::new("ssd:ParameterValues"))));
+            let mut ps = BytesStart::new("ssv:ParameterSet");
+            ps.push_attribute(("version", "1.0"));
+            ps.push_attribute(("name", c.name));
+            ok(w.write_event(Event::Start(ps)));
+            ok(w.write_event(Event::Start(BytesStart::new("ssv:Parameters"))));
+            for (n, v) in &c.parameters {
+                let mut p = BytesStart::new("ssv:Parameter");
+                p.push_attribute(("name", *n));
+                ok(w.write_event(Event::Start(p)));
+                let (tag, text) = match v {
+                    Value::Real(x) => ("ssv:Real", format_real(*x)),
+                    Value::Boolean(b) => ("ssv:Boolean", b.to_string()),
+                    Value::String(s) => ("ssv:String", s.clone()),
+                };
+                let mut e = BytesStart::new(tag);
+                e.push_attribute(("value", text.as_str()));
+                ok(w.write_event(Event::Empty(e)));
+                ok(w.write_event(Event::End(BytesEnd::new("ssv:Parameter"))));
+            }
+            ok(w.write_event(Event::End(BytesEnd::new("ssv:Parameters"))));
+            ok(w.write_event(Event::End(BytesEnd::new("ssv:ParameterSet"))));
+            ok(w.write_event(Event::End(BytesEnd::new("ssd:ParameterValues"))));
+            ok(w.write_event(Event::End(BytesEnd::new("ssd:ParameterBinding"))));
+            ok(w.write_event(Event::End(BytesEnd::new("ssd:ParameterBindings"))));
+        }
+        ok(w.write_event(Event::End(BytesEnd::new("ssd:Component"))));
+    }
+    ok(w.write_event(Event::End(BytesEnd::new("ssd:Elements"))));
+    ok(w.write_event(Event::Start(BytesStart::new("ssd:Connections"))));
+    for (a, ac, b, bc) in connections {
+        let mut e = BytesStart::new("ssd:Connection");
+        e.push_attribute(("startElement", *a));
+        e.push_attribute(("startConnector", *ac));
+        e.push_attribute(("endElement", *b));
+        e.push_attribute(("endConnector", *bc));
+        ok(w.write_event(Event::Empty(e)));
+    }
+    ok(w.write_event(Event::End(BytesEnd::new("ssd:Connections"))));
+    ok(w.write_event(Event::End(BytesEnd::new("ssd:System"))));
+    let mut de = BytesStart::new("ssd:DefaultExperiment");
+    de.push_attribute(("startTime", "0"));
+    de.push_attribute(("stopTime", format_real(stop_time).as_str()));
+    ok(w.write_event(Event::Empty(de)));
+    ok(w.write_event(Event::End(BytesEnd::new("ssd:SystemStructureDescription"))));
+    let mut s = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
+    s.push('\n');
+    s
+}
+
+/// Write `<out_dir>/ShiftRig.ssp` holding the FMUs already written to `out_dir`.
+pub fn write_rig(out_dir: &Path) -> Result<PathBuf, String> {
+    let components = rig_components()?;
+    let ssd = system_structure(
+        "ShiftRig",
+        &components,
+        CONNECTIONS,
+        <RigControllerFmu as FmuModel>::EXPERIMENT.stop_time,
+    );
+    let out = out_dir.join("ShiftRig.ssp");
+    let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    crate::add_file(&mut zip, "SystemStructure.ssd", ssd.as_bytes())?;
+    for c in &components {
+        let fmu = out_dir.join(c.fmu.trim_start_matches("resources/"));
+        crate::add_file(&mut zip, c.fmu, &crate::read(&fmu)?)?;
+    }
+    zip.finish().map_err(|e| format!("zip: {e}"))?;
+    Ok(out)
+}

@@ -288,3 +288,106 @@ pub fn simulate_figures(
     }
     Ok(files)
 }
+
+/// The rig's figures: the shift-force diagram (effort against lever angle while the rod
+/// pushes, one curve per shift) and the lever angle over the whole sequence.
+pub fn rig_figures(
+    dir: &Path,
+    samples: &[shift_robot::rig::system::RigSample],
+) -> Result<Vec<PathBuf>, String> {
+    use shift_robot::rig::{Stage, GEARS};
+    ensure_dir(dir)?;
+    let mut files = Vec::new();
+    let path = dir.join("rig_effort_vs_lever_angle.png");
+    {
+        let mut curves: Vec<(usize, Vec<(f64, f64)>)> = Vec::new();
+        for s in samples
+            .iter()
+            .filter(|s| s.stage == Stage::Push && !s.command.locked)
+        {
+            if curves.last().map(|c| c.0) != Some(s.shift) {
+                curves.push((s.shift, Vec::new()));
+            }
+            let effort = -s.robot.robot_torque;
+            curves
+                .last_mut()
+                .expect("pushed above")
+                .1
+                .push((s.robot.phi1 / DEG, effort));
+        }
+        let all = curves.iter().flat_map(|c| c.1.iter());
+        let (a, b, c, d) = all.fold(
+            (f64::MAX, f64::MIN, f64::MAX, f64::MIN),
+            |(a, b, c, d), p| (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1)),
+        );
+        if a < b {
+            let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
+            root.fill(&WHITE).map_err(err)?;
+            let mut chart = ChartBuilder::on(&root)
+                .caption(
+                    "Shift effort against lever angle (rig pushes)",
+                    ("sans-serif", 24),
+                )
+                .margin(15)
+                .x_label_area_size(45)
+                .y_label_area_size(60)
+                .build_cartesian_2d(b..a, (c - 0.2)..(d + 0.2))
+                .map_err(err)?;
+            chart
+                .configure_mesh()
+                .x_desc("lever angle (deg)")
+                .y_desc("effort -robot_torque (N m)")
+                .draw()
+                .map_err(err)?;
+            for (k, (shift, pts)) in curves.iter().enumerate() {
+                let color = COLORS[k % COLORS.len()];
+                chart
+                    .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
+                    .map_err(err)?
+                    .label(format!("{}->{}", GEARS[*shift], GEARS[*shift + 1]))
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()
+                .map_err(err)?;
+            root.present().map_err(err)?;
+            drop(chart);
+            drop(root);
+            files.push(path);
+        }
+    }
+    let path = dir.join("rig_lever_angle.png");
+    {
+        let root = BitMapBackend::new(&path, (1200, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let t_max = samples.last().map(|s| s.t).unwrap_or(1.0).max(1e-3);
+        let (lo, hi) = samples.iter().fold((f64::MAX, f64::MIN), |(a, b), s| {
+            (a.min(s.robot.phi1 / DEG), b.max(s.robot.phi1 / DEG))
+        });
+        let mut chart = ChartBuilder::on(&root)
+            .caption("Lever angle over the test sequence", ("sans-serif", 24))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..t_max, (lo - 0.5)..(hi + 0.5))
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("time (s)")
+            .y_desc("lever angle (deg)")
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(
+                samples.iter().map(|s| (s.t, s.robot.phi1 / DEG)),
+                COLORS[0].stroke_width(2),
+            ))
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    files.push(path);
+    Ok(files)
+}

@@ -1,0 +1,531 @@
+//! The variable table of the RigController FMU, declared once with pinned value references.
+//! The results of each shift are in four slots, `shift1_*` … `shift4_*` (a sequence holds at
+//! most four shifts, P to S).
+
+use super::{RigOutputs, RigSettings, SlotOutputs};
+use crate::fmu::schema::{Causality, Deps, Kind, UnitDef, Variability, Variable};
+
+/// A row of this table.
+pub type Row = Variable<RigSettings, RigOutputs>;
+
+macro_rules! param {
+    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $($path:tt)+) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: $unit,
+            display_unit: $disp,
+            description: $desc,
+            kind: Kind::RealSetting { get: |s| s.params.$($path)+, set: |s, v| s.params.$($path)+ = v },
+            deps: Deps::None,
+            derivative_of: None,
+        }
+    };
+}
+
+macro_rules! input {
+    ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            unit: $unit,
+            display_unit: $disp,
+            description: $desc,
+            kind: Kind::RealSetting {
+                get: |s| s.sensors.$field,
+                set: |s, v| s.sensors.$field = v,
+            },
+            deps: Deps::None,
+            derivative_of: None,
+        }
+    };
+}
+
+macro_rules! output {
+    ($vr:expr, $name:expr, $var:ident, $unit:expr, $disp:expr, $desc:expr, $kind:ident, $get:expr) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            causality: Causality::Output,
+            variability: Variability::$var,
+            unit: $unit,
+            display_unit: $disp,
+            description: $desc,
+            kind: Kind::$kind($get),
+            // outputs at the end of a step come from the inputs at its start: no feedthrough
+            deps: Deps::None,
+            derivative_of: None,
+        }
+    };
+}
+
+/// The nine rows of result slot `$k` (value references from `$base`).
+macro_rules! slot {
+    ($k:literal, $base:literal, $from:literal, $to:literal, $rel:literal, $peak:literal, $disp:literal, $rest:literal, $gear:literal, $skip:literal, $settle:literal) => {
+        [
+            output!(
+                $base,
+                $from,
+                Discrete,
+                NONE,
+                NONE,
+                "Gear the shift starts from (0 = P ... 4 = S; -1 before the shift ends)",
+                IntegerOutput,
+                |o| slot(o, $k).from
+            ),
+            output!(
+                $base + 1,
+                $to,
+                Discrete,
+                NONE,
+                NONE,
+                "Target gear of the shift",
+                IntegerOutput,
+                |o| slot(o, $k).to
+            ),
+            output!(
+                $base + 2,
+                $rel,
+                Discrete,
+                RAD,
+                DEG,
+                "Lever angle at which the actuators stopped (release)",
+                RealOutput,
+                |o| slot(o, $k).released_at
+            ),
+            output!(
+                $base + 3,
+                $peak,
+                Discrete,
+                NM,
+                NONE,
+                "Largest resistance the rod met in the push (-robot_torque)",
+                RealOutput,
+                |o| slot(o, $k).peak_effort
+            ),
+            output!(
+                $base + 4,
+                $disp,
+                Discrete,
+                RAD,
+                DEG,
+                "Shift displacement: passive-joint travel from release to rest",
+                RealOutput,
+                |o| slot(o, $k).displacement
+            ),
+            output!(
+                $base + 5,
+                $rest,
+                Discrete,
+                RAD,
+                DEG,
+                "Lever angle at rest",
+                RealOutput,
+                |o| slot(o, $k).rest_angle
+            ),
+            output!(
+                $base + 6,
+                $gear,
+                Discrete,
+                NONE,
+                NONE,
+                "Gear the measured rest angle lies in",
+                IntegerOutput,
+                |o| slot(o, $k).gear_reached
+            ),
+            output!(
+                $base + 7,
+                $skip,
+                Discrete,
+                NONE,
+                NONE,
+                "The lever came to rest in a gear other than the target",
+                BoolOutput,
+                |o| slot(o, $k).gear_skip
+            ),
+            output!(
+                $base + 8,
+                $settle,
+                Discrete,
+                S,
+                NONE,
+                "From release until the lever was at rest (s)",
+                RealOutput,
+                |o| slot(o, $k).settle_time
+            ),
+        ]
+    };
+}
+
+fn slot(o: &RigOutputs, k: usize) -> &SlotOutputs {
+    &o.slots[k]
+}
+
+const M: Option<&str> = Some("m");
+const MM: Option<&str> = Some("mm");
+const RAD: Option<&str> = Some("rad");
+const DEG: Option<&str> = Some("deg");
+const NM: Option<&str> = Some("N.m");
+const S: Option<&str> = Some("s");
+const NONE: Option<&str> = None;
+
+const SLOTS: [[Row; 9]; 4] = [
+    slot!(
+        0,
+        300,
+        "shift1_from",
+        "shift1_to",
+        "shift1_released_at",
+        "shift1_peak_effort",
+        "shift1_displacement",
+        "shift1_rest_angle",
+        "shift1_gear_reached",
+        "shift1_gear_skip",
+        "shift1_settle_time"
+    ),
+    slot!(
+        1,
+        320,
+        "shift2_from",
+        "shift2_to",
+        "shift2_released_at",
+        "shift2_peak_effort",
+        "shift2_displacement",
+        "shift2_rest_angle",
+        "shift2_gear_reached",
+        "shift2_gear_skip",
+        "shift2_settle_time"
+    ),
+    slot!(
+        2,
+        340,
+        "shift3_from",
+        "shift3_to",
+        "shift3_released_at",
+        "shift3_peak_effort",
+        "shift3_displacement",
+        "shift3_rest_angle",
+        "shift3_gear_reached",
+        "shift3_gear_skip",
+        "shift3_settle_time"
+    ),
+    slot!(
+        3,
+        360,
+        "shift4_from",
+        "shift4_to",
+        "shift4_released_at",
+        "shift4_peak_effort",
+        "shift4_displacement",
+        "shift4_rest_angle",
+        "shift4_gear_reached",
+        "shift4_gear_skip",
+        "shift4_settle_time"
+    ),
+];
+
+const FIXED: [Row; 26] = [
+    Variable {
+        vr: 1,
+        name: "shift_order",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        display_unit: None,
+        description: "Gears in the order they are shifted, each the next toward S (PRNDS)",
+        kind: Kind::StringSetting {
+            get: |s| &s.params.shift_order,
+            set: |s, v| s.params.shift_order = v.to_string(),
+        },
+        deps: Deps::None,
+        derivative_of: None,
+    },
+    param!(
+        2,
+        "H",
+        M,
+        MM,
+        "Height of the actuator carriage above the lever pivot: x = H / tan(phi1)",
+        h
+    ),
+    param!(
+        3,
+        "crest_PR",
+        RAD,
+        DEG,
+        "Lever angle of the crest between P and R",
+        crests[0]
+    ),
+    param!(
+        4,
+        "crest_RN",
+        RAD,
+        DEG,
+        "Lever angle of the crest between R and N",
+        crests[1]
+    ),
+    param!(
+        5,
+        "crest_ND",
+        RAD,
+        DEG,
+        "Lever angle of the crest between N and D",
+        crests[2]
+    ),
+    param!(
+        6,
+        "crest_DS",
+        RAD,
+        DEG,
+        "Lever angle of the crest between D and S",
+        crests[3]
+    ),
+    param!(
+        7,
+        "slider_speed",
+        Some("m/s"),
+        NONE,
+        "Speed limit of the X slider's trapezoidal profile",
+        slider_speed
+    ),
+    param!(
+        8,
+        "slider_accel",
+        Some("m/s2"),
+        NONE,
+        "Acceleration limit of the X slider's trapezoidal profile",
+        slider_accel
+    ),
+    param!(
+        9,
+        "overtravel",
+        RAD,
+        DEG,
+        "The push ends this far past the crest if the release rule has not fired",
+        overtravel
+    ),
+    param!(
+        10,
+        "release_torque",
+        NM,
+        NONE,
+        "Release when robot_torque rises above this after the rod met resistance",
+        release_torque
+    ),
+    param!(
+        11,
+        "rest_speed",
+        Some("rad/s"),
+        Some("deg/s"),
+        "The lever is at rest below this measured speed ...",
+        rest_speed
+    ),
+    param!(
+        12,
+        "hold_time",
+        S,
+        NONE,
+        "... held for this long",
+        hold_time
+    ),
+    param!(
+        13,
+        "dwell",
+        S,
+        NONE,
+        "Pause with the actuators locked before each push",
+        dwell
+    ),
+    param!(
+        14,
+        "timeout",
+        S,
+        NONE,
+        "Longest time a phase may take before the sequence stops with a fault",
+        timeout
+    ),
+    input!(100, "phi1", RAD, DEG, "Lever angle (lever encoder)", phi1),
+    input!(
+        101,
+        "joint_angle",
+        RAD,
+        DEG,
+        "Passive-joint angle (joint encoder)",
+        joint_angle
+    ),
+    input!(
+        102,
+        "robot_torque",
+        NM,
+        NONE,
+        "Torque the robot applies to the lever (negative while resisting)",
+        robot_torque
+    ),
+    output!(
+        200,
+        "x",
+        Continuous,
+        M,
+        MM,
+        "X actuator position command",
+        RealOutput,
+        |o| o.x
+    ),
+    output!(
+        201,
+        "y",
+        Continuous,
+        M,
+        MM,
+        "Y actuator position command",
+        RealOutput,
+        |o| o.y
+    ),
+    output!(
+        202,
+        "locked",
+        Discrete,
+        NONE,
+        NONE,
+        "Actuators locked (true: passive process)",
+        BoolOutput,
+        |o| o.locked
+    ),
+    output!(
+        210,
+        "stage",
+        Discrete,
+        NONE,
+        NONE,
+        "Sequence stage: 0 dwell, 1 push, 2 passive, 3 done, 4 fault",
+        IntegerOutput,
+        |o| o.stage
+    ),
+    output!(
+        211,
+        "shift",
+        Discrete,
+        NONE,
+        NONE,
+        "The shift under way (1-based)",
+        IntegerOutput,
+        |o| o.shift
+    ),
+    output!(
+        212,
+        "shifts_done",
+        Discrete,
+        NONE,
+        NONE,
+        "Shifts completed",
+        IntegerOutput,
+        |o| o.shifts_done
+    ),
+    output!(
+        213,
+        "done",
+        Discrete,
+        NONE,
+        NONE,
+        "The sequence has ended (done or fault)",
+        BoolOutput,
+        |o| o.done
+    ),
+    output!(
+        214,
+        "gear",
+        Discrete,
+        NONE,
+        NONE,
+        "Gear the measured lever angle lies in",
+        IntegerOutput,
+        |o| o.gear
+    ),
+    output!(
+        215,
+        "effort",
+        Continuous,
+        NM,
+        NONE,
+        "Measured shift effort (-robot_torque)",
+        RealOutput,
+        |o| o.effort
+    ),
+];
+
+const fn table() -> [Row; 62] {
+    let mut out = [FIXED[0]; 62];
+    let mut i = 0;
+    while i < FIXED.len() {
+        out[i] = FIXED[i];
+        i += 1;
+    }
+    let mut k = 0;
+    while k < 4 {
+        let mut j = 0;
+        while j < 9 {
+            out[FIXED.len() + 9 * k + j] = SLOTS[k][j];
+            j += 1;
+        }
+        k += 1;
+    }
+    out
+}
+
+/// The variables of the FMU, in the order of the model description.
+pub static VARIABLES: &[Row] = &table();
+
+/// The units the table names.
+pub static UNITS: &[UnitDef] = &[
+    UnitDef {
+        name: "m",
+        base: &[("m", 1)],
+        display: Some(("mm", 1000.0)),
+    },
+    UnitDef {
+        name: "rad",
+        base: &[("rad", 1)],
+        display: Some(("deg", 180.0 / std::f64::consts::PI)),
+    },
+    UnitDef {
+        name: "rad/s",
+        base: &[("s", -1), ("rad", 1)],
+        display: Some(("deg/s", 180.0 / std::f64::consts::PI)),
+    },
+    UnitDef {
+        name: "m/s",
+        base: &[("m", 1), ("s", -1)],
+        display: None,
+    },
+    UnitDef {
+        name: "m/s2",
+        base: &[("m", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "s",
+        base: &[("s", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "N.m",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: None,
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmu::schema::table_problems;
+
+    #[test]
+    fn controller_table_has_unique_references_defined_units_and_faithful_setters() {
+        assert_eq!(table_problems(VARIABLES, UNITS), Vec::<String>::new());
+        assert_eq!(VARIABLES.len(), FIXED.len() + 36);
+    }
+}
