@@ -1,0 +1,206 @@
+"""The shift-test rig through its SSP (target/fmu/ShiftRig.ssp: ShiftRobot.fmu as `robot`,
+RigController.fmu as `controller`) in a system tool: libcosim (`CosimExecution.from_ssp_file`)
+or fmpy (its SSP reader and FMU functions). Prints the test report, one row per shift, and
+writes the shift-force diagram and the lever angle over the sequence.
+
+Usage: python scripts/shiftrig.py [--ssp target/fmu/ShiftRig.ssp] [--tool libcosim|fmpy]
+                                  [--step 0.001] [--no-limit-block] [--out out]
+"""
+
+import argparse
+import math
+import pathlib
+
+DEG = math.pi / 180
+GEARS = ["P", "R", "N", "D", "S"]
+NS = 1_000_000_000
+FIELDS = ["from", "to", "released_at", "peak_effort", "displacement", "rest_angle",
+          "gear_reached", "gear_skip", "settle_time"]
+SERIES = {"robot": ["phi1", "robot_torque"], "controller": ["stage", "locked", "shift"]}
+
+
+def shifts_from(get):
+    """The completed shifts, from a function giving a controller output by name."""
+    out = []
+    for k in range(1, 5):
+        s = {f: get(f"shift{k}_{f}") for f in FIELDS}
+        if s["gear_reached"] < 0:
+            break
+        out.append(s)
+    return out
+
+
+def run_libcosim(ssp, step=1e-3, overrides=(), t_max=30.0):
+    """Run the SSP as shipped in libcosim; `overrides` are (component, name, value) start values."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step * NS)))
+    idx = {n: ex.slave_index_from_instance_name(n) for n in ("robot", "controller")}
+    var = {n: {v.name.decode(): (v.reference, v.type) for v in ex.slave_variables(i)} for n, i in idx.items()}
+    for comp, name, value in overrides:
+        ref, _ = var[comp][name]
+        setter = {bool: ex.boolean_initial_value, int: ex.integer_initial_value}.get(type(value), ex.real_initial_value)
+        setter(idx[comp], ref, value)
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+
+    def get(comp, name):
+        ref, ty = var[comp][name]
+        read = {0: obs.last_real_values, 1: obs.last_integer_values, 3: obs.last_boolean_values}[int(ty)]
+        return read(idx[comp], [ref])[0]
+
+    series = {n: [] for n in ["time"] + SERIES["robot"] + SERIES["controller"]}
+    t = 0.0
+    while True:
+        series["time"].append(t)
+        for comp, names in SERIES.items():
+            for n in names:
+                series[n].append(get(comp, n))
+        if get("controller", "done") or t >= t_max:
+            break
+        assert ex.step(), "libcosim step failed"
+        t += step
+    return dict(shifts=shifts_from(lambda n: get("controller", n)), series=series,
+                stage=get("controller", "stage"), t_end=t)
+
+
+def run_fmpy(ssp, step=1e-3, overrides=(), t_max=30.0):
+    """Run the SSP with fmpy's SSP functions: the SSD's parameter bindings are applied and the
+    connections exchanged once before the first step (fmpy's simulate_ssp does neither: it starts
+    every connection at 0, which would hand the robot x = 0 and locked = false)."""
+    from fmpy import extract
+    from fmpy.ssp.simulation import add_path, do_step, free_fmu, get_value, instantiate_fmu
+    from fmpy.ssp.ssd import find_components, get_connections, read_ssd
+
+    ssd = read_ssd(str(ssp))
+    add_path(ssd.system)
+    components = {c.name: c for c in find_components(ssd.system)}
+    unzipdir = extract(str(ssp))
+    values = {}
+    for c in components.values():
+        for binding in c.parameterBindings:
+            for ps in binding.parameterValues:
+                for p in ps.parameters:
+                    values[(c.name, p.name)] = p.value
+    for comp, name, value in overrides:
+        values[(comp, name)] = value
+    for c in components.values():
+        instantiate_fmu(c, unzipdir, 0.0, None)
+    # the FMUs are instantiated and initialized with their defaults; apply the parameter sets
+    # through a reset so that they take effect at initialization
+    for c in components.values():
+        fmu = c.fmu
+        fmu.reset()
+        fmu.setupExperiment(startTime=0.0)
+        for (comp, name), value in values.items():
+            if comp != c.name:
+                continue
+            v = c.variables[name]
+            if v.type == "Real":
+                fmu.setReal([v.valueReference], [float(value)])
+            elif v.type == "Boolean":
+                fmu.setBoolean([v.valueReference], [value is True or str(value).lower() == "true"])
+            elif v.type == "Integer":
+                fmu.setInteger([v.valueReference], [int(value)])
+            else:
+                fmu.setString([v.valueReference], [str(value)])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+    connections = get_connections(ssd.system)
+    for a, b in connections:
+        b.value = get_value(a.parent, a.name)
+    ctrl = components["controller"]
+    series = {n: [] for n in ["time"] + SERIES["robot"] + SERIES["controller"]}
+    t, k = 0.0, 0
+    while True:
+        series["time"].append(t)
+        for comp, names in SERIES.items():
+            for n in names:
+                series[n].append(get_value(components[comp], n))
+        if get_value(ctrl, "done") or t >= t_max:
+            break
+        for c in components.values():
+            do_step(c, t, step)
+        for a, b in connections:
+            b.value = a.value
+        k += 1
+        t = k * step
+    result = dict(shifts=shifts_from(lambda n: get_value(ctrl, n)), series=series,
+                  stage=get_value(ctrl, "stage"), t_end=t)
+    for c in components.values():
+        free_fmu(c)
+    return result
+
+
+def report(result):
+    lines = ["shift  released at (deg)  peak effort (N m)  displacement (deg)  rest (deg)  gear  skip  settle (s)"]
+    for s in result["shifts"]:
+        lines.append("{}->{}  {:>17.4f}  {:>17.3f}  {:>18.4f}  {:>10.4f}  {:>4}  {:<4}  {:>10.4f}".format(
+            GEARS[s["from"]], GEARS[s["to"]], s["released_at"] / DEG, s["peak_effort"], s["displacement"] / DEG,
+            s["rest_angle"] / DEG, GEARS[s["gear_reached"]], "SKIP" if s["gear_skip"] else "-", s["settle_time"]))
+    return "\n".join(lines)
+
+
+def figures(result, out):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    s = result["series"]
+    fig, ax = plt.subplots(figsize=(9, 5))
+    for k in sorted(set(s["shift"])):
+        pts = [(q / DEG, -tau) for q, tau, st, lk, sh in
+               zip(s["phi1"], s["robot_torque"], s["stage"], s["locked"], s["shift"])
+               if sh == k and st == 1 and not lk]
+        if pts:
+            ax.plot(*zip(*pts), label=f"{GEARS[k - 1]}->{GEARS[k]}")
+    ax.invert_xaxis()
+    ax.set_xlabel("lever angle (deg)")
+    ax.set_ylabel("shift effort -robot_torque (N m)")
+    ax.set_title("Shift-force diagram of the rig's pushes")
+    ax.grid(True)
+    ax.legend()
+    files = [out / "rig_effort_vs_lever_angle.png"]
+    fig.savefig(files[0], dpi=110)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(11, 4.5))
+    ax.plot(s["time"], [q / DEG for q in s["phi1"]])
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("lever angle (deg)")
+    ax.set_title("Lever angle over the test sequence")
+    ax.grid(True)
+    files.append(out / "rig_lever_angle.png")
+    fig.savefig(files[1], dpi=110)
+    plt.close(fig)
+    return files
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--ssp", default="target/fmu/ShiftRig.ssp")
+    ap.add_argument("--tool", choices=["libcosim", "fmpy"], default="libcosim")
+    ap.add_argument("--step", type=float, default=1e-3)
+    ap.add_argument("--no-limit-block", action="store_true", help="run without the SSP's limit block")
+    ap.add_argument("--out", default="out")
+    args = ap.parse_args()
+    overrides = [("robot", "limit_block_enabled", False)] if args.no_limit_block else []
+    run = run_libcosim if args.tool == "libcosim" else run_fmpy
+    result = run(args.ssp, args.step, overrides)
+    print(f"Rig test sequence through {args.ssp} in {args.tool}, communication step {args.step * 1e3:g} ms, "
+          + ("no limit block" if args.no_limit_block else "limit block as in the SSP's parameter set"))
+    print(report(result))
+    done = len(result["shifts"])
+    print(f"{done} shift(s) done, sequence ended at t = {result['t_end']:.3f} s"
+          + (" after a gear-skip" if any(s["gear_skip"] for s in result["shifts"]) else ""))
+    for f in figures(result, args.out):
+        print(f"wrote {f}")
+
+
+if __name__ == "__main__":
+    main()

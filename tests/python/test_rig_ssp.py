@@ -1,0 +1,82 @@
+"""The rig's SSP (ShiftRig.ssp: ShiftRobot.fmu as `robot`, RigController.fmu as `controller`) in
+system tools: it validates against the SSP schema, runs as shipped in libcosim and through fmpy's
+SSP functions at 1 ms and 5 ms communication steps, and gives the native `shift-robot rig`'s
+sequence of gears, with shift displacements within 0.05 deg and settle times within one
+communication step."""
+
+import math
+import sys
+
+import pytest
+from fmpy.ssp.ssd import read_ssd
+from fmpy.validation import validate_fmu
+
+from conftest import GEARS, ROOT, native
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import shiftrig  # noqa: E402
+
+SSP = ROOT / "target" / "fmu" / "ShiftRig.ssp"
+CONTROLLER = ROOT / "target" / "fmu" / "RigController.fmu"
+RUNS = {"libcosim": shiftrig.run_libcosim, "fmpy": shiftrig.run_fmpy}
+
+
+def ssp_parameter(component, name):
+    ssd = read_ssd(str(SSP))
+    comp = next(c for c in ssd.system.elements if c.name == component)
+    for b in comp.parameterBindings:
+        for ps in b.parameterValues:
+            for p in ps.parameters:
+                if p.name == name:
+                    return p.value
+    raise KeyError(name)
+
+
+def test_ssp_validates_against_the_ssp_schema_with_both_components_connected():
+    ssd = read_ssd(str(SSP), validate=True)
+    assert [c.name for c in ssd.system.elements] == ["robot", "controller"]
+    ends = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
+    for sensor in ("phi1", "joint_angle", "robot_torque"):
+        assert ("robot", sensor, "controller", sensor) in ends
+    for command in ("x", "y", "locked"):
+        assert ("controller", command, "robot", command) in ends
+
+
+def test_rig_controller_fmu_passes_fmpys_validation():
+    assert validate_fmu(str(CONTROLLER)) == []
+
+
+@pytest.fixture(scope="module")
+def native_rigs():
+    block = math.degrees(float(ssp_parameter("robot", "limit_block_joint_angle")))
+    runs = {}
+    for step in (1e-3, 5e-3):
+        runs[(step, True)] = native("rig", "--step", repr(step), "--limit-joint-angle", repr(block))
+        runs[(step, False)] = native("rig", "--step", repr(step))
+    return runs
+
+
+@pytest.mark.parametrize("tool", list(RUNS))
+@pytest.mark.parametrize("step", [1e-3, 5e-3])
+@pytest.mark.parametrize("block", [True, False], ids=["limit-block", "no-block"])
+def test_rig_ssp_gives_the_native_rigs_gears_displacements_and_settle_times(native_rigs, tool, step, block):
+    overrides = [] if block else [("robot", "limit_block_enabled", False)]
+    got = RUNS[tool](SSP, step, overrides)["shifts"]
+    want = native_rigs[(step, block)]
+    assert [(GEARS[s["from"]], GEARS[s["to"]], GEARS[s["gear_reached"]], s["gear_skip"]) for s in got] == [
+        (w["from"], w["to"], w["gear_reached"], w["gear_skip"]) for w in want
+    ]
+    if block:
+        assert [GEARS[s["gear_reached"]] for s in got] == ["R", "N", "D", "S"]
+    else:
+        # the paper's section 8: with the robot, ND slides over D into S; the sequence ends there
+        assert [(GEARS[s["gear_reached"]], s["gear_skip"]) for s in got] == [("R", False), ("N", False), ("S", True)]
+    for s, w in zip(got, want):
+        assert abs(math.degrees(s["displacement"]) - w["shift_displacement_deg"]) < 0.05
+        assert abs(s["settle_time"] - w["settle_time_s"]) <= step + 1e-9
+
+
+def test_communication_steps_of_1_ms_and_5_ms_give_the_same_sequence_of_gears_in_libcosim():
+    a = shiftrig.run_libcosim(SSP, 1e-3)["shifts"]
+    b = shiftrig.run_libcosim(SSP, 5e-3)["shifts"]
+    assert [s["gear_reached"] for s in a] == [s["gear_reached"] for s in b] == [1, 2, 3, 4]
