@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# The main job: build ShiftRobot.fmu and run the paper's scenarios (MODEL.md section 8, Fig. 8,
-# 10, 11) through it with fmpy; prints the tables and writes the figures to out/.
+# The main job: build ShiftRobot.fmu, RigController.fmu and the rig's ShiftRig.ssp; run the rig's
+# whole P-R-N-D-S test sequence through the SSP in libcosim (with the limit block of the SSP's
+# parameter set, then without it: the ND gear-skip), printing the test report and writing the
+# rig's figures; then the paper's scenarios (docs/model.md section 8, Fig. 8, 10, 11) through
+# ShiftRobot.fmu in fmpy. Figures go to out/ (or $OUT).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/venv.sh
+OUT="${OUT:-out}"
 cargo run --release -p fmu-build
-python scripts/paper_fmu.py --fmu target/fmu/ShiftRobot.fmu --out "${OUT:-out}"
+python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --out "$OUT/rig"
+python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --no-limit-block --out "$OUT/rig-no-limit-block"
+python scripts/paper_fmu.py --fmu target/fmu/ShiftRobot.fmu --out "$OUT"

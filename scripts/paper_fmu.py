@@ -1,5 +1,5 @@
 """The main job: run the paper's scenarios through ShiftRobot.fmu with fmpy, print the table of
-MODEL.md section 8 and the limit-block sweep of Fig. 11, and write the figures.
+docs/model.md section 8 and the limit-block sweep of Fig. 11, and write the figures.
 
 Usage: python scripts/paper_fmu.py [--fmu target/fmu/ShiftRobot.fmu] [--out out]
 """
@@ -49,7 +49,7 @@ def main():
     unzipped = fmpy.extract(args.fmu)
 
     print(f"ShiftRobot.fmu (GUID {md.guid}) through fmpy {fmpy.__version__}, Co-Simulation, 1 ms steps")
-    print("Shifting processes (MODEL.md section 8): final gear, final angle (deg), settle time (s), "
+    print("Shifting processes (docs/model.md section 8): final gear, final angle (deg), settle time (s), "
           "impacts on self-lock / limit block, gear-skip")
     h = "{:>4}  {:>9}  {:>9}  {:>4} {:>5}  {:<4}".format("gear", "final", "settle", "lock", "limit", "skip")
     print("{:<8} {:>6} | {:^43} | {:^43}".format("process", "phi0", "with robot", "without robot (Eq. 11)"))

@@ -130,3 +130,69 @@ fn malformed_profile_error_names_the_file_and_line() {
     let (ok, _, err) = cli(&["--profile", "/no/such/file.csv", "paper"]);
     assert!(!ok && err.contains("/no/such/file.csv"), "{err}");
 }
+
+#[test]
+fn rig_json_lists_the_shifts_in_order_with_the_nd_gear_skip() {
+    let (ok, out, err) = cli(&["--json", "rig"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let shifts = v.as_array().unwrap();
+    let got: Vec<(String, String, bool)> = shifts
+        .iter()
+        .map(|s| {
+            (
+                format!(
+                    "{}{}",
+                    s["from"].as_str().unwrap(),
+                    s["to"].as_str().unwrap()
+                ),
+                s["gear_reached"].as_str().unwrap().to_string(),
+                s["gear_skip"].as_bool().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        got,
+        [
+            ("PR".to_string(), "R".to_string(), false),
+            ("RN".to_string(), "N".to_string(), false),
+            ("ND".to_string(), "S".to_string(), true)
+        ]
+    );
+}
+
+#[test]
+fn rig_with_the_limit_block_writes_its_csv_and_figures_and_lands_every_shift() {
+    let dir = std::env::temp_dir().join(format!("shift_robot_rig_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("rig.csv");
+    let (ok, out, err) = cli(&[
+        "rig",
+        "--limit-lever-angle",
+        "72.25",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(
+        out.contains("All 4 shifts done.") && !out.contains("SKIP"),
+        "{out}"
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(
+        text.starts_with("time,phi1,phi1_dot,joint_angle,robot_torque,gear,x,locked,stage,shift")
+    );
+    assert!(text.lines().count() > 8000);
+    for f in ["rig_effort_vs_lever_angle.png", "rig_lever_angle.png"] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+}
+
+#[test]
+fn rig_refuses_a_shift_order_that_is_not_one_gear_at_a_time() {
+    let (ok, _, err) = cli(&["rig", "--shift-order", "PNS"]);
+    assert!(!ok);
+    assert!(err.contains("P to N"), "{err}");
+}

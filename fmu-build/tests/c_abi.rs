@@ -56,3 +56,20 @@ fn generated_documentation_lists_every_variable() {
         );
     }
 }
+
+#[test]
+fn checked_in_generated_files_are_current() {
+    use shift_robot::fmi2::xml::model_description;
+    let root = fmu_build::workspace_root();
+    let read = |rel: &str| std::fs::read_to_string(root.join(rel)).unwrap();
+    let stale = "is stale: run `cargo run --release -p fmu-build -- --update-model-description`";
+    assert!(
+        read("modelDescription/RigController/modelDescription.xml")
+            == model_description::<shift_robot::fmus::rig_controller::RigControllerFmu>(),
+        "modelDescription/RigController/modelDescription.xml {stale}"
+    );
+    assert!(
+        read("docs/variables.md") == fmu_build::variables_markdown(),
+        "docs/variables.md {stale}"
+    );
+}

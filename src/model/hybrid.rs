@@ -74,7 +74,7 @@ impl Config {
     }
 }
 
-/// Inputs of the robot (MODEL.md section 6).
+/// Inputs of the robot (docs/model.md section 6).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs {
     /// X actuator position (m).
@@ -177,7 +177,7 @@ pub struct State {
     pub pushing: bool,
 }
 
-/// Outputs of MODEL.md section 10.
+/// Outputs of the model (docs/variables.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
     pub time: f64,
@@ -252,7 +252,7 @@ pub struct ShiftRobot {
 }
 
 impl ShiftRobot {
-    /// A robot in its starting state (MODEL.md section 6, "Starting state").
+    /// A robot in its starting state (docs/model.md section 6, "Starting state").
     pub fn new(cfg: Config, detent: Arc<Detent>, inputs: Inputs) -> Result<ShiftRobot, ModelError> {
         let solver = Dopri5::new(cfg.tol);
         let (lo, hi) = detent.lever_range();

@@ -1,4 +1,4 @@
-//! The paper's scenarios (MODEL.md section 8): the four passive shifting processes with and
+//! The paper's scenarios (docs/model.md section 8): the four passive shifting processes with and
 //! without the robot, and the limit-block sweep in ND (Fig. 11).
 
 use super::hybrid::{Config, Inputs, ModelError, Motion, Outputs, ShiftRobot, Stop};

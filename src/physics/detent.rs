@@ -1,5 +1,5 @@
 //! The gear shifter's detent: ball-centre radius R(alpha) by the tangency rule, its smooth
-//! interpolant, the gears, and the shift torque (MODEL.md sections 4 and 7).
+//! interpolant, the gears, and the shift torque (docs/model.md sections 4 and 7).
 
 use super::params::DetentParams;
 use super::profile::{PlateSpline, Profile};
@@ -240,7 +240,7 @@ pub struct Detent {
     pub crests: Vec<f64>,
 }
 
-/// Detent quantities at one lever angle (MODEL.md section 4).
+/// Detent quantities at one lever angle (docs/model.md section 4).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DetentState {
     /// Ball-centre radius R (m).

@@ -2,7 +2,7 @@
 //!
 //! A [`Jet`] carries a value together with its first and second derivative with respect to the
 //! generalized coordinate `q`. Arithmetic follows the chain rule exactly, so quantities such as
-//! `M'(q)` and `phi2''(q)` are exact to rounding, never finite differences (MODEL.md section 3).
+//! `M'(q)` and `phi2''(q)` are exact to rounding, never finite differences (docs/model.md section 3).
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 

@@ -1,5 +1,5 @@
 //! Kinematics of the robot in the passive process and the lever-only mechanism
-//! (MODEL.md sections 2 and 3), with exact derivatives through [`Jet`].
+//! (docs/model.md sections 2 and 3), with exact derivatives through [`Jet`].
 
 use super::jet::{Jet, JetVec2};
 use super::params::RobotParams;
@@ -42,7 +42,7 @@ pub struct Pose {
     pub g: [JetVec2; 3],
 }
 
-/// The four-bar pose for lever angle `q` with D at `(x_lock, H)` (MODEL.md section 2).
+/// The four-bar pose for lever angle `q` with D at `(x_lock, H)` (docs/model.md section 2).
 pub fn robot_pose(p: &RobotParams, x_lock: f64, q: f64) -> Pose {
     let q = Jet::variable(q);
     let (c, s) = (q.cos(), q.sin());
@@ -88,7 +88,7 @@ pub fn lever_inertia(p: &RobotParams, q: f64) -> Inertia {
     }
 }
 
-/// M(q), ½M'(q), V(q), V'(q) from the definitions of MODEL.md section 3, exact via jets.
+/// M(q), ½M'(q), V(q), V'(q) from the definitions of docs/model.md section 3, exact via jets.
 pub fn inertia(p: &RobotParams, mech: Mechanism, q: f64) -> Inertia {
     match mech {
         Mechanism::LeverOnly => lever_inertia(p, q),
@@ -112,7 +112,7 @@ pub fn inertia(p: &RobotParams, mech: Mechanism, q: f64) -> Inertia {
 }
 
 /// Lever angle at which the passive joint reaches `theta_lim` for a process started at `phi0`
-/// (MODEL.md section 5), searched below `phi0` down to `q_min`. `None` if it is not reached.
+/// (docs/model.md section 5), searched below `phi0` down to `q_min`. `None` if it is not reached.
 pub fn lever_angle_for_joint_angle(
     p: &RobotParams,
     phi0: f64,

@@ -1,4 +1,4 @@
-//! The physics of MODEL.md: parameters, kinematics and dynamics of the robot, and the detent.
+//! The physics of docs/model.md: parameters, kinematics and dynamics of the robot, and the detent.
 //! Pure functions over small values; knows nothing of the solver or of FMI.
 
 pub mod detent;

@@ -1,11 +1,11 @@
-//! Physical parameters (MODEL.md sections 1, 4, 5; Table 1 of the paper) and their validation.
+//! Physical parameters (docs/model.md sections 1, 4, 5; Table 1 of the paper) and their validation.
 
 use std::fmt;
 
 /// Degrees to radians.
 pub const DEG: f64 = std::f64::consts::PI / 180.0;
 
-/// Geometry and inertia of the shift lever and the robot links (MODEL.md section 1).
+/// Geometry and inertia of the shift lever and the robot links (docs/model.md section 1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RobotParams {
     /// A to centroid of Link 1 (m).
@@ -52,7 +52,7 @@ impl Default for RobotParams {
     }
 }
 
-/// Detent (spring-loaded ball on the tooth-shaped plate) parameters (MODEL.md section 4).
+/// Detent (spring-loaded ball on the tooth-shaped plate) parameters (docs/model.md section 4).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DetentParams {
     /// Spring stiffness k (N/m).

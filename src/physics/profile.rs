@@ -1,5 +1,5 @@
 //! Plate profile: CSV loading with errors that name the file and line, and the cubic spline in
-//! chord length through the points (MODEL.md section 4).
+//! chord length through the points (docs/model.md section 4).
 
 use nalgebra::Vector2;
 use std::fmt;

@@ -17,7 +17,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 DEG = math.pi / 180.0
 GEARS = ["P", "R", "N", "D", "S"]
 PROCESSES = {"PR": 90.0, "RN": 82.0, "ND": 76.3, "DS": 70.4}
-# MODEL.md section 8: the final gear of each process with and without the robot
+# docs/model.md section 8: the final gear of each process with and without the robot
 PAPER = {
     ("PR", True): "R", ("PR", False): "R",
     ("RN", True): "N", ("RN", False): "N",
@@ -66,7 +66,7 @@ def native_sweep():
 
 
 def joint_angle_for_lever(q_lever, phi0, l1=0.367, H=0.6779):
-    """Passive-joint angle with the lever at q_lever in a process started at phi0 (MODEL.md 2)."""
+    """Passive-joint angle with the lever at q_lever in a process started at phi0 (docs/model.md section 2)."""
     x_lock = H / math.tan(phi0)
     bx, by = l1 * math.cos(q_lever), l1 * math.sin(q_lever)
     phi2 = math.atan2(H - by, x_lock - bx)

@@ -1,5 +1,5 @@
 """The FMU (Co-Simulation and Model Exchange) against the independent Python implementation of
-MODEL.md in tests/reference/: the eight runs of the paper's table and the limit-block sweep.
+docs/model.md in tests/reference/: the eight runs of the paper's table and the limit-block sweep.
 Tolerances are the ones of the issue: final angles within 0.01 deg, settle times within 2 ms,
 the same outcomes, and the lever angle within 1e-4 rad along the trajectory."""
 

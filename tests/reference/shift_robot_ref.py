@@ -1,4 +1,4 @@
-"""An independent implementation of MODEL.md in Python, written from the specification and
+"""An independent implementation of docs/model.md in Python, written from the specification and
 sharing no code with the Rust crate: the results of the FMU are checked against it.
 
 Deliberately different choices where the specification leaves room, so that agreement means
@@ -32,7 +32,7 @@ DATA = pathlib.Path(__file__).resolve().parents[2] / "resources"
 
 @dataclass
 class Robot:
-    """Table 1 of the paper (MODEL.md section 1)."""
+    """Table 1 of the paper (docs/model.md section 1)."""
 
     rho1: float = 0.2784325
     l1: float = 0.367
@@ -66,7 +66,7 @@ class Detent:
 
 
 class Plate:
-    """The plate profile and R(alpha) from its inward offset curve (MODEL.md section 4)."""
+    """The plate profile and R(alpha) from its inward offset curve (docs/model.md section 4)."""
 
     def __init__(self, path: pathlib.Path, ball_radius: float, samples: int = 40000):
         with open(path, newline="") as f:
@@ -102,7 +102,7 @@ class Plate:
 
 
 class Kinematics:
-    """phi2, theta_J, M(q), M'(q)/2, V(q), V'(q) from the symbolic Lagrangian (MODEL.md 2-3)."""
+    """phi2, theta_J, M(q), M'(q)/2, V(q), V'(q) from the symbolic Lagrangian (docs/model.md sections 2-3)."""
 
     def __init__(self, robot: Robot):
         q, xl = sp.symbols("q x_lock", real=True)
@@ -169,7 +169,7 @@ class Model:
         lo, hi = self.plate.alpha_range
         self.q_range = (lo + delta, hi + delta)
 
-    # --- detent (MODEL.md section 4)
+    # --- detent (docs/model.md section 4)
     def detent_terms(self, q):
         d = self.detent
         a = q - d.delta
@@ -204,7 +204,7 @@ class Model:
                 lo = mid
         return 0.5 * (lo + hi)
 
-    # --- the passive process (MODEL.md sections 3-5, 7)
+    # --- the passive process (docs/model.md sections 3-5, 7)
     def run(self, phi0, attached=True, limit_joint_angle=None, t_end=1.5, dt=1e-3, rest_speed=1e-4,
             rtol=1e-10, atol=1e-12) -> Result:
         x_lock = self.robot.H / math.tan(phi0)

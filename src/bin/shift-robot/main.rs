@@ -47,7 +47,7 @@ struct TolArgs {
 
 #[derive(Subcommand)]
 enum Command {
-    /// The table of MODEL.md section 8: PR, RN, ND, DS with and without the robot.
+    /// The table of docs/model.md section 8: PR, RN, ND, DS with and without the robot.
     Paper {
         /// Write the lever-angle figures (the paper's Fig. 8 and 10) as PNG into DIR.
         #[arg(long, value_name = "DIR")]
@@ -450,7 +450,7 @@ fn paper(
 
 /// The section-8 table in text.
 pub fn print_paper_table(rows: &[(Process, Outcome, Outcome)]) {
-    println!("Shifting processes (MODEL.md section 8): final gear, final angle (deg), settle time (s), impacts on self-lock / limit block, gear-skip");
+    println!("Shifting processes (docs/model.md section 8): final gear, final angle (deg), settle time (s), impacts on self-lock / limit block, gear-skip");
     println!(
         "{:<8} {:>6} | {:^43} | {:^43}",
         "process", "phi0", "with robot", "without robot (Eq. 11)"

@@ -1,6 +1,6 @@
 //! The ShiftRobot FMU: the shift robot and gear shifter ([`crate::model`]) exported through the
 //! model-independent layer. This module is all the export needs: the [`FmuModel`] impl, the
-//! variable table ([`variables`]) and the state's record fields ([`state`]).
+//! variable table ([`variables`]) and the state's record fields (`state.rs`).
 
 mod state;
 pub mod variables;

@@ -102,7 +102,7 @@ const MECHANICAL: Deps = Deps::On(&["phi1", "phi1_dot"]);
 /// The variables of the FMU, in the order of the model description. Value references are
 /// pinned here and never follow the order.
 pub static VARIABLES: &[Row] = &[
-    // ---- robot geometry and inertia (MODEL.md section 1)
+    // ---- robot geometry and inertia (docs/model.md section 1)
     real_setting!(
         1,
         "l1",
@@ -251,7 +251,7 @@ pub static VARIABLES: &[Row] = &[
         "Start lever angle when starting locked (passive process from rest)",
         config.phi0
     ),
-    // ---- detent (MODEL.md sections 4-5)
+    // ---- detent (docs/model.md sections 4-5)
     Variable {
         vr: 40,
         name: "detent_profile",
@@ -386,7 +386,7 @@ pub static VARIABLES: &[Row] = &[
         "Rebound speed below which the lever comes to rest on a block",
         config.rest_speed
     ),
-    // ---- inputs (MODEL.md section 6)
+    // ---- inputs (docs/model.md section 6)
     real_setting!(
         100,
         "x",
@@ -415,7 +415,7 @@ pub static VARIABLES: &[Row] = &[
         "Actuators locked: true = passive process, false = active push",
         inputs.locked
     ),
-    // ---- outputs (MODEL.md section 10)
+    // ---- outputs (docs/variables.md)
     output!(200, "phi1", Real, RAD, DEGU, "Shift-lever angle", phi1),
     output!(
         201,

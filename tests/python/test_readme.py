@@ -1,0 +1,54 @@
+"""The README's examples, run as they are printed: each block marked `<!-- tested: NAME -->` is
+extracted from README.md and executed the way the README tells a user to."""
+
+import os
+import re
+import subprocess
+import sys
+
+from conftest import ROOT
+
+README = (ROOT / "README.md").read_text()
+
+
+def example(name):
+    m = re.search(r"<!-- tested: %s -->\n```(\w+)\n(.*?)```" % re.escape(name), README, re.S)
+    assert m, f"README has no example `{name}`"
+    return m.group(2)
+
+
+def run(args, cwd=ROOT, **kw):
+    out = subprocess.run(args, cwd=cwd, capture_output=True, text=True, **kw)
+    assert out.returncode == 0, out.stdout + out.stderr
+    return out.stdout
+
+
+def test_readme_libcosim_ssp_example_prints_every_shift_in_its_target_gear():
+    out = run([sys.executable, "-c", example("libcosim-ssp")])
+    # exactly the four shifts: no warning or other message from the FMUs or libcosim
+    assert out.splitlines() == [f"shift {k}: gear reached {g}" for k, g in zip(range(1, 5), "RNDS")], out
+
+
+def test_readme_shiftrig_example_reports_the_nd_gear_skip_through_fmpy():
+    out = run(["bash", "-c", example("shiftrig")], env={**os.environ, "PATH": f"{ROOT / 'venv' / 'bin'}:{os.environ['PATH']}"})
+    rows = [line.split() for line in out.splitlines() if "->" in line and line[0] in "PRNDS"]
+    assert [(r[0], r[5], r[6]) for r in rows] == [("P->R", "R", "-"), ("R->N", "N", "-"), ("N->D", "S", "SKIP")], out
+    assert (ROOT / "out" / "rig-fmpy" / "rig_effort_vs_lever_angle.png").exists()
+
+
+def test_readme_fmpy_example_prints_the_nd_gear_skip():
+    out = run([sys.executable, "-c", example("fmpy")])
+    assert out.strip() == "ND ends in S with a gear-skip", out
+
+
+def test_readme_c_example_compiles_against_the_header_and_runs_nd(tmp_path):
+    code = example("c")
+    (tmp_path / "nd.c").write_text(code)
+    (tmp_path / "target").symlink_to(ROOT / "target")
+    cc = re.search(r"/\* (cc .*?) \*/", code).group(1)
+    unzip = re.search(r"`(unzip -o [^`]*)`", README).group(1)
+    guid_run = re.search(r"`(GUID=\$\(grep [^`]*\) \./nd)`", README).group(1)
+    run(["bash", "-c", unzip], cwd=tmp_path)
+    run(["bash", "-c", cc + " -Wall -Werror"], cwd=tmp_path)
+    out = run(["bash", "-c", guid_run], cwd=tmp_path)
+    assert out.strip().endswith("ND ends in gear S"), out
