@@ -106,15 +106,6 @@ pub fn rig_components() -> Result<Vec<Component>, String> {
     ])
 }
 
-fn type_tag(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    }
-}
-
 /// `SystemStructure.ssd` for `components`, `connections` and a default experiment to
 /// `stop_time`.
 pub fn system_structure(
@@ -166,7 +157,7 @@ pub fn system_structure(
             k.push_attribute(("name", *n));
             k.push_attribute(("kind", caus.as_str()));
             ok(w.write_event(Event::Start(k)));
-            let mut t = BytesStart::new(format!("ssc:{}", type_tag(*ty)));
+            let mut t = BytesStart::new(format!("ssc:{}", ty.as_str()));
             if let Some(u) = unit {
                 t.push_attribute(("unit", *u));
             }

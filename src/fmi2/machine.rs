@@ -44,21 +44,21 @@ impl MachineState {
         }
     }
 
+    /// Every state of both interfaces.
+    pub const ALL: [MachineState; 9] = [
+        MachineState::Instantiated,
+        MachineState::InitializationMode,
+        MachineState::StepComplete,
+        MachineState::StepFailed,
+        MachineState::Terminated,
+        MachineState::Error,
+        MachineState::Fatal,
+        MachineState::EventMode,
+        MachineState::ContinuousTimeMode,
+    ];
+
     pub fn from_bits(b: u64) -> Option<MachineState> {
-        use MachineState::*;
-        [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-            Fatal,
-            EventMode,
-            ContinuousTimeMode,
-        ]
-        .into_iter()
-        .find(|s| *s as u64 == b)
+        MachineState::ALL.into_iter().find(|s| *s as u64 == b)
     }
 }
 
@@ -236,18 +236,7 @@ mod tests {
 
     #[test]
     fn every_machine_state_survives_a_round_trip_through_its_bits() {
-        use MachineState::*;
-        for s in [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            Terminated,
-            Error,
-            Fatal,
-            EventMode,
-            ContinuousTimeMode,
-        ] {
+        for s in MachineState::ALL {
             assert_eq!(MachineState::from_bits(s as u64), Some(s));
         }
     }

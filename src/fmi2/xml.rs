@@ -2,7 +2,7 @@
 //! a hash of the interface (the XML with an empty GUID), so it changes exactly when the
 //! interface does.
 
-use crate::fmu::schema::{by_name, format_real, states, Causality, Deps, VarType, Variable};
+use crate::fmu::schema::{by_name, format_real, states, units_of, Causality, Deps, Variable};
 use crate::fmu::FmuModel;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -20,15 +20,6 @@ pub const STATUS_LOG_CATEGORIES: &[(&str, &str)] = &[
 pub fn log_categories<M: FmuModel>() -> impl Iterator<Item = &'static (&'static str, &'static str)>
 {
     M::LOG_CATEGORIES.iter().chain(STATUS_LOG_CATEGORIES)
-}
-
-fn type_tag(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    }
 }
 
 /// 1-based index of each variable in `<ModelVariables>`.
@@ -152,7 +143,7 @@ fn render<M: FmuModel>(guid: &str) -> String {
     ok(w.write_event(Event::Empty(cs)));
 
     ok(w.write_event(Event::Start(BytesStart::new("UnitDefinitions"))));
-    for u in M::UNITS {
+    for u in units_of(table) {
         let mut e = BytesStart::new("Unit");
         e.push_attribute(("name", u.name));
         ok(w.write_event(Event::Start(e)));
@@ -207,7 +198,7 @@ fn render<M: FmuModel>(guid: &str) -> String {
             Causality::Input => {}
         }
         ok(w.write_event(Event::Start(sv)));
-        let mut t = BytesStart::new(type_tag(v.var_type()));
+        let mut t = BytesStart::new(v.var_type().as_str());
         if let Some((state, _)) = v.derivative_of {
             let st = by_name(table, state).expect("state in table");
             t.push_attribute(("derivative", index_of(table, st).to_string().as_str()));

@@ -7,7 +7,7 @@ pub mod records;
 pub mod schema;
 
 use records::{RecordWriter, Records};
-use schema::{UnitDef, Variable};
+use schema::Variable;
 use std::path::Path;
 
 /// Why a communication step or an event update failed.
@@ -46,8 +46,6 @@ pub trait FmuModel: Clone + Sized + 'static {
     const DOCUMENTATION: &'static str;
     /// The variable table.
     const VARIABLES: &'static [Variable<Self::Settings, Self::Outputs>];
-    /// Every unit the table names.
-    const UNITS: &'static [UnitDef];
     /// The model's own log categories (name, description); the FMI layer adds the status ones.
     const LOG_CATEGORIES: &'static [(&'static str, &'static str)];
     const EXPERIMENT: Experiment;

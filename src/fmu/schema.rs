@@ -111,6 +111,18 @@ impl<S, O> Clone for Variable<S, O> {
 }
 impl<S, O> Copy for Variable<S, O> {}
 
+impl VarType {
+    /// The type's element name in FMI 2.0 and SSP 1.0 (`Real`, `Integer`, `Boolean`, `String`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
+}
+
 impl<S, O> Variable<S, O> {
     pub fn var_type(&self) -> VarType {
         match self.kind {
@@ -208,13 +220,94 @@ pub struct UnitDef {
     pub display: Option<(&'static str, f64)>,
 }
 
+/// The units a table may name: SI base-unit exponents (kg, m, s, rad) and display units. The
+/// model description lists, in this order, those its table uses.
+pub static SI_UNITS: &[UnitDef] = &[
+    UnitDef {
+        name: "m",
+        base: &[("m", 1)],
+        display: Some(("mm", 1000.0)),
+    },
+    UnitDef {
+        name: "rad",
+        base: &[("rad", 1)],
+        display: Some(("deg", 180.0 / std::f64::consts::PI)),
+    },
+    UnitDef {
+        name: "rad/s",
+        base: &[("s", -1), ("rad", 1)],
+        display: Some(("deg/s", 180.0 / std::f64::consts::PI)),
+    },
+    UnitDef {
+        name: "s",
+        base: &[("s", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "kg",
+        base: &[("kg", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "kg.m2",
+        base: &[("kg", 1), ("m", 2)],
+        display: None,
+    },
+    UnitDef {
+        name: "m/s2",
+        base: &[("m", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "rad/s2",
+        base: &[("s", -2), ("rad", 1)],
+        display: None,
+    },
+    UnitDef {
+        name: "W",
+        base: &[("kg", 1), ("m", 2), ("s", -3)],
+        display: None,
+    },
+    UnitDef {
+        name: "N",
+        base: &[("kg", 1), ("m", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "N/m",
+        base: &[("kg", 1), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "N.m",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "J",
+        base: &[("kg", 1), ("m", 2), ("s", -2)],
+        display: None,
+    },
+    UnitDef {
+        name: "m/s",
+        base: &[("m", 1), ("s", -1)],
+        display: None,
+    },
+];
+
+/// The units of [`SI_UNITS`] that `table` uses, in catalogue order.
+pub fn units_of<S, O>(table: &[Variable<S, O>]) -> Vec<&'static UnitDef> {
+    SI_UNITS
+        .iter()
+        .filter(|u| table.iter().any(|v| v.unit == Some(u.name)))
+        .collect()
+}
+
 /// Checks every table should pass: unique value references per type and unique names, every
 /// unit defined with the display unit it names, every setter writing the field its getter
 /// reads, every state of a derivative in the table. Returns the problems found.
-pub fn table_problems<S: Default, O>(
-    table: &'static [Variable<S, O>],
-    units: &[UnitDef],
-) -> Vec<String> {
+pub fn table_problems<S: Default, O>(table: &'static [Variable<S, O>]) -> Vec<String> {
+    let units = SI_UNITS;
     let mut problems = Vec::new();
     for (i, v) in table.iter().enumerate() {
         for w in &table[..i] {

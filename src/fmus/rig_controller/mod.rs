@@ -5,7 +5,7 @@
 pub mod variables;
 
 use crate::fmu::records::{RecordWriter, Records};
-use crate::fmu::schema::{UnitDef, Variable};
+use crate::fmu::schema::Variable;
 use crate::fmu::{Experiment, FmuModel, StepError};
 use crate::rig::{
     Command, RigController, RigParams, Sensors, ShiftRecord, Stage, Trapezoid, MAX_SHIFTS,
@@ -155,7 +155,6 @@ impl FmuModel for RigControllerFmu {
     const DESCRIPTION: &'static str = "Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results";
     const DOCUMENTATION: &'static str = include_str!("documentation.html");
     const VARIABLES: &'static [Variable<RigSettings, RigOutputs>] = variables::VARIABLES;
-    const UNITS: &'static [UnitDef] = variables::UNITS;
     const LOG_CATEGORIES: &'static [(&'static str, &'static str)] = &[(
         "logEvents",
         "Stage changes: pushes, releases, rest, the end of the sequence",

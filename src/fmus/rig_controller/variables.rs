@@ -3,7 +3,7 @@
 //! most four shifts, P to S).
 
 use super::{RigOutputs, RigSettings, SlotOutputs};
-use crate::fmu::schema::{Causality, Deps, Kind, UnitDef, Variability, Variable};
+use crate::fmu::schema::{Causality, Deps, Kind, Variability, Variable};
 
 /// A row of this table.
 pub type Row = Variable<RigSettings, RigOutputs>;
@@ -479,45 +479,6 @@ const fn table() -> [Row; 62] {
 /// The variables of the FMU, in the order of the model description.
 pub static VARIABLES: &[Row] = &table();
 
-/// The units the table names.
-pub static UNITS: &[UnitDef] = &[
-    UnitDef {
-        name: "m",
-        base: &[("m", 1)],
-        display: Some(("mm", 1000.0)),
-    },
-    UnitDef {
-        name: "rad",
-        base: &[("rad", 1)],
-        display: Some(("deg", 180.0 / std::f64::consts::PI)),
-    },
-    UnitDef {
-        name: "rad/s",
-        base: &[("s", -1), ("rad", 1)],
-        display: Some(("deg/s", 180.0 / std::f64::consts::PI)),
-    },
-    UnitDef {
-        name: "m/s",
-        base: &[("m", 1), ("s", -1)],
-        display: None,
-    },
-    UnitDef {
-        name: "m/s2",
-        base: &[("m", 1), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "s",
-        base: &[("s", 1)],
-        display: None,
-    },
-    UnitDef {
-        name: "N.m",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: None,
-    },
-];
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -525,7 +486,7 @@ mod tests {
 
     #[test]
     fn controller_table_has_unique_references_defined_units_and_faithful_setters() {
-        assert_eq!(table_problems(VARIABLES, UNITS), Vec::<String>::new());
+        assert_eq!(table_problems(VARIABLES), Vec::<String>::new());
         assert_eq!(VARIABLES.len(), FIXED.len() + 36);
     }
 }

@@ -6,7 +6,7 @@ mod state;
 pub mod variables;
 
 use crate::fmu::records::{RecordWriter, Records};
-use crate::fmu::schema::{UnitDef, Variable};
+use crate::fmu::schema::Variable;
 use crate::fmu::{Experiment, FmuModel, StepError};
 use crate::model::{ModelError, Outputs, Phase, Settings, ShiftRobot};
 use crate::ode::Dopri5;
@@ -38,7 +38,6 @@ impl FmuModel for ShiftRobot {
     const DESCRIPTION: &'static str = "Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)";
     const DOCUMENTATION: &'static str = include_str!("documentation.html");
     const VARIABLES: &'static [Variable<Settings, Outputs>] = variables::VARIABLES;
-    const UNITS: &'static [UnitDef] = variables::UNITS;
     const LOG_CATEGORIES: &'static [(&'static str, &'static str)] =
         &[("logEvents", "Phase changes, impacts, sticking and resting")];
     const EXPERIMENT: Experiment = Experiment {

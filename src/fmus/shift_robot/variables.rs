@@ -3,7 +3,7 @@
 //! start values, the model description, the documentation page and the CLI's CSV columns are
 //! all generated from [`VARIABLES`].
 
-use crate::fmu::schema::{Causality, Deps, Kind, UnitDef, Variability, Variable};
+use crate::fmu::schema::{Causality, Deps, Kind, Variability, Variable};
 use crate::model::{Outputs, Settings};
 
 /// A row of this table.
@@ -628,75 +628,6 @@ pub static VARIABLES: &[Row] = &[
     ),
 ];
 
-/// The units the table names: SI base-unit exponents (kg, m, s, rad) and display units.
-pub static UNITS: &[UnitDef] = &[
-    UnitDef {
-        name: "m",
-        base: &[("m", 1)],
-        display: Some(("mm", 1000.0)),
-    },
-    UnitDef {
-        name: "rad",
-        base: &[("rad", 1)],
-        display: Some(("deg", 180.0 / std::f64::consts::PI)),
-    },
-    UnitDef {
-        name: "rad/s",
-        base: &[("s", -1), ("rad", 1)],
-        display: Some(("deg/s", 180.0 / std::f64::consts::PI)),
-    },
-    UnitDef {
-        name: "s",
-        base: &[("s", 1)],
-        display: None,
-    },
-    UnitDef {
-        name: "kg",
-        base: &[("kg", 1)],
-        display: None,
-    },
-    UnitDef {
-        name: "kg.m2",
-        base: &[("kg", 1), ("m", 2)],
-        display: None,
-    },
-    UnitDef {
-        name: "m/s2",
-        base: &[("m", 1), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "rad/s2",
-        base: &[("s", -2), ("rad", 1)],
-        display: None,
-    },
-    UnitDef {
-        name: "W",
-        base: &[("kg", 1), ("m", 2), ("s", -3)],
-        display: None,
-    },
-    UnitDef {
-        name: "N",
-        base: &[("kg", 1), ("m", 1), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "N/m",
-        base: &[("kg", 1), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "N.m",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: None,
-    },
-    UnitDef {
-        name: "J",
-        base: &[("kg", 1), ("m", 2), ("s", -2)],
-        display: None,
-    },
-];
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -707,7 +638,7 @@ mod tests {
 
     #[test]
     fn table_has_unique_references_defined_units_and_faithful_setters() {
-        assert_eq!(table_problems(VARIABLES, UNITS), Vec::<String>::new());
+        assert_eq!(table_problems(VARIABLES), Vec::<String>::new());
     }
 
     #[test]
