@@ -8,8 +8,7 @@
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub use super::abi::*;
-use super::fmu_state::{Snapshot, SNAPSHOT_TAG};
-use super::instance::{Api, CallError, FmuKind, Instance, Status};
+use super::instance::{Api, CallError, EventInfo, FmuKind, Instance, Status};
 use crate::fmu::FmuModel;
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -508,105 +507,75 @@ pub unsafe fn fmi2SetString<M: FmuModel>(
 
 // ---------------------------------------------------------------- FMU state
 
-/// Borrow a snapshot handed back by the importer.
-///
-/// # Safety
-/// A non-null `s` must be a state from fmi2GetFMUstate/fmi2DeSerializeFMUstate not yet freed.
-unsafe fn snapshot_ref<'a, M: FmuModel>(s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, CallError> {
-    if s.is_null() {
-        return Err(err("FMUstate is NULL"));
-    }
-    // SAFETY: by the caller's contract a live Box<Snap>; the tag catches common misuse.
-    let snap = unsafe { &mut *(s as *mut Snapshot<M>) };
-    if snap.tag != SNAPSHOT_TAG {
-        return Err(err(
-            "FMUstate was not created by this FMU or was already freed",
-        ));
-    }
-    Ok(snap)
+/// The handle an `fmi2FMUstate` carries (the instance keeps the state itself).
+fn handle(s: fmi2FMUstate) -> u64 {
+    s as usize as u64
+}
+
+fn state_of(h: u64) -> fmi2FMUstate {
+    h as usize as fmi2FMUstate
 }
 
 /// # Safety
-/// `FMUstate` must point to a writable fmi2FMUstate (NULL or a live state of this FMU).
+/// `FMUstate` must point to a writable fmi2FMUstate (NULL or a state of this instance).
 pub unsafe fn fmi2GetFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     call::<M>(c, "fmi2GetFMUstate", Api::FmuState, |inst| {
-        if FMUstate.is_null() {
-            return Err(err("fmi2GetFMUstate: FMUstate is NULL"));
-        }
-        let snap = inst.snapshot();
-        // SAFETY: FMUstate is a valid, writable pointer by the FMI contract.
-        let slot = unsafe { &mut *FMUstate };
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-        } else {
-            // SAFETY: a non-null *FMUstate is a live state of this FMU to be overwritten.
-            *unsafe { snapshot_ref::<M>(*slot) }? = snap;
-        }
+        // SAFETY: a writable fmi2FMUstate by the FMI contract (checked for NULL).
+        let slot = unsafe { slice_out(FMUstate, 1, "FMUstate") }?;
+        slot[0] = state_of(inst.get_fmu_state(handle(slot[0]))?);
         ok()
     })
 }
 
 /// # Safety
-/// `FMUstate` must be a live state of this FMU.
+/// `c` must be NULL or a live component of this FMU; `FMUstate` is only compared, never read.
 pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     call::<M>(c, "fmi2SetFMUstate", Api::FmuState, |inst| {
-        // SAFETY: a live state of this FMU by the FMI contract (checked for NULL and tag).
-        let snap = unsafe { snapshot_ref::<M>(FMUstate) }
-            .map_err(|e| err(format!("fmi2SetFMUstate: {}", e.text)))?;
-        inst.restore(snap)?;
+        inst.set_fmu_state(handle(FMUstate))?;
         ok()
     })
 }
 
 /// # Safety
-/// `FMUstate` must be NULL or point to NULL or to a live state of this FMU.
+/// `FMUstate` must be NULL or point to an fmi2FMUstate.
 pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call::<M>(c, "fmi2FreeFMUstate", Api::FmuState, |_| {
+    call::<M>(c, "fmi2FreeFMUstate", Api::FmuState, |inst| {
         if FMUstate.is_null() {
             return ok();
         }
-        // SAFETY: FMUstate is a valid pointer to an fmi2FMUstate by the FMI contract.
-        let slot = unsafe { &mut *FMUstate };
-        if slot.is_null() {
-            return ok();
-        }
-        // SAFETY: a live state of this FMU (checked by tag) ...
-        let snap = unsafe { snapshot_ref::<M>(*slot) }
-            .map_err(|e| err(format!("fmi2FreeFMUstate: {}", e.text)))?;
-        snap.tag = 0;
-        // SAFETY: ... that came from Box::into_raw and is freed once.
-        drop(unsafe { Box::from_raw(*slot as *mut Snapshot<M>) });
-        *slot = std::ptr::null_mut();
+        // SAFETY: a writable fmi2FMUstate by the FMI contract (checked for NULL).
+        let slot = unsafe { slice_out(FMUstate, 1, "FMUstate") }?;
+        inst.free_fmu_state(handle(slot[0]))?;
+        slot[0] = std::ptr::null_mut();
         ok()
     })
 }
 
 /// # Safety
-/// `FMUstate` must be a live state of this FMU; `size` must be writable.
+/// `size` must be writable; `FMUstate` is only compared, never read.
 pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
     call::<M>(c, "fmi2SerializedFMUstateSize", Api::FmuState, |inst| {
-        // SAFETY: a live state of this FMU by the FMI contract (checked).
-        let snap = unsafe { snapshot_ref::<M>(FMUstate) }
-            .map_err(|e| err(format!("fmi2SerializedFMUstateSize: {}", e.text)))?;
         // SAFETY: a writable size_t by the FMI contract (length 1).
         let out = unsafe { slice_out(size, 1, "size") }?;
-        out[0] = inst.serialize(snap).len();
+        out[0] = inst
+            .serialize_state(handle(FMUstate), "fmi2SerializedFMUstateSize")?
+            .len();
         ok()
     })
 }
 
 /// # Safety
-/// `FMUstate` must be a live state of this FMU; `serializedState` must hold `size` bytes.
+/// `serializedState` must hold `size` writable bytes; `FMUstate` is only compared, never read.
 pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
@@ -614,10 +583,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
     size: usize,
 ) -> fmi2Status {
     call::<M>(c, "fmi2SerializeFMUstate", Api::FmuState, |inst| {
-        // SAFETY: a live state of this FMU by the FMI contract (checked).
-        let snap = unsafe { snapshot_ref::<M>(FMUstate) }
-            .map_err(|e| err(format!("fmi2SerializeFMUstate: {}", e.text)))?;
-        let bytes = inst.serialize(snap);
+        let bytes = inst.serialize_state(handle(FMUstate), "fmi2SerializeFMUstate")?;
         if size < bytes.len() {
             return Err(err(format!(
                 "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} bytes needed",
@@ -642,18 +608,9 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
     call::<M>(c, "fmi2DeSerializeFMUstate", Api::FmuState, |inst| {
         // SAFETY: a buffer of `size` bytes by the FMI contract.
         let bytes = unsafe { slice_in(serializedState as *const u8, size, "serializedState") }?;
-        if FMUstate.is_null() {
-            return Err(err("fmi2DeSerializeFMUstate: FMUstate is NULL"));
-        }
-        let snap = inst.deserialize(bytes)?;
-        // SAFETY: a writable fmi2FMUstate by the FMI contract.
-        let slot = unsafe { &mut *FMUstate };
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-        } else {
-            // SAFETY: a non-null *FMUstate is a live state of this FMU to be overwritten.
-            *unsafe { snapshot_ref::<M>(*slot) }? = snap;
-        }
+        // SAFETY: a writable fmi2FMUstate by the FMI contract (checked for NULL).
+        let slot = unsafe { slice_out(FMUstate, 1, "FMUstate") }?;
+        slot[0] = state_of(inst.deserialize_state(bytes, handle(slot[0]))?);
         ok()
     })
 }
@@ -866,18 +823,30 @@ pub unsafe fn fmi2NewDiscreteStates<M: FmuModel>(
     c: fmi2Component,
     fmi2eventInfo: *mut fmi2EventInfo,
 ) -> fmi2Status {
+    let info = |i: EventInfo| fmi2EventInfo {
+        newDiscreteStatesNeeded: i.new_discrete_states_needed as fmi2Boolean,
+        terminateSimulation: i.terminate_simulation as fmi2Boolean,
+        nominalsOfContinuousStatesChanged: i.nominals_changed as fmi2Boolean,
+        valuesOfContinuousStatesChanged: i.values_changed as fmi2Boolean,
+        nextEventTimeDefined: i.next_event_time.is_some() as fmi2Boolean,
+        nextEventTime: i.next_event_time.unwrap_or(0.0),
+    };
+    // SAFETY: a writable fmi2EventInfo by the FMI contract (checked for NULL).
+    let out = match unsafe { slice_out(fmi2eventInfo, 1, "fmi2eventInfo") } {
+        Ok(o) => o,
+        Err(_) => {
+            return call::<M>(c, "fmi2NewDiscreteStates", Api::NewDiscreteStates, |_| {
+                Err(err("fmi2NewDiscreteStates: fmi2eventInfo is NULL"))
+            })
+        }
+    };
+    // whatever fails below, the importer reads that the simulation must end
+    out[0] = info(EventInfo {
+        terminate_simulation: true,
+        ..EventInfo::default()
+    });
     call::<M>(c, "fmi2NewDiscreteStates", Api::NewDiscreteStates, |inst| {
-        // SAFETY: a writable fmi2EventInfo by the FMI contract (checked for NULL).
-        let out = unsafe { slice_out(fmi2eventInfo, 1, "fmi2eventInfo") }?;
-        let info = inst.new_discrete_states()?;
-        out[0] = fmi2EventInfo {
-            newDiscreteStatesNeeded: info.new_discrete_states_needed as fmi2Boolean,
-            terminateSimulation: info.terminate_simulation as fmi2Boolean,
-            nominalsOfContinuousStatesChanged: info.nominals_changed as fmi2Boolean,
-            valuesOfContinuousStatesChanged: info.values_changed as fmi2Boolean,
-            nextEventTimeDefined: info.next_event_time.is_some() as fmi2Boolean,
-            nextEventTime: info.next_event_time.unwrap_or(0.0),
-        };
+        out[0] = info(inst.new_discrete_states()?);
         ok()
     })
 }
@@ -901,18 +870,34 @@ pub unsafe fn fmi2CompletedIntegratorStep<M: FmuModel>(
     enterEventMode: *mut fmi2Boolean,
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: writable fmi2Booleans by the FMI contract (checked for NULL).
+    let outs = unsafe {
+        (
+            slice_out(enterEventMode, 1, "enterEventMode"),
+            slice_out(terminateSimulation, 1, "terminateSimulation"),
+        )
+    };
+    let (ev, term) = match outs {
+        (Ok(e), Ok(t)) => (e, t),
+        _ => {
+            return call::<M>(
+                c,
+                "fmi2CompletedIntegratorStep",
+                Api::CompletedIntegratorStep,
+                |_| {
+                    Err(err("fmi2CompletedIntegratorStep: enterEventMode or terminateSimulation is NULL"))
+                },
+            )
+        }
+    };
+    // whatever fails below, the importer reads that the simulation must end
+    ev[0] = 0;
+    term[0] = 1;
     call::<M>(
         c,
         "fmi2CompletedIntegratorStep",
         Api::CompletedIntegratorStep,
         |inst| {
-            // SAFETY: writable fmi2Booleans by the FMI contract (checked for NULL).
-            let (ev, term) = unsafe {
-                (
-                    slice_out(enterEventMode, 1, "enterEventMode")?,
-                    slice_out(terminateSimulation, 1, "terminateSimulation")?,
-                )
-            };
             let (e, t) = inst.completed_integrator_step()?;
             ev[0] = e as fmi2Boolean;
             term[0] = t as fmi2Boolean;

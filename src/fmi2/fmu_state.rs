@@ -2,7 +2,7 @@
 //! serialized form, a versioned, self-describing little-endian format (magic, version, GUID,
 //! then named records) that another instance or another process can restore.
 
-use super::instance::{error, CallError, Instance, MachineState};
+use super::instance::{error, CallError, FmuKind, Instance, MachineState};
 use super::xml;
 use crate::fmu::records::{read_settings, write_settings, RecordWriter, Records};
 use crate::fmu::FmuModel;
@@ -10,8 +10,8 @@ use crate::fmu::FmuModel;
 /// A saved FMU state (`fmi2FMUstate`).
 #[derive(Clone)]
 pub struct Snapshot<M: FmuModel> {
-    /// Marks a live snapshot of this FMU, to reject foreign pointers.
-    pub tag: u64,
+    /// The interface it was saved from: a state is restored only into an instance of the same.
+    kind: FmuKind,
     machine: MachineState,
     settings: M::Settings,
     model: Option<M>,
@@ -21,8 +21,65 @@ pub struct Snapshot<M: FmuModel> {
     stop_time: Option<f64>,
 }
 
-/// Tag of a live [`Snapshot`].
-pub const SNAPSHOT_TAG: u64 = 0x5348_4946_5452_4f42; // "SHIFTROB"
+/// The FMU states an instance has handed out, by handle. The importer holds only the handle
+/// (an opaque `fmi2FMUstate`, never dereferenced): a freed handle, or one of another instance, is
+/// simply not found, and the states still live are freed with the instance.
+pub struct StateStore<M: FmuModel> {
+    /// Random per instance, so that handles of different instances do not collide.
+    base: u64,
+    next: u64,
+    live: Vec<(u64, Snapshot<M>)>,
+}
+
+impl<M: FmuModel> Default for StateStore<M> {
+    fn default() -> Self {
+        use std::hash::BuildHasher;
+        let base = std::collections::hash_map::RandomState::new().hash_one(0u8) & !0xffff_ffff;
+        StateStore {
+            base,
+            next: 1,
+            live: Vec::new(),
+        }
+    }
+}
+
+impl<M: FmuModel> StateStore<M> {
+    fn insert(&mut self, s: Snapshot<M>) -> u64 {
+        let h = self.base.wrapping_add(self.next).max(1);
+        self.next += 1;
+        self.live.push((h, s));
+        h
+    }
+
+    fn get(&self, h: u64) -> Option<&Snapshot<M>> {
+        self.live.iter().find(|(k, _)| *k == h).map(|(_, s)| s)
+    }
+
+    fn get_mut(&mut self, h: u64) -> Option<&mut Snapshot<M>> {
+        self.live.iter_mut().find(|(k, _)| *k == h).map(|(_, s)| s)
+    }
+
+    fn remove(&mut self, h: u64) -> bool {
+        let n = self.live.len();
+        self.live.retain(|(k, _)| *k != h);
+        self.live.len() < n
+    }
+
+    /// How many states are live.
+    pub fn len(&self) -> usize {
+        self.live.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.live.is_empty()
+    }
+}
+
+fn not_live(function: &str, h: u64) -> CallError {
+    error(format!(
+        "{function}: FMUstate {h:#x} is not a live state of this instance (already freed, or from another instance)"
+    ))
+}
 /// Magic and version of the serialized FMU state.
 pub const STATE_MAGIC: &[u8; 8] = b"SRFMUST\0";
 pub const STATE_VERSION: u32 = 1;
@@ -30,7 +87,7 @@ pub const STATE_VERSION: u32 = 1;
 impl<M: FmuModel> Instance<M> {
     pub fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
-            tag: SNAPSHOT_TAG,
+            kind: self.kind,
             machine: self.state,
             settings: self.settings.clone(),
             model: if self.dirty { None } else { self.model.clone() },
@@ -42,6 +99,12 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn restore(&mut self, s: &Snapshot<M>) -> Result<(), CallError> {
+        if s.kind != self.kind {
+            return Err(error(format!(
+                "fmi2SetFMUstate: the state was saved by a {:?} instance; this one is {:?}",
+                s.kind, self.kind
+            )));
+        }
         self.settings = s.settings.clone();
         self.time = s.time;
         self.last_successful_time = s.last_successful_time;
@@ -65,6 +128,13 @@ impl<M: FmuModel> Instance<M> {
     /// Serialize a snapshot: magic, version, GUID, then named records, little-endian.
     pub fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
         let mut w = RecordWriter::default();
+        w.u64(
+            "kind",
+            match s.kind {
+                FmuKind::ModelExchange => 0,
+                FmuKind::CoSimulation => 1,
+            },
+        );
         w.u64("machine", s.machine as u64);
         w.f64("time", s.time);
         w.f64("last_successful_time", s.last_successful_time);
@@ -121,6 +191,43 @@ impl<M: FmuModel> Instance<M> {
         let r = Records::parse(payload).map_err(e)?;
         let machine = MachineState::from_bits(r.u64("machine").map_err(e)?)
             .ok_or_else(|| e("unknown machine state".into()))?;
+        // states written before the field existed: the machine state tells the interface
+        let kind = match r.u64("kind") {
+            Ok(0) => FmuKind::ModelExchange,
+            Ok(1) => FmuKind::CoSimulation,
+            Ok(k) => return Err(e(format!("unknown interface type {k}"))),
+            Err(_)
+                if matches!(
+                    machine,
+                    MachineState::EventMode | MachineState::ContinuousTimeMode
+                ) =>
+            {
+                FmuKind::ModelExchange
+            }
+            Err(_) => FmuKind::CoSimulation,
+        };
+        if kind != self.kind {
+            return Err(e(format!(
+                "the state was saved by a {kind:?} instance; this one is {:?}",
+                self.kind
+            )));
+        }
+        let machine_ok = match kind {
+            FmuKind::ModelExchange => !matches!(
+                machine,
+                MachineState::StepComplete | MachineState::StepFailed
+            ),
+            FmuKind::CoSimulation => !matches!(
+                machine,
+                MachineState::EventMode | MachineState::ContinuousTimeMode
+            ),
+        };
+        if !machine_ok || machine == MachineState::Fatal {
+            return Err(e(format!(
+                "machine state `{}` is not one a {kind:?} state can be restored to",
+                machine.name()
+            )));
+        }
         let settings: M::Settings = read_settings(&r, M::VARIABLES).map_err(e)?;
         M::validate(&settings, &settings, &self.resources).map_err(e)?;
         let model = if r.bool("has_model").map_err(e)? {
@@ -130,19 +237,91 @@ impl<M: FmuModel> Instance<M> {
         } else {
             None
         };
+        let finite = |name: &str| -> Result<f64, CallError> {
+            let v = r.f64(name).map_err(e)?;
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(e(format!("state field `{name}` = {v} is not finite")))
+            }
+        };
+        if let Some(m) = &model {
+            self.finite_outputs(&m.outputs()).map_err(e)?;
+        }
         Ok(Snapshot {
-            tag: SNAPSHOT_TAG,
+            kind,
             machine,
             settings,
             model,
-            time: r.f64("time").map_err(e)?,
-            last_successful_time: r.f64("last_successful_time").map_err(e)?,
-            start_time: r.f64("start_time").map_err(e)?,
+            time: finite("time")?,
+            last_successful_time: finite("last_successful_time")?,
+            start_time: finite("start_time")?,
             stop_time: if r.bool("stop_time_defined").map_err(e)? {
-                Some(r.f64("stop_time").map_err(e)?)
+                Some(finite("stop_time")?)
             } else {
                 None
             },
         })
+    }
+
+    // ---------------------------------------------------------------- by handle
+
+    /// fmi2GetFMUstate: save into the live state `slot` (0: a new one); the handle.
+    pub fn get_fmu_state(&mut self, slot: u64) -> Result<u64, CallError> {
+        let snap = self.snapshot();
+        self.put_state(slot, snap, "fmi2GetFMUstate")
+    }
+
+    fn put_state(
+        &mut self,
+        slot: u64,
+        snap: Snapshot<M>,
+        function: &str,
+    ) -> Result<u64, CallError> {
+        if slot == 0 {
+            return Ok(self.states.insert(snap));
+        }
+        let live = self
+            .states
+            .get_mut(slot)
+            .ok_or_else(|| not_live(function, slot))?;
+        *live = snap;
+        Ok(slot)
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_fmu_state(&mut self, h: u64) -> Result<(), CallError> {
+        let snap = self
+            .states
+            .get(h)
+            .ok_or_else(|| not_live("fmi2SetFMUstate", h))?
+            .clone();
+        self.restore(&snap)
+    }
+
+    /// fmi2FreeFMUstate (0 is a no-op).
+    pub fn free_fmu_state(&mut self, h: u64) -> Result<(), CallError> {
+        if h == 0 || self.states.remove(h) {
+            Ok(())
+        } else {
+            Err(not_live("fmi2FreeFMUstate", h))
+        }
+    }
+
+    /// fmi2SerializeFMUstate's bytes (and fmi2SerializedFMUstateSize's length).
+    pub fn serialize_state(&self, h: u64, function: &str) -> Result<Vec<u8>, CallError> {
+        let snap = self.states.get(h).ok_or_else(|| not_live(function, h))?;
+        Ok(self.serialize(snap))
+    }
+
+    /// fmi2DeSerializeFMUstate into the live state `slot` (0: a new one); the handle.
+    pub fn deserialize_state(&mut self, bytes: &[u8], slot: u64) -> Result<u64, CallError> {
+        let snap = self.deserialize(bytes)?;
+        self.put_state(slot, snap, "fmi2DeSerializeFMUstate")
+    }
+
+    /// The FMU states the instance holds.
+    pub fn live_states(&self) -> usize {
+        self.states.len()
     }
 }

@@ -139,8 +139,14 @@ impl<M: FmuModel> Instance<M> {
         M::validate(&trial, &self.settings, &self.resources)
             .map_err(|e| error(format!("{function}: {e}")))?;
         let params_changed = Self::settings_differ(&trial, &self.settings, Causality::Parameter);
+        // inputs given before the end of initialization change the start state; later ones
+        // act at the next step or event and never rebuild the model (that would throw away the
+        // importer's continuous states)
         let init_inputs_changed = Self::settings_differ(&trial, &self.settings, Causality::Input)
-            && self.state != MachineState::StepComplete;
+            && matches!(
+                self.state,
+                MachineState::Instantiated | MachineState::InitializationMode
+            );
         self.settings = trial;
         if params_changed || init_inputs_changed {
             self.dirty = true;

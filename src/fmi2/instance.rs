@@ -72,6 +72,10 @@ pub struct Instance<M: FmuModel> {
     pub(super) last_successful_time: f64,
     /// The tolerance variable was set by the user: it wins over fmi2SetupExperiment's tolerance.
     pub(super) tolerance_explicit: bool,
+    /// Model Exchange: the time of the last event (fmi2SetTime may not go before it).
+    pub(super) event_time: f64,
+    /// The FMU states handed out to the importer.
+    pub(super) states: super::fmu_state::StateStore<M>,
     logging_on: bool,
     categories: Vec<&'static str>,
     pub log: Vec<LogMessage>,
@@ -129,16 +133,32 @@ impl<M: FmuModel> Instance<M> {
             stop_time: None,
             last_successful_time: 0.0,
             tolerance_explicit: false,
+            event_time: 0.0,
+            states: Default::default(),
             logging_on,
             categories: xml::log_categories::<M>().map(|c| c.0).collect(),
             log: Vec::new(),
             strings: Vec::new(),
         };
         let m = M::build(&inst.settings, &inst.resources, &mut inst.cache)?;
+        inst.finite_outputs(&m.outputs())?;
         inst.outputs = m.outputs();
         inst.model = Some(m);
         inst.dirty = false;
         Ok(inst)
+    }
+
+    /// Every Real output of `o` is finite, or the first that is not, named.
+    pub(super) fn finite_outputs(&self, o: &M::Outputs) -> Result<(), String> {
+        for v in M::VARIABLES {
+            if let crate::fmu::schema::Kind::RealOutput(get) = v.kind {
+                let x = get(o);
+                if !x.is_finite() {
+                    return Err(format!("`{}` = {x} is not finite", v.name));
+                }
+            }
+        }
+        Ok(())
     }
 
     fn events_logged(&self) -> bool {
@@ -260,6 +280,12 @@ impl<M: FmuModel> Instance<M> {
             let mut m = M::build(&self.settings, &self.resources, &mut self.cache)
                 .map_err(|e| error(format!("{function}: {e}")))?;
             m.set_start_time(self.start_time);
+            // parameters that make the model non-finite are refused here, never stepped
+            self.finite_outputs(&m.outputs()).map_err(|e| {
+                error(format!(
+                    "{function}: the parameters give a non-finite model: {e}"
+                ))
+            })?;
             self.outputs = m.outputs();
             self.model = Some(m);
             self.dirty = false;
@@ -278,6 +304,7 @@ impl<M: FmuModel> Instance<M> {
         self.ensure_model("fmi2ExitInitializationMode")?;
         self.time = self.start_time;
         self.last_successful_time = self.start_time;
+        self.event_time = self.start_time;
         self.state = match self.kind {
             FmuKind::CoSimulation => MachineState::StepComplete,
             FmuKind::ModelExchange => MachineState::EventMode,
@@ -338,6 +365,11 @@ impl<M: FmuModel> Instance<M> {
         let warning = model.take_message();
         let reached = model.time();
         self.outputs = model.outputs();
+        // a step that produced a non-finite value fails; it never returns fmi2OK with it
+        let result = result.and_then(|_| {
+            self.finite_outputs(&self.outputs)
+                .map_err(|e| StepError::Error(format!("the step produced a non-finite value: {e}")))
+        });
         if let Some(w) = warning {
             self.push_warning("fmi2DoStep", w);
         }

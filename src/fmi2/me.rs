@@ -25,6 +25,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn enter_event_mode(&mut self) -> Result<(), CallError> {
+        self.event_time = self.time;
         self.state = MachineState::EventMode;
         Ok(())
     }
@@ -37,9 +38,12 @@ impl<M: FmuModel> Instance<M> {
     /// fmi2NewDiscreteStates: apply the event at the current time and states.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, CallError> {
         let before = self.outputs;
-        let settings = self.settings.clone();
-        let m = self.me_model();
-        let result = m.update_discrete(&settings);
+        self.event_time = self.time;
+        let m = self
+            .model
+            .as_mut()
+            .expect("model exists after initialization");
+        let result = m.update_discrete(&self.settings);
         if let Some(w) = m.take_message() {
             self.push_warning("fmi2NewDiscreteStates", w);
         }
@@ -67,6 +71,14 @@ impl<M: FmuModel> Instance<M> {
     pub fn set_time(&mut self, t: f64) -> Result<(), CallError> {
         if !t.is_finite() {
             return Err(error(format!("fmi2SetTime: time = {t} is not finite")));
+        }
+        // between events time only moves forward; an integrator may step back within the
+        // interval since the last event, never before it
+        if t < self.event_time - 1e-12 * (1.0 + self.event_time.abs()) {
+            return Err(error(format!(
+                "fmi2SetTime: time = {t} is before the last event at {}",
+                self.event_time
+            )));
         }
         self.time = t;
         self.me_model().set_time(t);
@@ -97,7 +109,7 @@ impl<M: FmuModel> Instance<M> {
         Self::check_nx("fmi2GetContinuousStates", out.len(), M::STATES, "nx")?;
         self.ensure_model("fmi2GetContinuousStates")?
             .get_states(out);
-        Ok(())
+        finite_values("fmi2GetContinuousStates", "state", out)
     }
 
     pub fn get_nominals(&mut self, out: &mut [f64]) -> Result<(), CallError> {
@@ -118,7 +130,8 @@ impl<M: FmuModel> Instance<M> {
         r.map_err(|m| CallError {
             status: Status::Discard,
             text: format!("fmi2GetDerivatives: {m}"),
-        })
+        })?;
+        finite_values("fmi2GetDerivatives", "derivative", out)
     }
 
     pub fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), CallError> {
@@ -130,6 +143,17 @@ impl<M: FmuModel> Instance<M> {
         )?;
         self.ensure_model("fmi2GetEventIndicators")?
             .event_indicators(out);
-        Ok(())
+        finite_values("fmi2GetEventIndicators", "event indicator", out)
+    }
+}
+
+/// A non-finite value is an error, never returned with fmi2OK.
+fn finite_values(function: &str, what: &str, v: &[f64]) -> Result<(), CallError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(error(format!(
+            "{function}: {what} {i} = {} is not finite",
+            v[i]
+        ))),
     }
 }

@@ -132,6 +132,15 @@ impl Records {
             _ => Err(format!("state field `{name}` is not a number")),
         }
     }
+    /// A number that must be finite (a saved state's fields are).
+    pub fn finite(&self, name: &str) -> Result<f64, String> {
+        let v = self.f64(name)?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(format!("state field `{name}` = {v} is not finite"))
+        }
+    }
     pub fn u64(&self, name: &str) -> Result<u64, String> {
         match self.get(name)? {
             Field::U64(v) => Ok(*v),

@@ -368,9 +368,16 @@ impl<const N: usize> Dopri5<N> {
         w
     }
 
-    /// Rebuild a stepper from [`Self::export`]'s words; `None` if the length is wrong.
+    /// Rebuild a stepper from [`Self::export`]'s words; `None` if the length is wrong or a word
+    /// is not a number it can be.
     pub fn import(tol: Tolerances, w: &[f64]) -> Option<Self> {
-        if w.len() != Self::EXPORT_LEN {
+        // every word is finite but the step-size limit, which is positive (infinite: no limit)
+        let (h_max, rest) = w.split_last()?;
+        if w.len() != Self::EXPORT_LEN
+            || rest.iter().any(|v| !v.is_finite())
+            || h_max.is_nan()
+            || *h_max <= 0.0
+        {
             return None;
         }
         let mut it = w.iter().copied();

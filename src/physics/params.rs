@@ -169,7 +169,54 @@ impl RobotParams {
                 requirement: "greater than l1 (D above the lever top)",
             });
         }
+        // plausibility: finite but absurd values would make the model overflow or meaningless
+        for (name, v) in [
+            ("rho1", self.rho1),
+            ("l1", self.l1),
+            ("rho2", self.rho2),
+            ("l2", self.l2),
+            ("rho3", self.rho3),
+            ("H", self.h),
+        ] {
+            at_most(name, v, 10.0, "at most 10 m (a shift lever and its robot)")?;
+        }
+        for (name, v) in [("m1", self.m1), ("m2", self.m2), ("m3", self.m3)] {
+            at_most(name, v, 1000.0, "at most 1000 kg")?;
+        }
+        for (name, v) in [("J1", self.j1), ("J2", self.j2), ("J3", self.j3)] {
+            at_most(name, v, 100.0, "at most 100 kg.m2")?;
+        }
+        at_most("g", self.g, 100.0, "at most 100 m/s2")?;
+        at_most(
+            "rho1",
+            self.rho1,
+            self.l1,
+            "at most l1 (the centroid lies on the lever)",
+        )?;
+        at_most(
+            "rho2",
+            self.rho2,
+            self.l2,
+            "at most l2 (the centroid lies on Link 2)",
+        )?;
         Ok(())
+    }
+}
+
+fn at_most(
+    name: &'static str,
+    value: f64,
+    max: f64,
+    requirement: &'static str,
+) -> Result<(), ParamError> {
+    if value <= max {
+        Ok(())
+    } else {
+        Err(ParamError {
+            name,
+            value,
+            requirement,
+        })
     }
 }
 
@@ -183,6 +230,27 @@ impl DetentParams {
         check("detent_offset", self.offset, Finite)?;
         check("mu", self.mu, NonNegative)?;
         check("restitution", self.restitution, Unit)?;
+        at_most("detent_k", self.k, 1e8, "at most 1e8 N/m")?;
+        at_most("detent_R0", self.r0, 10.0, "at most 10 m")?;
+        at_most(
+            "detent_x0",
+            self.x0.abs(),
+            self.r0,
+            "at most detent_R0 in magnitude",
+        )?;
+        at_most(
+            "detent_ball_radius",
+            self.ball_radius,
+            self.r0,
+            "below detent_R0 (the ball fits inside the plate)",
+        )?;
+        at_most(
+            "detent_offset",
+            self.offset.abs(),
+            std::f64::consts::PI,
+            "within +-180 deg",
+        )?;
+        at_most("mu", self.mu, 10.0, "at most 10")?;
         Ok(())
     }
 

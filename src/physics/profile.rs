@@ -33,15 +33,41 @@ pub struct Profile {
     pub source: String,
 }
 
+/// The largest profile file read (16 MiB: a million points at 16 bytes each).
+pub const MAX_PROFILE_BYTES: u64 = 16 << 20;
+
 impl Profile {
     /// Read a profile CSV (`x_mm,y_mm` header, one point per line, millimetres).
     pub fn load(path: &Path) -> Result<Profile, ProfileError> {
+        use std::io::Read;
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ProfileError {
+        let fail = |message: String| ProfileError {
             file: file.clone(),
             line: None,
-            message: format!("cannot read profile: {e}"),
-        })?;
+            message,
+        };
+        // only a regular file, and not a huge one: a device or a FIFO would never end or never
+        // answer (metadata follows symbolic links, so a link to a regular file is fine)
+        let meta =
+            std::fs::metadata(path).map_err(|e| fail(format!("cannot read profile: {e}")))?;
+        if !meta.is_file() {
+            return Err(fail("the profile is not a regular file".into()));
+        }
+        if meta.len() > MAX_PROFILE_BYTES {
+            return Err(fail(format!(
+                "the profile has {} bytes, more than the {MAX_PROFILE_BYTES} a plate profile can need",
+                meta.len()
+            )));
+        }
+        let mut text = String::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MAX_PROFILE_BYTES + 1).read_to_string(&mut text))
+            .map_err(|e| fail(format!("cannot read profile: {e}")))?;
+        if text.len() as u64 > MAX_PROFILE_BYTES {
+            return Err(fail(
+                "the profile grew beyond the size limit while it was read".into(),
+            ));
+        }
         Profile::parse(&text, &file)
     }
 

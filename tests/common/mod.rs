@@ -329,6 +329,14 @@ impl Fmu<'_> {
         assert!(s.is_null());
         r
     }
+    /// fmi2FreeFMUstate with whatever handle, returning the status and the slot afterwards.
+    pub fn free_state_raw(&self, mut s: *mut c_void) -> (Status, *mut c_void) {
+        let f: unsafe extern "C" fn(*mut c_void, *mut *mut c_void) -> Status =
+            self.lib.sym("fmi2FreeFMUstate");
+        // SAFETY: a valid slot; the handle in it is only compared by the FMU, never read.
+        let r = unsafe { f(self.c, &mut s) };
+        (r, s)
+    }
     pub fn serialize(&self, s: *mut c_void) -> Vec<u8> {
         let fs: unsafe extern "C" fn(*mut c_void, *mut c_void, *mut usize) -> Status =
             self.lib.sym("fmi2SerializedFMUstateSize");

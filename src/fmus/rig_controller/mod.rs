@@ -288,20 +288,30 @@ impl FmuModel for RigControllerFmu {
         if c.current > c.shifts().len() {
             return Err("state field `current` is out of range".into());
         }
-        c.stage_start = r.f64("stage_start")?;
-        c.t = r.f64("t")?;
+        c.stage_start = r.finite("stage_start")?;
+        c.t = r.finite("t")?;
         c.command = Command {
-            x: r.f64("command.x")?,
-            y: r.f64("command.y")?,
+            x: r.finite("command.x")?,
+            y: r.finite("command.y")?,
             locked: r.bool("command.locked")?,
         };
+        let all_finite = |name: &str| -> Result<(), String> {
+            if r.f64s(name)?.iter().all(|v| v.is_finite()) {
+                Ok(())
+            } else {
+                Err(format!("state field `{name}` has a non-finite value"))
+            }
+        };
+        for name in ["motion", "release", "last_phi1", "still_since", "records"] {
+            all_finite(name)?;
+        }
         c.motion = match r.f64s("motion")? {
             [] => None,
             m if m.len() == 7 => Some(Trapezoid::from_array(m.try_into().expect("7 values"))),
             _ => return Err("state field `motion` has the wrong length".into()),
         };
         c.armed = r.bool("armed")?;
-        c.peak = r.f64("peak")?;
+        c.peak = r.finite("peak")?;
         c.release = match r.f64s("release")? {
             [] => None,
             [a, b, j] => Some((*a, *b, *j)),
@@ -315,9 +325,9 @@ impl FmuModel for RigControllerFmu {
         }
         c.records = recs.chunks(RECORD_FIELDS).map(record_from_f64s).collect();
         self.sensors = Sensors {
-            phi1: r.f64("sensors.phi1")?,
-            joint_angle: r.f64("sensors.joint_angle")?,
-            robot_torque: r.f64("sensors.robot_torque")?,
+            phi1: r.finite("sensors.phi1")?,
+            joint_angle: r.finite("sensors.joint_angle")?,
+            robot_torque: r.finite("sensors.robot_torque")?,
         };
         Ok(())
     }

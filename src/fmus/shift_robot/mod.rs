@@ -138,7 +138,7 @@ impl FmuModel for ShiftRobot {
     fn load(&mut self, r: &Records) -> Result<(), String> {
         let state = state::read_state(r)?;
         let solver = Dopri5::import(self.config().tol, r.f64s("solver")?)
-            .ok_or("state field `solver` has the wrong length")?;
+            .ok_or("state field `solver` has the wrong length or a non-finite value")?;
         self.restore(state, solver);
         Ok(())
     }

@@ -44,13 +44,13 @@ pub fn write_state(w: &mut RecordWriter, s: &State) {
 pub fn read_state(r: &Records) -> Result<State, String> {
     let phase = match r.u64("phase")? {
         0 => Phase::Active {
-            q_hold: r.f64("q_hold")?,
+            q_hold: r.finite("q_hold")?,
         },
         1 => Phase::Passive,
         p => return Err(format!("state field `phase` has unknown value {p}")),
     };
     let motion = match r.u64("motion")? {
-        0 => Motion::Slip(r.f64("slip_dir")?),
+        0 => Motion::Slip(r.finite("slip_dir")?),
         1 => Motion::Stuck,
         2 => Motion::Resting(Stop::SelfLock),
         3 => Motion::Resting(Stop::Limit),
@@ -60,25 +60,25 @@ pub fn read_state(r: &Records) -> Result<State, String> {
         u32::try_from(r.u64(k)?).map_err(|_| format!("state field `{k}` out of range"))
     };
     Ok(State {
-        t: r.f64("t")?,
-        q: r.f64("q")?,
-        qd: r.f64("qd")?,
-        w_friction: r.f64("w_friction")?,
-        w_impact: r.f64("w_impact")?,
+        t: r.finite("t")?,
+        q: r.finite("q")?,
+        qd: r.finite("qd")?,
+        w_friction: r.finite("w_friction")?,
+        w_impact: r.finite("w_impact")?,
         phase,
         motion,
-        phi0: r.f64("phi0")?,
-        x_lock: r.f64("x_lock")?,
-        q_lim: r.f64("q_lim")?,
+        phi0: r.finite("phi0")?,
+        x_lock: r.finite("x_lock")?,
+        q_lim: r.finite("q_lim")?,
         lock_hits: count("lock_hits")?,
         limit_hits: count("limit_hits")?,
         settled: r.bool("settled")?,
-        settle_time: r.f64("settle_time")?,
-        process_start: r.f64("process_start")?,
+        settle_time: r.finite("settle_time")?,
+        process_start: r.finite("process_start")?,
         target_gear: count("target_gear")?,
         applied: Inputs {
-            x: r.f64("applied.x")?,
-            y: r.f64("applied.y")?,
+            x: r.finite("applied.x")?,
+            y: r.finite("applied.y")?,
             locked: r.bool("applied.locked")?,
         },
         pushing: r.bool("pushing")?,

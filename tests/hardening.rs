@@ -1,0 +1,228 @@
+//! The FMU against importers that misuse it, through the C ABI: FMU-state handles that were
+//! freed or belong to another instance, states of the other interface type, every machine state
+//! serializable, event info after an error, fmi2SetTime's rules, inputs set in event mode,
+//! absurd parameters, resources that are not regular files, and non-finite state fields.
+
+mod common;
+use common::*;
+use std::ffi::c_void;
+
+fn cs_initialized(lib: &Lib) -> (Fmu<'_>, std::sync::Arc<Log>) {
+    let (f, log) = lib.instantiate();
+    assert_eq!(f.set_real("phi0", 76.3f64.to_radians()), OK);
+    f.init();
+    (f, log)
+}
+
+fn me_initialized(lib: &Lib) -> (Fmu<'_>, std::sync::Arc<Log>) {
+    let (f, log) = lib.instantiate_me();
+    assert_eq!(f.set_real("phi0", 76.3f64.to_radians()), OK);
+    f.init();
+    (f, log)
+}
+
+fn last_message(log: &Log) -> String {
+    log.messages
+        .lock()
+        .unwrap()
+        .last()
+        .map(|m| m.2.clone())
+        .unwrap_or_default()
+}
+
+#[test]
+fn freed_stale_and_foreign_state_handles_are_refused_with_a_message() {
+    let lib = Lib::load();
+    let (a, log) = cs_initialized(&lib);
+    let (b, _) = cs_initialized(&lib);
+    let s = a.get_state();
+    assert_eq!(a.free_state(s), OK);
+    // the freed handle: refused by every state function, nothing is read
+    assert_eq!(a.set_state(s), ERROR);
+    assert!(
+        last_message(&log).contains("not a live state"),
+        "{}",
+        last_message(&log)
+    );
+    assert_eq!(a.free_state_raw(s).0, ERROR);
+    // new states never reuse the handle of a freed one
+    let later: Vec<*mut c_void> = (0..100).map(|_| a.get_state()).collect();
+    assert!(!later.contains(&s));
+    assert_eq!(a.set_state(s), ERROR);
+    // a state of another instance
+    let t = b.get_state();
+    assert_eq!(a.set_state(t), ERROR);
+    assert_eq!(b.set_state(t), OK);
+    // garbage handles
+    for bad in [1usize, 0xdead_beef, usize::MAX] {
+        assert_eq!(a.set_state(bad as *mut c_void), ERROR);
+    }
+    for s in later {
+        assert_eq!(a.free_state(s), OK);
+    }
+}
+
+#[test]
+fn a_state_of_the_other_interface_type_is_refused() {
+    let lib = Lib::load();
+    let (cs, _) = cs_initialized(&lib);
+    let (me, log) = me_initialized(&lib);
+    let bytes = cs.serialize(cs.get_state());
+    let (status, _) = me.deserialize(&bytes);
+    assert_eq!(status, ERROR);
+    assert!(
+        last_message(&log).contains("CoSimulation instance"),
+        "{}",
+        last_message(&log)
+    );
+}
+
+#[test]
+fn model_exchange_states_serialize_and_restore_in_event_and_continuous_time_mode() {
+    let lib = Lib::load();
+    let (me, _) = me_initialized(&lib);
+    let (other, _) = lib.instantiate_me();
+    for mode in ["event", "continuous-time"] {
+        if mode == "continuous-time" {
+            assert_eq!(me.new_discrete_states().0, OK);
+            assert_eq!(me.enter_continuous_time_mode(), OK);
+        }
+        let (_, x) = me.states(3);
+        let bytes = me.serialize(me.get_state());
+        let (status, s) = other.deserialize(&bytes);
+        assert_eq!(status, OK, "{mode}");
+        assert_eq!(other.set_state(s), OK, "{mode}");
+        assert_eq!(other.states(3).1, x, "{mode}");
+    }
+}
+
+#[test]
+fn after_an_error_the_event_info_says_terminate_simulation() {
+    let lib = Lib::load();
+    let (me, _) = me_initialized(&lib);
+    assert_eq!(me.new_discrete_states().0, OK);
+    assert_eq!(me.enter_continuous_time_mode(), OK);
+    // move the lever off the plate: the event update cannot go on
+    assert_eq!(me.set_time(0.01), OK);
+    assert_eq!(me.set_states(&[0.3, 0.0, 0.0]), OK);
+    assert_eq!(me.enter_event_mode(), OK);
+    let (status, info) = me.new_discrete_states();
+    assert_eq!(status, ERROR);
+    assert_eq!(info.terminate, 1);
+    // an illegal call: the integrator step in the error state
+    let (status, _) = me.completed_integrator_step();
+    assert_eq!(status, ERROR);
+}
+
+#[test]
+fn set_time_refuses_non_finite_times_and_times_before_the_last_event() {
+    let lib = Lib::load();
+    let (me, log) = me_initialized(&lib);
+    assert_eq!(me.new_discrete_states().0, OK);
+    assert_eq!(me.enter_continuous_time_mode(), OK);
+    assert_eq!(me.set_time(f64::NAN), ERROR);
+    assert_eq!(me.set_time(f64::INFINITY), ERROR);
+    assert_eq!(me.set_time(0.02), OK);
+    assert_eq!(
+        me.set_time(0.01),
+        OK,
+        "back within the interval since the last event"
+    );
+    assert_eq!(me.enter_event_mode(), OK);
+    assert_eq!(me.new_discrete_states().0, OK);
+    assert_eq!(me.enter_continuous_time_mode(), OK);
+    assert_eq!(me.set_time(0.005), ERROR);
+    assert!(
+        last_message(&log).contains("before the last event"),
+        "{}",
+        last_message(&log)
+    );
+}
+
+#[test]
+fn an_input_set_in_event_mode_keeps_the_continuous_states() {
+    let lib = Lib::load();
+    let (me, _) = me_initialized(&lib);
+    assert_eq!(me.new_discrete_states().0, OK);
+    assert_eq!(me.enter_continuous_time_mode(), OK);
+    let (_, mut x) = me.states(3);
+    x[0] -= 0.01;
+    x[1] = -0.2;
+    assert_eq!(me.set_time(0.05), OK);
+    assert_eq!(me.set_states(&x), OK);
+    assert_eq!(me.enter_event_mode(), OK);
+    assert_eq!(me.set_real("y", 0.001), OK);
+    assert_eq!(me.states(3).1, x);
+}
+
+#[test]
+fn absurd_parameters_are_refused_with_their_name() {
+    let lib = Lib::load();
+    let (f, log) = lib.instantiate();
+    for (name, v) in [
+        ("l1", 1e221),
+        ("detent_k", 3e195),
+        ("rho1", 0.5), // beyond l1 = 0.367
+        ("detent_ball_radius", 0.5),
+        ("m2", 1e9),
+    ] {
+        assert_eq!(f.set_real(name, v), ERROR, "{name} = {v}");
+        assert!(last_message(&log).contains(name), "{}", last_message(&log));
+    }
+    // nothing was taken: the instance initializes and steps with its defaults
+    f.init();
+    assert_eq!(f.do_step(0.0, 1e-3), OK);
+    assert!(f.real("phi1").is_finite());
+}
+
+#[test]
+fn a_profile_that_is_not_a_regular_file_is_refused_at_once() {
+    let lib = Lib::load();
+    let (f, log) = lib.instantiate();
+    let dir = std::env::temp_dir().join(format!("shift_robot_fifo_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("plate.csv");
+    let _ = std::fs::remove_file(&fifo);
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap();
+    assert!(made.success());
+    for path in ["/dev/zero", fifo.to_str().unwrap(), dir.to_str().unwrap()] {
+        assert_eq!(f.set_string("detent_profile", path), ERROR, "{path}");
+        assert!(
+            last_message(&log).contains("not a regular file"),
+            "{path}: {}",
+            last_message(&log)
+        );
+    }
+    // the shipped profile stays in force
+    assert_eq!(f.enter_init(), OK);
+    assert_eq!(f.string("detent_profile"), "detent_profile.csv");
+}
+
+#[test]
+fn a_deserialized_state_with_a_non_finite_field_is_refused() {
+    let lib = Lib::load();
+    let (f, log) = cs_initialized(&lib);
+    assert_eq!(f.do_step(0.0, 0.01), OK);
+    let bytes = f.serialize(f.get_state());
+    for field in [&b"\x01t\x01"[..], b"\x02qd\x01", b"\x04time\x01"] {
+        let at = bytes
+            .windows(field.len())
+            .position(|w| w == field)
+            .unwrap_or_else(|| panic!("field {field:?}"))
+            + field.len();
+        for bad in [f64::NAN, f64::INFINITY] {
+            let mut b = bytes.clone();
+            b[at..at + 8].copy_from_slice(&bad.to_le_bytes());
+            let (status, _) = f.deserialize(&b);
+            assert_eq!(status, ERROR, "{field:?} = {bad}");
+            assert!(
+                last_message(&log).contains("not finite"),
+                "{}",
+                last_message(&log)
+            );
+        }
+    }
+}
