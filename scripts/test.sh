@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# All the tests: formatting, lints, docs, the FMU build, Rust unit and integration tests (the C
-# ABI through the built cdylib, Model Exchange with an independent driver, the rust-fmi
-# importer), and the packed FMU in fmpy, libcosim, fmutool and pythonfmu, against the
-# independent Python reference. Installs what it needs on a fresh machine.
+# All the tests: formatting, lints, docs, the FMUs and the SSP, Rust unit and integration tests
+# (the C ABI through the built cdylib, under valgrind and fuzzed, Model Exchange with an
+# independent driver, the rig, the rust-fmi importer), and the packed FMUs and the SSP in fmpy,
+# libcosim, fmutool and pythonfmu, against the native rig and the independent Python
+# reference, with the README's examples. Installs what it needs on a fresh machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rustup component add rustfmt clippy >/dev/null 2>&1 || true
-# libclang for the bindgen of the `fmi` importer crate (tests/rust-fmi)
-if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1; then
-    apt-get update -qq && apt-get install -y -qq libclang-dev >/dev/null
+# libclang for the bindgen of the `fmi` importer crate (tests/rust-fmi); valgrind for the
+# memcheck of the C ABI (fmu-build/tests/c_abi.rs)
+if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || ! command -v valgrind >/dev/null; then
+    apt-get update -qq && apt-get install -y -qq libclang-dev valgrind >/dev/null
 fi
 source scripts/venv.sh
 cargo fmt --all -- --check

@@ -3,7 +3,6 @@
 //! then named records) that another instance or another process can restore.
 
 use super::instance::{error, CallError, FmuKind, Instance, MachineState};
-use super::xml;
 use crate::fmu::records::{read_settings, write_settings, RecordWriter, Records};
 use crate::fmu::FmuModel;
 
@@ -146,7 +145,7 @@ impl<M: FmuModel> Instance<M> {
         if let Some(m) = &s.model {
             m.save(&mut w);
         }
-        let guid = xml::guid::<M>();
+        let guid = &self.guid;
         let mut out = Vec::with_capacity(w.buf.len() + 64);
         out.extend_from_slice(STATE_MAGIC);
         out.extend_from_slice(&STATE_VERSION.to_le_bytes());
@@ -175,7 +174,7 @@ impl<M: FmuModel> Instance<M> {
             return Err(e("the buffer is truncated".into()));
         }
         let guid = std::str::from_utf8(&rest[..glen]).map_err(|_| e("GUID is not UTF-8".into()))?;
-        if guid != xml::guid::<M>() {
+        if guid != self.guid {
             return Err(e(format!(
                 "the state was saved by a different FMU (GUID {guid})"
             )));

@@ -58,6 +58,9 @@ pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
 /// One FMU instance of model `M`.
 pub struct Instance<M: FmuModel> {
     pub name: String,
+    /// The GUID checked at instantiation (rendering the model description to hash it again
+    /// would cost more than a whole communication step).
+    pub(super) guid: String,
     pub kind: FmuKind,
     pub state: MachineState,
     pub(super) settings: M::Settings,
@@ -120,6 +123,7 @@ impl<M: FmuModel> Instance<M> {
         }
         let mut inst = Instance {
             name: name.to_string(),
+            guid: want,
             kind,
             state: MachineState::Instantiated,
             settings: M::Settings::default(),

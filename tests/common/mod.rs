@@ -89,7 +89,7 @@ impl Lib {
         Lib { lib }
     }
 
-    fn sym<T: Copy>(&self, name: &str) -> T {
+    pub fn sym<T: Copy>(&self, name: &str) -> T {
         // SAFETY: the caller names an exported FMI function and gives its FMI 2.0 signature.
         unsafe {
             *self
