@@ -108,8 +108,24 @@ impl<'a> Me<'a> {
         }
         assert_eq!(self.fmu.set_time(self.t), OK);
         assert_eq!(self.fmu.set_states(&self.x), OK);
-        let (s, _) = self.fmu.completed_integrator_step();
+        let (s, enter_event_mode) = self.fmu.completed_integrator_step();
         assert_eq!(s, OK);
+        if enter_event_mode {
+            self.event(|_| {});
+        }
+    }
+
+    /// An event iteration at the current time, with `set` changing inputs in event mode.
+    fn event(&mut self, set: impl FnOnce(&Fmu)) {
+        assert_eq!(self.fmu.enter_event_mode(), OK);
+        set(&self.fmu);
+        let (s, info) = self.fmu.new_discrete_states();
+        assert_eq!(s, OK);
+        assert_eq!(self.fmu.enter_continuous_time_mode(), OK);
+        if info.values_changed != 0 {
+            self.x = self.fmu.states(NX).1;
+        }
+        self.events += 1;
     }
 }
 
@@ -235,4 +251,48 @@ fn model_exchange_call_sequence_and_sizes_are_checked() {
     assert_eq!(s, OK);
     assert_eq!(x, vec![90.0 * DEG, 0.0, 0.0]);
     assert_eq!(fmu.derivatives(NX).0, OK);
+}
+
+#[test]
+fn model_exchange_active_push_then_lock_matches_co_simulation_after_the_lock() {
+    // the rod pushes the lever from N (79.2 deg) at 10 deg/s and locks at 0.3 s past the N-D
+    // crest: the ND process with the robot, which skips into S
+    let h_rod = 0.6779;
+    let x_at = |t: f64| h_rod / ((79.2 - 10.0 * t.min(0.3)) * DEG).tan();
+    let lib = Lib::load();
+    let (me, _) = lib.instantiate_me();
+    assert_eq!(me.set_bool("locked", false), OK);
+    assert_eq!(me.set_real("x", x_at(0.0)), OK);
+    assert_eq!(me.setup(0.0), OK);
+    let mut me = Me::start(me);
+    let (cs, _) = lib.instantiate();
+    assert_eq!(cs.set_bool("locked", false), OK);
+    assert_eq!(cs.set_real("x", x_at(0.0)), OK);
+    cs.init();
+    let mut worst: f64 = 0.0;
+    for k in 0..1200 {
+        let t = k as f64 * 1e-3;
+        // the rod position is a continuous input: set in continuous-time mode
+        assert_eq!(me.fmu.set_real("x", x_at(t)), OK);
+        assert_eq!(cs.set_real("x", x_at(t)), OK);
+        if (t - 0.3).abs() < 1e-9 {
+            // the discrete input changes in event mode, where the rod is now
+            me.event(|f| assert_eq!(f.set_bool("locked", true), OK));
+            assert_eq!(cs.set_bool("locked", true), OK);
+        }
+        me.run_to(t + 1e-3, 1e-4);
+        assert_eq!(cs.do_step(t, 1e-3), OK);
+        let (a, b) = (me.fmu.real("phi1"), cs.real("phi1"));
+        if t < 0.29 {
+            // the lever follows the rod in both interfaces
+            assert!((a - b).abs() < 1e-9, "t = {t}: ME {a} CS {b}");
+        } else {
+            worst = worst.max((a - b).abs());
+        }
+    }
+    assert!(
+        worst < 1e-4,
+        "after the lock ME and CS differ by {worst} rad"
+    );
+    assert!(me.fmu.boolean("gear_skip") && me.fmu.integer("gear") == 4);
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{4576dd81-89b2-4567-3d88-46cc6dfab02b}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{8456e100-bb7c-d8a0-7272-8b2c221afe26}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ShiftRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ShiftRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -282,29 +282,29 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="32" dependencies="32 33 55"/>
-      <Unknown index="33" dependencies="32 33 55"/>
-      <Unknown index="34" dependencies="32 33 55"/>
-      <Unknown index="35" dependencies="32 33 55"/>
-      <Unknown index="36" dependencies="32 33 55"/>
-      <Unknown index="37" dependencies="32 33 55"/>
-      <Unknown index="38" dependencies="32 33 55"/>
-      <Unknown index="39" dependencies="32 33 55"/>
-      <Unknown index="40" dependencies="32 33 55"/>
-      <Unknown index="41" dependencies="32 33 55"/>
-      <Unknown index="42" dependencies="32 33 55"/>
-      <Unknown index="43" dependencies="32 33 55"/>
-      <Unknown index="44" dependencies="32 33 55"/>
-      <Unknown index="45" dependencies="32 33 55"/>
-      <Unknown index="46" dependencies="32 33 55"/>
-      <Unknown index="47" dependencies="32 33 55"/>
-      <Unknown index="48" dependencies="32 33 55"/>
-      <Unknown index="49" dependencies="32 33 55"/>
-      <Unknown index="50" dependencies="32 33 55"/>
-      <Unknown index="51" dependencies="32 33 55"/>
-      <Unknown index="52" dependencies="32 33 55"/>
-      <Unknown index="53" dependencies="32 33 55"/>
-      <Unknown index="54" dependencies="32 33 55"/>
+      <Unknown index="32" dependencies="29 30 32 33 55"/>
+      <Unknown index="33" dependencies="29 30 32 33 55"/>
+      <Unknown index="34" dependencies="29 30 32 33 55"/>
+      <Unknown index="35" dependencies="29 30 32 33 55"/>
+      <Unknown index="36" dependencies="29 30 32 33 55"/>
+      <Unknown index="37" dependencies="29 30 32 33 55"/>
+      <Unknown index="38" dependencies="29 30 32 33 55"/>
+      <Unknown index="39" dependencies="29 30 32 33 55"/>
+      <Unknown index="40" dependencies="29 30 32 33 55"/>
+      <Unknown index="41" dependencies="29 30 32 33 55"/>
+      <Unknown index="42" dependencies="29 30 32 33 55"/>
+      <Unknown index="43" dependencies="29 30 32 33 55"/>
+      <Unknown index="44" dependencies="29 30 32 33 55"/>
+      <Unknown index="45" dependencies="29 30 32 33 55"/>
+      <Unknown index="46" dependencies="29 30 32 33 55"/>
+      <Unknown index="47" dependencies="29 30 32 33 55"/>
+      <Unknown index="48" dependencies="29 30 32 33 55"/>
+      <Unknown index="49" dependencies="29 30 32 33 55"/>
+      <Unknown index="50" dependencies="29 30 32 33 55"/>
+      <Unknown index="51" dependencies="29 30 32 33 55"/>
+      <Unknown index="52" dependencies="29 30 32 33 55"/>
+      <Unknown index="53" dependencies="29 30 32 33 55"/>
+      <Unknown index="54" dependencies="29 30 32 33 55"/>
     </Outputs>
     <Derivatives>
       <Unknown index="33" dependencies="33"/>

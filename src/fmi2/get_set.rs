@@ -21,10 +21,13 @@ impl<M: FmuModel> Instance<M> {
         if matches!(self.state, MachineState::InitializationMode) && self.dirty {
             self.ensure_model(function)?;
         }
-        if self.kind == FmuKind::ModelExchange {
-            // the importer moves time and states: outputs follow them
+        // Model Exchange: the importer moves time and states, and outputs follow them. Both
+        // interfaces: outputs that depend on inputs directly take the inputs set last.
+        if self.kind == FmuKind::ModelExchange || self.state == MachineState::StepComplete {
             if let Some(m) = &self.model {
-                self.outputs = m.outputs();
+                self.outputs = m.outputs_with(&self.settings);
+                self.finite_outputs(&self.outputs)
+                    .map_err(|e| error(format!("{function}: {e}")))?;
             }
         }
         Ok(())
@@ -132,9 +135,16 @@ impl<M: FmuModel> Instance<M> {
         let mut trial = self.settings.clone();
         for (vr, val) in vrs.iter().zip(values.iter()) {
             let v = Self::variable(ty, *vr, function)?;
-            self.check_settable(v, function)?;
+            let settable = self.check_settable(v, function);
             apply(v, &mut trial, *val)
                 .map_err(|e| error(format!("{function}: `{}`: {e}", v.name)))?;
+            // an importer may set every input at every step: setting a variable to the value
+            // it already has is no change, and allowed whatever the state
+            if settable.is_err()
+                && !(v.causality == Causality::Input && v.same_setting(&trial, &self.settings))
+            {
+                return settable;
+            }
         }
         M::validate(&trial, &self.settings, &self.resources)
             .map_err(|e| error(format!("{function}: {e}")))?;

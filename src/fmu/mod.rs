@@ -77,6 +77,11 @@ pub trait FmuModel: Clone + Sized + 'static {
     fn apply_inputs(&mut self, settings: &Self::Settings) -> Result<(), StepError>;
     fn advance(&mut self, t_end: f64) -> Result<(), StepError>;
     fn outputs(&self) -> Self::Outputs;
+    /// The outputs with the inputs in `settings` as set last: outputs with direct feedthrough
+    /// (declared in their rows' dependencies) take them at once, before the next step or event.
+    fn outputs_with(&self, _settings: &Self::Settings) -> Self::Outputs {
+        self.outputs()
+    }
     fn time(&self) -> f64;
     /// A warning for the log, if the last call produced one.
     fn take_message(&mut self) -> Option<String>;

@@ -83,6 +83,8 @@ pub enum Deps {
     None,
     /// On every continuous state of the model (and on nothing else).
     States,
+    /// On every continuous state and on the named inputs (direct feedthrough).
+    StatesAnd(&'static [&'static str]),
     /// On the named variables.
     On(&'static [&'static str]),
 }

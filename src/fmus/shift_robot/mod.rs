@@ -98,6 +98,23 @@ impl FmuModel for ShiftRobot {
         ShiftRobot::outputs(self)
     }
 
+    fn outputs_with(&self, settings: &Settings) -> Outputs {
+        // in the active phase the lever follows the rod at once (quasi-static push): the rod
+        // position set last moves it; the lock and the phase change wait for the step or event
+        let applied = self.state().applied;
+        let pending = crate::model::Inputs {
+            locked: applied.locked,
+            ..settings.inputs
+        };
+        if matches!(self.state().phase, Phase::Active { .. }) && pending != applied {
+            let mut moved = self.clone();
+            if moved.set_inputs(pending).is_ok() {
+                return ShiftRobot::outputs(&moved);
+            }
+        }
+        ShiftRobot::outputs(self)
+    }
+
     fn time(&self) -> f64 {
         ShiftRobot::time(self)
     }

@@ -54,7 +54,7 @@ macro_rules! output {
             display_unit: None,
             description: $desc,
             kind: Kind::$kind(|o| o.$field),
-            deps: Deps::States,
+            deps: ROD,
             derivative_of: None,
         }
     };
@@ -71,7 +71,7 @@ macro_rules! output {
             display_unit: $disp,
             description: $desc,
             kind: Kind::RealOutput(|o| o.$field),
-            deps: Deps::States,
+            deps: ROD,
             derivative_of: $der,
         }
     };
@@ -94,6 +94,10 @@ const N: Option<&str> = Some("N");
 const J: Option<&str> = Some("J");
 const S: Option<&str> = Some("s");
 const NONE: Option<&str> = None;
+
+/// Outputs depend on the continuous states and, in the active phase, directly on the rod
+/// position `x` (the lever follows the rod) and on `y` (the transverse angle).
+const ROD: Deps = Deps::StatesAnd(&["x", "y"]);
 
 /// The acceleration and the friction power depend on the lever's angle and speed, not on the
 /// friction work.
