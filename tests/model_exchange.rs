@@ -19,6 +19,9 @@ struct Me<'a> {
     t: f64,
     x: Vec<f64>,
     events: usize,
+    /// See a crossing only where an indicator changes sign strictly (from > 0 to < 0 or from
+    /// < 0 to > 0), and check that no indicator is exactly zero at the start or after an event.
+    strict: bool,
 }
 
 impl<'a> Me<'a> {
@@ -36,6 +39,29 @@ impl<'a> Me<'a> {
             t: 0.0,
             x,
             events: 0,
+            strict: false,
+        }
+    }
+
+    fn crossed(&self, z0: &[f64], z1: &[f64]) -> bool {
+        (0..NZ).any(|i| {
+            if self.strict {
+                (z0[i] > 0.0 && z1[i] < 0.0) || (z0[i] < 0.0 && z1[i] > 0.0)
+            } else {
+                z0[i] > 0.0 && z1[i] <= 0.0
+            }
+        })
+    }
+
+    /// In strict mode: at a consistent state no indicator is exactly zero.
+    fn check_indicators(&self) {
+        if self.strict {
+            let z = self.z(self.t, &self.x);
+            assert!(
+                z.iter().all(|v| *v != 0.0),
+                "t = {}: an indicator is zero: {z:?}",
+                self.t
+            );
         }
     }
 
@@ -73,8 +99,7 @@ impl<'a> Me<'a> {
             let z0 = self.z(self.t, &self.x);
             let x1 = self.rk4(&self.x, h);
             let z1 = self.z(self.t + h, &x1);
-            let crossed = (0..NZ).any(|i| z0[i] > 0.0 && z1[i] <= 0.0);
-            if !crossed {
+            if !self.crossed(&z0, &z1) {
                 self.t += h;
                 self.x = x1;
                 continue;
@@ -86,7 +111,7 @@ impl<'a> Me<'a> {
                 let mid = 0.5 * (lo + hi);
                 let xm = self.rk4(&self.x, mid);
                 let zm = self.z(self.t + mid, &xm);
-                if (0..NZ).any(|i| z0[i] > 0.0 && zm[i] <= 0.0) {
+                if self.crossed(&z0, &zm) {
                     hi = mid;
                     x_hi = xm;
                 } else {
@@ -105,6 +130,7 @@ impl<'a> Me<'a> {
                 self.x = self.fmu.states(NX).1;
             }
             self.events += 1;
+            self.check_indicators();
         }
         assert_eq!(self.fmu.set_time(self.t), OK);
         assert_eq!(self.fmu.set_states(&self.x), OK);
@@ -295,4 +321,61 @@ fn model_exchange_active_push_then_lock_matches_co_simulation_after_the_lock() {
         "after the lock ME and CS differ by {worst} rad"
     );
     assert!(me.fmu.boolean("gear_skip") && me.fmu.integer("gear") == 4);
+}
+
+#[test]
+fn a_driver_that_sees_only_strict_sign_changes_finds_every_event_of_the_section_8_runs() {
+    // the eight runs of the paper's table and ND against the limit block (impacts, rebounds,
+    // resting contact): indicators are never zero at a consistent state, so a strict sign
+    // change marks every event and the outcomes are the native solver's
+    let lib = Lib::load();
+    let det = Arc::new(
+        load_detent(
+            &default_resources_dir().join("detent_profile.csv"),
+            DetentParams::default(),
+        )
+        .unwrap(),
+    );
+    let mut cases: Vec<(Process, bool, Option<f64>)> = Process::ALL
+        .iter()
+        .flat_map(|p| [(*p, true, None), (*p, false, None)])
+        .collect();
+    cases.push((Process::ND, true, Some(71.5)));
+    cases.push((Process::ND, true, Some(72.5)));
+    for (p, robot, limit) in cases {
+        let (fmu, _) = lib.instantiate_me();
+        assert_eq!(fmu.setup(0.0), OK);
+        assert_eq!(fmu.set_real("phi0", p.phi0()), OK);
+        assert_eq!(fmu.set_bool("robot_attached", robot), OK);
+        let mut cfg = Config {
+            phi0: p.phi0(),
+            robot_attached: robot,
+            ..Default::default()
+        };
+        if let Some(q) = limit {
+            let j = scenario::joint_angle_for_lever(&cfg, p.phi0(), q * DEG);
+            assert_eq!(fmu.set_bool("limit_block_enabled", true), OK);
+            assert_eq!(fmu.set_real("limit_block_joint_angle", j), OK);
+            cfg.limit_block_enabled = true;
+            cfg.limit_block_joint_angle = j;
+        }
+        let mut me = Me::start(fmu);
+        me.strict = true;
+        me.check_indicators();
+        me.run_to(1.2, 1e-4);
+        let mut native =
+            shift_robot::model::ShiftRobot::new(cfg, det.clone(), Default::default()).unwrap();
+        native.advance(1.2).unwrap();
+        let want = native.outputs();
+        let case = format!("{p:?} robot {robot} limit {limit:?}");
+        assert!(me.fmu.boolean("settled"), "{case}");
+        assert_eq!(me.fmu.integer("gear"), want.gear, "{case}");
+        assert_eq!(me.fmu.boolean("gear_skip"), want.gear_skip, "{case}");
+        assert_eq!(me.fmu.integer("limit_hits"), want.limit_hits, "{case}");
+        assert!((me.fmu.real("phi1") - want.phi1).abs() < 1e-5, "{case}");
+        assert!(
+            (me.fmu.real("settle_time") - want.settle_time).abs() < 1e-5,
+            "{case}"
+        );
+    }
 }

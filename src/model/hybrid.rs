@@ -407,14 +407,28 @@ impl ShiftRobot {
                 .at(s.q)
                 .map(|d| (m.tau_static(s.q, &d), d.tau_f_max))
         };
+        // Indicators depend on the mode and are never exactly zero at a consistent state: a slip
+        // that starts from rest (q̇ = 0) accelerates in its direction, and a lever on a block
+        // that it leaves (after a rebound, or at the start on the self-lock block) moves away
+        // from it; in those states the indicator is armed (+1) until the motion has moved it
+        // off zero, so that an importer that detects a crossing only by a strict sign change
+        // finds every event, and none twice.
         match s.motion {
             Motion::Slip(dir) => {
-                z[0] = dir * s.qd;
+                z[0] = if s.qd == 0.0 { 1.0 } else { dir * s.qd };
                 if self.cfg.robot_attached {
-                    z[2] = s.phi0 - s.q;
+                    z[2] = if s.q >= s.phi0 && dir < 0.0 {
+                        1.0
+                    } else {
+                        s.phi0 - s.q
+                    };
                 }
                 if self.limit_active() {
-                    z[3] = s.q - s.q_lim;
+                    z[3] = if s.q <= s.q_lim && dir > 0.0 {
+                        1.0
+                    } else {
+                        s.q - s.q_lim
+                    };
                 }
             }
             Motion::Stuck => {

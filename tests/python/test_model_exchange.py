@@ -69,9 +69,14 @@ def test_model_exchange_with_fmpy_euler_solver_still_finds_the_gear_skip(fmu_pat
     assert r[-1]["settled"] and GEARS[r[-1]["gear"]] == "S" and r[-1]["gear_skip"]
 
 
+PUSH_RUN = """
+import json, math, sys
+import fmpy, numpy as np
+DEG = math.pi / 180
+
 def push_signal(t_lock=0.3, rate=10.0, q0=79.2, stop=1.2, H=0.6779):
-    """The rod pushes from N at `rate` deg/s and locks at `t_lock`: the lock is a step of the
-    discrete input, given as a repeated time point so that fmpy handles it as a time event."""
+    # the lock is a step of the discrete input, given as a repeated time point so that fmpy
+    # handles it as a time event
     ta = np.linspace(0.0, t_lock, int(round(t_lock * 1000)) + 1)
     tb = np.linspace(t_lock, stop, int(round((stop - t_lock) * 1000)) + 1)
     t = np.concatenate([ta, tb])
@@ -80,31 +85,48 @@ def push_signal(t_lock=0.3, rate=10.0, q0=79.2, stop=1.2, H=0.6779):
     rows = list(zip(t, H / np.tan(q * DEG), np.zeros_like(t), locked))
     return np.array(rows, dtype=[("time", float), ("x", float), ("y", float), ("locked", bool)])
 
+fmu, solver = sys.argv[1], sys.argv[2]
+sig = push_signal()
+start = dict(locked=False, x=float(sig["x"][0]))
+out = ["phi1", "gear", "gear_skip", "settled"]
+kw = dict(solver="CVode", relative_tolerance=1e-8) if solver == "CVode" else dict(solver="Euler", step_size=1e-5)
+res = {}
+for name, extra in [("me", dict(fmi_type="ModelExchange", **kw)), ("cs", dict(fmi_type="CoSimulation"))]:
+    r = fmpy.simulate_fmu(fmu, start_values=start, input=sig, stop_time=1.2, output_interval=1e-3,
+                          output=out, **extra)
+    res[name] = dict(time=r["time"].tolist(), phi1=r["phi1"].tolist(), gear=int(r[-1]["gear"]),
+                     skip=bool(r[-1]["gear_skip"]), settled=bool(r[-1]["settled"]))
+print(json.dumps(res))
+"""
 
-# fmpy's CVode driver evaluates its root function at the input's event time with the post-event
-# value of `locked` while still in continuous-time mode; the FMU refuses that changed discrete
-# input (FMI 2.0: only in event mode) and fmpy ignores the error from inside its callback, then
-# applies the value in event mode. The run is right; the ignored exception is fmpy's.
-@pytest.mark.filterwarnings("ignore:Exception ignored on calling ctypes callback function")
+
 @pytest.mark.parametrize("solver", ["CVode", "Euler"])
 def test_active_push_then_lock_in_model_exchange_follows_the_rod_and_matches_co_simulation(fmu_path, solver):
-    sig = push_signal()
-    start = dict(locked=False, x=float(sig["x"][0]))
-    out = ["phi1", "gear", "gear_skip", "settled"]
-    kw = dict(solver="CVode", relative_tolerance=1e-8) if solver == "CVode" else dict(solver="Euler", step_size=1e-5)
-    a = fmpy.simulate_fmu(fmu_path, fmi_type="ModelExchange", start_values=start, input=sig, stop_time=1.2,
-                          output_interval=1e-3, output=out, **kw)
-    b = fmpy.simulate_fmu(fmu_path, fmi_type="CoSimulation", start_values=start, input=sig, stop_time=1.2,
-                          output_interval=1e-3, output=out)
-    # in the push the lever follows the rod (Co-Simulation applies inputs a step later)
-    rod = 79.2 - 10.0 * np.minimum(a["time"], 0.3)
-    pushing = a["time"] < 0.3
-    assert np.max(np.abs(a["phi1"][pushing] / DEG - rod[pushing])) < 1e-6
+    # in a process of its own: fmpy's CVode driver evaluates its root function at the input's
+    # event time with the post-event value of `locked` while still in continuous-time mode;
+    # the FMU refuses that changed discrete input (FMI 2.0: only in event mode), fmpy ignores
+    # the error from inside its ctypes callback and applies the value in event mode
+    import json
+    import subprocess
+    import sys
+
+    p = subprocess.run([sys.executable, "-c", PUSH_RUN, fmu_path, solver], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout.splitlines()[-1])
+    a, b = r["me"], r["cs"]
+    errors = [line for line in p.stderr.splitlines() if line.startswith("[ERROR]")]
+    assert all("the discrete input `locked` can be set only in event mode" in e for e in errors), p.stderr
+    t, phi1 = np.array(a["time"]), np.array(a["phi1"])
+    # in the push the lever follows the rod at every output point, before and after events
+    pushing = t < 0.3
+    rod = 79.2 - 10.0 * t[pushing]
+    assert np.max(np.abs(phi1[pushing] / DEG - rod)) < 1e-6
     # after the lock: the ND process with the robot skips into S in both interfaces
-    assert a[-1]["settled"] and GEARS[a[-1]["gear"]] == "S" and a[-1]["gear_skip"]
-    assert GEARS[b[-1]["gear"]] == "S" and b[-1]["gear_skip"]
-    after = b["time"] > 0.31
-    diff = np.max(np.abs(np.interp(b["time"][after], a["time"], a["phi1"]) - b["phi1"][after]))
+    assert a["settled"] and GEARS[a["gear"]] == "S" and a["skip"]
+    assert GEARS[b["gear"]] == "S" and b["skip"]
+    tb, qb = np.array(b["time"]), np.array(b["phi1"])
+    after = tb > 0.31
+    diff = np.max(np.abs(np.interp(tb[after], t, phi1) - qb[after]))
     if solver == "CVode":
         assert diff < 1e-4
     else:
