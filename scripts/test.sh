@@ -16,15 +16,23 @@ source scripts/venv.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
-# The FMU first (the importer tests load it), with a win64 binary too when the cross toolchain
-# can be installed here.
+# The FMUs and the SSP first (the importer tests load them), with win64 binaries too when the
+# cross toolchain can be installed here; then wine64 (Debian's) runs the win64 DLL.
+win64=no
 if rustup target add x86_64-pc-windows-gnu >/dev/null 2>&1 && \
    { command -v x86_64-w64-mingw32-gcc >/dev/null || \
      { apt-get update -qq && apt-get install -y -qq gcc-mingw-w64-x86-64 >/dev/null; }; } 2>/dev/null; then
+    win64=yes
     cargo run --release -p fmu-build -- --win64
 else
-    echo "win64 cross toolchain unavailable: building the linux64 FMU only"
+    echo "win64 cross toolchain unavailable: building the linux64 FMUs only"
     cargo run --release -p fmu-build
 fi
 cargo test --release --workspace
+if [ "$win64" = yes ]; then
+    if ! [ -x /usr/lib/wine/wine64 ]; then
+        apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq wine64 >/dev/null
+    fi
+    cargo test --release -p fmu-build --test win64 -- --ignored
+fi
 python -m pytest
