@@ -4,6 +4,10 @@
 use super::OdeSystem;
 use std::fmt;
 
+/// The largest counter a saved stepper may carry: 2^53, below which every count is exact in an
+/// f64 and far from overflowing.
+const MAX_COUNT: f64 = 9_007_199_254_740_992.0;
+
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
 const C4: f64 = 4.0 / 5.0;
@@ -398,9 +402,14 @@ impl<const N: usize> Dopri5<N> {
                 *v = next();
             }
         }
-        s.stats.rhs_evals = next() as u64;
-        s.stats.accepted = next() as u64;
-        s.stats.rejected = next() as u64;
+        // the counters are counts: whole, non-negative, and far from overflowing
+        let mut count = || -> Option<u64> {
+            let v = next();
+            ((0.0..=MAX_COUNT).contains(&v) && v.fract() == 0.0).then_some(v as u64)
+        };
+        s.stats.rhs_evals = count()?;
+        s.stats.accepted = count()?;
+        s.stats.rejected = count()?;
         s.h_max = next();
         Some(s)
     }
@@ -599,5 +608,22 @@ mod tests {
             s.y()[0]
         );
         assert!(s.stats.rejected > 10);
+    }
+
+    #[test]
+    fn import_refuses_counters_that_are_not_counts() {
+        // found by the state fuzzer: a counter near u64::MAX overflowed at the next step
+        let d = Dopri5::<1>::new(Tolerances::default());
+        let good = d.export();
+        assert!(Dopri5::<1>::import(Tolerances::default(), &good).is_some());
+        let n = good.len();
+        for (at, bad) in [(n - 4, 1.8e19), (n - 3, -1.0), (n - 2, 0.5)] {
+            let mut w = good.clone();
+            w[at] = bad;
+            assert!(
+                Dopri5::<1>::import(Tolerances::default(), &w).is_none(),
+                "word {at} = {bad}"
+            );
+        }
     }
 }
