@@ -105,7 +105,7 @@ fn random_call_sequences_never_crash_never_return_ok_with_non_finite_values() {
         0xdead_beef_usize as *mut c_void,
     ];
     let mut calls = 0;
-    let mut ok_by_op = [0usize; 22];
+    let mut ok_by_op = [0usize; 23];
     while calls < 100_000 {
         calls += 1;
         if slots.is_empty() || (slots.len() < 3 && rng.below(200) == 0) {
@@ -145,7 +145,7 @@ fn random_call_sequences_never_crash_never_return_ok_with_non_finite_values() {
             (true, Phase::Running, false) => 5,
             (true, Phase::Running, true) => 20 + rng.below(2),
             (true, Phase::Terminated | Phase::Unknown, _) => 4,
-            _ => rng.below(22),
+            _ => rng.below(23),
         };
         let status: c_int = match op {
             0 => {
@@ -342,9 +342,153 @@ fn random_call_sequences_never_crash_never_return_ok_with_non_finite_values() {
                 // SAFETY: a valid out pointer; the handle is only compared.
                 unsafe { f(c, handles[rng.below(handles.len())], &mut n) }
             }
+            22 => {
+                // the rest of the ABI: logging, Integer set, String get, status queries, the
+                // functions this FMU does not provide
+                match rng.below(8) {
+                    0 => {
+                        let f: unsafe extern "C" fn(
+                            *mut c_void,
+                            c_int,
+                            usize,
+                            *const *const c_char,
+                        ) -> c_int = lib.sym("fmi2SetDebugLogging");
+                        let cats = [c"logEvents".as_ptr(), c"noSuchCategory".as_ptr()];
+                        let n = rng.below(3);
+                        // SAFETY: an array of n <= 2 NUL-terminated strings.
+                        unsafe { f(c, rng.below(2) as c_int, n, cats.as_ptr()) }
+                    }
+                    1 => {
+                        let f: unsafe extern "C" fn(
+                            *mut c_void,
+                            *const u32,
+                            usize,
+                            *const c_int,
+                        ) -> c_int = lib.sym("fmi2SetInteger");
+                        let v = [ints[rng.below(ints.len())]];
+                        let x = [rng.next() as c_int];
+                        // SAFETY: arrays of one element.
+                        let st = unsafe { f(c, v.as_ptr(), 1, x.as_ptr()) };
+                        assert_ne!(st, OK, "Integer variables are outputs");
+                        st
+                    }
+                    2 => {
+                        let f: unsafe extern "C" fn(
+                            *mut c_void,
+                            *const u32,
+                            usize,
+                            *mut *const c_char,
+                        ) -> c_int = lib.sym("fmi2GetString");
+                        let v = [if rng.below(2) == 0 {
+                            vr("detent_profile")
+                        } else {
+                            9996
+                        }];
+                        let mut p = [std::ptr::null()];
+                        // SAFETY: arrays of one element.
+                        let st = unsafe { f(c, v.as_ptr(), 1, p.as_mut_ptr()) };
+                        if st == OK {
+                            assert!(!p[0].is_null());
+                        }
+                        st
+                    }
+                    3 => {
+                        let f: unsafe extern "C" fn(*mut c_void, c_int, *mut c_int) -> c_int = lib
+                            .sym(
+                                [
+                                    "fmi2GetStatus",
+                                    "fmi2GetIntegerStatus",
+                                    "fmi2GetBooleanStatus",
+                                ][rng.below(3)],
+                            );
+                        let mut out = 0;
+                        // SAFETY: a valid out pointer; any status kind.
+                        unsafe { f(c, rng.below(5) as c_int, &mut out) }
+                    }
+                    4 => {
+                        let f: unsafe extern "C" fn(*mut c_void, c_int, *mut f64) -> c_int =
+                            lib.sym("fmi2GetRealStatus");
+                        let mut out = 0.0;
+                        // SAFETY: a valid out pointer.
+                        let st = unsafe { f(c, rng.below(5) as c_int, &mut out) };
+                        if st == OK {
+                            assert!(out.is_finite());
+                        }
+                        st
+                    }
+                    5 => {
+                        let f: unsafe extern "C" fn(*mut c_void) -> c_int =
+                            lib.sym("fmi2CancelStep");
+                        // SAFETY: a live component.
+                        let st = unsafe { f(c) };
+                        assert_ne!(st, OK, "no step is ever pending");
+                        st
+                    }
+                    6 => {
+                        let f: unsafe extern "C" fn(
+                            *mut c_void,
+                            *const u32,
+                            usize,
+                            *const u32,
+                            usize,
+                            *const f64,
+                            *mut f64,
+                        ) -> c_int = lib.sym("fmi2GetDirectionalDerivative");
+                        let (u, k, dk, mut du) = ([vr("phi1")], [vr("x")], [1.0], [0.0]);
+                        // SAFETY: arrays of one element.
+                        let st = unsafe {
+                            f(
+                                c,
+                                u.as_ptr(),
+                                1,
+                                k.as_ptr(),
+                                1,
+                                dk.as_ptr(),
+                                du.as_mut_ptr(),
+                            )
+                        };
+                        assert_ne!(st, OK, "directional derivatives are not provided");
+                        st
+                    }
+                    _ => {
+                        let f: unsafe extern "C" fn(
+                            *mut c_void,
+                            *const u32,
+                            usize,
+                            *const c_int,
+                            *const f64,
+                        ) -> c_int = lib.sym("fmi2SetRealInputDerivatives");
+                        let g: unsafe extern "C" fn(
+                            *mut c_void,
+                            *const u32,
+                            usize,
+                            *const c_int,
+                            *mut f64,
+                        ) -> c_int = lib.sym("fmi2GetRealOutputDerivatives");
+                        let (v, order, mut x) = ([vr("x")], [1 as c_int], [0.5]);
+                        // SAFETY: arrays of one element.
+                        let st = unsafe {
+                            if rng.below(2) == 0 {
+                                f(c, v.as_ptr(), 1, order.as_ptr(), x.as_ptr())
+                            } else {
+                                g(c, v.as_ptr(), 1, order.as_ptr(), x.as_mut_ptr())
+                            }
+                        };
+                        assert_ne!(st, OK, "input and output derivatives are not provided");
+                        st
+                    }
+                }
+            }
             _ => {
                 // Model Exchange functions, on both kinds of instance
-                let st = match rng.below(7) {
+                let st = match rng.below(8) {
+                    7 => {
+                        let (st, n) = s.fmu.nominals(3);
+                        if st == OK {
+                            assert!(n.iter().all(|v| v.is_finite() && *v > 0.0));
+                        }
+                        st
+                    }
                     0 => s.fmu.set_time(rng.real()),
                     1 => s.fmu.set_states(&[
                         1.2 + 0.2 * rng.real().clamp(-2.0, 2.0),
