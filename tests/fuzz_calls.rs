@@ -8,19 +8,12 @@ mod common;
 use common::*;
 use std::ffi::{c_char, c_int, c_void, CString};
 
-struct Rng(u64);
+/// The fuzz's values: special and ordinary reals.
+trait Reals {
+    fn real(&mut self) -> f64;
+}
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        // xorshift64*
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
+impl Reals for Rng {
     fn real(&mut self) -> f64 {
         match self.below(10) {
             0 => f64::NAN,

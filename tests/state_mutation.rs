@@ -2,26 +2,14 @@
 //! fed to the deserializer of each interface. Each is refused with a message or restores an
 //! instance that steps without ever returning a non-finite value; nothing panics.
 
+mod common;
+use common::Rng;
 use shift_robot::fmi2::instance::{FmuKind, Instance, Status};
 use shift_robot::fmi2::xml::guid;
 use shift_robot::fmu::FmuModel;
 use shift_robot::fmus::rig_controller::RigControllerFmu;
 use shift_robot::model::ShiftRobot;
 use shift_robot::physics::{default_resources_dir, DEG};
-
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
 
 fn instance<M: FmuModel>(kind: FmuKind) -> Instance<M> {
     let uri = format!("file://{}", default_resources_dir().display());

@@ -207,6 +207,41 @@ pub fn sweep_figure(
     Ok(path)
 }
 
+/// One curve of lever angle (deg) against time (s).
+fn lever_angle_chart(
+    path: &Path,
+    title: &str,
+    size: (u32, u32),
+    pts: &[(f64, f64)],
+) -> Result<(), String> {
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let t_max = pts.last().map(|p| p.0).unwrap_or(1.0).max(1e-3);
+    let (lo, hi) = pts
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 24))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t_max, (lo - 0.5)..(hi + 0.5))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("time (s)")
+        .y_desc("lever angle (deg)")
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            pts.iter().copied(),
+            COLORS[0].stroke_width(2),
+        ))
+        .map_err(err)?;
+    root.present().map_err(err)
+}
+
 /// Lever angle against time, and for a push the shift effort (robot torque) against travel.
 pub fn simulate_figures(
     dir: &Path,
@@ -216,34 +251,8 @@ pub fn simulate_figures(
     ensure_dir(dir)?;
     let mut files = Vec::new();
     let path = dir.join("lever_angle.png");
-    {
-        let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let t_max = samples.last().map(|o| o.time).unwrap_or(1.0).max(1e-3);
-        let (lo, hi) = samples.iter().fold((f64::MAX, f64::MIN), |(a, b), o| {
-            (a.min(o.phi1 / DEG), b.max(o.phi1 / DEG))
-        });
-        let mut chart = ChartBuilder::on(&root)
-            .caption("Lever angle", ("sans-serif", 24))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t_max, (lo - 0.5)..(hi + 0.5))
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("time (s)")
-            .y_desc("lever angle (deg)")
-            .draw()
-            .map_err(err)?;
-        chart
-            .draw_series(LineSeries::new(
-                samples.iter().map(|o| (o.time, o.phi1 / DEG)),
-                COLORS[0].stroke_width(2),
-            ))
-            .map_err(err)?;
-        root.present().map_err(err)?;
-    }
+    let pts: Vec<(f64, f64)> = samples.iter().map(|o| (o.time, o.phi1 / DEG)).collect();
+    lever_angle_chart(&path, "Lever angle", (1000, 600), &pts)?;
     files.push(path);
     if push {
         let path = dir.join("shift_effort_vs_travel.png");
@@ -360,34 +369,13 @@ pub fn rig_figures(
         }
     }
     let path = dir.join("rig_lever_angle.png");
-    {
-        let root = BitMapBackend::new(&path, (1200, 600)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let t_max = samples.last().map(|s| s.t).unwrap_or(1.0).max(1e-3);
-        let (lo, hi) = samples.iter().fold((f64::MAX, f64::MIN), |(a, b), s| {
-            (a.min(s.robot.phi1 / DEG), b.max(s.robot.phi1 / DEG))
-        });
-        let mut chart = ChartBuilder::on(&root)
-            .caption("Lever angle over the test sequence", ("sans-serif", 24))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t_max, (lo - 0.5)..(hi + 0.5))
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("time (s)")
-            .y_desc("lever angle (deg)")
-            .draw()
-            .map_err(err)?;
-        chart
-            .draw_series(LineSeries::new(
-                samples.iter().map(|s| (s.t, s.robot.phi1 / DEG)),
-                COLORS[0].stroke_width(2),
-            ))
-            .map_err(err)?;
-        root.present().map_err(err)?;
-    }
+    let pts: Vec<(f64, f64)> = samples.iter().map(|s| (s.t, s.robot.phi1 / DEG)).collect();
+    lever_angle_chart(
+        &path,
+        "Lever angle over the test sequence",
+        (1200, 600),
+        &pts,
+    )?;
     files.push(path);
     Ok(files)
 }
