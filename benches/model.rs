@@ -1,6 +1,6 @@
 //! Criterion benchmarks: one right-hand-side evaluation, one ND passive process at rel_tol 1e-8,
-//! the eight runs of the paper's table, and fmi2DoStep at 1 ms communication steps (through the
-//! FMI instance layer). Run with `cargo bench`; the README reports the figures as ratios.
+//! the eight runs of the paper's table, fmi2DoStep at 1 ms communication steps (through the
+//! FMI instance layer), and the rig: its whole test sequence natively and one controller step. Run with `cargo bench`; the README reports the figures as ratios.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use shift_robot::fmi2::instance::Instance;
@@ -102,5 +102,47 @@ fn do_step(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, model, do_step);
+/// The rig's whole P-R-N-D-S sequence natively (controller and robot coupled in-process at
+/// 1 ms, the limit block at 72.25 deg in ND), and one controller step through the FMI instance.
+fn rig(c: &mut Criterion) {
+    use shift_robot::fmus::rig_controller::RigControllerFmu;
+    use shift_robot::rig::{system, RigController, RigParams};
+    let det = shifter();
+    let cfg = Config::default();
+    let limit = scenario::joint_angle_for_lever(&cfg, Process::ND.phi0(), 72.25 * DEG);
+    let params = RigParams {
+        crests: det.crests.clone().try_into().unwrap(),
+        ..RigParams::default()
+    };
+    let sequence = || {
+        let mut robot = system::robot_at_start(&cfg, det.clone(), 0, Some(limit)).unwrap();
+        let mut ctrl = RigController::new(params.clone(), 0.0, robot.outputs().phi1).unwrap();
+        system::run(&mut robot, &mut ctrl, 1e-3, 30.0, |_| {}).unwrap();
+        assert_eq!(ctrl.records.len(), 4);
+        ctrl.time()
+    };
+    eprintln!("rig sequence: {:.3} s simulated", sequence());
+    c.bench_function("rig_sequence_prnds_1ms_native", |b| b.iter(sequence));
+    let uri = format!("file://{}", default_resources_dir().display());
+    let mut inst = Instance::<RigControllerFmu>::new(
+        "bench",
+        shift_robot::fmi2::instance::FmuKind::CoSimulation,
+        &shift_robot::fmi2::xml::guid::<RigControllerFmu>(),
+        Some(&uri),
+        false,
+    )
+    .unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let mut k = 0u64;
+    c.bench_function("rig_controller_do_step", |b| {
+        b.iter(|| {
+            inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            k += 1;
+        })
+    });
+}
+
+criterion_group!(benches, model, do_step, rig);
 criterion_main!(benches);
