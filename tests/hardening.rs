@@ -226,3 +226,22 @@ fn a_deserialized_state_with_a_non_finite_field_is_refused() {
         }
     }
 }
+
+#[test]
+fn in_the_active_phase_a_new_rod_position_moves_the_lever_output_before_the_next_step() {
+    let lib = Lib::load();
+    let (f, _) = lib.instantiate();
+    let h = 0.6779;
+    assert_eq!(f.set_bool("locked", false), OK);
+    assert_eq!(f.set_real("x", h / 79.2f64.to_radians().tan()), OK);
+    f.init();
+    assert_eq!(f.do_step(0.0, 1e-3), OK);
+    let before = f.real("phi1");
+    assert!((before - 79.2f64.to_radians()).abs() < 1e-9);
+    // the rod moves on: the lever follows at once (direct feedthrough of x)
+    assert_eq!(f.set_real("x", h / 78.0f64.to_radians().tan()), OK);
+    assert!((f.real("phi1") - 78.0f64.to_radians()).abs() < 1e-9);
+    // and the step continues from there
+    assert_eq!(f.do_step(1e-3, 1e-3), OK);
+    assert!((f.real("phi1") - 78.0f64.to_radians()).abs() < 1e-9);
+}

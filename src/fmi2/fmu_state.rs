@@ -63,15 +63,6 @@ impl<M: FmuModel> StateStore<M> {
         self.live.retain(|(k, _)| *k != h);
         self.live.len() < n
     }
-
-    /// How many states are live.
-    pub fn len(&self) -> usize {
-        self.live.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.live.is_empty()
-    }
 }
 
 fn not_live(function: &str, h: u64) -> CallError {
@@ -317,10 +308,5 @@ impl<M: FmuModel> Instance<M> {
     pub fn deserialize_state(&mut self, bytes: &[u8], slot: u64) -> Result<u64, CallError> {
         let snap = self.deserialize(bytes)?;
         self.put_state(slot, snap, "fmi2DeSerializeFMUstate")
-    }
-
-    /// The FMU states the instance holds.
-    pub fn live_states(&self) -> usize {
-        self.states.len()
     }
 }

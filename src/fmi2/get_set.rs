@@ -21,9 +21,11 @@ impl<M: FmuModel> Instance<M> {
         if matches!(self.state, MachineState::InitializationMode) && self.dirty {
             self.ensure_model(function)?;
         }
-        // Model Exchange: the importer moves time and states, and outputs follow them. Both
-        // interfaces: outputs that depend on inputs directly take the inputs set last.
-        if self.kind == FmuKind::ModelExchange || self.state == MachineState::StepComplete {
+        // Model Exchange: the importer moves time and states, and outputs follow them.
+        // Co-Simulation: the step's outputs stand unless an input changed since; outputs with
+        // direct feedthrough then take the inputs set last.
+        let inputs_changed = self.inputs_since_step && self.state == MachineState::StepComplete;
+        if self.kind == FmuKind::ModelExchange || inputs_changed {
             if let Some(m) = &self.model {
                 self.outputs = m.outputs_with(&self.settings);
                 self.finite_outputs(&self.outputs)
@@ -157,6 +159,7 @@ impl<M: FmuModel> Instance<M> {
                 self.state,
                 MachineState::Instantiated | MachineState::InitializationMode
             );
+        self.inputs_since_step |= Self::settings_differ(&trial, &self.settings, Causality::Input);
         self.settings = trial;
         if params_changed || init_inputs_changed {
             self.dirty = true;

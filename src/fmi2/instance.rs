@@ -75,6 +75,9 @@ pub struct Instance<M: FmuModel> {
     pub(super) last_successful_time: f64,
     /// The tolerance variable was set by the user: it wins over fmi2SetupExperiment's tolerance.
     pub(super) tolerance_explicit: bool,
+    /// Co-Simulation: an input changed since the last step, so outputs with direct
+    /// feedthrough are recomputed on the next get (otherwise the step's outputs stand).
+    pub(super) inputs_since_step: bool,
     /// Model Exchange: the time of the last event (fmi2SetTime may not go before it).
     pub(super) event_time: f64,
     /// The FMU states handed out to the importer.
@@ -137,6 +140,7 @@ impl<M: FmuModel> Instance<M> {
             stop_time: None,
             last_successful_time: 0.0,
             tolerance_explicit: false,
+            inputs_since_step: false,
             event_time: 0.0,
             states: Default::default(),
             logging_on,
@@ -359,6 +363,7 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         let before = self.outputs;
+        self.inputs_since_step = false;
         let model = self
             .model
             .as_mut()
