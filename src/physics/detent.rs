@@ -98,6 +98,233 @@ fn radius_at(spline: &PlateSpline, r: f64, alpha: f64) -> Option<(f64, f64)> {
     best
 }
 
+/// The table's angles `alpha0 + i step`, `i < n`.
+#[derive(Clone, Copy, Debug)]
+pub struct Grid {
+    alpha0: f64,
+    step: f64,
+    n: usize,
+    i: usize,
+}
+
+impl Iterator for Grid {
+    type Item = f64;
+    fn next(&mut self) -> Option<f64> {
+        (self.i < self.n).then(|| {
+            self.i += 1;
+            self.alpha0 + (self.i - 1) as f64 * self.step
+        })
+    }
+}
+
+/// The largest turn of the plate's tangent (rad) between two points of the sweep's polyline.
+const SWEEP_MAX_TURN: f64 = 0.02;
+
+/// Two crossings closer than this (m) on the polyline are both refined, so that the polyline's
+/// error can never choose the wrong branch of a self-intersecting offset curve.
+const SWEEP_TIE: f64 = 1e-6;
+
+/// Ball-centre curve (inner offset by `r`) of the spline at `s`: point and derivative in s.
+#[inline]
+fn offset_point(
+    spline: &PlateSpline,
+    r: f64,
+    seg: usize,
+    s: f64,
+) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
+    let (p, dp, ddp) = spline.eval_on(seg, s);
+    let inv_speed = 1.0 / dp.norm();
+    let t = dp * inv_speed;
+    let dt = (ddp - t * t.dot(&ddp)) * inv_speed;
+    // the plate runs counter-clockwise about A: its left normal points toward A
+    let left = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
+    (p + left(t) * r, dp + left(dt) * r, p)
+}
+
+/// R(alpha) and R'(alpha) at every grid angle from the inner offset curve of the plate (docs/model.md
+/// section 4): every ball-centre position of a one-point contact lies on it, and the first
+/// position along the ray at which the ball meets the plate is the nearest crossing of the ray
+/// with it (its loops, where a notch is narrower than the ball, lie behind the ball's envelope
+/// and never come first). One pass over a polyline of the offset curve finds, for each table
+/// angle, the nearest crossing; a safeguarded Newton iteration on the spline then puts the
+/// contact point on the ray to machine precision, and the tangency rule at that contact gives R
+/// and R' exactly as the direct minimum does.
+fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Vec<Option<(f64, f64)>> {
+    let knots = spline.knots();
+    // the polyline: finer where the plate turns fast (a sharp rim's offset is a fan of radius r)
+    let mut samples = Vec::with_capacity(2 * knots.len());
+    let mut seg_of = Vec::with_capacity(2 * knots.len());
+    let tangent = |i: usize, s: f64| spline.eval_on(i, s).1.normalize();
+    for (i, w) in knots.windows(2).enumerate() {
+        let (t0, tm, t1) = (
+            tangent(i, w[0]),
+            tangent(i, 0.5 * (w[0] + w[1])),
+            tangent(i, w[1]),
+        );
+        // sin of each half's turn (pi when a half turns by more than a right angle)
+        let half = |a: Vector2<f64>, b: Vector2<f64>| {
+            if a.dot(&b) > 0.0 {
+                cross(a, b).abs()
+            } else {
+                std::f64::consts::PI
+            }
+        };
+        let turn = half(t0, tm) + half(tm, t1);
+        let pieces = ((turn / SWEEP_MAX_TURN).ceil() as usize).clamp(1, 1024);
+        for k in 0..pieces {
+            samples.push(w[0] + (w[1] - w[0]) * k as f64 / pieces as f64);
+            seg_of.push(i);
+        }
+    }
+    samples.push(knots[knots.len() - 1]);
+    let segment = |j: usize| seg_of[j.min(seg_of.len() - 1)];
+    // offset points and their derivatives in s
+    let offset: Vec<(Vector2<f64>, Vector2<f64>)> = samples
+        .iter()
+        .enumerate()
+        .map(|(j, &s)| {
+            let (c, dc, _) = offset_point(spline, r, segment(j), s);
+            (c, dc)
+        })
+        .collect();
+    let rays = rays(grid);
+    // nearest and second-nearest crossing per angle: (radius on the polyline, sample interval)
+    let none = (f64::INFINITY, usize::MAX);
+    let mut best = vec![none; grid.n];
+    let mut second = vec![none; grid.n];
+    for j in 0..offset.len() - 1 {
+        let (c0, c1) = (offset[j].0, offset[j + 1].0);
+        let (t0, t1) = (c0.y.atan2(c0.x), c1.y.atan2(c1.x));
+        let (lo, hi) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+        let first = ((lo - grid.alpha0) / grid.step).ceil().max(0.0);
+        let last = ((hi - grid.alpha0) / grid.step).floor();
+        if first > last || first.is_nan() || first >= grid.n as f64 {
+            continue;
+        }
+        let last = (last as usize).min(grid.n - 1);
+        for i in first as usize..=last {
+            let u = rays[i];
+            // where the chord c0-c1 meets the ray
+            let (g0, g1) = (cross(u, c0), cross(u, c1));
+            let f = if g0 == g1 { 0.0 } else { g0 / (g0 - g1) };
+            let radius = u.dot(&(c0 + (c1 - c0) * f));
+            if radius <= 0.0 {
+                continue;
+            }
+            if radius < best[i].0 {
+                second[i] = best[i];
+                best[i] = (radius, j);
+            } else if radius < second[i].0 {
+                second[i] = (radius, j);
+            }
+        }
+    }
+    let refine = |u: Vector2<f64>, j: usize| -> Option<(f64, f64)> {
+        let seg = segment(j);
+        let (mut a, mut b) = (samples[j], samples[j + 1]);
+        let h = b - a;
+        let ((ca, dca), (cb, dcb)) = (offset[j], offset[j + 1]);
+        let (ga, gb) = (cross(u, ca), cross(u, cb));
+        let a_positive = ga > 0.0;
+        // first guess: the root of g's cubic Hermite interpolant on the interval (error of
+        // order h^4), then Newton on the spline itself, kept inside the bracket
+        let mut s = a + h * hermite_root(ga, cross(u, dca) * h, gb, cross(u, dcb) * h);
+        let converged = 1e-6 * h;
+        for _ in 0..100 {
+            let (c, dc, _) = offset_point(spline, r, seg, s);
+            let (gs, dgs) = (cross(u, c), cross(u, dc));
+            if gs == 0.0 {
+                break;
+            }
+            if (gs > 0.0) == a_positive {
+                a = s;
+            } else {
+                b = s;
+            }
+            let newton = s - gs / dgs;
+            if newton >= a && newton <= b {
+                let step = newton - s;
+                s = newton;
+                // quadratic convergence: the error left after this step is far below rounding
+                if step.abs() <= converged {
+                    break;
+                }
+            } else {
+                s = 0.5 * (a + b);
+            }
+            if b - a <= converged {
+                break;
+            }
+        }
+        // R' = (u x p)(1 - d/w) magnifies an error of the contact, so take it at the final s
+        touch(u, spline.eval_on(seg, s).0, r)
+    };
+    (0..grid.n)
+        .map(|i| {
+            let (est, j) = best[i];
+            if j == usize::MAX {
+                return None;
+            }
+            let mut out = refine(rays[i], j);
+            let (est2, j2) = second[i];
+            if j2 != usize::MAX && est2 - est < SWEEP_TIE {
+                if let Some(o2) = refine(rays[i], j2) {
+                    if out.is_none_or(|o| o2.0 < o.0) {
+                        out = Some(o2);
+                    }
+                }
+            }
+            out
+        })
+        .collect()
+}
+
+/// A root in [0, 1] of the cubic Hermite polynomial with values `g0`, `g1` and derivatives `d0`,
+/// `d1` at 0 and 1 (which change sign over it), by Newton from the chord's root; the chord's root
+/// if Newton leaves the interval.
+fn hermite_root(g0: f64, d0: f64, g1: f64, d1: f64) -> f64 {
+    let chord = if g0 == g1 { 0.0 } else { g0 / (g0 - g1) };
+    let mut t = chord;
+    for _ in 0..2 {
+        let (t2, t3) = (t * t, t * t * t);
+        let v = (2.0 * t3 - 3.0 * t2 + 1.0) * g0
+            + (t3 - 2.0 * t2 + t) * d0
+            + (-2.0 * t3 + 3.0 * t2) * g1
+            + (t3 - t2) * d1;
+        let dv = (6.0 * t2 - 6.0 * t) * (g0 - g1)
+            + (3.0 * t2 - 4.0 * t + 1.0) * d0
+            + (3.0 * t2 - 2.0 * t) * d1;
+        let next = t - v / dv;
+        if !(0.0..=1.0).contains(&next) {
+            return chord;
+        }
+        t = next;
+    }
+    t
+}
+
+/// The unit rays of the grid's angles, by angle addition from a coarse and a fine set of exact
+/// sines and cosines (a few rounding errors each, instead of one `sin_cos` per angle).
+fn rays(grid: Grid) -> Vec<Vector2<f64>> {
+    const FINE: usize = 64;
+    let fine: Vec<(f64, f64)> = (0..FINE)
+        .map(|m| (m as f64 * grid.step).sin_cos())
+        .collect();
+    let mut out = Vec::with_capacity(grid.n);
+    for k in 0..grid.n.div_ceil(FINE) {
+        let (sb, cb) = (grid.alpha0 + (k * FINE) as f64 * grid.step).sin_cos();
+        for &(sf, cf) in fine.iter().take(grid.n - k * FINE) {
+            out.push(Vector2::new(cb * cf - sb * sf, sb * cf + cb * sf));
+        }
+    }
+    out
+}
+
+#[inline]
+fn cross(a: Vector2<f64>, b: Vector2<f64>) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
 /// Exact R(alpha) by the tangency rule, without the table: for tests and validation.
 pub fn radius_exact(profile: &Profile, ball_radius: f64, alpha: f64) -> Option<(f64, f64)> {
     radius_at(&PlateSpline::new(profile), ball_radius, alpha)
@@ -121,8 +348,25 @@ pub struct RadiusTable {
 }
 
 impl RadiusTable {
-    /// Tabulate R(alpha) over the part of the plate the ball can reach.
+    /// Tabulate R(alpha) over the part of the plate the ball can reach, by the sweep of
+    /// [`offset_sweep`] (O(n) in the profile and the table).
     pub fn new(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
+        Self::build(profile, ball_radius, offset_sweep)
+    }
+
+    /// The same table by the direct tangency rule: a minimum over the plate's contacts for each
+    /// table angle. Slower by two orders of magnitude; kept as the reference the sweep is tested
+    /// against.
+    pub fn new_direct(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
+        Self::build(profile, ball_radius, |spline, r, alphas| {
+            alphas.map(|a| radius_at(spline, r, a)).collect()
+        })
+    }
+
+    fn build<F>(profile: &Profile, ball_radius: f64, values: F) -> Result<RadiusTable, String>
+    where
+        F: FnOnce(&PlateSpline, f64, Grid) -> Vec<Option<(f64, f64)>>,
+    {
         let spline = PlateSpline::new(profile);
         let pts = spline.points();
         let (p_first, p_last) = (pts[0], pts[pts.len() - 1]);
@@ -136,15 +380,21 @@ impl RadiusTable {
             ));
         }
         let n = ((a_hi - a_lo) / R_TABLE_STEP).floor() as usize + 1;
+        let grid = Grid {
+            alpha0: a_lo,
+            step: R_TABLE_STEP,
+            n,
+            i: 0,
+        };
+        let found = values(&spline, ball_radius, grid);
         let mut r = Vec::with_capacity(n);
         let mut dr = Vec::with_capacity(n);
-        for i in 0..n {
-            let alpha = a_lo + i as f64 * R_TABLE_STEP;
-            let (ri, dri) = radius_at(&spline, ball_radius, alpha).ok_or_else(|| {
+        for (i, v) in found.into_iter().enumerate() {
+            let (ri, dri) = v.ok_or_else(|| {
                 format!(
                     "{}: no ball contact at spring-lever angle {:.4} deg",
                     profile.source,
-                    alpha.to_degrees()
+                    (a_lo + i as f64 * R_TABLE_STEP).to_degrees()
                 )
             })?;
             r.push(ri);
@@ -444,6 +694,130 @@ mod tests {
             near_left > 1e-3 && near_right < -1e-3,
             "slope jumps across the kink: {near_left} {near_right}"
         );
+    }
+
+    /// The sweep's and the direct minimum's tables, on the same grid.
+    fn both_tables(prof: &Profile, ball_radius: f64) -> (RadiusTable, RadiusTable) {
+        let fast = RadiusTable::new(prof, ball_radius).unwrap();
+        let direct = RadiusTable::new_direct(prof, ball_radius).unwrap();
+        assert_eq!((fast.alpha0, fast.r.len()), (direct.alpha0, direct.r.len()));
+        (fast, direct)
+    }
+
+    fn largest_difference(a: &[f64], b: &[f64]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// A circular plate of radius 115 mm from 40 to 70 degrees with notches of the given centre
+    /// (deg), width and depth (mm), each shaped by `shape` on [-1, 1] (1 at the bottom).
+    fn notched_plate(notches: &[(f64, f64, f64)], shape: fn(f64) -> f64) -> Profile {
+        let mut pts = String::from("x_mm,y_mm\n");
+        let n = 3001;
+        for i in 0..n {
+            let a = 40.0 + 30.0 * i as f64 / (n - 1) as f64;
+            let mut rad = 115.0;
+            for &(centre, width, depth) in notches {
+                let x = (a - centre) * DEG * 115.0 / (0.5 * width);
+                if x.abs() < 1.0 {
+                    rad += depth * shape(x);
+                }
+            }
+            pts += &format!("{},{}\n", rad * (a * DEG).cos(), rad * (a * DEG).sin());
+        }
+        Profile::parse(&pts, "notched").unwrap()
+    }
+
+    #[test]
+    fn offset_sweep_equals_the_direct_tangency_minimum_on_the_shipped_plate() {
+        let prof = default_profile();
+        for ball in [0.0005, 0.001, 0.0015, 0.0025] {
+            let (fast, direct) = both_tables(&prof, ball);
+            let dr = largest_difference(&fast.r, &direct.r);
+            assert!(dr < 1e-10, "ball {ball}: R differs by {dr} m");
+            // the slopes agree to the direct search's golden-section precision...
+            let dslope = largest_difference(&fast.dr, &direct.dr);
+            assert!(dslope < 1e-7, "ball {ball}: R' differs by {dslope} m/rad");
+        }
+        // ...and the sweep's slope is the derivative of R (central differences of the exact R)
+        let (fast, _) = both_tables(&prof, 0.0015);
+        let (a0, _) = fast.alpha_range();
+        for i in (50..fast.r.len() - 50).step_by(97) {
+            let alpha = a0 + i as f64 * R_TABLE_STEP;
+            // fourth-order central differences: truncation and rounding both near 1e-12 here
+            let h = 1e-5;
+            let r = |a: f64| radius_exact(&prof, 0.0015, a).unwrap().0;
+            let fd = (8.0 * (r(alpha + h) - r(alpha - h))
+                - (r(alpha + 2.0 * h) - r(alpha - 2.0 * h)))
+                / (12.0 * h);
+            assert!(
+                (fast.dr[i] - fd).abs() < 1e-10,
+                "at {} deg: R' {} against {fd}",
+                alpha / DEG,
+                fast.dr[i]
+            );
+        }
+    }
+
+    #[test]
+    fn offset_sweep_equals_the_direct_minimum_where_smooth_notches_are_narrower_than_the_ball() {
+        // rounded notches 1.2 and 2 mm wide for a 3 mm ball (two-point contact) and a wide one
+        let rounded = |x: f64| (0.5 + 0.5 * (std::f64::consts::PI * x).cos()).powi(2);
+        let prof = notched_plate(
+            &[(48.0, 1.2, 0.8), (55.0, 2.0, 0.6), (62.0, 12.0, 1.5)],
+            rounded,
+        );
+        let (fast, direct) = both_tables(&prof, 0.0015);
+        let dr = largest_difference(&fast.r, &direct.r);
+        assert!(dr < 1e-10, "R differs by {dr} m");
+        // the narrow notches do give two-point contact: R has a kink at their centres
+        let (a0, _) = fast.alpha_range();
+        let at = |deg: f64| ((deg * DEG - a0) / R_TABLE_STEP).round() as usize;
+        for centre in [48.0, 55.0] {
+            let (l, r) = (fast.dr[at(centre) - 3], fast.dr[at(centre) + 3]);
+            assert!(l > 1e-3 && r < -1e-3, "kink at {centre}: {l} {r}");
+        }
+    }
+
+    #[test]
+    fn offset_sweep_finds_the_rim_contacts_of_a_sharp_v_notch_that_the_knot_search_misses() {
+        // a V-notch with sharp rims: the ball rests on the rims, between knots of the profile
+        let prof = notched_plate(&[(48.0, 0.8, 1.0)], |x| 1.0 - x.abs());
+        let (fast, direct) = both_tables(&prof, 0.0015);
+        let spline = PlateSpline::new(&prof);
+        let (a0, _) = fast.alpha_range();
+        let mut checked = 0;
+        for i in 0..fast.r.len() {
+            if (fast.r[i] - direct.r[i]).abs() < 1e-10 {
+                continue;
+            }
+            // where the two differ, a dense scan of every contact decides: the sweep is right
+            let alpha = a0 + i as f64 * R_TABLE_STEP;
+            let u = Vector2::new(alpha.cos(), alpha.sin());
+            let last = spline.knots()[spline.len() - 1];
+            let dense = (0..400_000)
+                .filter_map(|k| touch(u, spline.eval(last * k as f64 / 400_000.0).0, 0.0015))
+                .map(|t| t.0)
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                fast.r[i] <= dense + 1e-12,
+                "sweep penetrates at {}",
+                alpha / DEG
+            );
+            assert!(
+                dense - fast.r[i] < 1e-9,
+                "sweep {} dense {dense}",
+                fast.r[i]
+            );
+            assert!(
+                direct.r[i] > dense + 1e-8,
+                "the knot search sits deeper than allowed"
+            );
+            checked += 1;
+        }
+        assert!(checked > 0, "the knot search was expected to miss the rims");
     }
 
     #[test]

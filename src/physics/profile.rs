@@ -160,6 +160,8 @@ pub struct PlateSpline {
     p: Vec<Vector2<f64>>,
     /// Second derivatives d2p/ds2 at the knots.
     m: Vec<Vector2<f64>>,
+    /// 1 / (s[i+1] - s[i]) per segment (the evaluation's divisions, done once).
+    inv_h: Vec<f64>,
 }
 
 impl PlateSpline {
@@ -188,7 +190,8 @@ impl PlateSpline {
         for i in (1..n - 1).rev() {
             m[i] = d_prime[i] - m[i + 1] * c_prime[i];
         }
-        PlateSpline { s, p, m }
+        let inv_h = s.windows(2).map(|w| 1.0 / (w[1] - w[0])).collect();
+        PlateSpline { s, p, m, inv_h }
     }
 
     pub fn knots(&self) -> &[f64] {
@@ -221,13 +224,20 @@ impl PlateSpline {
 
     /// Point, first and second derivative with respect to chord length at `s`.
     pub fn eval(&self, s: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
-        let i = self.segment(s);
+        self.eval_on(self.segment(s), s)
+    }
+
+    /// [`Self::eval`] on segment `i` (between knots i and i + 1), known to the caller.
+    #[inline]
+    pub fn eval_on(&self, i: usize, s: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
         let h = self.s[i + 1] - self.s[i];
-        let a = (self.s[i + 1] - s) / h;
-        let b = (s - self.s[i]) / h;
+        let inv_h = self.inv_h[i];
+        let a = (self.s[i + 1] - s) * inv_h;
+        let b = (s - self.s[i]) * inv_h;
         let (p0, p1, m0, m1) = (self.p[i], self.p[i + 1], self.m[i], self.m[i + 1]);
         let p = p0 * a + p1 * b + (m0 * (a * a * a - a) + m1 * (b * b * b - b)) * (h * h / 6.0);
-        let dp = (p1 - p0) / h + (m1 * (3.0 * b * b - 1.0) - m0 * (3.0 * a * a - 1.0)) * (h / 6.0);
+        let dp =
+            (p1 - p0) * inv_h + (m1 * (3.0 * b * b - 1.0) - m0 * (3.0 * a * a - 1.0)) * (h / 6.0);
         let ddp = m0 * a + m1 * b;
         (p, dp, ddp)
     }
