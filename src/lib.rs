@@ -10,4 +10,5 @@ pub mod fmus;
 pub mod model;
 pub mod ode;
 pub mod physics;
+pub mod random;
 pub mod rig;

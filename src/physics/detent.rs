@@ -419,10 +419,13 @@ impl RadiusTable {
     /// R, dR/dalpha, d2R/dalpha2 at `alpha`, or `None` outside the table.
     #[inline]
     pub fn eval(&self, alpha: f64) -> Option<(f64, f64, f64)> {
+        let last = (self.r.len() - 1) as f64;
         let x = (alpha - self.alpha0) / self.step;
-        if !(x >= 0.0 && x <= (self.r.len() - 1) as f64) {
+        // the range's own ends, `alpha_range()`, may round to just outside it
+        if !(x >= -1e-9 && x <= last + 1e-9) {
             return None;
         }
+        let x = x.clamp(0.0, last);
         let i = (x as usize).min(self.r.len() - 2);
         let t = x - i as f64;
         let h = self.step;
@@ -488,6 +491,8 @@ pub struct Detent {
     pub gears: Vec<Gear>,
     /// Lever angles of the crests between consecutive gears (decreasing).
     pub crests: Vec<f64>,
+    /// Notches too shallow to be gears, if the plate has any.
+    pub minor: Option<MinorNotches>,
 }
 
 /// Detent quantities at one lever angle (docs/model.md section 4).
@@ -509,52 +514,139 @@ pub struct DetentState {
     pub energy: f64,
 }
 
+/// Maxima of R that are too shallow to be gears: noise, a micro-notch, a dent in the flank.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MinorNotches {
+    pub count: usize,
+    /// The deepest of them (m of ball-centre travel).
+    pub largest_depth: f64,
+}
+
+/// A notch of the plate: a maximum of R and its depth (topographic prominence).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Notch {
+    alpha: f64,
+    depth: f64,
+}
+
+/// The depth of every maximum of `r` (samples in increasing alpha): how far the ball must climb
+/// to leave it toward a deeper notch or the plate's end, on the easier side. This is the
+/// topographic prominence of the maximum; the shallower notch of two that a low crest
+/// separates is the one that loses its depth.
+fn notch_depths(maxima: &[(f64, f64)], minima: &[(f64, f64)], ends: (f64, f64)) -> Vec<Notch> {
+    // the crest (lowest R) between two angles, and the plate's ends as crests
+    let lowest = |lo: f64, hi: f64| {
+        minima
+            .iter()
+            .filter(|m| m.0 > lo && m.0 < hi)
+            .map(|m| m.1)
+            .fold(f64::INFINITY, f64::min)
+    };
+    maxima
+        .iter()
+        .enumerate()
+        .map(|(i, &(alpha, r))| {
+            let left = maxima[..i].iter().rev().find(|m| m.1 > r);
+            let right = maxima[i + 1..].iter().find(|m| m.1 > r);
+            let base_left = match left {
+                Some(m) => lowest(m.0, alpha),
+                None => lowest(f64::NEG_INFINITY, alpha).min(ends.0),
+            };
+            let base_right = match right {
+                Some(m) => lowest(alpha, m.0),
+                None => lowest(alpha, f64::INFINITY).min(ends.1),
+            };
+            Notch {
+                alpha,
+                depth: r - base_left.max(base_right),
+            }
+        })
+        .collect()
+}
+
 impl Detent {
+    /// Build the detent of a plate: the radius table (of the smoothed plate when
+    /// `params.profile_noise` > 0), the gears (notches at least `params.min_depth` deep) and the
+    /// crests between them. Errors name the profile.
     pub fn new(profile: &Profile, params: DetentParams) -> Result<Detent, String> {
         params.validate().map_err(|e| e.to_string())?;
-        let table = RadiusTable::new(profile, params.ball_radius)?;
+        profile
+            .check_dimensions(params.ball_radius, params.r0)
+            .map_err(|e| e.to_string())?;
+        let smoothed;
+        let plate = if params.profile_noise > 0.0 {
+            smoothed = super::smoothing::smooth_profile(profile, params.profile_noise);
+            &smoothed
+        } else {
+            profile
+        };
+        let table = RadiusTable::new(plate, params.ball_radius)?;
         let ext = table.extrema();
-        // Notches are maxima of R, crests the minima between two notches; lever angle = alpha + delta.
-        let mut notches: Vec<f64> = ext
+        let (a_lo, a_hi) = table.alpha_range();
+        let r_at = |a: f64| {
+            let inside = a.clamp(a_lo, a_hi);
+            table.eval(inside).expect("clamped into the table").0
+        };
+        let maxima: Vec<(f64, f64)> = ext
             .iter()
             .filter(|e| e.1)
-            .map(|e| e.0 + params.offset)
+            .map(|e| (e.0, r_at(e.0)))
             .collect();
-        notches.sort_by(|a, b| b.partial_cmp(a).unwrap());
-        let mut crests = Vec::new();
-        for w in notches.windows(2) {
-            let (hi, lo) = (w[0] - params.offset, w[1] - params.offset);
-            let crest = ext
-                .iter()
-                .filter(|e| !e.1 && e.0 < hi && e.0 > lo)
-                .min_by(|a, b| {
-                    table
-                        .eval(a.0)
-                        .unwrap()
-                        .0
-                        .partial_cmp(&table.eval(b.0).unwrap().0)
-                        .unwrap()
-                })
-                .map(|e| e.0 + params.offset)
-                .ok_or_else(|| format!("{}: no crest between two notches", profile.source))?;
-            crests.push(crest);
-        }
-        if notches.is_empty() {
+        let minima: Vec<(f64, f64)> = ext
+            .iter()
+            .filter(|e| !e.1)
+            .map(|e| (e.0, r_at(e.0)))
+            .collect();
+        let depths = notch_depths(&maxima, &minima, (r_at(a_lo), r_at(a_hi)));
+        // Gears are the notches deep enough to be one, in decreasing lever angle (P first)
+        let mut gear_alphas: Vec<f64> = depths
+            .iter()
+            .filter(|n| n.depth >= params.min_depth)
+            .map(|n| n.alpha)
+            .collect();
+        gear_alphas.reverse();
+        let minor: Vec<&Notch> = depths
+            .iter()
+            .filter(|n| n.depth < params.min_depth)
+            .collect();
+        let minor = (!minor.is_empty()).then(|| MinorNotches {
+            count: minor.len(),
+            largest_depth: minor.iter().map(|n| n.depth).fold(0.0, f64::max),
+        });
+        if gear_alphas.len() < 2 {
+            let deepest = depths.iter().map(|n| n.depth).fold(0.0, f64::max);
             return Err(format!(
-                "{}: the plate has no gear notch (no maximum of R)",
-                profile.source
+                "{}: the plate has {} gear notch{} at least {:.3} mm deep (detent_min_depth), a shifter needs two or more (its deepest notch is {:.4} mm)",
+                profile.source,
+                gear_alphas.len(),
+                if gear_alphas.len() == 1 { "" } else { "es" },
+                params.min_depth * 1e3,
+                deepest * 1e3
             ));
         }
-        let gears = notches
+        // each crest: the lowest R between two consecutive gears
+        let crests = gear_alphas
+            .windows(2)
+            .map(|w| {
+                minima
+                    .iter()
+                    .filter(|m| m.0 < w[0] && m.0 > w[1])
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+                    .map(|m| m.0 + params.offset)
+                    .ok_or_else(|| format!("{}: no crest between two notches", profile.source))
+            })
+            .collect::<Result<Vec<f64>, String>>()?;
+        let named = gear_alphas.len() == GEAR_NAMES.len();
+        let gears = gear_alphas
             .iter()
             .enumerate()
-            .map(|(i, &notch)| Gear {
-                name: if notches.len() == GEAR_NAMES.len() {
+            .map(|(i, &alpha)| Gear {
+                name: if named {
                     GEAR_NAMES[i].to_string()
                 } else {
-                    format!("G{i}")
+                    format!("G{}", i + 1)
                 },
-                notch,
+                notch: alpha + params.offset,
             })
             .collect();
         Ok(Detent {
@@ -562,6 +654,21 @@ impl Detent {
             table,
             gears,
             crests,
+            minor,
+        })
+    }
+
+    /// The warning a user should see once about notches too shallow to be gears, if any.
+    pub fn minor_notches_warning(&self) -> Option<String> {
+        self.minor.map(|m| {
+            format!(
+                "the plate has {} notch{} shallower than detent_min_depth = {:.3} mm that {} not gears (the deepest is {:.4} mm)",
+                m.count,
+                if m.count == 1 { "" } else { "es" },
+                self.params.min_depth * 1e3,
+                if m.count == 1 { "is" } else { "are" },
+                m.largest_depth * 1e3
+            )
         })
     }
 
@@ -645,6 +752,7 @@ mod tests {
             table: table.clone(),
             gears: vec![],
             crests: vec![],
+            minor: None,
         };
         let st = table_free.at(60.0 * DEG + params.offset).unwrap();
         assert!(

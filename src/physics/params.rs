@@ -69,7 +69,17 @@ pub struct DetentParams {
     pub mu: f64,
     /// Restitution coefficient e of the passive-joint blocks.
     pub restitution: f64,
+    /// Standard deviation of the profile's measurement in y (m); 0 interpolates the points
+    /// exactly, more fits a smoothing spline to them (docs/model.md section 4).
+    pub profile_noise: f64,
+    /// The least depth of a notch that is a gear (m of ball-centre travel).
+    pub min_depth: f64,
 }
+
+/// Default least gear depth (m): a tenth of a millimetre of ball-centre travel. The shipped
+/// plate's shallowest gear (N) is 1.49 mm deep, fifteen times more; the ripple that a
+/// measurement's noise of 10 um leaves in R stays far below it.
+pub const DEFAULT_MIN_DETENT_DEPTH: f64 = 1e-4;
 
 impl Default for DetentParams {
     /// The values of `data/detent_params.toml` (checked against the shipped file in tests).
@@ -82,6 +92,8 @@ impl Default for DetentParams {
             offset: 23.08 * DEG,
             mu: 0.15,
             restitution: 0.55,
+            profile_noise: 0.0,
+            min_depth: DEFAULT_MIN_DETENT_DEPTH,
         }
     }
 }
@@ -230,6 +242,20 @@ impl DetentParams {
         check("detent_offset", self.offset, Finite)?;
         check("mu", self.mu, NonNegative)?;
         check("restitution", self.restitution, Unit)?;
+        check("profile_noise", self.profile_noise, NonNegative)?;
+        check("detent_min_depth", self.min_depth, Positive)?;
+        at_most(
+            "profile_noise",
+            self.profile_noise,
+            self.ball_radius,
+            "below detent_ball_radius (a measurement noisier than the ball is no plate)",
+        )?;
+        at_most(
+            "detent_min_depth",
+            self.min_depth,
+            self.r0,
+            "below detent_R0",
+        )?;
         at_most("detent_k", self.k, 1e8, "at most 1e8 N/m")?;
         at_most("detent_R0", self.r0, 10.0, "at most 10 m")?;
         at_most(
@@ -269,6 +295,10 @@ impl DetentParams {
                 None => Err(format!("{file}: missing key `{key}`")),
             }
         };
+        let optional = |key: &str, default: f64| match table.get(key) {
+            None => Ok(default),
+            Some(_) => num(key),
+        };
         let params = DetentParams {
             k: num("spring_stiffness")?,
             x0: num("spring_preload")?,
@@ -277,6 +307,8 @@ impl DetentParams {
             offset: num("lever_offset_deg")? * DEG,
             mu: num("friction_coefficient")?,
             restitution: num("restitution")?,
+            profile_noise: optional("profile_noise", 0.0)?,
+            min_depth: optional("min_detent_depth", DEFAULT_MIN_DETENT_DEPTH)?,
         };
         params.validate().map_err(|e| format!("{file}: {e}"))?;
         let profile = match table.get("profile") {

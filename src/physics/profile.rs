@@ -29,6 +29,8 @@ impl std::error::Error for ProfileError {}
 #[derive(Clone, Debug, PartialEq)]
 pub struct Profile {
     pub points: Vec<Vector2<f64>>,
+    /// The source line of each point (1-based), for messages.
+    pub lines: Vec<usize>,
     /// Where the profile came from (file path or a label), for messages.
     pub source: String,
 }
@@ -121,21 +123,10 @@ impl Profile {
                 format!("a profile needs at least 4 points, found {}", points.len()),
             ));
         }
-        // The plate must be a curve monotone in polar angle about the lever pivot A.
+        // The plate must be a curve monotone in polar angle about the lever pivot A: R(alpha)
+        // is where the ray at alpha meets it, once.
         let angle = |p: &Vector2<f64>| p.y.atan2(p.x);
-        let increasing = angle(&points[1]) > angle(&points[0]);
-        for k in 1..points.len() {
-            let (a0, a1) = (angle(&points[k - 1]), angle(&points[k]));
-            if (a1 > a0) != increasing || a1 == a0 {
-                return Err(err(
-                    Some(line_of[k]),
-                    format!(
-                        "profile is not monotone in polar angle: {:.6} deg after {:.6} deg on the line before",
-                        a1.to_degrees(),
-                        a0.to_degrees()
-                    ),
-                ));
-            }
+        for k in 0..points.len() {
             if points[k].norm() == 0.0 {
                 return Err(err(
                     Some(line_of[k]),
@@ -143,14 +134,116 @@ impl Profile {
                 ));
             }
         }
+        let increasing = angle(&points[1]) > angle(&points[0]);
+        for k in 1..points.len() {
+            let (a0, a1) = (angle(&points[k - 1]), angle(&points[k]));
+            // the same ray, to rounding of the file's digits
+            if (a1 - a0).abs() <= 1e-12 {
+                return Err(err(
+                    Some(line_of[k]),
+                    format!(
+                        "the point lies on the same ray from the pivot as the one on line {} ({:.6} deg): the plate is not a function of its polar angle",
+                        line_of[k - 1],
+                        a1.to_degrees()
+                    ),
+                ));
+            }
+            if (a1 > a0) != increasing {
+                // folds back: say where it crosses its own earlier part, if it does
+                let crossing = (k - 1..points.len() - 1).find_map(|j| {
+                    (0..j.saturating_sub(1)).find_map(|i| {
+                        segments_cross(points[i], points[i + 1], points[j], points[j + 1])
+                            .then_some((i, j))
+                    })
+                });
+                let message = match crossing {
+                    Some((i, j)) => format!(
+                        "the profile crosses itself: the segment from line {} to {} crosses the one from line {} to {}",
+                        line_of[j],
+                        line_of[j + 1],
+                        line_of[i],
+                        line_of[i + 1]
+                    ),
+                    None => format!(
+                        "the profile folds back: its polar angle about the pivot turns from {} to {} ({:.6} deg after {:.6} deg); the plate must be a function of its polar angle",
+                        if increasing { "increasing" } else { "decreasing" },
+                        if increasing { "decreasing" } else { "increasing" },
+                        a1.to_degrees(),
+                        a0.to_degrees()
+                    ),
+                };
+                return Err(err(Some(line_of[k]), message));
+            }
+        }
         if !increasing {
             points.reverse();
+            line_of.reverse();
         }
         Ok(Profile {
             points,
+            lines: line_of,
             source: file.to_string(),
         })
     }
+}
+
+impl Profile {
+    /// Checks that need the shifter's dimensions: the plate's distance from the pivot against
+    /// the ball-centre radius `r0` (a profile in another unit than millimetres is a thousand,
+    /// 25.4 or ten times off), and every gap between neighbouring points against the ball's
+    /// diameter (across a wider gap the ball would drop where the plate was not measured).
+    pub fn check_dimensions(&self, ball_radius: f64, r0: f64) -> Result<(), ProfileError> {
+        let err = |line: Option<usize>, message: String| ProfileError {
+            file: self.source.clone(),
+            line,
+            message,
+        };
+        let mut radii: Vec<f64> = self.points.iter().map(|p| p.norm()).collect();
+        radii.sort_by(f64::total_cmp);
+        let median = radii[radii.len() / 2];
+        let ratio = r0 / median;
+        if !(0.5..=2.0).contains(&ratio) {
+            let unit = [(1e3, "metres"), (25.4, "inches"), (10.0, "centimetres"), (1e-3, "micrometres")]
+                .iter()
+                .find(|(f, _)| (ratio / f).ln().abs() < 0.3)
+                .map(|(f, u)| format!(": the coordinates look like {u} (x_mm and y_mm are millimetres; multiply by {f})"))
+                .unwrap_or_default();
+            return Err(err(
+                None,
+                format!(
+                    "the plate lies {:.6} mm from the lever pivot, but the ball centre in P is at detent_R0 = {:.3} mm{unit}",
+                    median * 1e3,
+                    r0 * 1e3
+                ),
+            ));
+        }
+        for (k, w) in self.points.windows(2).enumerate() {
+            let gap = (w[1] - w[0]).norm();
+            if gap > 2.0 * ball_radius {
+                return Err(err(
+                    Some(self.lines[k + 1]),
+                    format!(
+                        "a gap of {:.3} mm from line {}: wider than the ball ({:.3} mm across) can bridge, so the plate between is unknown",
+                        gap * 1e3,
+                        self.lines[k],
+                        2e3 * ball_radius
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Whether the closed segments a0-a1 and b0-b1 cross (touching counts).
+fn segments_cross(a0: Vector2<f64>, a1: Vector2<f64>, b0: Vector2<f64>, b1: Vector2<f64>) -> bool {
+    let side = |p: Vector2<f64>, q: Vector2<f64>, r: Vector2<f64>| {
+        let (u, v) = (q - p, r - p);
+        u.x * v.y - u.y * v.x
+    };
+    let (d1, d2) = (side(b0, b1, a0), side(b0, b1, a1));
+    let (d3, d4) = (side(a0, a1, b0), side(a0, a1, b1));
+    d1 * d2 <= 0.0 && d3 * d4 <= 0.0
 }
 
 /// Natural cubic spline of the plate, parameterized by cumulative chord length `s` (m).
@@ -263,11 +356,11 @@ mod tests {
     }
 
     #[test]
-    fn non_monotone_polar_angle_names_the_offending_line() {
+    fn a_profile_that_turns_back_across_itself_names_the_offending_line() {
         let text = "x_mm,y_mm\n90,70\n89,71\n88,72\n89.5,70.5\n87,73\n";
         let e = Profile::parse(text, "p.csv").unwrap_err();
         assert_eq!(e.line, Some(5), "{e}");
-        assert!(e.message.contains("monotone"));
+        assert!(e.message.contains("crosses itself"), "{e}");
     }
 
     #[test]
