@@ -650,3 +650,54 @@ fn checked_in_model_description_is_current() {
         "modelDescription/ShiftRobot/modelDescription.xml is stale: run `cargo run --release -p fmu-build -- --update-model-description`"
     );
 }
+
+#[test]
+fn a_measured_plate_warns_once_in_the_log_and_profile_noise_smooths_it() {
+    let dir = std::env::temp_dir().join(format!("shift_robot_noisy_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let shipped =
+        std::fs::read_to_string(default_resources_dir().join("detent_profile.csv")).unwrap();
+    let mut rng = shift_robot::random::Random::new(3);
+    let mut text = String::from("x_mm,y_mm\n");
+    for line in shipped.lines().skip(1) {
+        let (x, y) = line.split_once(',').unwrap();
+        text += &format!(
+            "{x},{:.6}\n",
+            y.parse::<f64>().unwrap() + 0.005 * rng.normal()
+        );
+    }
+    let path = dir.join("measured.csv");
+    std::fs::write(&path, text).unwrap();
+    let warnings = |log: &Log| {
+        log.messages
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|m| m.0 == 1 && m.2.contains("not gears")) // fmi2Warning
+            .count()
+    };
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate();
+    assert_eq!(fmu.set_string("detent_profile", path.to_str().unwrap()), OK);
+    assert_eq!(fmu.set_real("phi0", Process::RN.phi0()), OK);
+    fmu.init();
+    assert_eq!(warnings(&log), 1);
+    // a reset and a second run rebuild from the same plate: said once
+    assert_eq!(fmu.reset(), OK);
+    fmu.init();
+    assert_eq!(warnings(&log), 1);
+    // smoothed, the plate has no notch that is not a gear, and RN lands in N as on the clean one
+    let (fmu, log) = lib.instantiate();
+    assert_eq!(fmu.set_string("detent_profile", path.to_str().unwrap()), OK);
+    assert_eq!(fmu.set_real("profile_noise", 5e-6), OK);
+    assert_eq!(fmu.set_real("phi0", Process::RN.phi0()), OK);
+    fmu.init();
+    assert_eq!(warnings(&log), 0);
+    for k in 0..800 {
+        assert_eq!(fmu.do_step(k as f64 * 1e-3, 1e-3), OK);
+    }
+    assert_eq!(fmu.integer("gear"), 2);
+    // and a noise beyond the ball's size is refused by name
+    assert_eq!(fmu.set_real("profile_noise", 0.01), ERROR);
+    std::fs::remove_dir_all(&dir).ok();
+}

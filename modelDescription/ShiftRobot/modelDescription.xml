@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{8456e100-bb7c-d8a0-7272-8b2c221afe26}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{4b5f469f-e9cc-bcb1-1bbc-9ae1de0edf9e}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ShiftRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ShiftRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -148,172 +148,178 @@
       <Real start="0.55"/>
     </ScalarVariable>
     <!-- index 24 -->
+    <ScalarVariable name="profile_noise" valueReference="26" description="Standard deviation of the plate profile&apos;s measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="detent_min_depth" valueReference="27" description="Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0001" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 26 -->
     <ScalarVariable name="limit_block_enabled" valueReference="31" description="Limit block on the passive joint fitted" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 27 -->
     <ScalarVariable name="limit_block_joint_angle" valueReference="22" description="Passive-joint angle at which the limit block stops Link 2" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.3175218421908217" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 28 -->
     <ScalarVariable name="rel_tol" valueReference="23" description="Relative tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-8"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 29 -->
     <ScalarVariable name="abs_tol" valueReference="24" description="Absolute tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-10"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 30 -->
     <ScalarVariable name="rest_speed" valueReference="25" description="Rebound speed below which the lever comes to rest on a block" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0001" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 31 -->
     <ScalarVariable name="x" valueReference="100" description="X actuator position: D at (x, H)" causality="input" variability="continuous">
       <Real start="0" unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 32 -->
     <ScalarVariable name="y" valueReference="101" description="Y actuator position (transverse angle gamma = atan2(H, y))" causality="input" variability="continuous">
       <Real start="0" unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 33 -->
     <ScalarVariable name="locked" valueReference="102" description="Actuators locked: true = passive process, false = active push" causality="input" variability="discrete">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 34 -->
     <ScalarVariable name="phi1" valueReference="200" description="Shift-lever angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="phi1_dot" valueReference="201" description="Shift-lever angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real derivative="32" unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="phi1_ddot" valueReference="216" description="Shift-lever angular acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real derivative="33" unit="rad/s2"/>
-    </ScalarVariable>
     <!-- index 35 -->
+    <ScalarVariable name="phi1_dot" valueReference="201" description="Shift-lever angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real derivative="34" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="phi1_ddot" valueReference="216" description="Shift-lever angular acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real derivative="35" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 37 -->
     <ScalarVariable name="phi2" valueReference="202" description="Angle of the robot rod (B to D)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 38 -->
     <ScalarVariable name="l3" valueReference="203" description="Length D to C of the cylindrical pair" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 39 -->
     <ScalarVariable name="joint_angle" valueReference="204" description="Passive-joint angle ABC = phi2 - phi1 + pi" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 40 -->
     <ScalarVariable name="gamma" valueReference="205" description="Transverse angle atan2(H, y)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 41 -->
     <ScalarVariable name="shift_torque" valueReference="206" description="Shift torque of the shifter on the lever, detent + friction" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 42 -->
     <ScalarVariable name="detent_torque" valueReference="207" description="Normal-force torque F R&apos;(alpha)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 43 -->
     <ScalarVariable name="friction_torque" valueReference="208" description="Friction torque of ball on plate" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 44 -->
     <ScalarVariable name="spring_force" valueReference="209" description="Detent spring force F" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 45 -->
     <ScalarVariable name="transmission_angle" valueReference="210" description="Transmission angle lambda = atan(R&apos;/R)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 46 -->
     <ScalarVariable name="robot_torque" valueReference="211" description="Torque the robot applies to the lever (shift effort)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 47 -->
     <ScalarVariable name="energy" valueReference="212" description="Mechanical energy T + V + U" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 48 -->
     <ScalarVariable name="dissipated_energy" valueReference="213" description="Friction work plus impact losses (energy + this is constant)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 49 -->
     <ScalarVariable name="settle_time" valueReference="214" description="Time from the start of the passive process to settling (-1 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 50 -->
     <ScalarVariable name="limit_block_lever_angle" valueReference="215" description="Lever angle at which the limit block is met in this process" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 51 -->
     <ScalarVariable name="gear" valueReference="220" description="Gear basin containing the lever (0 = P ... 4 = S)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 52 -->
     <ScalarVariable name="target_gear" valueReference="221" description="First gear below phi0 of the passive process" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 53 -->
     <ScalarVariable name="limit_hits" valueReference="222" description="Impacts on the limit block in this passive process" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 54 -->
     <ScalarVariable name="lock_hits" valueReference="223" description="Impacts on the self-lock block in this passive process" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 55 -->
     <ScalarVariable name="settled" valueReference="230" description="The lever sticks or rests on a block" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 56 -->
     <ScalarVariable name="gear_skip" valueReference="231" description="Settled in a gear other than the target" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 57 -->
     <ScalarVariable name="friction_work" valueReference="240" description="Work done by friction since the start (a continuous state)" causality="local" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 58 -->
     <ScalarVariable name="friction_power" valueReference="241" description="Power dissipated by friction" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="55" unit="W"/>
+      <Real derivative="57" unit="W"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="32" dependencies="29 30 32 33 55"/>
-      <Unknown index="33" dependencies="29 30 32 33 55"/>
-      <Unknown index="34" dependencies="29 30 32 33 55"/>
-      <Unknown index="35" dependencies="29 30 32 33 55"/>
-      <Unknown index="36" dependencies="29 30 32 33 55"/>
-      <Unknown index="37" dependencies="29 30 32 33 55"/>
-      <Unknown index="38" dependencies="29 30 32 33 55"/>
-      <Unknown index="39" dependencies="29 30 32 33 55"/>
-      <Unknown index="40" dependencies="29 30 32 33 55"/>
-      <Unknown index="41" dependencies="29 30 32 33 55"/>
-      <Unknown index="42" dependencies="29 30 32 33 55"/>
-      <Unknown index="43" dependencies="29 30 32 33 55"/>
-      <Unknown index="44" dependencies="29 30 32 33 55"/>
-      <Unknown index="45" dependencies="29 30 32 33 55"/>
-      <Unknown index="46" dependencies="29 30 32 33 55"/>
-      <Unknown index="47" dependencies="29 30 32 33 55"/>
-      <Unknown index="48" dependencies="29 30 32 33 55"/>
-      <Unknown index="49" dependencies="29 30 32 33 55"/>
-      <Unknown index="50" dependencies="29 30 32 33 55"/>
-      <Unknown index="51" dependencies="29 30 32 33 55"/>
-      <Unknown index="52" dependencies="29 30 32 33 55"/>
-      <Unknown index="53" dependencies="29 30 32 33 55"/>
-      <Unknown index="54" dependencies="29 30 32 33 55"/>
+      <Unknown index="34" dependencies="31 32 34 35 57"/>
+      <Unknown index="35" dependencies="31 32 34 35 57"/>
+      <Unknown index="36" dependencies="31 32 34 35 57"/>
+      <Unknown index="37" dependencies="31 32 34 35 57"/>
+      <Unknown index="38" dependencies="31 32 34 35 57"/>
+      <Unknown index="39" dependencies="31 32 34 35 57"/>
+      <Unknown index="40" dependencies="31 32 34 35 57"/>
+      <Unknown index="41" dependencies="31 32 34 35 57"/>
+      <Unknown index="42" dependencies="31 32 34 35 57"/>
+      <Unknown index="43" dependencies="31 32 34 35 57"/>
+      <Unknown index="44" dependencies="31 32 34 35 57"/>
+      <Unknown index="45" dependencies="31 32 34 35 57"/>
+      <Unknown index="46" dependencies="31 32 34 35 57"/>
+      <Unknown index="47" dependencies="31 32 34 35 57"/>
+      <Unknown index="48" dependencies="31 32 34 35 57"/>
+      <Unknown index="49" dependencies="31 32 34 35 57"/>
+      <Unknown index="50" dependencies="31 32 34 35 57"/>
+      <Unknown index="51" dependencies="31 32 34 35 57"/>
+      <Unknown index="52" dependencies="31 32 34 35 57"/>
+      <Unknown index="53" dependencies="31 32 34 35 57"/>
+      <Unknown index="54" dependencies="31 32 34 35 57"/>
+      <Unknown index="55" dependencies="31 32 34 35 57"/>
+      <Unknown index="56" dependencies="31 32 34 35 57"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="33" dependencies="33"/>
-      <Unknown index="34" dependencies="32 33"/>
-      <Unknown index="56" dependencies="32 33"/>
+      <Unknown index="35" dependencies="35"/>
+      <Unknown index="36" dependencies="34 35"/>
+      <Unknown index="58" dependencies="34 35"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
@@ -337,6 +343,8 @@
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

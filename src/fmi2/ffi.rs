@@ -239,13 +239,14 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
     ));
     match result {
         Ok(Ok(inst)) => {
-            let comp = Box::new(Component {
+            let mut comp = Box::new(Component {
                 magic: COMPONENT_MAGIC,
                 inst,
                 logger,
                 env,
                 last_step: Status::Ok,
             });
+            comp.flush_log(); // a warning about the plate, if it has one
             Box::into_raw(comp) as fmi2Component
         }
         Ok(Err((name, msg))) => {

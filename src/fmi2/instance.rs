@@ -148,8 +148,11 @@ impl<M: FmuModel> Instance<M> {
             log: Vec::new(),
             strings: Vec::new(),
         };
-        let m = M::build(&inst.settings, &inst.resources, &mut inst.cache)?;
+        let mut m = M::build(&inst.settings, &inst.resources, &mut inst.cache)?;
         inst.finite_outputs(&m.outputs())?;
+        if let Some(w) = m.take_message() {
+            inst.push_warning("fmi2Instantiate", w);
+        }
         inst.outputs = m.outputs();
         inst.model = Some(m);
         inst.dirty = false;
@@ -294,6 +297,9 @@ impl<M: FmuModel> Instance<M> {
                     "{function}: the parameters give a non-finite model: {e}"
                 ))
             })?;
+            if let Some(w) = m.take_message() {
+                self.push_warning(function, w);
+            }
             self.outputs = m.outputs();
             self.model = Some(m);
             self.dirty = false;

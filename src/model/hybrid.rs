@@ -333,6 +333,14 @@ impl ShiftRobot {
         self.solver.stats
     }
 
+    /// Leave a message for the importer's log (appended to one not yet taken).
+    pub fn warn(&mut self, text: String) {
+        self.warning = Some(match self.warning.take() {
+            Some(w) => format!("{w}; {text}"),
+            None => text,
+        });
+    }
+
     pub fn take_warning(&mut self) -> Option<String> {
         self.warning.take()
     }

@@ -70,16 +70,22 @@ impl FmuModel for ShiftRobot {
         settings.validate().map_err(|e| e.to_string())?;
         let path = settings.profile_path(resources);
         let key = (path.clone(), settings.detent);
-        let detent = match (&cache.key, &cache.detent) {
-            (Some(k), Some(d)) if *k == key => d.clone(),
+        let (detent, fresh) = match (&cache.key, &cache.detent) {
+            (Some(k), Some(d)) if *k == key => (d.clone(), false),
             _ => {
                 let d = Arc::new(load_detent(&path, settings.detent)?);
                 cache.key = Some(key);
                 cache.detent = Some(d.clone());
-                d
+                (d, true)
             }
         };
-        ShiftRobot::new(settings.config.clone(), detent, settings.inputs).map_err(|e| e.to_string())
+        let mut model = ShiftRobot::new(settings.config.clone(), detent.clone(), settings.inputs)
+            .map_err(|e| e.to_string())?;
+        // said once per plate built, not on every rebuild from the cache
+        if let Some(w) = detent.minor_notches_warning().filter(|_| fresh) {
+            model.warn(format!("{}: {w}", path.display()));
+        }
+        Ok(model)
     }
 
     fn set_start_time(&mut self, t0: f64) {

@@ -342,6 +342,26 @@ pub static VARIABLES: &[Row] = &[
         "Restitution coefficient e of the passive-joint blocks",
         detent.restitution
     ),
+    real_setting!(
+        26,
+        "profile_noise",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Standard deviation of the plate profile's measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it",
+        detent.profile_noise
+    ),
+    real_setting!(
+        27,
+        "detent_min_depth",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named",
+        detent.min_depth
+    ),
     bool_setting!(
         31,
         "limit_block_enabled",
