@@ -196,3 +196,146 @@ fn rig_refuses_a_shift_order_that_is_not_one_gear_at_a_time() {
     assert!(!ok);
     assert!(err.contains("P to N"), "{err}");
 }
+
+/// A measured push made by the model with known parameters (k 13000 N/m, x0 4.2 mm, mu 0.16,
+/// offset 23.2 deg), toward S and back, with 0.05 N m of seeded noise.
+fn measured_push_file(dir: &std::path::Path) -> std::path::PathBuf {
+    use shift_robot::model::calibration::push_effort;
+    use shift_robot::physics::{
+        default_resources_dir, load_detent, DetentParams, RobotParams, DEG,
+    };
+    let truth = DetentParams {
+        k: 13_000.0,
+        x0: 0.0042,
+        mu: 0.16,
+        offset: 23.2 * DEG,
+        ..Default::default()
+    };
+    let det = load_detent(&default_resources_dir().join("detent_profile.csv"), truth).unwrap();
+    let mut rng = shift_robot::random::Random::new(11);
+    let mut text = String::from("lever_angle_deg,effort_Nm,direction\n");
+    for d in [-1.0, 1.0] {
+        for i in 0..=400 {
+            let q = 69.0 + 0.06 * i as f64;
+            let e = push_effort(&RobotParams::default(), &det, q * DEG, d).unwrap();
+            text += &format!("{q},{},{d}\n", e + 0.05 * rng.normal());
+        }
+    }
+    let path = dir.join("push.csv");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn fit_json_gives_the_fitted_parameters_under_their_own_names_and_the_paper_outcomes() {
+    let dir = std::env::temp_dir().join(format!("shift-robot-fit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = measured_push_file(&dir);
+    let plots = dir.join("plots");
+    let (ok, out, err) = cli(&[
+        "--json",
+        "fit",
+        "--effort",
+        file.to_str().unwrap(),
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let near = |name: &str, want: f64| {
+        let got = v[name].as_f64().unwrap_or_else(|| panic!("{name} in {v}"));
+        assert!(
+            ((got - want) / want).abs() < 0.01,
+            "{name} = {got}, want {want}"
+        );
+        assert!(v["std_errors"][name].as_f64().unwrap() > 0.0);
+    };
+    near("detent_k", 13_000.0);
+    near("detent_x0", 0.0042);
+    near("mu", 0.16);
+    near("detent_offset", 23.2f64.to_radians());
+    assert_eq!(
+        v["paper"].as_array().unwrap().len(),
+        4,
+        "{}",
+        v["paper_error"]
+    );
+    assert!((v["rms_residual_nm"].as_f64().unwrap() / 0.05 - 1.0).abs() < 0.15);
+    assert!(
+        plots
+            .join("fit_effort_vs_lever_angle.png")
+            .metadata()
+            .unwrap()
+            .len()
+            > 1000
+    );
+    // the text report names the parameters too
+    let (ok, out, _) = cli(&["fit", "--effort", file.to_str().unwrap()]);
+    assert!(
+        ok && out.contains("detent_k") && out.contains("ND"),
+        "{out}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn fit_refuses_a_malformed_effort_file_with_its_line() {
+    let dir = std::env::temp_dir().join(format!("shift-robot-fit-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.csv");
+    std::fs::write(
+        &path,
+        "lever_angle_deg,effort_Nm,direction\n80,1.0,-1\n79.9,1.1,sideways\n",
+    )
+    .unwrap();
+    let (ok, out, err) = cli(&["fit", "--effort", path.to_str().unwrap()]);
+    assert!(!ok && out.is_empty());
+    assert!(
+        err.contains("bad.csv:3:") && err.contains("direction"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_noisy_profile_warns_once_about_its_noise_notches_and_profile_noise_fits_it() {
+    let dir = std::env::temp_dir().join(format!("shift-robot-noisy-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let shipped = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/resources/detent_profile.csv"
+    ))
+    .unwrap();
+    let mut rng = shift_robot::random::Random::new(5);
+    let mut text = String::from("x_mm,y_mm\n");
+    for line in shipped.lines().skip(1) {
+        let (x, y) = line.split_once(',').unwrap();
+        text += &format!(
+            "{x},{:.6}\n",
+            y.parse::<f64>().unwrap() + 0.005 * rng.normal()
+        );
+    }
+    let path = dir.join("measured.csv");
+    std::fs::write(&path, text).unwrap();
+    let (ok, out, err) = cli(&["--profile", path.to_str().unwrap(), "paper"]);
+    assert!(ok, "{err}");
+    assert_eq!(err.matches("warning").count(), 1, "{err}");
+    assert!(
+        err.contains("measured.csv") && err.contains("not gears"),
+        "{err}"
+    );
+    assert!(
+        out.lines()
+            .any(|l| l.starts_with("ND") && l.contains("SKIP")),
+        "{out}"
+    );
+    let (ok, _, err) = cli(&[
+        "--profile",
+        path.to_str().unwrap(),
+        "--profile-noise",
+        "5e-6",
+        "paper",
+    ]);
+    assert!(ok && !err.contains("warning"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

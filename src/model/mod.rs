@@ -2,6 +2,7 @@
 //! sections 5–7), its settings, and the paper's scenarios. Joins [`crate::physics`] and
 //! [`crate::ode`]; knows nothing of FMI.
 
+pub mod calibration;
 mod hybrid;
 pub mod scenario;
 mod settings;

@@ -30,9 +30,22 @@ struct Cli {
     #[arg(long, global = true, value_name = "FILE")]
     profile: Option<PathBuf>,
     #[command(flatten)]
+    plate: PlateArgs,
+    #[command(flatten)]
     tol: TolArgs,
     #[command(subcommand)]
     command: Command,
+}
+
+#[derive(Args)]
+struct PlateArgs {
+    /// Standard deviation (m) of the profile's measurement in y: 0 interpolates the points, more
+    /// fits a smoothing spline whose residual matches it (a measured plate).
+    #[arg(long, global = true, default_value_t = 0.0, value_parser = non_negative)]
+    profile_noise: f64,
+    /// Least depth (m of ball-centre travel) of a notch that is a gear.
+    #[arg(long, global = true, default_value_t = shift_robot::physics::params::DEFAULT_MIN_DETENT_DEPTH, value_parser = positive)]
+    min_detent_depth: f64,
 }
 
 #[derive(Args)]
@@ -73,6 +86,17 @@ enum Command {
     /// The rig's test sequence (P to S) with the rig controller coupled in-process: one row per
     /// shift (released at, peak effort, shift displacement, gear reached, gear-skip, settle time).
     Rig(RigArgs),
+    /// Fit detent_k, detent_x0, mu and detent_offset to a rig's measured quasi-static push
+    /// (CSV lever_angle_deg,effort_Nm,direction), and run the paper's table on the fitted model.
+    Fit {
+        /// The measured push: lever angle (deg), the torque the robot applies (N m, the sign of
+        /// robot_torque) and the direction (-1 toward S, 1 toward P), one point per line.
+        #[arg(long, value_name = "FILE")]
+        effort: PathBuf,
+        /// Write the measured against the fitted effort (PNG) into DIR.
+        #[arg(long, value_name = "DIR")]
+        plot: Option<PathBuf>,
+    },
 }
 
 #[derive(Args)]
@@ -155,6 +179,15 @@ fn finite(s: &str) -> Result<f64, String> {
     }
 }
 
+fn non_negative(s: &str) -> Result<f64, String> {
+    let v = finite(s)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` must be >= 0"))
+    }
+}
+
 fn positive(s: &str) -> Result<f64, String> {
     let v = finite(s)?;
     if v > 0.0 {
@@ -184,7 +217,15 @@ fn run(cli: &Cli) -> Result<(), String> {
         .profile
         .clone()
         .unwrap_or_else(|| default_resources_dir().join("detent_profile.csv"));
-    let detent = Arc::new(load_detent(&profile, DetentParams::default())?);
+    let params = DetentParams {
+        profile_noise: cli.plate.profile_noise,
+        min_depth: cli.plate.min_detent_depth,
+        ..DetentParams::default()
+    };
+    let detent = Arc::new(load_detent(&profile, params)?);
+    if let Some(w) = detent.minor_notches_warning() {
+        eprintln!("shift-robot: warning: {}: {w}", profile.display());
+    }
     let mut base = Config::default();
     base.tol.rel = cli.tol.rel_tol;
     base.tol.abs = cli.tol.abs_tol;
@@ -212,7 +253,141 @@ fn run(cli: &Cli) -> Result<(), String> {
             sweep(cli, &base, detent, &list, plot.as_ref())
         }
         Command::Rig(args) => rig(cli, &base, detent, args),
+        Command::Fit { effort, plot } => fit(cli, &base, &profile, detent, effort, plot.as_ref()),
     }
+}
+
+/// The fit's report, for `--json`: each parameter under its own (FMU) name.
+#[derive(Serialize)]
+struct FitReport<'a> {
+    #[serde(flatten)]
+    values: std::collections::BTreeMap<&'static str, f64>,
+    std_errors: std::collections::BTreeMap<&'static str, f64>,
+    held: Vec<&'static str>,
+    points: usize,
+    rms_residual_nm: f64,
+    iterations: usize,
+    /// The paper's table with the fitted detent, or why it could not run.
+    paper: Option<Vec<PaperRow<'a>>>,
+    paper_error: Option<String>,
+}
+
+fn fit(
+    cli: &Cli,
+    base: &Config,
+    profile: &std::path::Path,
+    detent: Arc<Detent>,
+    effort: &std::path::Path,
+    plot: Option<&PathBuf>,
+) -> Result<(), String> {
+    use shift_robot::model::calibration::{fit_detent, parse_effort, push_effort};
+    let text = std::fs::read_to_string(effort)
+        .map_err(|e| format!("{}: cannot read: {e}", effort.display()))?;
+    let data = parse_effort(&text, &effort.display().to_string())?;
+    let result = fit_detent(&base.robot, &detent, detent.params, &data)
+        .map_err(|e| format!("{}: {e}", effort.display()))?;
+    let fitted = Arc::new(load_detent(profile, result.params)?);
+    // the fit stands even where the fitted shifter's paper runs fail (a lever that leaves the
+    // plate): the report says so
+    let table = scenario::paper_table(base, fitted.clone()).map_err(|e| e.to_string());
+    if cli.json {
+        let paper = table.as_ref().ok().map(|rows| {
+            rows.iter()
+                .map(|(p, a, b)| PaperRow {
+                    process: p.name(),
+                    phi0_deg: p.phi0() / DEG,
+                    with_robot: a,
+                    without_robot: b,
+                })
+                .collect()
+        });
+        print_json(&FitReport {
+            values: result.estimates.iter().map(|e| (e.name, e.value)).collect(),
+            std_errors: result
+                .estimates
+                .iter()
+                .filter_map(|e| e.std_error.map(|s| (e.name, s)))
+                .collect(),
+            held: result.held.clone(),
+            points: data.len(),
+            rms_residual_nm: result.rms_residual,
+            iterations: result.iterations,
+            paper,
+            paper_error: table.as_ref().err().cloned(),
+        })?;
+    } else {
+        println!(
+            "Fit of {} points from {} ({} iterations): rms residual {:.4} N m",
+            data.len(),
+            effort.display(),
+            result.iterations,
+            result.rms_residual
+        );
+        for e in &result.estimates {
+            let (scale, unit) = match e.name {
+                "detent_offset" => (1.0 / DEG, "deg"),
+                "detent_x0" => (1e3, "mm"),
+                "detent_k" => (1.0, "N/m"),
+                _ => (1.0, ""),
+            };
+            println!(
+                "  {:<14} {:>12.6} {unit:<4} +- {:.6}",
+                e.name,
+                e.value * scale,
+                e.std_error.unwrap_or(0.0) * scale
+            );
+        }
+        for h in &result.held {
+            println!("  {h:<14} held at its start value: the data do not fix it");
+        }
+        match &table {
+            Ok(rows) => {
+                println!("\nThe paper's table with the fitted detent:");
+                print_paper_table(rows);
+            }
+            Err(e) => println!("\nThe paper's table with the fitted detent does not run: {e}"),
+        }
+    }
+    if let Some(dir) = plot {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let path = dir.join("fit_effort_vs_lever_angle.png");
+        let mut curves = Vec::new();
+        for (direction, name) in [(-1.0, "toward S"), (1.0, "toward P")] {
+            let measured: Vec<(f64, f64)> = data
+                .iter()
+                .filter(|p| p.direction == direction)
+                .map(|p| (p.lever_angle / DEG, p.effort))
+                .collect();
+            if measured.is_empty() {
+                continue;
+            }
+            let model: Vec<(f64, f64)> = measured
+                .iter()
+                .filter_map(|&(q, _)| {
+                    push_effort(&base.robot, &fitted, q * DEG, direction).map(|e| (q, e))
+                })
+                .collect();
+            curves.push(plot::Curve {
+                label: Some(format!("measured, {name}")),
+                points: measured,
+                dots: true,
+            });
+            curves.push(plot::Curve {
+                label: Some(format!("fitted, {name}")),
+                points: model,
+                dots: false,
+            });
+        }
+        if plot::effort_chart(
+            &path,
+            "Measured and fitted push effort",
+            "robot torque (N m)",
+            &curves,
+        )? {
+            eprintln!("wrote {}", path.display());
+        }
+    }
+    Ok(())
 }
 
 /// One shift of the rig's report, for `--json`.

@@ -262,36 +262,16 @@ pub fn simulate_figures(
             .map(|o| (o.phi1 / DEG, o.robot_torque))
             .collect();
         if pushing.len() > 1 {
-            let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
-            root.fill(&WHITE).map_err(err)?;
-            let (a, b) = pushing
-                .iter()
-                .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
-            let (c, d) = pushing
-                .iter()
-                .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
-            let mut chart = ChartBuilder::on(&root)
-                .caption(
-                    "Shift effort against travel (active push)",
-                    ("sans-serif", 24),
-                )
-                .margin(15)
-                .x_label_area_size(45)
-                .y_label_area_size(60)
-                .build_cartesian_2d(b..a, (c - 0.1)..(d + 0.1))
-                .map_err(err)?;
-            chart
-                .configure_mesh()
-                .x_desc("lever angle (deg)")
-                .y_desc("robot torque (N m)")
-                .draw()
-                .map_err(err)?;
-            chart
-                .draw_series(LineSeries::new(pushing, COLORS[3].stroke_width(2)))
-                .map_err(err)?;
-            root.present().map_err(err)?;
-            drop(chart);
-            drop(root);
+            effort_chart(
+                &path,
+                "Shift effort against travel (active push)",
+                "robot torque (N m)",
+                &[Curve {
+                    label: None,
+                    points: pushing,
+                    dots: false,
+                }],
+            )?;
             files.push(path);
         }
     }
@@ -324,47 +304,20 @@ pub fn rig_figures(
                 .1
                 .push((s.robot.phi1 / DEG, effort));
         }
-        let all = curves.iter().flat_map(|c| c.1.iter());
-        let (a, b, c, d) = all.fold(
-            (f64::MAX, f64::MIN, f64::MAX, f64::MIN),
-            |(a, b, c, d), p| (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1)),
-        );
-        if a < b {
-            let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
-            root.fill(&WHITE).map_err(err)?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(
-                    "Shift effort against lever angle (rig pushes)",
-                    ("sans-serif", 24),
-                )
-                .margin(15)
-                .x_label_area_size(45)
-                .y_label_area_size(60)
-                .build_cartesian_2d(b..a, (c - 0.2)..(d + 0.2))
-                .map_err(err)?;
-            chart
-                .configure_mesh()
-                .x_desc("lever angle (deg)")
-                .y_desc("effort -robot_torque (N m)")
-                .draw()
-                .map_err(err)?;
-            for (k, (shift, pts)) in curves.iter().enumerate() {
-                let color = COLORS[k % COLORS.len()];
-                chart
-                    .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
-                    .map_err(err)?
-                    .label(format!("{}->{}", GEARS[*shift], GEARS[*shift + 1]))
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
-            }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .draw()
-                .map_err(err)?;
-            root.present().map_err(err)?;
-            drop(chart);
-            drop(root);
+        let curves: Vec<Curve> = curves
+            .into_iter()
+            .map(|(shift, points)| Curve {
+                label: Some(format!("{}->{}", GEARS[shift], GEARS[shift + 1])),
+                points,
+                dots: false,
+            })
+            .collect();
+        if effort_chart(
+            &path,
+            "Shift effort against lever angle (rig pushes)",
+            "effort -robot_torque (N m)",
+            &curves,
+        )? {
             files.push(path);
         }
     }
@@ -378,4 +331,80 @@ pub fn rig_figures(
     )?;
     files.push(path);
     Ok(files)
+}
+
+/// One curve of an effort chart: (lever angle deg, torque N m) points, drawn as a line or as dots.
+pub struct Curve {
+    pub label: Option<String>,
+    pub points: Vec<(f64, f64)>,
+    pub dots: bool,
+}
+
+/// Effort against lever angle, the angle decreasing to the right (the direction toward S), one
+/// colour per curve with a legend for the labelled ones. `false` if there is nothing to draw.
+pub fn effort_chart(
+    path: &Path,
+    title: &str,
+    y_desc: &str,
+    curves: &[Curve],
+) -> Result<bool, String> {
+    let all = curves.iter().flat_map(|c| c.points.iter());
+    let (a, b, c, d) = all.fold(
+        (f64::MAX, f64::MIN, f64::MAX, f64::MIN),
+        |(a, b, c, d), p| (a.min(p.0), b.max(p.0), c.min(p.1), d.max(p.1)),
+    );
+    if a >= b || a.is_nan() || b.is_nan() {
+        return Ok(false);
+    }
+    let pad = 0.05 * (d - c).max(1.0);
+    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 24))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(b..a, (c - pad)..(d + pad))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("lever angle (deg)")
+        .y_desc(y_desc)
+        .draw()
+        .map_err(err)?;
+    for (k, curve) in curves.iter().enumerate() {
+        let color = COLORS[k % COLORS.len()];
+        let drawn = if curve.dots {
+            chart
+                .draw_series(
+                    curve
+                        .points
+                        .iter()
+                        .map(|&p| Circle::new(p, 2, color.mix(0.6).filled())),
+                )
+                .map_err(err)?
+        } else {
+            chart
+                .draw_series(LineSeries::new(
+                    curve.points.iter().copied(),
+                    color.stroke_width(2),
+                ))
+                .map_err(err)?
+        };
+        if let Some(label) = &curve.label {
+            drawn
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        }
+    }
+    if curves.iter().any(|c| c.label.is_some()) {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+    }
+    root.present().map_err(err)?;
+    Ok(true)
 }

@@ -1,0 +1,430 @@
+//! Calibration of the detent from a rig's measured push (docs/model.md section 10): the
+//! quasi-static effort the model predicts, and its nonlinear least-squares fit to a measured
+//! effort curve by Levenberg–Marquardt with exact derivatives.
+
+use crate::physics::kinematics::{inertia, Mechanism};
+use crate::physics::{Detent, DetentParams, RobotParams, DEG};
+
+/// One point of a measured push: the lever angle (rad), the torque the robot applies (N m, the
+/// sign of `robot_torque`), and the direction of motion (−1 toward S, +1 toward P).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EffortPoint {
+    pub lever_angle: f64,
+    pub effort: f64,
+    pub direction: f64,
+}
+
+/// The header of an effort file.
+pub const EFFORT_HEADER: &str = "lever_angle_deg,effort_Nm,direction";
+
+/// Read an effort CSV (`lever_angle_deg,effort_Nm,direction`); errors name the file and line.
+pub fn parse_effort(text: &str, file: &str) -> Result<Vec<EffortPoint>, String> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let (h, header) = lines
+        .next()
+        .ok_or_else(|| format!("{file}: file is empty"))?;
+    let cols: Vec<&str> = header.split(',').map(str::trim).collect();
+    if cols != EFFORT_HEADER.split(',').collect::<Vec<_>>() {
+        return Err(format!(
+            "{file}:{}: header must be `{EFFORT_HEADER}`, found `{}`",
+            h + 1,
+            header.trim()
+        ));
+    }
+    let mut out = Vec::new();
+    for (i, line) in lines {
+        let at = |m: String| format!("{file}:{}: {m}", i + 1);
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        if cells.len() != 3 {
+            return Err(at(format!("expected 3 cells, found {}", cells.len())));
+        }
+        let num = |k: usize| {
+            let c = cells[k];
+            c.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    at(format!(
+                        "{} `{c}` is not a finite number",
+                        EFFORT_HEADER.split(',').nth(k).unwrap_or("cell")
+                    ))
+                })
+        };
+        let (q, e, d) = (num(0)?, num(1)?, num(2)?);
+        if d != 1.0 && d != -1.0 {
+            return Err(at(format!(
+                "direction `{}` must be -1 (toward S) or 1 (toward P)",
+                cells[2]
+            )));
+        }
+        out.push(EffortPoint {
+            lever_angle: q * DEG,
+            effort: e,
+            direction: d,
+        });
+    }
+    if out.len() < 8 {
+        return Err(format!(
+            "{file}: a fit needs at least 8 points, found {}",
+            out.len()
+        ));
+    }
+    Ok(out)
+}
+
+/// The torque the robot applies to move the lever quasi-statically through `q` in `direction`:
+/// it balances the lever's weight, the detent's normal force and the friction that opposes the
+/// motion (docs/model.md section 6, the active push with the lever's acceleration neglected).
+/// `None` off the plate.
+pub fn push_effort(robot: &RobotParams, detent: &Detent, q: f64, direction: f64) -> Option<f64> {
+    let d = detent.at(q)?;
+    let lever = inertia(robot, Mechanism::LeverOnly, q);
+    Some(lever.dv - d.tau_e + direction * d.tau_f_max)
+}
+
+/// The parameters the fit can move, by their FMU names.
+pub const FIT_PARAMETERS: [&str; 4] = ["detent_k", "detent_x0", "mu", "detent_offset"];
+
+fn get(p: &DetentParams, i: usize) -> f64 {
+    [p.k, p.x0, p.mu, p.offset][i]
+}
+
+fn set(p: &mut DetentParams, i: usize, v: f64) {
+    match i {
+        0 => p.k = v,
+        1 => p.x0 = v,
+        2 => p.mu = v,
+        _ => p.offset = v,
+    }
+}
+
+/// The effort at one point and its derivatives in (k, x0, mu, offset), from the radius table
+/// (which the four do not change). `None` off the plate.
+fn effort_and_gradient(
+    robot: &RobotParams,
+    detent: &Detent,
+    p: &DetentParams,
+    pt: &EffortPoint,
+) -> Option<(f64, [f64; 4])> {
+    let q = pt.lever_angle;
+    let (r, dr, ddr) = detent.table.eval(q - p.offset)?;
+    let lever = inertia(robot, Mechanism::LeverOnly, q);
+    let rb = p.ball_radius;
+    let compression = p.x0 + p.r0 - r;
+    let dmu = pt.direction * p.mu;
+    // friction lever arm G = R + r sqrt(R^2 + R'^2) / R (= R + r / cos(lambda))
+    let s = (r * r + dr * dr).sqrt();
+    let g = r + rb * s / r;
+    let g_alpha = dr + rb * ((r * dr + dr * ddr) / s * r - s * dr) / (r * r);
+    if compression <= 0.0 {
+        // the ball has left the spring: nothing but the lever's weight
+        return Some((lever.dv, [0.0; 4]));
+    }
+    let f = p.k * compression;
+    let f_alpha = -p.k * dr;
+    let arm = -dr + dmu * g;
+    let effort = lever.dv + f * arm;
+    let effort_alpha = -(f_alpha * dr + f * ddr) + dmu * (f_alpha * g + f * g_alpha);
+    Some((
+        effort,
+        [
+            compression * arm,
+            p.k * arm,
+            pt.direction * f * g,
+            -effort_alpha,
+        ],
+    ))
+}
+
+/// A fitted parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Estimate {
+    pub name: &'static str,
+    pub value: f64,
+    /// Standard error from the residual and the Jacobian at the solution; `None` when held.
+    pub std_error: Option<f64>,
+}
+
+/// The result of a fit.
+#[derive(Clone, Debug)]
+pub struct Fit {
+    pub params: DetentParams,
+    pub estimates: Vec<Estimate>,
+    /// Parameters held at their starting value because the data do not fix them.
+    pub held: Vec<&'static str>,
+    /// Root-mean-square residual (N m).
+    pub rms_residual: f64,
+    pub iterations: usize,
+}
+
+/// Fit `detent_k`, `detent_x0`, `mu` and `detent_offset` to a measured push, from the starting
+/// values in `start` (the other detent parameters stay as they are). The offset is held when
+/// the data do not fix it (its standard error above 1 deg, or a singular normal matrix). The
+/// detent's table (plate and ball) is `detent`'s.
+pub fn fit_detent(
+    robot: &RobotParams,
+    detent: &Detent,
+    start: DetentParams,
+    data: &[EffortPoint],
+) -> Result<Fit, String> {
+    let located = locate_offset(robot, detent, start, data).unwrap_or(start);
+    let full = levenberg_marquardt(robot, detent, located, data, &[0, 1, 2, 3]);
+    if let Ok(fit) = &full {
+        let offset_se = fit.estimates[3].std_error.unwrap_or(f64::INFINITY);
+        if offset_se <= 1.0 * DEG {
+            return full;
+        }
+    }
+    let mut fit = levenberg_marquardt(robot, detent, start, data, &[0, 1, 2])?;
+    fit.held.push("detent_offset");
+    Ok(fit)
+}
+
+/// Half-width (rad) and step of the offset scan around the starting offset.
+const OFFSET_SCAN: (f64, f64) = (8.0 * DEG, 0.05 * DEG);
+
+/// A starting point near the global minimum. The effort is linear in (k x0, k, mu k x0, mu k)
+/// once the offset is fixed (the spring force k (x0 + R0 − R) times the arm −R' ± mu G), so a
+/// scan of the offset solves a 4-parameter linear least-squares problem at each, and the best
+/// gives all four (mu from the two products). Without it, a start a few degrees off lands the
+/// ball in the wrong notch and Levenberg–Marquardt in a wrong minimum.
+fn locate_offset(
+    robot: &RobotParams,
+    detent: &Detent,
+    start: DetentParams,
+    data: &[EffortPoint],
+) -> Option<DetentParams> {
+    use nalgebra::{Matrix4, Vector4};
+    let weight_torque: Vec<f64> = data
+        .iter()
+        .map(|pt| inertia(robot, Mechanism::LeverOnly, pt.lever_angle).dv)
+        .collect();
+    let (half, step) = OFFSET_SCAN;
+    let steps = (2.0 * half / step).round() as usize;
+    let mut best: Option<(f64, DetentParams)> = None;
+    for i in 0..=steps {
+        let offset = start.offset - half + i as f64 * step;
+        let mut ata = Matrix4::zeros();
+        let mut atb = Vector4::zeros();
+        let mut yy = 0.0;
+        let mut inside = true;
+        for (pt, dv) in data.iter().zip(&weight_torque) {
+            let Some((r, dr, _)) = detent.table.eval(pt.lever_angle - offset) else {
+                inside = false;
+                break;
+            };
+            let g = r + start.ball_radius * (r * r + dr * dr).sqrt() / r;
+            let c = start.r0 - r;
+            let d = pt.direction;
+            let row = Vector4::new(-dr, -c * dr, d * g, d * c * g);
+            let y = pt.effort - dv;
+            ata += row * row.transpose();
+            atb += row * y;
+            yy += y * y;
+        }
+        if !inside {
+            continue;
+        }
+        let Some(x) = ata.cholesky().map(|c| c.solve(&atb)) else {
+            continue;
+        };
+        let cost = yy - x.dot(&atb);
+        let (a, b) = (x[0], x[1]);
+        if b <= 0.0 {
+            continue;
+        }
+        let mu = (x[2] * a + x[3] * b) / (a * a + b * b);
+        let candidate = DetentParams {
+            k: b,
+            x0: a / b,
+            mu: mu.max(0.0),
+            offset,
+            ..start
+        };
+        if best.as_ref().is_none_or(|(c, _)| cost < *c) {
+            best = Some((cost, candidate));
+        }
+    }
+    best.map(|(_, p)| p)
+}
+
+fn levenberg_marquardt(
+    robot: &RobotParams,
+    detent: &Detent,
+    start: DetentParams,
+    data: &[EffortPoint],
+    free: &[usize],
+) -> Result<Fit, String> {
+    use nalgebra::{DMatrix, DVector};
+    let n = free.len();
+    if data.len() <= n {
+        return Err(format!("{} points cannot fix {n} parameters", data.len()));
+    }
+    let evaluate = |p: &DetentParams| -> Result<(DVector<f64>, DMatrix<f64>), String> {
+        let mut r = DVector::zeros(data.len());
+        let mut j = DMatrix::zeros(data.len(), n);
+        for (i, pt) in data.iter().enumerate() {
+            let (e, grad) = effort_and_gradient(robot, detent, p, pt).ok_or_else(|| {
+                format!(
+                    "the measured lever angle {:.3} deg lies off the plate for detent_offset = {:.3} deg",
+                    pt.lever_angle / DEG,
+                    p.offset / DEG
+                )
+            })?;
+            r[i] = e - pt.effort;
+            for (c, &k) in free.iter().enumerate() {
+                j[(i, c)] = grad[k];
+            }
+        }
+        Ok((r, j))
+    };
+    let mut p = start;
+    let (mut r, mut j) = evaluate(&p)?;
+    let mut cost = r.norm_squared();
+    let mut lambda = 1e-3;
+    let mut iterations = 0;
+    for _ in 0..500 {
+        iterations += 1;
+        let jtj = j.transpose() * &j;
+        let g = j.transpose() * &r;
+        let mut improved = false;
+        for _ in 0..60 {
+            let mut a = jtj.clone();
+            for d in 0..n {
+                a[(d, d)] += lambda * jtj[(d, d)].max(1e-300);
+            }
+            let Some(step) = a.cholesky().map(|c| c.solve(&(-&g))) else {
+                lambda *= 10.0;
+                continue;
+            };
+            let mut trial = p;
+            for (c, &k) in free.iter().enumerate() {
+                set(&mut trial, k, get(&p, k) + step[c]);
+            }
+            // a spring pushes and friction resists: the fit stays where the model means something
+            if trial.k <= 0.0 || trial.mu < 0.0 {
+                lambda *= 4.0;
+                continue;
+            }
+            let Ok((r_t, j_t)) = evaluate(&trial) else {
+                lambda *= 10.0;
+                continue;
+            };
+            let cost_t = r_t.norm_squared();
+            if cost_t < cost {
+                let small = free
+                    .iter()
+                    .enumerate()
+                    .all(|(c, &k)| step[c].abs() <= 1e-13 * get(&p, k).abs().max(1e-12));
+                let flat = cost - cost_t <= 1e-15 * cost;
+                (p, r, j, cost) = (trial, r_t, j_t, cost_t);
+                lambda = (lambda / 3.0).max(1e-12);
+                improved = true;
+                if small || flat {
+                    return finish(p, &r, &j, free, iterations);
+                }
+                break;
+            }
+            lambda *= 4.0;
+        }
+        if !improved {
+            // no step lowers the cost: a minimum to rounding
+            return finish(p, &r, &j, free, iterations);
+        }
+    }
+    finish(p, &r, &j, free, iterations)
+}
+
+fn finish(
+    params: DetentParams,
+    r: &nalgebra::DVector<f64>,
+    j: &nalgebra::DMatrix<f64>,
+    free: &[usize],
+    iterations: usize,
+) -> Result<Fit, String> {
+    let (m, n) = (r.len(), free.len());
+    let dof = (m - n) as f64;
+    let s2 = r.norm_squared() / dof;
+    let cov = (j.transpose() * j)
+        .try_inverse()
+        .map(|c| c * s2)
+        .ok_or_else(|| "the data do not fix the parameters (singular normal matrix)".to_string())?;
+    let estimates = free
+        .iter()
+        .enumerate()
+        .map(|(c, &k)| Estimate {
+            name: FIT_PARAMETERS[k],
+            value: get(&params, k),
+            std_error: Some(cov[(c, c)].max(0.0).sqrt()),
+        })
+        .collect();
+    Ok(Fit {
+        params,
+        estimates,
+        held: Vec::new(),
+        rms_residual: (r.norm_squared() / m as f64).sqrt(),
+        iterations,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{default_resources_dir, load_detent};
+
+    #[test]
+    fn effort_gradient_matches_central_differences() {
+        let robot = RobotParams::default();
+        let p = DetentParams::default();
+        let det = load_detent(&default_resources_dir().join("detent_profile.csv"), p).unwrap();
+        for (k, q) in [70.3, 74.9, 80.2, 88.7].into_iter().enumerate() {
+            let pt = EffortPoint {
+                lever_angle: q * DEG,
+                effort: 0.0,
+                direction: if k % 2 == 0 { -1.0 } else { 1.0 },
+            };
+            let (e, grad) = effort_and_gradient(&robot, &det, &p, &pt).unwrap();
+            // the value is the model's push effort
+            assert!((e - push_effort(&robot, &det, q * DEG, pt.direction).unwrap()).abs() < 1e-12);
+            for i in 0..4 {
+                let h = 1e-6 * get(&p, i).abs();
+                let at = |v: f64| {
+                    let mut pp = p;
+                    set(&mut pp, i, v);
+                    effort_and_gradient(&robot, &det, &pp, &pt).unwrap().0
+                };
+                let fd = (at(get(&p, i) + h) - at(get(&p, i) - h)) / (2.0 * h);
+                assert!(
+                    (grad[i] - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                    "{} at {q}: {} against {fd}",
+                    FIT_PARAMETERS[i],
+                    grad[i]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn effort_file_errors_name_the_file_and_line() {
+        let e = parse_effort("lever_angle_deg,effort_Nm\n", "push.csv").unwrap_err();
+        assert!(e.starts_with("push.csv:1: header"), "{e}");
+        let e = parse_effort(
+            "lever_angle_deg,effort_Nm,direction\n80,1.0,-1\n79,x,-1\n",
+            "push.csv",
+        )
+        .unwrap_err();
+        assert!(e.starts_with("push.csv:3:") && e.contains("`x`"), "{e}");
+        let e = parse_effort(
+            "lever_angle_deg,effort_Nm,direction\n80,1.0,0\n",
+            "push.csv",
+        )
+        .unwrap_err();
+        assert!(
+            e.starts_with("push.csv:2:") && e.contains("direction"),
+            "{e}"
+        );
+    }
+}
