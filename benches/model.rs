@@ -1,6 +1,7 @@
 //! Criterion benchmarks: one right-hand-side evaluation, one ND passive process at rel_tol 1e-8,
 //! the eight runs of the paper's table, fmi2DoStep at 1 ms communication steps (through the
-//! FMI instance layer), and the rig: its whole test sequence natively and one controller step. Run with `cargo bench`; the README reports the figures as ratios.
+//! FMI instance layer), the rig: its whole test sequence natively and one controller step, and
+//! the detent's set-up from the plate. Run with `cargo bench`; the README reports the figures as ratios.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use shift_robot::fmi2::instance::Instance;
@@ -144,5 +145,35 @@ fn rig(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, model, do_step, rig);
+/// Building the detent from the 801-point plate (spline, R(alpha) table, gears), against one ND
+/// process: the offset-curve sweep, the direct minimum it replaced, and a measured plate.
+fn setup(c: &mut Criterion) {
+    use shift_robot::physics::detent::RadiusTable;
+    use shift_robot::physics::Profile;
+    let profile = Profile::load(&default_resources_dir().join("detent_profile.csv")).unwrap();
+    let p = DetentParams::default();
+    c.bench_function("detent_setup_offset_sweep", |b| {
+        b.iter(|| Detent::new(black_box(&profile), p).unwrap())
+    });
+    let mut noisy = profile.clone();
+    let mut rng = shift_robot::random::Random::new(1);
+    for q in noisy.points.iter_mut() {
+        q.y += 5e-6 * rng.normal();
+    }
+    let smoothed = DetentParams {
+        profile_noise: 5e-6,
+        ..p
+    };
+    c.bench_function("detent_setup_measured_plate_5um", |b| {
+        b.iter(|| Detent::new(black_box(&noisy), smoothed).unwrap())
+    });
+    let mut group = c.benchmark_group("slow");
+    group.sample_size(10);
+    group.bench_function("radius_table_direct_minimum", |b| {
+        b.iter(|| RadiusTable::new_direct(black_box(&profile), p.ball_radius).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, model, do_step, rig, setup);
 criterion_main!(benches);

@@ -124,21 +124,22 @@ const SWEEP_MAX_TURN: f64 = 0.02;
 /// error can never choose the wrong branch of a self-intersecting offset curve.
 const SWEEP_TIE: f64 = 1e-6;
 
-/// Ball-centre curve (inner offset by `r`) of the spline at `s`: point and derivative in s.
-#[inline]
+/// Ball-centre curve (inner offset by `r`) of the spline at `s`: point and derivative in s, and
+/// the plate's point and derivative there.
+#[inline(always)]
 fn offset_point(
     spline: &PlateSpline,
     r: f64,
     seg: usize,
     s: f64,
-) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
+) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>, Vector2<f64>) {
     let (p, dp, ddp) = spline.eval_on(seg, s);
     let inv_speed = 1.0 / dp.norm();
     let t = dp * inv_speed;
     let dt = (ddp - t * t.dot(&ddp)) * inv_speed;
     // the plate runs counter-clockwise about A: its left normal points toward A
     let left = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
-    (p + left(t) * r, dp + left(dt) * r, p)
+    (p + left(t) * r, dp + left(dt) * r, p, dp)
 }
 
 /// R(alpha) and R'(alpha) at every grid angle from the inner offset curve of the plate (docs/model.md
@@ -149,7 +150,7 @@ fn offset_point(
 /// angle, the nearest crossing; a safeguarded Newton iteration on the spline then puts the
 /// contact point on the ray to machine precision, and the tangency rule at that contact gives R
 /// and R' exactly as the direct minimum does.
-fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Vec<Option<(f64, f64)>> {
+fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<(Vec<f64>, Vec<f64>), usize> {
     let knots = spline.knots();
     // the polyline: finer where the plate turns fast (a sharp rim's offset is a fan of radius r)
     let mut samples = Vec::with_capacity(2 * knots.len());
@@ -183,7 +184,7 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Vec<Option<(f64, f6
         .iter()
         .enumerate()
         .map(|(j, &s)| {
-            let (c, dc, _) = offset_point(spline, r, segment(j), s);
+            let (c, dc, _, _) = offset_point(spline, r, segment(j), s);
             (c, dc)
         })
         .collect();
@@ -192,9 +193,10 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Vec<Option<(f64, f6
     let none = (f64::INFINITY, usize::MAX);
     let mut best = vec![none; grid.n];
     let mut second = vec![none; grid.n];
+    let angle: Vec<f64> = offset.iter().map(|(c, _)| c.y.atan2(c.x)).collect();
     for j in 0..offset.len() - 1 {
         let (c0, c1) = (offset[j].0, offset[j + 1].0);
-        let (t0, t1) = (c0.y.atan2(c0.x), c1.y.atan2(c1.x));
+        let (t0, t1) = (angle[j], angle[j + 1]);
         let (lo, hi) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
         let first = ((lo - grid.alpha0) / grid.step).ceil().max(0.0);
         let last = ((hi - grid.alpha0) / grid.step).floor();
@@ -226,12 +228,15 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Vec<Option<(f64, f6
         let ((ca, dca), (cb, dcb)) = (offset[j], offset[j + 1]);
         let (ga, gb) = (cross(u, ca), cross(u, cb));
         let a_positive = ga > 0.0;
-        // first guess: the root of g's cubic Hermite interpolant on the interval (error of
-        // order h^4), then Newton on the spline itself, kept inside the bracket
+        // first guess: near the root of g's cubic Hermite interpolant on the interval, then
+        // Newton on the spline itself, kept inside the bracket
         let mut s = a + h * hermite_root(ga, cross(u, dca) * h, gb, cross(u, dcb) * h);
         let converged = 1e-6 * h;
+        // the contact point at the last evaluation and its derivative in s
+        let (mut p, mut dp, mut at) = (Vector2::zeros(), Vector2::zeros(), s);
         for _ in 0..100 {
-            let (c, dc, _) = offset_point(spline, r, seg, s);
+            let (c, dc, pp, dpp) = offset_point(spline, r, seg, s);
+            (p, dp, at) = (pp, dpp, s);
             let (gs, dgs) = (cross(u, c), cross(u, dc));
             if gs == 0.0 {
                 break;
@@ -256,36 +261,40 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Vec<Option<(f64, f6
                 break;
             }
         }
-        // R' = (u x p)(1 - d/w) magnifies an error of the contact, so take it at the final s
-        touch(u, spline.eval_on(seg, s).0, r)
+        // R' = (u x p)(1 - d/w) magnifies an error of the contact, so move it to the final s (the
+        // last step is below 1e-6 of the interval: its second-order term is below rounding)
+        touch(u, p + dp * (s - at), r)
     };
-    (0..grid.n)
-        .map(|i| {
-            let (est, j) = best[i];
-            if j == usize::MAX {
-                return None;
-            }
-            let mut out = refine(rays[i], j);
-            let (est2, j2) = second[i];
-            if j2 != usize::MAX && est2 - est < SWEEP_TIE {
-                if let Some(o2) = refine(rays[i], j2) {
-                    if out.is_none_or(|o| o2.0 < o.0) {
-                        out = Some(o2);
-                    }
+    let (mut r_out, mut dr_out) = (Vec::with_capacity(grid.n), Vec::with_capacity(grid.n));
+    for i in 0..grid.n {
+        let (est, j) = best[i];
+        if j == usize::MAX {
+            return Err(i);
+        }
+        let mut out = refine(rays[i], j);
+        let (est2, j2) = second[i];
+        if j2 != usize::MAX && est2 - est < SWEEP_TIE {
+            if let Some(o2) = refine(rays[i], j2) {
+                if out.is_none_or(|o| o2.0 < o.0) {
+                    out = Some(o2);
                 }
             }
-            out
-        })
-        .collect()
+        }
+        let (ri, dri) = out.ok_or(i)?;
+        r_out.push(ri);
+        dr_out.push(dri);
+    }
+    Ok((r_out, dr_out))
 }
 
-/// A root in [0, 1] of the cubic Hermite polynomial with values `g0`, `g1` and derivatives `d0`,
-/// `d1` at 0 and 1 (which change sign over it), by Newton from the chord's root; the chord's root
-/// if Newton leaves the interval.
+/// An estimate of the root in [0, 1] of the cubic Hermite polynomial with values `g0`, `g1` and
+/// derivatives `d0`, `d1` at 0 and 1 (which change sign over it): one Newton step from the chord's
+/// root (the spline's Newton iteration finishes the job); the chord's root if the step leaves
+/// the interval.
 fn hermite_root(g0: f64, d0: f64, g1: f64, d1: f64) -> f64 {
     let chord = if g0 == g1 { 0.0 } else { g0 / (g0 - g1) };
     let mut t = chord;
-    for _ in 0..2 {
+    for _ in 0..1 {
         let (t2, t3) = (t * t, t * t * t);
         let v = (2.0 * t3 - 3.0 * t2 + 1.0) * g0
             + (t3 - 2.0 * t2 + t) * d0
@@ -359,13 +368,19 @@ impl RadiusTable {
     /// against.
     pub fn new_direct(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
         Self::build(profile, ball_radius, |spline, r, alphas| {
-            alphas.map(|a| radius_at(spline, r, a)).collect()
+            let mut out = (Vec::new(), Vec::new());
+            for (i, a) in alphas.enumerate() {
+                let (ri, dri) = radius_at(spline, r, a).ok_or(i)?;
+                out.0.push(ri);
+                out.1.push(dri);
+            }
+            Ok(out)
         })
     }
 
     fn build<F>(profile: &Profile, ball_radius: f64, values: F) -> Result<RadiusTable, String>
     where
-        F: FnOnce(&PlateSpline, f64, Grid) -> Vec<Option<(f64, f64)>>,
+        F: FnOnce(&PlateSpline, f64, Grid) -> Result<(Vec<f64>, Vec<f64>), usize>,
     {
         let spline = PlateSpline::new(profile);
         let pts = spline.points();
@@ -386,20 +401,13 @@ impl RadiusTable {
             n,
             i: 0,
         };
-        let found = values(&spline, ball_radius, grid);
-        let mut r = Vec::with_capacity(n);
-        let mut dr = Vec::with_capacity(n);
-        for (i, v) in found.into_iter().enumerate() {
-            let (ri, dri) = v.ok_or_else(|| {
-                format!(
-                    "{}: no ball contact at spring-lever angle {:.4} deg",
-                    profile.source,
-                    (a_lo + i as f64 * R_TABLE_STEP).to_degrees()
-                )
-            })?;
-            r.push(ri);
-            dr.push(dri);
-        }
+        let (r, dr) = values(&spline, ball_radius, grid).map_err(|i| {
+            format!(
+                "{}: no ball contact at spring-lever angle {:.4} deg",
+                profile.source,
+                (a_lo + i as f64 * R_TABLE_STEP).to_degrees()
+            )
+        })?;
         Ok(RadiusTable {
             alpha0: a_lo,
             step: R_TABLE_STEP,

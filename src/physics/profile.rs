@@ -321,7 +321,7 @@ impl PlateSpline {
     }
 
     /// [`Self::eval`] on segment `i` (between knots i and i + 1), known to the caller.
-    #[inline]
+    #[inline(always)]
     pub fn eval_on(&self, i: usize, s: f64) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>) {
         let h = self.s[i + 1] - self.s[i];
         let inv_h = self.inv_h[i];
