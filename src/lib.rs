@@ -12,3 +12,4 @@ pub mod ode;
 pub mod physics;
 pub mod random;
 pub mod rig;
+pub mod study;

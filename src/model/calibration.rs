@@ -380,7 +380,16 @@ mod tests {
         let robot = RobotParams::default();
         let p = DetentParams::default();
         let det = load_detent(&default_resources_dir().join("detent_profile.csv"), p).unwrap();
-        for (k, q) in [70.3, 74.9, 80.2, 88.7].into_iter().enumerate() {
+        // at the centre of a table cell: the interpolant's R'' (for the offset) jumps at nodes,
+        // where a central difference would average the two sides
+        let (a0, _) = det.table.alpha_range();
+        let step = crate::physics::detent::R_TABLE_STEP;
+        let centre = |deg: f64| {
+            let cell = ((deg * DEG - p.offset - a0) / step).floor();
+            a0 + (cell + 0.5) * step + p.offset
+        };
+        for (k, q) in [70.3, 74.9, 80.2, 88.7].into_iter().map(centre).enumerate() {
+            let q = q / DEG;
             let pt = EffortPoint {
                 lever_angle: q * DEG,
                 effort: 0.0,
@@ -390,7 +399,14 @@ mod tests {
             // the value is the model's push effort
             assert!((e - push_effort(&robot, &det, q * DEG, pt.direction).unwrap()).abs() < 1e-12);
             for i in 0..4 {
-                let h = 1e-6 * get(&p, i).abs();
+                // the offset's step: R' carries a rounding noise of ~1e-13 (its Hermite formula
+                // cancels), which F turns into ~1e-11 N m; 1e-5 rad keeps that and the
+                // truncation below 1e-6 and stays inside the cell
+                let h = if i == 3 {
+                    1e-5
+                } else {
+                    1e-6 * get(&p, i).abs()
+                };
                 let at = |v: f64| {
                     let mut pp = p;
                     set(&mut pp, i, v);

@@ -4,6 +4,7 @@
 use super::params::DetentParams;
 use super::profile::{PlateSpline, Profile};
 use nalgebra::Vector2;
+use std::sync::Arc;
 
 /// Grid step of the precomputed R(alpha) table (rad). The cubic Hermite interpolant with exact
 /// node slopes has an error far below the integrator tolerance at this spacing (tested).
@@ -494,7 +495,8 @@ const GEAR_NAMES: [&str; 5] = ["P", "R", "N", "D", "S"];
 #[derive(Clone, Debug)]
 pub struct Detent {
     pub params: DetentParams,
-    pub table: RadiusTable,
+    /// R(alpha): shared between detents of one plate and ball.
+    pub table: Arc<RadiusTable>,
     /// Gears in order of decreasing lever angle (P first).
     pub gears: Vec<Gear>,
     /// Lever angles of the crests between consecutive gears (decreasing).
@@ -589,6 +591,19 @@ impl Detent {
             profile
         };
         let table = RadiusTable::new(plate, params.ball_radius)?;
+        Detent::from_table(Arc::new(table), params, &profile.source)
+    }
+
+    /// The detent of a radius table built for `params`' plate and ball (`params.ball_radius`,
+    /// `params.profile_noise`): the gears and crests for the other parameters. This is cheap
+    /// (the table's extrema), so a study that varies the spring, the friction or the offset
+    /// shares one table. `source` names the plate in errors.
+    pub fn from_table(
+        table: Arc<RadiusTable>,
+        params: DetentParams,
+        source: &str,
+    ) -> Result<Detent, String> {
+        params.validate().map_err(|e| e.to_string())?;
         let ext = table.extrema();
         let (a_lo, a_hi) = table.alpha_range();
         let r_at = |a: f64| {
@@ -625,7 +640,7 @@ impl Detent {
             let deepest = depths.iter().map(|n| n.depth).fold(0.0, f64::max);
             return Err(format!(
                 "{}: the plate has {} gear notch{} at least {:.3} mm deep (detent_min_depth), a shifter needs two or more (its deepest notch is {:.4} mm)",
-                profile.source,
+                source,
                 gear_alphas.len(),
                 if gear_alphas.len() == 1 { "" } else { "es" },
                 params.min_depth * 1e3,
@@ -641,7 +656,7 @@ impl Detent {
                     .filter(|m| m.0 < w[0] && m.0 > w[1])
                     .min_by(|a, b| a.1.total_cmp(&b.1))
                     .map(|m| m.0 + params.offset)
-                    .ok_or_else(|| format!("{}: no crest between two notches", profile.source))
+                    .ok_or_else(|| format!("{}: no crest between two notches", source))
             })
             .collect::<Result<Vec<f64>, String>>()?;
         let named = gear_alphas.len() == GEAR_NAMES.len();
@@ -757,7 +772,7 @@ mod tests {
         }
         let table_free = Detent {
             params,
-            table: table.clone(),
+            table: Arc::new(table.clone()),
             gears: vec![],
             crests: vec![],
             minor: None,

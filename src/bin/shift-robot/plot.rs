@@ -408,3 +408,130 @@ pub fn effort_chart(
     root.present().map_err(err)?;
     Ok(true)
 }
+
+/// The study's figures: the probabilities against the first grid axis with their 95 % intervals,
+/// and the settle-time spread (5th to 95th percentile, median).
+pub fn study_figures(dir: &Path, s: &shift_robot::study::Summary) -> Result<Vec<PathBuf>, String> {
+    ensure_dir(dir)?;
+    let Some(axis) = s
+        .points
+        .first()
+        .and_then(|p| p.values.first())
+        .map(|v| v.0.clone())
+    else {
+        return Ok(Vec::new());
+    };
+    let xs: Vec<f64> = s.points.iter().map(|p| p.values[0].1).collect();
+    let (lo, hi) = xs
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+    let pad = 0.05 * (hi - lo).max(1e-9);
+    let mut files = Vec::new();
+    let path = dir.join("study_probabilities.png");
+    {
+        let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("{} ({} samples per point)", s.study, s.samples),
+                ("sans-serif", 22),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d((lo - pad)..(hi + pad), 0.0..100.0)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(axis.as_str())
+            .y_desc("probability (%)")
+            .draw()
+            .map_err(err)?;
+        type Pick = fn(
+            &shift_robot::study::summary::PointSummary,
+        ) -> shift_robot::study::summary::Proportion;
+        let series: [(&str, Pick); 4] = [
+            ("single hit, target gear", |p| p.single_hit_in_target),
+            ("target gear", |p| p.target_gear),
+            ("gear-skip", |p| p.gear_skip),
+            ("secondary collision", |p| p.secondary_collision),
+        ];
+        for (k, (label, pick)) in series.iter().enumerate() {
+            let color = COLORS[k % COLORS.len()];
+            let pts: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .map(|p| (p.values[0].1, 100.0 * pick(p).p))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                .map_err(err)?
+                .label(*label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            chart
+                .draw_series(s.points.iter().map(|p| {
+                    let q = pick(p);
+                    ErrorBar::new_vertical(
+                        p.values[0].1,
+                        100.0 * q.low,
+                        100.0 * q.p,
+                        100.0 * q.high,
+                        color.filled(),
+                        6,
+                    )
+                }))
+                .map_err(err)?;
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    files.push(path);
+    let path = dir.join("study_settle_time.png");
+    let spreads: Vec<(f64, shift_robot::study::summary::Spread)> = s
+        .points
+        .iter()
+        .filter_map(|p| p.settle_time.map(|t| (p.values[0].1, t)))
+        .collect();
+    if !spreads.is_empty() {
+        let top = spreads.iter().map(|t| t.1.max).fold(0.0, f64::max) * 1.05 + 1e-3;
+        let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                "Settle time: median and 5th to 95th percentile",
+                ("sans-serif", 22),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d((lo - pad)..(hi + pad), 0.0..top)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(axis.as_str())
+            .y_desc("settle time (s)")
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(spreads.iter().map(|(x, t)| {
+                ErrorBar::new_vertical(*x, t.p05, t.median, t.p95, COLORS[0].filled(), 8)
+            }))
+            .map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(
+                spreads.iter().map(|(x, t)| (*x, t.median)),
+                COLORS[0].stroke_width(2),
+            ))
+            .map_err(err)?;
+        root.present().map_err(err)?;
+        drop(chart);
+        drop(root);
+        files.push(path);
+    }
+    Ok(files)
+}

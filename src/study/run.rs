@@ -1,0 +1,228 @@
+//! The runs of a study: the plan (every run's parameter values, drawn from keyed random streams
+//! so that run `i` is the same whatever the thread or the machine that runs it) and the native
+//! runner (rayon over every core).
+
+use super::spec::{Study, BLOCK_AXIS};
+use crate::fmu::schema::{by_name, Kind};
+use crate::fmus::shift_robot::variables::VARIABLES;
+use crate::model::scenario::{self, joint_angle_for_lever};
+use crate::model::Settings;
+use crate::physics::detent::RadiusTable;
+use crate::physics::{Detent, Profile, DEG};
+use crate::random::Random;
+use rayon::prelude::*;
+use std::sync::Arc;
+
+/// One run: where it sits in the study and the FMU parameter values it sets (by name, SI).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannedRun {
+    pub run: usize,
+    pub grid_point: usize,
+    pub sample: usize,
+    /// The grid's values (the block axis in deg), in the study's axis order.
+    pub grid: Vec<f64>,
+    /// Every FMU parameter the run sets, in a fixed order: the fixed ones, the grid's, the
+    /// uncertain ones, and `limit_block_enabled` / `limit_block_joint_angle` for the block axis.
+    pub parameters: Vec<(String, f64)>,
+}
+
+/// How one run ended (the FMU's outputs of the same names; `final_angle` is `phi1` in deg).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunOutcome {
+    pub gear: i32,
+    pub target_gear: i32,
+    pub gear_skip: bool,
+    pub limit_hits: i32,
+    pub secondary_collision: bool,
+    pub settled: bool,
+    pub settle_time: f64,
+    pub final_angle_deg: f64,
+    /// Why the run has no outcome (parameters refused, the lever left the plate).
+    pub error: Option<String>,
+}
+
+impl RunOutcome {
+    fn failed(e: String) -> RunOutcome {
+        RunOutcome {
+            gear: -1,
+            target_gear: -1,
+            gear_skip: false,
+            limit_hits: 0,
+            secondary_collision: false,
+            settled: false,
+            settle_time: -1.0,
+            final_angle_deg: f64::NAN,
+            error: Some(e),
+        }
+    }
+
+    /// Landed in the target gear after exactly one impact on the limit block.
+    pub fn single_hit_in_target(&self) -> bool {
+        self.error.is_none()
+            && self.settled
+            && !self.gear_skip
+            && self.gear == self.target_gear
+            && self.limit_hits == 1
+    }
+}
+
+/// Every run of the study, grid point by grid point, each with the samples `0..samples`. Sample
+/// `i` draws from stream `i` of the seed at every grid point (common random numbers: the grid
+/// points are compared on the same shifters).
+pub fn plan(study: &Study) -> Vec<PlannedRun> {
+    let nominal = Settings {
+        config: crate::model::Config {
+            phi0: study.process.phi0(),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let mut base = nominal.clone();
+    for (name, v) in &study.fixed {
+        set(&mut base, name, *v);
+    }
+    let draws: Vec<Vec<f64>> = (0..study.samples)
+        .map(|i| {
+            let mut rng = Random::stream(study.seed, i as u64);
+            study
+                .uncertain
+                .iter()
+                .map(|(_, d)| d.sample(&mut rng))
+                .collect()
+        })
+        .collect();
+    let mut runs = Vec::with_capacity(study.grid_points() * study.samples);
+    for g in 0..study.grid_points() {
+        let grid = study.grid_values(g);
+        for (i, draw) in draws.iter().enumerate() {
+            let mut parameters: Vec<(String, f64)> = study.fixed.clone();
+            let mut block = None;
+            for (axis, v) in study.grid.iter().zip(&grid) {
+                if axis.name == BLOCK_AXIS {
+                    block = Some(*v);
+                } else {
+                    parameters.push((axis.name.clone(), *v));
+                }
+            }
+            for ((name, _), v) in study.uncertain.iter().zip(draw) {
+                parameters.push((name.clone(), *v));
+            }
+            if let Some(lever) = block {
+                // the block is a part on the passive joint: its joint angle follows from the
+                // nominal start, and the sampled start (release angle) changes where it engages
+                let theta = joint_angle_for_lever(&base.config, base.config.phi0, lever * DEG);
+                parameters.push(("limit_block_enabled".into(), 1.0));
+                parameters.push(("limit_block_joint_angle".into(), theta));
+            }
+            runs.push(PlannedRun {
+                run: runs.len(),
+                grid_point: g,
+                sample: i,
+                grid: grid.clone(),
+                parameters,
+            });
+        }
+    }
+    runs
+}
+
+/// Set a parameter of the table by name (a Boolean from 0 or 1).
+fn set(s: &mut Settings, name: &str, v: f64) {
+    match by_name(VARIABLES, name).map(|v| v.kind) {
+        Some(Kind::RealSetting { set, .. }) => set(s, v),
+        Some(Kind::BoolSetting { set, .. }) => set(s, v != 0.0),
+        _ => unreachable!("study names are checked against the table when parsed"),
+    }
+}
+
+/// The settings of one run: the process's start, then the run's parameters.
+pub fn settings_of(study: &Study, run: &PlannedRun) -> Settings {
+    let mut s = Settings::default();
+    s.config.phi0 = study.process.phi0();
+    for (name, v) in &run.parameters {
+        set(&mut s, name, *v);
+    }
+    s
+}
+
+/// The plate's table for one ball, kept while the ball stays the same (each worker keeps its
+/// last: a study that does not vary the ball builds it once per worker).
+struct TableCache {
+    key: Option<(u64, u64)>,
+    table: Option<Arc<RadiusTable>>,
+}
+
+/// Run one planned run natively.
+fn run_one(
+    study: &Study,
+    profile: &Profile,
+    run: &PlannedRun,
+    cache: &mut TableCache,
+) -> RunOutcome {
+    let s = settings_of(study, run);
+    if let Err(e) = s.validate() {
+        return RunOutcome::failed(e.to_string());
+    }
+    let key = (
+        s.detent.ball_radius.to_bits(),
+        s.detent.profile_noise.to_bits(),
+    );
+    let table = match (&cache.key, &cache.table) {
+        (Some(k), Some(t)) if *k == key => t.clone(),
+        _ => match Detent::new(profile, s.detent) {
+            Ok(d) => {
+                cache.key = Some(key);
+                cache.table = Some(d.table.clone());
+                d.table
+            }
+            Err(e) => return RunOutcome::failed(e),
+        },
+    };
+    let detent = match Detent::from_table(table, s.detent, &profile.source) {
+        Ok(d) => Arc::new(d),
+        Err(e) => return RunOutcome::failed(e),
+    };
+    match scenario::run_passive(
+        &s.config,
+        detent.clone(),
+        study.t_end,
+        f64::INFINITY,
+        |_| {},
+    ) {
+        Ok(o) => RunOutcome {
+            gear: detent.gear_index(o.final_angle_deg * DEG) as i32,
+            target_gear: detent.target_gear(s.config.phi0) as i32,
+            gear_skip: o.gear_skip,
+            limit_hits: o.limit_hits as i32,
+            secondary_collision: o.limit_hits > 1,
+            settled: o.settled,
+            settle_time: o.settle_time,
+            final_angle_deg: o.final_angle_deg,
+            error: None,
+        },
+        Err(e) => RunOutcome::failed(e.to_string()),
+    }
+}
+
+/// Run every planned run on the current rayon pool; `progress` is called after each run.
+/// The outcomes are in the plan's order, whatever the number of threads.
+pub fn run_native(
+    study: &Study,
+    profile: &Profile,
+    runs: &[PlannedRun],
+    progress: &(dyn Fn() + Sync),
+) -> Vec<RunOutcome> {
+    runs.par_iter()
+        .map_init(
+            || TableCache {
+                key: None,
+                table: None,
+            },
+            |cache, run| {
+                let o = run_one(study, profile, run, cache);
+                progress();
+                o
+            },
+        )
+        .collect()
+}

@@ -1,0 +1,487 @@
+//! The study file (TOML): what is swept, what is uncertain, how many samples, which outcomes.
+//! Names are the ShiftRobot FMU's variable names, values in their SI units. Every refusal names
+//! the line of the file.
+
+use crate::fmu::schema::{by_name, Causality, Kind};
+use crate::fmus::shift_robot::variables::VARIABLES;
+use crate::model::scenario::{Process, PAPER_T_MAX};
+use crate::model::Settings;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use toml::Spanned;
+
+/// The grid axis that places the limit block by the lever angle at which it stops the lever in
+/// the process (deg), as `shift-robot sweep-limit` does; the block sits on the passive joint at
+/// the corresponding joint angle for the process's nominal start.
+pub const BLOCK_AXIS: &str = "limit_block_lever_angle_deg";
+
+/// The outcomes a study can collect, in the results table's column order.
+pub const OUTCOMES: [&str; 8] = [
+    "gear",
+    "target_gear",
+    "gear_skip",
+    "limit_hits",
+    "secondary_collision",
+    "settled",
+    "settle_time",
+    "final_angle",
+];
+
+/// Largest number of grid points times samples one study may ask for.
+pub const MAX_RUNS: u64 = 50_000_000;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    study: Spanned<Header>,
+    #[serde(default)]
+    fixed: BTreeMap<Spanned<String>, Spanned<f64>>,
+    #[serde(default)]
+    grid: BTreeMap<Spanned<String>, Spanned<AxisSpec>>,
+    #[serde(default)]
+    uncertain: BTreeMap<Spanned<String>, Spanned<DistSpec>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Header {
+    name: Option<String>,
+    process: Spanned<String>,
+    samples: Spanned<i64>,
+    seed: u64,
+    outcomes: Option<Vec<Spanned<String>>>,
+    t_end: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum AxisSpec {
+    Range { from: f64, to: f64, step: f64 },
+    List(Vec<f64>),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DistSpec {
+    distribution: String,
+    mean: Option<f64>,
+    std: Option<f64>,
+    low: Option<f64>,
+    high: Option<f64>,
+}
+
+/// A distribution of an uncertain parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Distribution {
+    Normal {
+        mean: f64,
+        std: f64,
+    },
+    Uniform {
+        low: f64,
+        high: f64,
+    },
+    /// A normal distribution restricted to [low, high].
+    TruncatedNormal {
+        mean: f64,
+        std: f64,
+        low: f64,
+        high: f64,
+    },
+}
+
+/// One swept variable and its values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    pub name: String,
+    pub values: Vec<f64>,
+}
+
+/// A parsed and checked study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Study {
+    pub name: String,
+    pub process: Process,
+    pub samples: usize,
+    pub seed: u64,
+    pub outcomes: Vec<&'static str>,
+    pub t_end: f64,
+    /// Parameters set for every run.
+    pub fixed: Vec<(String, f64)>,
+    pub grid: Vec<Axis>,
+    pub uncertain: Vec<(String, Distribution)>,
+}
+
+/// 1-based line of byte offset `at` in `text`.
+fn line_of(text: &str, at: usize) -> usize {
+    text[..at.min(text.len())].matches('\n').count() + 1
+}
+
+/// A real parameter of the FMU by name, or why not.
+fn real_parameter(name: &str) -> Result<(), String> {
+    match by_name(VARIABLES, name) {
+        Some(v)
+            if matches!(v.kind, Kind::RealSetting { .. })
+                && v.causality == Causality::Parameter =>
+        {
+            Ok(())
+        }
+        Some(_) => Err(format!("`{name}` is not a real parameter of ShiftRobot")),
+        None => {
+            let names: Vec<&str> = VARIABLES
+                .iter()
+                .filter(|v| {
+                    v.causality == Causality::Parameter
+                        && matches!(v.kind, Kind::RealSetting { .. })
+                })
+                .map(|v| v.name)
+                .collect();
+            Err(format!(
+                "`{name}` is not a variable of ShiftRobot (real parameters: {})",
+                names.join(", ")
+            ))
+        }
+    }
+}
+
+/// The nominal value of a real parameter: its start value in the variable table.
+pub fn nominal(name: &str) -> f64 {
+    match by_name(VARIABLES, name).map(|v| v.kind) {
+        Some(Kind::RealSetting { get, .. }) => get(&Settings::default()),
+        _ => f64::NAN,
+    }
+}
+
+impl Study {
+    /// Parse a study file; `file` names it in errors.
+    pub fn parse(text: &str, file: &str) -> Result<Study, String> {
+        let parsed: File = toml::from_str(text).map_err(|e| {
+            let line = e.span().map(|s| line_of(text, s.start));
+            match line {
+                Some(l) => format!("{file}:{l}: {}", e.message()),
+                None => format!("{file}: {}", e.message()),
+            }
+        })?;
+        let at = |span: std::ops::Range<usize>, m: String| {
+            format!("{file}:{}: {m}", line_of(text, span.start))
+        };
+        let h = parsed.study.get_ref();
+        let process = Process::parse(h.process.get_ref()).ok_or_else(|| {
+            at(
+                h.process.span(),
+                format!("process `{}` is not PR, RN, ND or DS", h.process.get_ref()),
+            )
+        })?;
+        let samples = *h.samples.get_ref();
+        if samples < 1 {
+            return Err(at(
+                h.samples.span(),
+                format!("samples = {samples} must be at least 1"),
+            ));
+        }
+        let outcomes = match &h.outcomes {
+            None => OUTCOMES.to_vec(),
+            Some(list) => list
+                .iter()
+                .map(|o| {
+                    OUTCOMES
+                        .iter()
+                        .find(|k| **k == o.get_ref())
+                        .copied()
+                        .ok_or_else(|| {
+                            at(
+                                o.span(),
+                                format!(
+                                    "unknown outcome `{}` (known: {})",
+                                    o.get_ref(),
+                                    OUTCOMES.join(", ")
+                                ),
+                            )
+                        })
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+        };
+        let t_end = match &h.t_end {
+            None => PAPER_T_MAX,
+            Some(t) if t.get_ref().is_finite() && *t.get_ref() > 0.0 && *t.get_ref() <= 1e4 => {
+                *t.get_ref()
+            }
+            Some(t) => {
+                return Err(at(
+                    t.span(),
+                    format!("t_end = {} must be in (0, 10000] s", t.get_ref()),
+                ))
+            }
+        };
+        let mut fixed = Vec::new();
+        for (name, value) in &parsed.fixed {
+            real_parameter(name.get_ref()).map_err(|m| at(name.span(), m))?;
+            if !value.get_ref().is_finite() {
+                return Err(at(
+                    value.span(),
+                    format!("{} must be finite", name.get_ref()),
+                ));
+            }
+            fixed.push((name.get_ref().clone(), *value.get_ref()));
+        }
+        let mut grid = Vec::new();
+        let mut points: u64 = 1;
+        for (name, spec) in &parsed.grid {
+            let n = name.get_ref();
+            if n != BLOCK_AXIS {
+                real_parameter(n).map_err(|m| {
+                    at(
+                        name.span(),
+                        format!("{m}; or `{BLOCK_AXIS}` for the block's position"),
+                    )
+                })?;
+            }
+            let values = match spec.get_ref() {
+                AxisSpec::Range { from, to, step } => {
+                    if !(from.is_finite() && to.is_finite() && step.is_finite())
+                        || *step <= 0.0
+                        || to < from
+                    {
+                        return Err(at(spec.span(), format!("{n}: the range needs finite from <= to and step > 0 (from = {from}, to = {to}, step = {step})")));
+                    }
+                    let count = ((to - from) / step + 1e-9).floor() + 1.0;
+                    if count > 1e6 {
+                        return Err(at(
+                            spec.span(),
+                            format!("{n}: {count} grid values is more than a million"),
+                        ));
+                    }
+                    (0..count as usize)
+                        .map(|i| from + i as f64 * step)
+                        .collect()
+                }
+                AxisSpec::List(v) if !v.is_empty() && v.iter().all(|x| x.is_finite()) => v.clone(),
+                AxisSpec::List(_) => {
+                    return Err(at(
+                        spec.span(),
+                        format!("{n}: the list needs at least one finite value"),
+                    ))
+                }
+            };
+            points = points.saturating_mul(values.len() as u64);
+            grid.push(Axis {
+                name: n.clone(),
+                values,
+            });
+        }
+        if points.saturating_mul(samples as u64) > MAX_RUNS {
+            return Err(at(
+                h.samples.span(),
+                format!(
+                    "{points} grid points times {samples} samples is more than {MAX_RUNS} runs"
+                ),
+            ));
+        }
+        let mut uncertain = Vec::new();
+        for (name, spec) in &parsed.uncertain {
+            let n = name.get_ref();
+            real_parameter(n).map_err(|m| at(name.span(), m))?;
+            if grid.iter().any(|a| a.name == *n) {
+                return Err(at(
+                    name.span(),
+                    format!("`{n}` is both swept and uncertain"),
+                ));
+            }
+            let d = spec.get_ref();
+            let centre = d.mean.unwrap_or_else(|| {
+                if n == "phi0" {
+                    process.phi0()
+                } else {
+                    fixed
+                        .iter()
+                        .find(|f| f.0 == *n)
+                        .map(|f| f.1)
+                        .unwrap_or_else(|| nominal(n))
+                }
+            });
+            let bad = |m: String| at(spec.span(), format!("{n}: {m}"));
+            let finite = |v: Option<f64>| v.filter(|x| x.is_finite());
+            let dist = match d.distribution.as_str() {
+                "normal" => {
+                    if d.low.is_some() || d.high.is_some() {
+                        return Err(bad("a normal distribution takes mean and std; for bounds use truncated_normal".into()));
+                    }
+                    let std = finite(d.std)
+                        .filter(|s| *s > 0.0)
+                        .ok_or_else(|| bad("std must be finite and > 0".into()))?;
+                    Distribution::Normal { mean: centre, std }
+                }
+                "uniform" => {
+                    if d.mean.is_some() || d.std.is_some() {
+                        return Err(bad("a uniform distribution takes low and high only".into()));
+                    }
+                    match (finite(d.low), finite(d.high)) {
+                        (Some(low), Some(high)) if low < high => {
+                            Distribution::Uniform { low, high }
+                        }
+                        _ => {
+                            return Err(
+                                bad("a uniform distribution needs finite low < high".into()),
+                            )
+                        }
+                    }
+                }
+                "truncated_normal" => {
+                    let std = finite(d.std)
+                        .filter(|s| *s > 0.0)
+                        .ok_or_else(|| bad("std must be finite and > 0".into()))?;
+                    match (finite(d.low), finite(d.high)) {
+                        (Some(low), Some(high)) if low < high && (low..=high).contains(&centre) => {
+                            Distribution::TruncatedNormal {
+                                mean: centre,
+                                std,
+                                low,
+                                high,
+                            }
+                        }
+                        _ => return Err(bad(format!(
+                            "a truncated normal needs finite low < high around its mean {centre}"
+                        ))),
+                    }
+                }
+                other => {
+                    return Err(bad(format!(
+                        "unknown distribution `{other}` (normal, uniform, truncated_normal)"
+                    )))
+                }
+            };
+            uncertain.push((n.clone(), dist));
+        }
+        Ok(Study {
+            name: h.name.clone().unwrap_or_else(|| file.to_string()),
+            process,
+            samples: samples as usize,
+            seed: h.seed,
+            outcomes,
+            t_end,
+            fixed,
+            grid,
+            uncertain,
+        })
+    }
+
+    /// Number of grid points (1 without a grid).
+    pub fn grid_points(&self) -> usize {
+        self.grid.iter().map(|a| a.values.len()).product()
+    }
+
+    /// The values of every axis at grid point `g` (the last axis varies fastest).
+    pub fn grid_values(&self, mut g: usize) -> Vec<f64> {
+        let mut out = vec![0.0; self.grid.len()];
+        for (k, axis) in self.grid.iter().enumerate().rev() {
+            out[k] = axis.values[g % axis.values.len()];
+            g /= axis.values.len();
+        }
+        out
+    }
+}
+
+impl Distribution {
+    /// Draw from the distribution with `rng` (the truncated normal by rejection, which the
+    /// bounds around the mean keep efficient for bounds of a standard deviation or more).
+    pub fn sample(&self, rng: &mut crate::random::Random) -> f64 {
+        match *self {
+            Distribution::Normal { mean, std } => mean + std * rng.normal(),
+            Distribution::Uniform { low, high } => low + (high - low) * rng.uniform(),
+            Distribution::TruncatedNormal {
+                mean,
+                std,
+                low,
+                high,
+            } => {
+                for _ in 0..10_000 {
+                    let x = mean + std * rng.normal();
+                    if (low..=high).contains(&x) {
+                        return x;
+                    }
+                }
+                // bounds far inside one standard deviation: uniform is the limit
+                low + (high - low) * rng.uniform()
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"
+[study]
+process = "ND"
+samples = 10
+seed = 7
+
+[grid]
+limit_block_lever_angle_deg = { from = 71.0, to = 72.0, step = 0.5 }
+
+[uncertain]
+detent_k = { distribution = "normal", std = 300.0 }
+mu = { distribution = "uniform", low = 0.13, high = 0.17 }
+restitution = { distribution = "truncated_normal", std = 0.05, low = 0.45, high = 0.65 }
+"#;
+
+    #[test]
+    fn a_study_file_parses_with_nominal_means_and_the_grid() {
+        let s = Study::parse(GOOD, "s.toml").unwrap();
+        assert_eq!(s.grid_points(), 3);
+        assert_eq!(s.grid[0].values, [71.0, 71.5, 72.0]);
+        assert_eq!(
+            s.uncertain[0],
+            (
+                "detent_k".into(),
+                Distribution::Normal {
+                    mean: 12700.0,
+                    std: 300.0
+                }
+            )
+        );
+        assert_eq!(s.outcomes.len(), OUTCOMES.len());
+    }
+
+    fn refused(edit: (&str, &str)) -> String {
+        Study::parse(&GOOD.replace(edit.0, edit.1), "s.toml").unwrap_err()
+    }
+
+    #[test]
+    fn bad_names_ranges_and_distributions_are_refused_with_their_line() {
+        let e = refused(("detent_k =", "detent_kk ="));
+        assert!(
+            e.starts_with("s.toml:11:") && e.contains("detent_kk"),
+            "{e}"
+        );
+        let e = refused(("from = 71.0, to = 72.0", "from = 72.0, to = 71.0"));
+        assert!(e.starts_with("s.toml:8:") && e.contains("range"), "{e}");
+        let e = refused((
+            "\"uniform\", low = 0.13, high = 0.17",
+            "\"uniform\", low = 0.17, high = 0.13",
+        ));
+        assert!(
+            e.starts_with("s.toml:12:") && e.contains("low < high"),
+            "{e}"
+        );
+        let e = refused(("\"normal\", std = 300.0", "\"lognormal\", std = 300.0"));
+        assert!(
+            e.starts_with("s.toml:11:") && e.contains("unknown distribution"),
+            "{e}"
+        );
+        let e = refused(("std = 300.0", "std = -1.0"));
+        assert!(e.starts_with("s.toml:11:") && e.contains("std"), "{e}");
+        let e = refused(("process = \"ND\"", "process = \"NX\""));
+        assert!(e.starts_with("s.toml:3:"), "{e}");
+        let e = refused(("seed = 7", "seed = 7\ncolour = 3"));
+        assert!(e.starts_with("s.toml:6:") && e.contains("colour"), "{e}");
+        let e = refused(("samples = 10", "samples = 0"));
+        assert!(e.starts_with("s.toml:4:"), "{e}");
+        let e = refused(("limit_block_lever_angle_deg", "gear"));
+        assert!(
+            e.starts_with("s.toml:8:") && e.contains("not a real parameter"),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,166 @@
+//! Design studies: the study file, the native runner on every core, the summary, and the
+//! results table that other runners (the FMU on Dask) write and the native summary reads.
+
+use shift_robot::model::scenario::{self, Process};
+use shift_robot::model::Config;
+use shift_robot::physics::{default_resources_dir, load_detent, DetentParams, Profile};
+use shift_robot::study::{self, Study};
+use std::sync::Arc;
+
+fn plate() -> Profile {
+    Profile::load(&default_resources_dir().join("detent_profile.csv")).unwrap()
+}
+
+const SMALL: &str = r#"
+[study]
+process = "ND"
+samples = 24
+seed = 99
+
+[grid]
+limit_block_lever_angle_deg = [71.25, 71.75, 72.25]
+
+[uncertain]
+detent_k = { distribution = "normal", std = 381.0 }
+mu = { distribution = "uniform", low = 0.13, high = 0.17 }
+restitution = { distribution = "truncated_normal", std = 0.05, low = 0.4, high = 0.7 }
+detent_ball_radius = { distribution = "normal", std = 5.0e-6 }
+phi0 = { distribution = "normal", std = 5.236e-3 }
+"#;
+
+fn run_on(threads: usize, s: &Study, runs: &[study::PlannedRun]) -> Vec<study::RunOutcome> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| study::run_native(s, &plate(), runs, &|| {}))
+}
+
+#[test]
+fn same_seed_same_results_whatever_the_number_of_threads() {
+    let s = Study::parse(SMALL, "small.toml").unwrap();
+    let runs = study::plan(&s);
+    assert_eq!(runs.len(), 72);
+    let one = run_on(1, &s, &runs);
+    let two = run_on(2, &s, &runs);
+    let four = run_on(4, &s, &runs);
+    assert_eq!(one, two);
+    assert_eq!(one, four);
+    assert_eq!(
+        study::results_csv(&s, &runs, &one),
+        study::results_csv(&s, &runs, &two)
+    );
+    // and the samples differ from each other but not between grid points (common random numbers)
+    assert_ne!(runs[0].parameters, runs[1].parameters);
+    let k = |r: &study::PlannedRun| r.parameters.iter().find(|p| p.0 == "detent_k").unwrap().1;
+    assert_eq!(k(&runs[3]), k(&runs[24 + 3]));
+    // another seed, other draws
+    let other = Study::parse(&SMALL.replace("seed = 99", "seed = 100"), "o.toml").unwrap();
+    assert_ne!(k(&study::plan(&other)[3]), k(&runs[3]));
+}
+
+#[test]
+fn a_study_without_uncertainty_is_the_limit_block_sweep_and_recommends_its_best_position() {
+    let angles: [f64; 7] = [71.0, 71.25, 71.5, 71.75, 72.0, 72.25, 72.5];
+    let list: Vec<String> = angles.iter().map(|a| format!("{a}")).collect();
+    let text = format!(
+        "[study]\nprocess = \"ND\"\nsamples = 1\nseed = 1\n[grid]\nlimit_block_lever_angle_deg = [{}]\n",
+        list.join(", ")
+    );
+    let s = Study::parse(&text, "nominal.toml").unwrap();
+    let runs = study::plan(&s);
+    let outcomes = run_on(2, &s, &runs);
+    let det = Arc::new(
+        load_detent(
+            &default_resources_dir().join("detent_profile.csv"),
+            DetentParams::default(),
+        )
+        .unwrap(),
+    );
+    let cfg = Config {
+        phi0: Process::ND.phi0(),
+        ..Default::default()
+    };
+    let sweep = scenario::sweep_limit(&cfg, det, &angles.map(|a| a.to_radians()), || {}).unwrap();
+    for (o, row) in outcomes.iter().zip(&sweep) {
+        assert_eq!(o.error, None);
+        assert_eq!(
+            o.limit_hits as u32, row.outcome.limit_hits,
+            "{}",
+            row.lever_angle_deg
+        );
+        assert_eq!(o.gear_skip, row.outcome.gear_skip);
+        assert_eq!(o.settle_time, row.outcome.settle_time, "bit for bit");
+        assert_eq!(
+            o.final_angle_deg, row.outcome.final_angle_deg,
+            "bit for bit"
+        );
+    }
+    let summary = study::summarize(&s, &runs, &outcomes);
+    let best = scenario::best_position(&sweep).unwrap();
+    assert_eq!(
+        summary.recommended_lever_angle_deg,
+        Some(best.lever_angle_deg)
+    );
+}
+
+#[test]
+fn the_results_table_reads_back_to_the_same_outcomes_and_summary() {
+    let s = Study::parse(SMALL, "small.toml").unwrap();
+    let runs = study::plan(&s);
+    let outcomes = run_on(2, &s, &runs);
+    let csv = study::results_csv(&s, &runs, &outcomes);
+    let back = study::read_results(&runs, &csv, "runs.csv").unwrap();
+    for (a, b) in outcomes.iter().zip(&back) {
+        assert_eq!(
+            (a.gear, a.target_gear, a.gear_skip, a.limit_hits, a.settled),
+            (b.gear, b.target_gear, b.gear_skip, b.limit_hits, b.settled)
+        );
+        assert_eq!(a.settle_time, b.settle_time);
+        assert_eq!(a.final_angle_deg, b.final_angle_deg);
+    }
+    assert_eq!(
+        study::summarize(&s, &runs, &outcomes),
+        study::summarize(&s, &runs, &back)
+    );
+    // a table of another plan is refused with its line
+    let mut lines: Vec<&str> = csv.lines().collect();
+    lines.remove(5);
+    let e = study::read_results(&runs, &lines.join("\n"), "runs.csv").unwrap_err();
+    assert!(e.starts_with("runs.csv:6:") && e.contains("order"), "{e}");
+}
+
+#[test]
+fn the_plan_sets_the_fmu_parameters_by_name_and_a_run_rebuilt_from_them_is_the_same() {
+    let s = Study::parse(SMALL, "small.toml").unwrap();
+    let runs = study::plan(&s);
+    let csv = study::plan_csv(&s, &runs);
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(
+        &header[..4],
+        ["run", "grid_point", "sample", "limit_block_lever_angle_deg"]
+    );
+    for name in [
+        "detent_k",
+        "mu",
+        "restitution",
+        "detent_ball_radius",
+        "phi0",
+        "limit_block_enabled",
+        "limit_block_joint_angle",
+    ] {
+        assert!(header.contains(&name), "{name} in {header:?}");
+    }
+    // every other column is an FMU variable of that name
+    use shift_robot::fmu::schema::by_name;
+    use shift_robot::fmus::shift_robot::variables::VARIABLES;
+    for h in &header[4..] {
+        assert!(by_name(VARIABLES, h).is_some(), "{h}");
+    }
+    // the settings of a run are the defaults with exactly those values
+    let st = study::settings_of(&s, &runs[5]);
+    let p = |n: &str| runs[5].parameters.iter().find(|q| q.0 == n).unwrap().1;
+    assert_eq!(st.detent.k, p("detent_k"));
+    assert_eq!(st.config.phi0, p("phi0"));
+    assert!(st.config.limit_block_enabled);
+}
