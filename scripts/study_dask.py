@@ -1,0 +1,159 @@
+"""Run a shift-robot design study through ShiftRobot.fmu on a Dask cluster.
+
+The study file is the native one (studies/*.toml). `shift-robot study FILE --plan` writes every
+run's FMU parameter values (the same draws as the native runner: one sampling code for both);
+each Dask task instantiates the FMU with fmpy once and runs a batch of those rows in
+Co-Simulation until the lever settles; the results table has the native table's columns, and
+`shift-robot study FILE --summarize` makes the same summary from it. This is the path for
+systems that include the user's own FMUs: replace `run_batch` with the system's simulation.
+
+Usage:
+  python scripts/study_dask.py studies/limit_block.toml [--scheduler ADDRESS] [--out DIR]
+      [--workers N] [--batch N] [--step H] [--json]
+
+Without --scheduler a LocalCluster with one single-threaded worker process per core runs it.
+"""
+
+import argparse
+import contextlib
+import csv
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+DEG = 3.141592653589793 / 180
+# the outcome columns in the native table's order, and the FMU outputs they come from
+OUTCOMES = ["gear", "target_gear", "gear_skip", "limit_hits", "secondary_collision", "settled",
+            "settle_time", "final_angle"]
+_WORKER = {}
+
+
+def _fmu_on_worker(fmu_bytes):
+    """The worker's FMU instance, made once per worker process from the FMU's bytes."""
+    key = hash(fmu_bytes)
+    if key not in _WORKER:
+        import fmpy
+        from fmpy.fmi2 import FMU2Slave
+        directory = tempfile.mkdtemp(prefix="shiftrobot-worker-")
+        path = os.path.join(directory, "ShiftRobot.fmu")
+        with open(path, "wb") as f:
+            f.write(fmu_bytes)
+        md = fmpy.read_model_description(path)
+        unzipped = fmpy.extract(path, os.path.join(directory, "unzipped"))
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
+                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName="study")
+        slave.instantiate()
+        variables = {v.name: v for v in md.modelVariables}
+        _WORKER[key] = (slave, variables)
+    return _WORKER[key]
+
+
+def run_batch(fmu_bytes, names, rows, t_end, step):
+    """Run plan rows (lists of cells under `names`) through the FMU; one outcome dict per row."""
+    slave, variables = _fmu_on_worker(fmu_bytes)
+    vr = lambda n: variables[n].valueReference  # noqa: E731
+    out = []
+    for row in rows:
+        slave.reset()
+        result = {"error": ""}
+        try:
+            slave.setupExperiment(startTime=0.0)
+            for name, cell in zip(names, row):
+                v = variables.get(name)
+                if v is None or v.causality != "parameter":
+                    continue  # run, grid_point, sample, the block's lever angle
+                if v.type == "Boolean":
+                    slave.setBoolean([v.valueReference], [float(cell) != 0.0])
+                else:
+                    slave.setReal([v.valueReference], [float(cell)])
+            slave.enterInitializationMode()
+            slave.exitInitializationMode()
+            t = 0.0
+            while t < t_end - 1e-12:
+                h = min(step, t_end - t)
+                slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+                t += h
+                if slave.getBoolean([vr("settled")])[0]:
+                    break
+            gear, target, hits = slave.getInteger([vr("gear"), vr("target_gear"), vr("limit_hits")])
+            skip, settled = slave.getBoolean([vr("gear_skip"), vr("settled")])
+            settle_time, phi1 = slave.getReal([vr("settle_time"), vr("phi1")])
+            result.update(gear=gear, target_gear=target, gear_skip=int(skip), limit_hits=hits,
+                          secondary_collision=int(hits > 1), settled=int(settled),
+                          settle_time=settle_time, final_angle=phi1 / DEG)
+        except Exception as e:  # the FMU refused a value or the lever left the plate
+            result.update(gear=-1, target_gear=-1, gear_skip=0, limit_hits=0, secondary_collision=0,
+                          settled=0, settle_time=-1.0, final_angle=float("nan"),
+                          error=str(e).replace(",", ";").replace("\n", " "))
+        out.append(result)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("study")
+    ap.add_argument("--scheduler", help="address of a running Dask scheduler (default: a LocalCluster)")
+    ap.add_argument("--out", default="out/study-dask")
+    ap.add_argument("--workers", type=int, default=os.cpu_count(), help="LocalCluster worker processes")
+    ap.add_argument("--batch", type=int, default=100, help="runs per Dask task")
+    ap.add_argument("--step", type=float, default=0.05,
+                    help="communication step (s); events are located inside steps, and at 0.05 s the"
+                         " solver stops where the native runner's does (its 50 ms chunks): bit for bit")
+    ap.add_argument("--fmu", default=str(ROOT / "target/fmu/ShiftRobot.fmu"))
+    ap.add_argument("--cli", default=str(ROOT / "target/release/shift-robot"))
+    ap.add_argument("--json", action="store_true", help="print the summary as JSON")
+    args = ap.parse_args()
+
+    from dask.distributed import Client, LocalCluster, progress
+
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    spec = tomllib.loads(pathlib.Path(args.study).read_text())["study"]
+    outcomes = spec.get("outcomes", OUTCOMES)
+    t_end = float(spec.get("t_end", 10.0))
+    plan_path = out / "plan.csv"
+    subprocess.run([args.cli, "study", args.study, "--plan", str(plan_path)], check=True)
+    with open(plan_path, newline="") as f:
+        reader = csv.reader(f)
+        names = next(reader)
+        rows = list(reader)
+
+    if args.scheduler:
+        client = Client(args.scheduler)
+    else:
+        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None)
+        client = Client(cluster)
+    fmu_bytes = pathlib.Path(args.fmu).read_bytes()
+    fmu_future = client.scatter(fmu_bytes, broadcast=True)
+    batches = [rows[i:i + args.batch] for i in range(0, len(rows), args.batch)]
+    start = time.perf_counter()
+    futures = [client.submit(run_batch, fmu_future, names, b, t_end, args.step, pure=False) for b in batches]
+    with contextlib.redirect_stdout(sys.stderr):  # stdout is the summary's (JSON with --json)
+        progress(futures)
+    print(file=sys.stderr)
+    results = [r for batch in client.gather(futures) for r in batch]
+    wall = time.perf_counter() - start
+    workers = len(client.scheduler_info()["workers"])
+    client.close()
+
+    table = out / "runs.csv"
+    with open(table, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(names + ["final_angle_deg" if o == "final_angle" else o for o in outcomes] + ["error"])
+        for row, r in zip(rows, results):
+            w.writerow(row + [repr(r[o]) if isinstance(r[o], float) else r[o] for o in outcomes] + [r["error"]])
+    print(f"wrote {table} ({len(rows)} runs through the FMU on {workers} Dask workers in {wall:.2f} s: "
+          f"{len(rows) / wall:.0f} runs/s, {1e3 * wall * workers / len(rows):.2f} ms per run per worker)",
+          file=sys.stderr)
+    cmd = [args.cli] + (["--json"] if args.json else []) + ["study", args.study, "--summarize", str(table)]
+    subprocess.run(cmd, check=True)
+
+
+if __name__ == "__main__":
+    main()
