@@ -175,5 +175,77 @@ fn setup(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, model, do_step, rig, setup);
+/// Design studies: runs per second per core natively (the table shared, and a new ball in every
+/// run), the scaling from one thread to two, and one run through the FMU's instance layer (reset,
+/// parameters, initialization, 50 ms steps until the lever settles) against the native run.
+fn study(c: &mut Criterion) {
+    use shift_robot::physics::Profile;
+    use shift_robot::study::{self, Study};
+    let plate = Profile::load(&default_resources_dir().join("detent_profile.csv")).unwrap();
+    let text = |ball: &str| {
+        format!(
+            "[study]\nprocess = \"ND\"\nsamples = 100\nseed = 1\n[grid]\nlimit_block_lever_angle_deg = [71.625]\n\
+             [uncertain]\ndetent_k = {{ distribution = \"normal\", std = 381.0 }}\n\
+             mu = {{ distribution = \"uniform\", low = 0.13, high = 0.17 }}\n\
+             phi0 = {{ distribution = \"normal\", std = 5.236e-3 }}\n{ball}"
+        )
+    };
+    let shared = Study::parse(&text(""), "shared").unwrap();
+    let new_ball = Study::parse(
+        &text("detent_ball_radius = { distribution = \"normal\", std = 5.0e-6 }\n"),
+        "ball",
+    )
+    .unwrap();
+    let pool = |n: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+    };
+    let (one, two) = (pool(1), pool(2));
+    for (name, s) in [("shared_table", &shared), ("new_ball_each_run", &new_ball)] {
+        let runs = study::plan(s);
+        for (threads, p) in [(1, &one), (2, &two)] {
+            c.bench_function(&format!("study_100_nd_runs_{name}_{threads}_thread"), |b| {
+                b.iter(|| p.install(|| study::run_native(s, &plate, black_box(&runs), &|| {})))
+            });
+        }
+    }
+    // the same run through the FMI instance layer, as the Dask path drives the FMU
+    let runs = study::plan(&shared);
+    let mut inst = nd_instance();
+    let vr = |n: &str| {
+        shift_robot::fmu::schema::by_name(shift_robot::fmus::shift_robot::variables::VARIABLES, n)
+            .unwrap()
+            .vr
+    };
+    let settled = vr("settled");
+    let mut k = 0;
+    c.bench_function("fmu_nd_run_50ms_steps", |b| {
+        b.iter(|| {
+            let run = &runs[k % runs.len()];
+            k += 1;
+            inst.reset().unwrap();
+            for (name, v) in &run.parameters {
+                if name == "limit_block_enabled" {
+                    inst.set_boolean(&[vr(name)], &[*v != 0.0]).unwrap();
+                } else {
+                    inst.set_real(&[vr(name)], &[*v]).unwrap();
+                }
+            }
+            inst.setup_experiment(None, 0.0, None).unwrap();
+            inst.enter_initialization_mode().unwrap();
+            inst.exit_initialization_mode().unwrap();
+            let mut t = 0.0;
+            let mut done = [false];
+            while t < 10.0 && !done[0] {
+                inst.do_step(t, 0.05).unwrap();
+                t += 0.05;
+                inst.get_boolean(&[settled], &mut done).unwrap();
+            }
+        })
+    });
+}
+
+criterion_group!(benches, model, do_step, rig, setup, study);
 criterion_main!(benches);

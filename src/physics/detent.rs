@@ -579,19 +579,23 @@ impl Detent {
     /// `params.profile_noise` > 0), the gears (notches at least `params.min_depth` deep) and the
     /// crests between them. Errors name the profile.
     pub fn new(profile: &Profile, params: DetentParams) -> Result<Detent, String> {
+        let table = Detent::plate_table(profile, &params)?;
+        Detent::from_table(Arc::new(table), params, &profile.source)
+    }
+
+    /// The radius table of a plate for `params`' ball and measurement noise, after the checks
+    /// that need the shifter's dimensions. The other parameters do not change it.
+    pub fn plate_table(profile: &Profile, params: &DetentParams) -> Result<RadiusTable, String> {
         params.validate().map_err(|e| e.to_string())?;
         profile
             .check_dimensions(params.ball_radius, params.r0)
             .map_err(|e| e.to_string())?;
-        let smoothed;
-        let plate = if params.profile_noise > 0.0 {
-            smoothed = super::smoothing::smooth_profile(profile, params.profile_noise);
-            &smoothed
+        if params.profile_noise > 0.0 {
+            let smoothed = super::smoothing::smooth_profile(profile, params.profile_noise);
+            RadiusTable::new(&smoothed, params.ball_radius)
         } else {
-            profile
-        };
-        let table = RadiusTable::new(plate, params.ball_radius)?;
-        Detent::from_table(Arc::new(table), params, &profile.source)
+            RadiusTable::new(profile, params.ball_radius)
+        }
     }
 
     /// The detent of a radius table built for `params`' plate and ball (`params.ball_radius`,

@@ -1,6 +1,6 @@
 //! The runs of a study: the plan (every run's parameter values, drawn from keyed random streams
 //! so that run `i` is the same whatever the thread or the machine that runs it) and the native
-//! runner (rayon over every core).
+//! runner (rayon over every core; the radius tables that runs share are built once).
 
 use super::spec::{Study, BLOCK_AXIS};
 use crate::fmu::schema::{by_name, Kind};
@@ -11,6 +11,7 @@ use crate::physics::detent::RadiusTable;
 use crate::physics::{Detent, Profile, DEG};
 use crate::random::Random;
 use rayon::prelude::*;
+use std::collections::HashMap;
 use std::sync::Arc;
 
 /// One run: where it sits in the study and the FMU parameter values it sets (by name, SI).
@@ -145,36 +146,33 @@ pub fn settings_of(study: &Study, run: &PlannedRun) -> Settings {
     s
 }
 
-/// The plate's table for one ball, kept while the ball stays the same (each worker keeps its
-/// last: a study that does not vary the ball builds it once per worker).
-struct TableCache {
-    key: Option<(u64, u64)>,
-    table: Option<Arc<RadiusTable>>,
+/// The key of a run's radius table: the ball and the measurement noise (nothing else changes it).
+fn table_key(s: &Settings) -> (u64, u64) {
+    (
+        s.detent.ball_radius.to_bits(),
+        s.detent.profile_noise.to_bits(),
+    )
 }
 
-/// Run one planned run natively.
+/// At most this many distinct tables are built ahead and shared by every thread; a study with
+/// more (an uncertain ball) builds each run's own.
+const SHARED_TABLES: usize = 64;
+
+/// Run one planned run natively, with its table from `tables` when it is there.
 fn run_one(
     study: &Study,
     profile: &Profile,
     run: &PlannedRun,
-    cache: &mut TableCache,
+    tables: &HashMap<(u64, u64), Arc<RadiusTable>>,
 ) -> RunOutcome {
     let s = settings_of(study, run);
     if let Err(e) = s.validate() {
         return RunOutcome::failed(e.to_string());
     }
-    let key = (
-        s.detent.ball_radius.to_bits(),
-        s.detent.profile_noise.to_bits(),
-    );
-    let table = match (&cache.key, &cache.table) {
-        (Some(k), Some(t)) if *k == key => t.clone(),
-        _ => match Detent::new(profile, s.detent) {
-            Ok(d) => {
-                cache.key = Some(key);
-                cache.table = Some(d.table.clone());
-                d.table
-            }
+    let table = match tables.get(&table_key(&s)) {
+        Some(t) => t.clone(),
+        None => match Detent::plate_table(profile, &s.detent) {
+            Ok(t) => Arc::new(t),
             Err(e) => return RunOutcome::failed(e),
         },
     };
@@ -212,17 +210,36 @@ pub fn run_native(
     runs: &[PlannedRun],
     progress: &(dyn Fn() + Sync),
 ) -> Vec<RunOutcome> {
+    // the tables the runs share, built once (in parallel) when there are few
+    let mut keys: Vec<((u64, u64), usize)> = Vec::new();
+    for (i, r) in runs.iter().enumerate() {
+        let s = settings_of(study, r);
+        let key = table_key(&s);
+        if !keys.iter().any(|k| k.0 == key) {
+            keys.push((key, i));
+            if keys.len() > SHARED_TABLES {
+                break;
+            }
+        }
+    }
+    let tables: HashMap<(u64, u64), Arc<RadiusTable>> = if keys.len() <= SHARED_TABLES {
+        keys.par_iter()
+            .filter_map(|&(key, i)| {
+                let s = settings_of(study, &runs[i]);
+                s.validate().ok()?;
+                Detent::plate_table(profile, &s.detent)
+                    .ok()
+                    .map(|t| (key, Arc::new(t)))
+            })
+            .collect()
+    } else {
+        HashMap::new()
+    };
     runs.par_iter()
-        .map_init(
-            || TableCache {
-                key: None,
-                table: None,
-            },
-            |cache, run| {
-                let o = run_one(study, profile, run, cache);
-                progress();
-                o
-            },
-        )
+        .map(|run| {
+            let o = run_one(study, profile, run, &tables);
+            progress();
+            o
+        })
         .collect()
 }

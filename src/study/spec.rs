@@ -339,9 +339,11 @@ impl Study {
                                 high,
                             }
                         }
-                        _ => return Err(bad(format!(
+                        _ => {
+                            return Err(bad(format!(
                             "a truncated normal needs finite low < high around its mean {centre}"
-                        ))),
+                        )))
+                        }
                     }
                 }
                 other => {

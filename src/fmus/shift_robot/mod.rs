@@ -10,15 +10,18 @@ use crate::fmu::schema::Variable;
 use crate::fmu::{Experiment, FmuModel, StepError};
 use crate::model::{ModelError, Outputs, Phase, Settings, ShiftRobot};
 use crate::ode::Dopri5;
-use crate::physics::{load_detent, Detent, DetentParams};
+use crate::physics::detent::RadiusTable;
+use crate::physics::{Detent, DetentParams, Profile};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// The last detent built, by profile path and parameters.
+/// The last plate's radius table, by profile path, ball and measurement noise (the only
+/// parameters that change it), and the last detent built on it, by its parameters.
 #[derive(Default)]
 pub struct DetentCache {
-    key: Option<(PathBuf, DetentParams)>,
-    detent: Option<Arc<Detent>>,
+    table_key: Option<(PathBuf, u64, u64)>,
+    table: Option<Arc<RadiusTable>>,
+    detent: Option<(DetentParams, Arc<Detent>)>,
 }
 
 fn step_error(e: ModelError) -> StepError {
@@ -69,14 +72,26 @@ impl FmuModel for ShiftRobot {
     ) -> Result<Self, String> {
         settings.validate().map_err(|e| e.to_string())?;
         let path = settings.profile_path(resources);
-        let key = (path.clone(), settings.detent);
-        let (detent, fresh) = match (&cache.key, &cache.detent) {
-            (Some(k), Some(d)) if *k == key => (d.clone(), false),
+        let p = settings.detent;
+        let key = (
+            path.clone(),
+            p.ball_radius.to_bits(),
+            p.profile_noise.to_bits(),
+        );
+        let fresh = cache.table_key.as_ref() != Some(&key) || cache.table.is_none();
+        if fresh {
+            let profile = Profile::load(&path).map_err(|e| e.to_string())?;
+            cache.table = Some(Arc::new(Detent::plate_table(&profile, &p)?));
+            cache.table_key = Some(key);
+            cache.detent = None;
+        }
+        let detent = match &cache.detent {
+            Some((q, d)) if *q == p => d.clone(),
             _ => {
-                let d = Arc::new(load_detent(&path, settings.detent)?);
-                cache.key = Some(key);
-                cache.detent = Some(d.clone());
-                (d, true)
+                let table = cache.table.clone().expect("built above");
+                let d = Arc::new(Detent::from_table(table, p, &path.display().to_string())?);
+                cache.detent = Some((p, d.clone()));
+                d
             }
         };
         let mut model = ShiftRobot::new(settings.config.clone(), detent.clone(), settings.inputs)
