@@ -3,7 +3,8 @@
 # whole P-R-N-D-S test sequence through the SSP in libcosim (with the limit block of the SSP's
 # parameter set, then without it: the ND gear-skip), printing the test report and writing the
 # rig's figures; then the paper's scenarios (docs/model.md section 8, Fig. 8, 10, 11) through
-# ShiftRobot.fmu in fmpy. Figures go to out/ (or $OUT).
+# ShiftRobot.fmu in fmpy; then the limit-block design study under part tolerances
+# (studies/limit_block.toml) natively on every core. Figures go to out/ (or $OUT).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/venv.sh
@@ -12,3 +13,4 @@ cargo run --release -p fmu-build
 python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --out "$OUT/rig"
 python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --no-limit-block --out "$OUT/rig-no-limit-block"
 python scripts/paper_fmu.py --fmu target/fmu/ShiftRobot.fmu --out "$OUT"
+cargo run --release -q -- study studies/limit_block.toml --out "$OUT/study" --plot "$OUT/study"

@@ -339,3 +339,57 @@ fn a_noisy_profile_warns_once_about_its_noise_notches_and_profile_noise_fits_it(
     assert!(ok && !err.contains("warning"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn study_json_recommends_a_block_position_and_refuses_a_bad_file_with_its_line() {
+    let dir = std::env::temp_dir().join(format!("shift-robot-study-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("s.toml");
+    std::fs::write(
+        &file,
+        "[study]\nprocess = \"ND\"\nsamples = 8\nseed = 3\n\n[grid]\nlimit_block_lever_angle_deg = [71.5, 72.0]\n\n\
+         [uncertain]\nmu = { distribution = \"uniform\", low = 0.13, high = 0.17 }\n",
+    )
+    .unwrap();
+    let out_dir = dir.join("out");
+    let (ok, out, err) = cli(&[
+        "--json",
+        "study",
+        file.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--threads",
+        "2",
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rec = v["recommended_lever_angle_deg"].as_f64().unwrap();
+    assert!(rec == 71.5 || rec == 72.0, "{v}");
+    assert_eq!(v["points"].as_array().unwrap().len(), 2);
+    let runs = std::fs::read_to_string(out_dir.join("runs.csv")).unwrap();
+    assert_eq!(runs.lines().count(), 1 + 16);
+    assert!(out_dir.join("summary.json").exists());
+    // the summary of its own table is the same
+    let (ok, again, _) = cli(&[
+        "--json",
+        "study",
+        file.to_str().unwrap(),
+        "--summarize",
+        out_dir.join("runs.csv").to_str().unwrap(),
+    ]);
+    assert!(ok && again == out);
+    // a misspelt parameter names the line
+    std::fs::write(
+        &file,
+        std::fs::read_to_string(&file)
+            .unwrap()
+            .replace("mu =", "muu ="),
+    )
+    .unwrap();
+    let (ok, _, err) = cli(&["study", file.to_str().unwrap()]);
+    assert!(
+        !ok && err.contains("s.toml:10:") && err.contains("muu"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

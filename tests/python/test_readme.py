@@ -52,3 +52,18 @@ def test_readme_c_example_compiles_against_the_header_and_runs_nd(tmp_path):
     run(["bash", "-c", cc + " -Wall -Werror"], cwd=tmp_path)
     out = run(["bash", "-c", guid_run], cwd=tmp_path)
     assert out.strip().endswith("ND ends in gear S"), out
+
+
+def test_readme_dask_study_example_recommends_the_native_position_with_the_native_table():
+    out = run(["bash", "-c", example("study-dask")])
+    stated = re.search(r"The recommended\s+position is \*\*([0-9.]+)°\*\*", README).group(1)
+    assert f"Recommended limit-block position: {stated} deg lever angle" in out, out
+    native = run([str(ROOT / "target" / "release" / "shift-robot"), "study", "studies/limit_block.toml",
+                  "--out", "out/study-native-check"])
+    assert native == out, "the same summary"
+    a = (ROOT / "out" / "study-native-check" / "runs.csv").read_text().splitlines()
+    b = (ROOT / "out" / "study-dask" / "runs.csv").read_text().splitlines()
+    assert len(a) == len(b) == 6001
+    for x, y in zip(a, b):
+        for u, v in zip(x.split(","), y.split(",")):
+            assert u == v or float(u) == float(v), (x, y)
