@@ -3,6 +3,8 @@
 
 use std::process::Command;
 
+mod plates;
+
 fn cli(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_shift-robot"))
         .args(args)
@@ -301,20 +303,7 @@ fn fit_refuses_a_malformed_effort_file_with_its_line() {
 fn a_noisy_profile_warns_once_about_its_noise_notches_and_profile_noise_fits_it() {
     let dir = std::env::temp_dir().join(format!("shift-robot-noisy-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let shipped = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/resources/detent_profile.csv"
-    ))
-    .unwrap();
-    let mut rng = shift_robot::random::Random::new(5);
-    let mut text = String::from("x_mm,y_mm\n");
-    for line in shipped.lines().skip(1) {
-        let (x, y) = line.split_once(',').unwrap();
-        text += &format!(
-            "{x},{:.6}\n",
-            y.parse::<f64>().unwrap() + 0.005 * rng.normal()
-        );
-    }
+    let text = plates::noisy_profile_text(5e-6, 5);
     let path = dir.join("measured.csv");
     std::fs::write(&path, text).unwrap();
     let (ok, out, err) = cli(&["--profile", path.to_str().unwrap(), "paper"]);

@@ -2,6 +2,7 @@
 //! fmi2DoStep, agreement with the native solver, FMU state, threads, and every error path.
 
 mod common;
+mod plates;
 
 use common::*;
 use shift_robot::model::scenario::{self, Process};
@@ -655,17 +656,7 @@ fn checked_in_model_description_is_current() {
 fn a_measured_plate_warns_once_in_the_log_and_profile_noise_smooths_it() {
     let dir = std::env::temp_dir().join(format!("shift_robot_noisy_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let shipped =
-        std::fs::read_to_string(default_resources_dir().join("detent_profile.csv")).unwrap();
-    let mut rng = shift_robot::random::Random::new(3);
-    let mut text = String::from("x_mm,y_mm\n");
-    for line in shipped.lines().skip(1) {
-        let (x, y) = line.split_once(',').unwrap();
-        text += &format!(
-            "{x},{:.6}\n",
-            y.parse::<f64>().unwrap() + 0.005 * rng.normal()
-        );
-    }
+    let text = plates::noisy_profile_text(5e-6, 3);
     let path = dir.join("measured.csv");
     std::fs::write(&path, text).unwrap();
     let warnings = |log: &Log| {

@@ -4,24 +4,18 @@
 
 use shift_robot::model::scenario;
 use shift_robot::model::Config;
-use shift_robot::physics::{default_resources_dir, Detent, DetentParams, Profile};
-use shift_robot::random::Random;
+use shift_robot::physics::{Detent, DetentParams, Profile};
+mod plates;
+use plates::{noisy_profile_text, shipped_text};
 use std::sync::Arc;
-
-fn shipped_text() -> String {
-    std::fs::read_to_string(default_resources_dir().join("detent_profile.csv")).unwrap()
-}
 
 /// The shipped profile with Gaussian noise of `sigma` (m) on y, the points' spacing in x kept.
 fn noisy_profile(sigma: f64, seed: u64) -> Profile {
-    let mut rng = Random::new(seed);
-    let mut out = String::from("x_mm,y_mm\n");
-    for line in shipped_text().lines().skip(1) {
-        let (x, y) = line.split_once(',').unwrap();
-        let y: f64 = y.parse().unwrap();
-        out += &format!("{x},{:.6}\n", y + sigma * 1e3 * rng.normal());
-    }
-    Profile::parse(&out, &format!("noisy-{sigma}-{seed}.csv")).unwrap()
+    Profile::parse(
+        &noisy_profile_text(sigma, seed),
+        &format!("noisy-{sigma}-{seed}.csv"),
+    )
+    .unwrap()
 }
 
 fn detent(profile: &Profile, noise: f64) -> Result<Detent, String> {
