@@ -359,7 +359,7 @@ pub struct RadiusTable {
 
 impl RadiusTable {
     /// Tabulate R(alpha) over the part of the plate the ball can reach, by the sweep of
-    /// [`offset_sweep`] (O(n) in the profile and the table).
+    /// `offset_sweep` (O(n) in the profile and the table).
     pub fn new(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
         Self::build(profile, ball_radius, offset_sweep)
     }
