@@ -5,6 +5,7 @@
 #![deny(unsafe_code)]
 
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu;
 pub mod fmus;
 pub mod model;

@@ -624,7 +624,7 @@ fn stop_time_is_enforced() {
 }
 
 #[test]
-fn library_exports_only_fmi2_symbols() {
+fn library_exports_the_44_fmi2_and_75_fmi3_functions_and_nothing_else() {
     let out = std::process::Command::new("nm")
         .args(["-D", "--defined-only"])
         .arg(library_path())
@@ -635,8 +635,10 @@ fn library_exports_only_fmi2_symbols() {
         .lines()
         .filter_map(|l| l.split_whitespace().nth(2))
         .collect();
-    assert_eq!(names.len(), 44, "{names:?}");
-    assert!(names.iter().all(|n| n.starts_with("fmi2")), "{names:?}");
+    let count = |p: &str| names.iter().filter(|n| n.starts_with(p)).count();
+    // every function of the FMI 2.0 and the FMI 3.0 headers (the 3.0 list is fmi3Functions.h's)
+    assert_eq!((count("fmi2"), count("fmi3")), (44, 75), "{names:?}");
+    assert_eq!(names.len(), 44 + 75, "{names:?}");
 }
 
 #[test]

@@ -284,12 +284,38 @@ fn keep_generated(root: &Path, rel: &str, text: &str, update: bool) -> Result<()
     Ok(())
 }
 
-/// Write `<out_dir>/<modelIdentifier>.fmu` for model `M` from the built library `bin`.
+/// The FMI version of a package: the model description and the binaries' platform names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi {
+    V2,
+    V3,
+}
+
+impl Fmi {
+    fn model_description<M: FmuModel>(self) -> String {
+        match self {
+            Fmi::V2 => xml::model_description::<M>(),
+            Fmi::V3 => shift_robot::fmi3::xml::model_description::<M>(),
+        }
+    }
+
+    /// The binaries' directories: linux, windows.
+    fn platforms(self) -> (&'static str, &'static str) {
+        match self {
+            Fmi::V2 => ("linux64", "win64"),
+            Fmi::V3 => ("x86_64-linux", "x86_64-windows"),
+        }
+    }
+}
+
+/// Write `<out_dir>/<modelIdentifier>.fmu` for model `M` from the built library `bin`, as an
+/// FMU of FMI version `fmi` (the library exports both versions' functions).
 pub fn package<M: FmuModel>(
     root: &Path,
     bin: Binary,
     out_dir: &Path,
     win64: bool,
+    fmi: Fmi,
 ) -> Result<PathBuf, String> {
     let target = target_dir(root);
     let id = M::MODEL_IDENTIFIER;
@@ -299,17 +325,18 @@ pub fn package<M: FmuModel>(
     add_file(
         &mut zip,
         "modelDescription.xml",
-        xml::model_description::<M>().as_bytes(),
+        fmi.model_description::<M>().as_bytes(),
     )?;
+    let (linux, windows) = fmi.platforms();
     add_file(
         &mut zip,
-        &format!("binaries/linux64/{id}.so"),
+        &format!("binaries/{linux}/{id}.so"),
         &read(&target.join(format!("release/lib{}.so", bin.lib)))?,
     )?;
     if win64 {
         add_file(
             &mut zip,
-            &format!("binaries/win64/{id}.dll"),
+            &format!("binaries/{windows}/{id}.dll"),
             &read(&target.join(format!("x86_64-pc-windows-gnu/release/{}.dll", bin.lib)))?,
         )?;
     }
@@ -360,6 +387,14 @@ pub fn run(opts: &Opts) -> Result<(), String> {
             "modelDescription/RigController/modelDescription.xml",
             xml::model_description::<RigControllerFmu>(),
         ),
+        (
+            "modelDescription/ShiftRobot/3.0/modelDescription.xml",
+            shift_robot::fmi3::xml::model_description::<ShiftRobot>(),
+        ),
+        (
+            "modelDescription/RigController/3.0/modelDescription.xml",
+            shift_robot::fmi3::xml::model_description::<RigControllerFmu>(),
+        ),
         ("docs/variables.md", variables_markdown()),
     ] {
         keep_generated(&root, rel, &text, update)?;
@@ -370,15 +405,21 @@ pub fn run(opts: &Opts) -> Result<(), String> {
         root.join(&opts.out_dir)
     };
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let robot = package::<ShiftRobot>(&root, SHIFT_ROBOT, &out_dir, opts.win64)?;
-    let controller = package::<RigControllerFmu>(&root, RIG_CONTROLLER, &out_dir, opts.win64)?;
+    let robot = package::<ShiftRobot>(&root, SHIFT_ROBOT, &out_dir, opts.win64, Fmi::V2)?;
+    let controller =
+        package::<RigControllerFmu>(&root, RIG_CONTROLLER, &out_dir, opts.win64, Fmi::V2)?;
+    let v3 = out_dir.join("3.0");
+    std::fs::create_dir_all(&v3).map_err(|e| format!("{}: {e}", v3.display()))?;
+    package::<ShiftRobot>(&root, SHIFT_ROBOT, &v3, opts.win64, Fmi::V3)?;
+    package::<RigControllerFmu>(&root, RIG_CONTROLLER, &v3, opts.win64, Fmi::V3)?;
     let ssp = ssp::write_rig(&out_dir)?;
     let header = out_dir.join("fmi2_exports.h");
     generate_header(&root, &header)?;
     eprintln!(
-        "wrote {}, {} ({} binaries), {} and {}",
+        "wrote {}, {} and their FMI 3.0 versions in {} ({} binaries), {} and {}",
         robot.display(),
         controller.display(),
+        v3.display(),
         if opts.win64 {
             "linux64, win64"
         } else {

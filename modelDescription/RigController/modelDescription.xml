@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RigController" guid="{bc5792f5-e13e-fef4-638e-fb4aa9b5a3aa}" description="Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RigController" guid="{3d9be88b-fc93-efa9-704e-1e0d052d07c7}" description="Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RigController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -29,9 +29,9 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Stage changes: pushes, releases, rest, the end of the sequence"/>
-    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
-    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logStatusWarning" description="Calls that returned a warning"/>
+    <Category name="logStatusError" description="Calls that returned an error"/>
+    <Category name="logStatusFatal" description="Calls that returned a fatal error"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="12" tolerance="1e-8" stepSize="0.001"/>

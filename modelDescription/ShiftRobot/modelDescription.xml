@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{4b5f469f-e9cc-bcb1-1bbc-9ae1de0edf9e}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{d92717c1-bbc8-fdae-e00a-d1c971fd382b}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ShiftRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ShiftRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -48,9 +48,9 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Phase changes, impacts, sticking and resting"/>
-    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
-    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logStatusWarning" description="Calls that returned a warning"/>
+    <Category name="logStatusError" description="Calls that returned an error"/>
+    <Category name="logStatusFatal" description="Calls that returned a fatal error"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="2" tolerance="1e-8" stepSize="0.001"/>

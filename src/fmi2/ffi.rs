@@ -15,7 +15,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const COMPONENT_MAGIC: u64 = 0x5352_464d_555f_4932; // "SRFMU_I2"
 /// Largest array length accepted from an importer (guards against garbage lengths).
-const MAX_LEN: usize = 1 << 24;
+pub(crate) const MAX_LEN: usize = 1 << 24;
 
 /// What `fmi2Component` points to.
 struct Component<M: FmuModel> {
@@ -26,7 +26,7 @@ struct Component<M: FmuModel> {
     last_step: Status,
 }
 
-fn c_text(s: &str) -> CString {
+pub(crate) fn c_text(s: &str) -> CString {
     CString::new(s.replace('\0', " ")).unwrap_or_default()
 }
 
@@ -70,7 +70,7 @@ impl<M: FmuModel> Component<M> {
     }
 }
 
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
         .map(|s| s.to_string())
         .or_else(|| p.downcast_ref::<String>().cloned())
@@ -121,7 +121,7 @@ fn call<M: FmuModel>(
     status as fmi2Status
 }
 
-fn err(text: impl Into<String>) -> CallError {
+pub(crate) fn err(text: impl Into<String>) -> CallError {
     CallError {
         status: Status::Error,
         text: text.into(),
@@ -132,7 +132,11 @@ fn err(text: impl Into<String>) -> CallError {
 ///
 /// # Safety
 /// A non-null `ptr` must point to `n` valid elements.
-unsafe fn slice_in<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], CallError> {
+pub(crate) unsafe fn slice_in<'a, T>(
+    ptr: *const T,
+    n: usize,
+    what: &str,
+) -> Result<&'a [T], CallError> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -148,7 +152,11 @@ unsafe fn slice_in<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T]
 
 /// # Safety
 /// A non-null `ptr` must point to `n` writable elements.
-unsafe fn slice_out<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], CallError> {
+pub(crate) unsafe fn slice_out<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], CallError> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -164,7 +172,7 @@ unsafe fn slice_out<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut 
 
 /// # Safety
 /// A non-null `s` must be a NUL-terminated string.
-unsafe fn str_in<'a>(s: fmi2String, what: &str) -> Result<&'a str, String> {
+pub(crate) unsafe fn str_in<'a>(s: fmi2String, what: &str) -> Result<&'a str, String> {
     if s.is_null() {
         return Err(format!("{what} is NULL"));
     }
@@ -174,7 +182,7 @@ unsafe fn str_in<'a>(s: fmi2String, what: &str) -> Result<&'a str, String> {
         .map_err(|_| format!("{what} is not UTF-8"))
 }
 
-fn ok() -> Result<Status, CallError> {
+pub(crate) fn ok() -> Result<Status, CallError> {
     Ok(Status::Ok)
 }
 
@@ -509,11 +517,11 @@ pub unsafe fn fmi2SetString<M: FmuModel>(
 // ---------------------------------------------------------------- FMU state
 
 /// The handle an `fmi2FMUstate` carries (the instance keeps the state itself).
-fn handle(s: fmi2FMUstate) -> u64 {
+pub(crate) fn handle(s: fmi2FMUstate) -> u64 {
     s as usize as u64
 }
 
-fn state_of(h: u64) -> fmi2FMUstate {
+pub(crate) fn state_of(h: u64) -> fmi2FMUstate {
     h as usize as fmi2FMUstate
 }
 

@@ -118,6 +118,25 @@ impl<M: FmuModel> Instance<M> {
                 ))
             }
         };
+        Instance::create(name, kind, want, resources, logging_on)
+    }
+
+    /// The instance once the interface (`identity`: the GUID or instantiation token it was
+    /// checked against, kept in saved states) and the resource directory are known: every FMI
+    /// version's instantiation ends here.
+    pub fn create(
+        name: &str,
+        kind: FmuKind,
+        identity: String,
+        resources: PathBuf,
+        logging_on: bool,
+    ) -> Result<Instance<M>, String> {
+        if kind == FmuKind::ModelExchange && !M::MODEL_EXCHANGE {
+            return Err(format!(
+                "{} offers Co-Simulation only, not Model Exchange",
+                M::MODEL_IDENTIFIER
+            ));
+        }
         if !resources.is_dir() {
             return Err(format!(
                 "resource directory `{}` does not exist",
@@ -126,7 +145,7 @@ impl<M: FmuModel> Instance<M> {
         }
         let mut inst = Instance {
             name: name.to_string(),
-            guid: want,
+            guid: identity,
             kind,
             state: MachineState::Instantiated,
             settings: M::Settings::default(),
@@ -346,6 +365,12 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2DoStep: integrate from `t` to `t + h` with the inputs held.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallError> {
+        self.step(t, h, false).map(|_| ())
+    }
+
+    /// A communication step from `t` to `t + h`; with `early`, it ends at the first event on
+    /// the way (the model's [`FmuModel::advance_to_event`]) and returns its time.
+    pub fn step(&mut self, t: f64, h: f64, early: bool) -> Result<Option<f64>, CallError> {
         if !(t.is_finite() && h.is_finite()) {
             return Err(error(format!("fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite")));
         }
@@ -374,26 +399,36 @@ impl<M: FmuModel> Instance<M> {
             .model
             .as_mut()
             .expect("model exists after initialization");
-        let result = model
-            .apply_inputs(&self.settings)
-            .and_then(|_| model.advance(t_end));
+        let result = model.apply_inputs(&self.settings).and_then(|_| {
+            if early {
+                model.advance_to_event(t_end)
+            } else {
+                model.advance(t_end).map(|_| None)
+            }
+        });
         let warning = model.take_message();
         let reached = model.time();
         self.outputs = model.outputs();
         // a step that produced a non-finite value fails; it never returns fmi2OK with it
-        let result = result.and_then(|_| {
+        let result = result.and_then(|stopped| {
             self.finite_outputs(&self.outputs)
                 .map_err(|e| StepError::Error(format!("the step produced a non-finite value: {e}")))
+                .map(|_| stopped)
         });
         if let Some(w) = warning {
             self.push_warning("fmi2DoStep", w);
         }
         self.log_transitions("fmi2DoStep", &before);
         match result {
-            Ok(()) => {
+            Ok(Some(te)) if te < t_end => {
+                self.time = te;
+                self.last_successful_time = te;
+                Ok(Some(te))
+            }
+            Ok(_) => {
                 self.time = t_end;
                 self.last_successful_time = t_end;
-                Ok(())
+                Ok(None)
             }
             Err(StepError::Discard(m)) => {
                 self.last_successful_time = reached;

@@ -56,6 +56,26 @@ impl<M: FmuModel> Instance<M> {
         })
     }
 
+    /// Co-Simulation event mode (FMI 3.0's `fmi3UpdateDiscreteStates` after a step that stopped
+    /// at an event): the model has handled the event; the inputs set in event mode take effect
+    /// now, at the event's time.
+    pub fn serve_step_event(&mut self) -> Result<(), CallError> {
+        let before = self.outputs;
+        let m = self
+            .model
+            .as_mut()
+            .expect("model exists after initialization");
+        let result = m.apply_inputs(&self.settings);
+        if let Some(w) = m.take_message() {
+            self.push_warning("fmi2NewDiscreteStates", w);
+        }
+        result.map_err(|e| self.model_error("fmi2NewDiscreteStates", e))?;
+        self.outputs = self.model.as_ref().expect("model exists").outputs();
+        self.inputs_since_step = false;
+        self.log_transitions("fmi2NewDiscreteStates", &before);
+        Ok(())
+    }
+
     /// fmi2CompletedIntegratorStep: `(enter event mode, terminate)`. An event is needed when a
     /// continuous input changed that the model samples at events (the rod position in the active
     /// phase).

@@ -2,25 +2,12 @@
 //! a hash of the interface (the XML with an empty GUID), so it changes exactly when the
 //! interface does.
 
-use crate::fmu::schema::{by_name, format_real, states, units_of, Causality, Deps, Variable};
+use crate::fmu::schema::{by_name, states, Causality, Deps, Variable};
+use crate::fmu::xml as parts;
 use crate::fmu::FmuModel;
+pub use parts::{log_categories, STATUS_LOG_CATEGORIES};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
-use sha2::{Digest, Sha256};
-
-/// The log categories every FMU of this layer understands, after the model's own.
-pub const STATUS_LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusWarning", "Calls that returned fmi2Warning"),
-    ("logStatusError", "Calls that returned fmi2Error"),
-    ("logStatusFatal", "Calls that returned fmi2Fatal"),
-    ("logAll", "Everything"),
-];
-
-/// All log categories of model `M` (`fmi2SetDebugLogging`).
-pub fn log_categories<M: FmuModel>() -> impl Iterator<Item = &'static (&'static str, &'static str)>
-{
-    M::LOG_CATEGORIES.iter().chain(STATUS_LOG_CATEGORIES)
-}
 
 /// 1-based index of each variable in `<ModelVariables>`.
 pub fn index_of<S, O>(table: &[Variable<S, O>], v: &Variable<S, O>) -> usize {
@@ -31,22 +18,9 @@ pub fn index_of<S, O>(table: &[Variable<S, O>], v: &Variable<S, O>) -> usize {
         + 1
 }
 
-fn guid_from_hash(xml: &str) -> String {
-    let h = Sha256::digest(xml.as_bytes());
-    let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    )
-}
-
 /// The GUID of this build's interface of model `M`.
 pub fn guid<M: FmuModel>() -> String {
-    guid_from_hash(&render::<M>(""))
+    parts::token_from_hash(&render::<M>(""))
 }
 
 /// The complete model description of model `M`.
@@ -152,41 +126,9 @@ fn render<M: FmuModel>(guid: &str) -> String {
     }
     ok(w.write_event(Event::Empty(cs)));
 
-    ok(w.write_event(Event::Start(BytesStart::new("UnitDefinitions"))));
-    for u in units_of(table) {
-        let mut e = BytesStart::new("Unit");
-        e.push_attribute(("name", u.name));
-        ok(w.write_event(Event::Start(e)));
-        let mut b = BytesStart::new("BaseUnit");
-        for (k, n) in u.base {
-            b.push_attribute((*k, n.to_string().as_str()));
-        }
-        ok(w.write_event(Event::Empty(b)));
-        if let Some((name, factor)) = u.display {
-            let mut d = BytesStart::new("DisplayUnit");
-            d.push_attribute(("name", name));
-            d.push_attribute(("factor", format_real(factor).as_str()));
-            ok(w.write_event(Event::Empty(d)));
-        }
-        ok(w.write_event(Event::End(BytesEnd::new("Unit"))));
-    }
-    ok(w.write_event(Event::End(BytesEnd::new("UnitDefinitions"))));
-
-    ok(w.write_event(Event::Start(BytesStart::new("LogCategories"))));
-    for (name, desc) in log_categories::<M>() {
-        let mut c = BytesStart::new("Category");
-        c.push_attribute(("name", *name));
-        c.push_attribute(("description", *desc));
-        ok(w.write_event(Event::Empty(c)));
-    }
-    ok(w.write_event(Event::End(BytesEnd::new("LogCategories"))));
-
-    let mut de = BytesStart::new("DefaultExperiment");
-    de.push_attribute(("startTime", "0"));
-    de.push_attribute(("stopTime", format_real(M::EXPERIMENT.stop_time).as_str()));
-    de.push_attribute(("tolerance", format_real(M::EXPERIMENT.tolerance).as_str()));
-    de.push_attribute(("stepSize", format_real(M::EXPERIMENT.step).as_str()));
-    ok(w.write_event(Event::Empty(de)));
+    parts::unit_definitions(&mut w, table);
+    parts::log_categories_element::<M>(&mut w);
+    parts::default_experiment::<M>(&mut w);
 
     ok(w.write_event(Event::Start(BytesStart::new("ModelVariables"))));
     for (i, v) in table.iter().enumerate() {
@@ -287,8 +229,8 @@ mod tests {
     fn guid_changes_with_the_interface_and_is_stable_otherwise() {
         assert_eq!(guid::<ShiftRobot>(), guid::<ShiftRobot>());
         assert_ne!(
-            guid_from_hash(&render::<ShiftRobot>("")),
-            guid_from_hash(&render::<ShiftRobot>("").replace("phi1_dot", "phi1_rate"))
+            parts::token_from_hash(&render::<ShiftRobot>("")),
+            parts::token_from_hash(&render::<ShiftRobot>("").replace("phi1_dot", "phi1_rate"))
         );
         assert!(model_description::<ShiftRobot>().contains(&guid::<ShiftRobot>()));
     }

@@ -5,6 +5,7 @@
 
 pub mod records;
 pub mod schema;
+pub mod xml;
 
 use records::{RecordWriter, Records};
 use schema::Variable;
@@ -76,6 +77,15 @@ pub trait FmuModel: Clone + Sized + 'static {
     /// The inputs in `settings` are held over the next communication step; edges act now.
     fn apply_inputs(&mut self, settings: &Self::Settings) -> Result<(), StepError>;
     fn advance(&mut self, t_end: f64) -> Result<(), StepError>;
+
+    /// Does [`FmuModel::advance_to_event`] stop at events (FMI 3.0's `mightReturnEarlyFromDoStep`)?
+    const EARLY_RETURN: bool = false;
+
+    /// Advance to `t_end` or to the first event on the way, handled: the event's time if it
+    /// stopped there before `t_end` (FMI 3.0 early return). By default it never stops early.
+    fn advance_to_event(&mut self, t_end: f64) -> Result<Option<f64>, StepError> {
+        self.advance(t_end).map(|_| None)
+    }
     fn outputs(&self) -> Self::Outputs;
     /// The outputs with the inputs in `settings` as set last: outputs with direct feedthrough
     /// (declared in their rows' dependencies) take them at once, before the next step or event.

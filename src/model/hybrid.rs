@@ -637,8 +637,24 @@ impl ShiftRobot {
         &mut self,
         t_end: f64,
         dt: f64,
-        mut sample: F,
+        sample: F,
     ) -> Result<(), ModelError> {
+        self.advance_inner(t_end, dt, sample, false).map(|_| ())
+    }
+
+    /// Advance to `t_end` or to the first event on the way (an impact, stick or slip, rest, the
+    /// end of a push), handled: the time of that event if the run stopped at one before `t_end`.
+    pub fn advance_to_event(&mut self, t_end: f64) -> Result<Option<f64>, ModelError> {
+        self.advance_inner(t_end, f64::INFINITY, |_| {}, true)
+    }
+
+    fn advance_inner<F: FnMut(&Outputs)>(
+        &mut self,
+        t_end: f64,
+        dt: f64,
+        mut sample: F,
+        stop_at_event: bool,
+    ) -> Result<Option<f64>, ModelError> {
         // sample times are k * dt for integer k (no accumulated rounding), strictly after now
         let mut k_next = if dt.is_finite() {
             (self.state.t / dt * (1.0 + 1e-12) + 1e-9).floor() as u64 + 1
@@ -710,11 +726,14 @@ impl ShiftRobot {
                     let s = &self.state;
                     self.solver
                         .restart_keep_step(s.t, [s.q, s.qd, s.w_friction]);
+                    if stop_at_event && te < t_end {
+                        return Ok(Some(te));
+                    }
                 }
             }
         }
         self.state.t = t_end;
-        Ok(())
+        Ok(None)
     }
 
     fn event_values(&self, dir: f64, y: &[f64; 3]) -> [(Event, f64); 4] {

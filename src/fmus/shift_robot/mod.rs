@@ -115,6 +115,12 @@ impl FmuModel for ShiftRobot {
         ShiftRobot::advance(self, t_end).map_err(step_error)
     }
 
+    const EARLY_RETURN: bool = true;
+
+    fn advance_to_event(&mut self, t_end: f64) -> Result<Option<f64>, StepError> {
+        ShiftRobot::advance_to_event(self, t_end).map_err(step_error)
+    }
+
     fn outputs(&self) -> Outputs {
         ShiftRobot::outputs(self)
     }

@@ -1,0 +1,238 @@
+//! The FMI 3.0 `modelDescription.xml`, generated from the same variable table as the FMI 2.0 one
+//! (the shared parts in [`crate::fmu::xml`]). The instantiation token is a hash of the interface.
+//! Model Exchange's event indicators are variables in FMI 3.0: they are declared here as locals
+//! at [`EVENT_INDICATOR_VR`] + k, and the FMI 3.0 getters serve them.
+
+use crate::fmu::schema::{by_name, states, Causality, Deps, VarType};
+use crate::fmu::xml as parts;
+use crate::fmu::FmuModel;
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+
+/// Value reference of the first event indicator variable (`event_indicator_1`).
+pub const EVENT_INDICATOR_VR: u32 = 1_000_000;
+
+/// Value reference of `time`, the independent variable FMI 3.0 asks every FMU to declare.
+pub const TIME_VR: u32 = 0;
+
+/// The FMI 3.0 element of a value type.
+pub fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Float64",
+        VarType::Integer => "Int32",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// The instantiation token of this build's interface of model `M`.
+pub fn instantiation_token<M: FmuModel>() -> String {
+    parts::token_from_hash(&render::<M>(""))
+}
+
+/// The complete FMI 3.0 model description of model `M`.
+pub fn model_description<M: FmuModel>() -> String {
+    render::<M>(&instantiation_token::<M>())
+}
+
+fn ok(r: std::io::Result<()>) {
+    r.expect("writing XML to memory cannot fail")
+}
+
+/// The value references that `deps` names, ascending, as a `dependencies` attribute.
+fn dependencies<M: FmuModel>(deps: Deps) -> String {
+    let table = M::VARIABLES;
+    let named = |n: &str| {
+        by_name(table, n)
+            .unwrap_or_else(|| panic!("dependency `{n}` is not in the table"))
+            .vr
+    };
+    let mut vrs: Vec<u32> = match deps {
+        Deps::None => Vec::new(),
+        Deps::States => states(table).iter().map(|(s, _, _)| s.vr).collect(),
+        Deps::StatesAnd(names) => states(table)
+            .iter()
+            .map(|(s, _, _)| s.vr)
+            .chain(names.iter().map(|n| named(n)))
+            .collect(),
+        Deps::On(names) => names.iter().map(|n| named(n)).collect(),
+    };
+    vrs.sort_unstable();
+    vrs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+}
+
+fn render<M: FmuModel>(token: &str) -> String {
+    let table = M::VARIABLES;
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
+    let mut root = BytesStart::new("fmiModelDescription");
+    root.push_attribute(("fmiVersion", "3.0"));
+    root.push_attribute(("modelName", M::MODEL_NAME));
+    root.push_attribute(("instantiationToken", token));
+    root.push_attribute(("description", M::DESCRIPTION));
+    root.push_attribute(("version", env!("CARGO_PKG_VERSION")));
+    root.push_attribute((
+        "generationTool",
+        concat!("shift_robot ", env!("CARGO_PKG_VERSION")),
+    ));
+    root.push_attribute(("variableNamingConvention", "flat"));
+    ok(w.write_event(Event::Start(root)));
+
+    if M::MODEL_EXCHANGE {
+        let mut me = BytesStart::new("ModelExchange");
+        for (k, v) in [
+            ("modelIdentifier", M::MODEL_IDENTIFIER),
+            ("needsCompletedIntegratorStep", "true"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canGetAndSetFMUState", "true"),
+            ("canSerializeFMUState", "true"),
+        ] {
+            me.push_attribute((k, v));
+        }
+        ok(w.write_event(Event::Empty(me)));
+    }
+    let mut cs = BytesStart::new("CoSimulation");
+    for (k, v) in [
+        ("modelIdentifier", M::MODEL_IDENTIFIER),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canGetAndSetFMUState", "true"),
+        ("canSerializeFMUState", "true"),
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("hasEventMode", "true"),
+        (
+            "mightReturnEarlyFromDoStep",
+            if M::EARLY_RETURN { "true" } else { "false" },
+        ),
+        ("canReturnEarlyAfterIntermediateUpdate", "false"),
+        ("providesIntermediateUpdate", "false"),
+    ] {
+        cs.push_attribute((k, v));
+    }
+    ok(w.write_event(Event::Empty(cs)));
+
+    parts::unit_definitions(&mut w, table);
+    parts::log_categories_element::<M>(&mut w);
+    parts::default_experiment::<M>(&mut w);
+
+    ok(w.write_event(Event::Start(BytesStart::new("ModelVariables"))));
+    assert!(
+        table
+            .iter()
+            .all(|v| v.vr != TIME_VR && v.vr < EVENT_INDICATOR_VR),
+        "the table uses a value reference the FMI 3.0 layer reserves"
+    );
+    let mut time = BytesStart::new("Float64");
+    for (k, v) in [
+        ("name", "time"),
+        ("valueReference", "0"),
+        ("description", "Simulation time"),
+        ("causality", "independent"),
+        ("variability", "continuous"),
+    ] {
+        time.push_attribute((k, v));
+    }
+    ok(w.write_event(Event::Empty(time)));
+    for v in table {
+        let ty = type_name(v.var_type());
+        let mut e = BytesStart::new(ty);
+        e.push_attribute(("name", v.name));
+        e.push_attribute(("valueReference", v.vr.to_string().as_str()));
+        e.push_attribute(("description", v.description));
+        e.push_attribute(("causality", v.causality.as_str()));
+        e.push_attribute(("variability", v.variability.as_str()));
+        match v.causality {
+            Causality::Parameter => e.push_attribute(("initial", "exact")),
+            Causality::Output | Causality::Local => e.push_attribute(("initial", "calculated")),
+            Causality::Input => {}
+        }
+        if let Some((state, _)) = v.derivative_of {
+            let st = by_name(table, state).expect("state in table");
+            e.push_attribute(("derivative", st.vr.to_string().as_str()));
+        }
+        if let Some(u) = v.unit {
+            e.push_attribute(("unit", u));
+        }
+        if let Some(d) = v.display_unit {
+            e.push_attribute(("displayUnit", d));
+        }
+        let start = v.start_text();
+        match (v.var_type(), start) {
+            (VarType::String, Some(s)) => {
+                // FMI 3.0 gives a String its start in a child element
+                ok(w.write_event(Event::Start(e)));
+                let mut st = BytesStart::new("Start");
+                st.push_attribute(("value", s.as_str()));
+                ok(w.write_event(Event::Empty(st)));
+                ok(w.write_event(Event::End(BytesEnd::new(ty))));
+            }
+            (_, Some(s)) => {
+                e.push_attribute(("start", s.as_str()));
+                ok(w.write_event(Event::Empty(e)));
+            }
+            (_, None) => ok(w.write_event(Event::Empty(e))),
+        }
+    }
+    if M::MODEL_EXCHANGE {
+        for k in 0..M::EVENT_INDICATORS {
+            let mut e = BytesStart::new("Float64");
+            e.push_attribute(("name", format!("event_indicator_{}", k + 1).as_str()));
+            e.push_attribute((
+                "valueReference",
+                (EVENT_INDICATOR_VR + k as u32).to_string().as_str(),
+            ));
+            e.push_attribute((
+                "description",
+                "Model Exchange event indicator (mode-dependent; a sign change is an event)",
+            ));
+            e.push_attribute(("causality", "local"));
+            e.push_attribute(("variability", "continuous"));
+            e.push_attribute(("initial", "calculated"));
+            ok(w.write_event(Event::Empty(e)));
+        }
+    }
+    ok(w.write_event(Event::End(BytesEnd::new("ModelVariables"))));
+
+    ok(w.write_event(Event::Start(BytesStart::new("ModelStructure"))));
+    let unknown = |w: &mut Writer<Vec<u8>>, element: &str, vr: u32, deps: Option<Deps>| {
+        let mut u = BytesStart::new(element);
+        u.push_attribute(("valueReference", vr.to_string().as_str()));
+        if let Some(d) = deps {
+            u.push_attribute(("dependencies", dependencies::<M>(d).as_str()));
+        }
+        ok(w.write_event(Event::Empty(u)));
+    };
+    for v in table.iter().filter(|v| v.causality == Causality::Output) {
+        unknown(&mut w, "Output", v.vr, Some(v.deps));
+    }
+    let st = states(table);
+    for (_, der, deps) in &st {
+        unknown(&mut w, "ContinuousStateDerivative", der.vr, Some(*deps));
+    }
+    // at initialization the outputs, the states and their derivatives depend on every known
+    let mut initial: Vec<u32> = table
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.vr)
+        .chain(st.iter().flat_map(|(s, d, _)| [s.vr, d.vr]))
+        .collect();
+    initial.sort_unstable();
+    initial.dedup();
+    for vr in initial {
+        unknown(&mut w, "InitialUnknown", vr, None);
+    }
+    if M::MODEL_EXCHANGE {
+        for k in 0..M::EVENT_INDICATORS {
+            unknown(
+                &mut w,
+                "EventIndicator",
+                EVENT_INDICATOR_VR + k as u32,
+                None,
+            );
+        }
+    }
+    ok(w.write_event(Event::End(BytesEnd::new("ModelStructure"))));
+    ok(w.write_event(Event::End(BytesEnd::new("fmiModelDescription"))));
+    let mut s = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
+    s.push('\n');
+    s
+}

@@ -1,0 +1,87 @@
+//! The parts of a model description that FMI 2.0 and 3.0 write alike: the unit definitions, the
+//! log categories, the default experiment, and the interface hash that becomes the GUID (2.0) or
+//! the instantiation token (3.0).
+
+use super::schema::{format_real, units_of, Variable};
+use super::FmuModel;
+use quick_xml::events::{BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+use sha2::{Digest, Sha256};
+
+/// The log categories every FMU of this layer understands, after the model's own.
+pub const STATUS_LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logStatusWarning", "Calls that returned a warning"),
+    ("logStatusError", "Calls that returned an error"),
+    ("logStatusFatal", "Calls that returned a fatal error"),
+    ("logAll", "Everything"),
+];
+
+/// All log categories of model `M` (for `SetDebugLogging`).
+pub fn log_categories<M: FmuModel>() -> impl Iterator<Item = &'static (&'static str, &'static str)>
+{
+    M::LOG_CATEGORIES.iter().chain(STATUS_LOG_CATEGORIES)
+}
+
+fn ok(r: std::io::Result<()>) {
+    r.expect("writing XML to memory cannot fail")
+}
+
+/// A GUID-shaped hash of a model description rendered with an empty GUID or token: it changes
+/// exactly when the interface does.
+pub fn token_from_hash(xml: &str) -> String {
+    let h = Sha256::digest(xml.as_bytes());
+    let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
+
+/// `<UnitDefinitions>` with the SI units the table uses and their display units.
+pub fn unit_definitions<S, O>(w: &mut Writer<Vec<u8>>, table: &[Variable<S, O>]) {
+    ok(w.write_event(Event::Start(BytesStart::new("UnitDefinitions"))));
+    for u in units_of(table) {
+        let mut e = BytesStart::new("Unit");
+        e.push_attribute(("name", u.name));
+        ok(w.write_event(Event::Start(e)));
+        let mut b = BytesStart::new("BaseUnit");
+        for (k, n) in u.base {
+            b.push_attribute((*k, n.to_string().as_str()));
+        }
+        ok(w.write_event(Event::Empty(b)));
+        if let Some((name, factor)) = u.display {
+            let mut d = BytesStart::new("DisplayUnit");
+            d.push_attribute(("name", name));
+            d.push_attribute(("factor", format_real(factor).as_str()));
+            ok(w.write_event(Event::Empty(d)));
+        }
+        ok(w.write_event(Event::End(BytesEnd::new("Unit"))));
+    }
+    ok(w.write_event(Event::End(BytesEnd::new("UnitDefinitions"))));
+}
+
+/// `<LogCategories>`: the model's and the status categories.
+pub fn log_categories_element<M: FmuModel>(w: &mut Writer<Vec<u8>>) {
+    ok(w.write_event(Event::Start(BytesStart::new("LogCategories"))));
+    for (name, desc) in log_categories::<M>() {
+        let mut c = BytesStart::new("Category");
+        c.push_attribute(("name", *name));
+        c.push_attribute(("description", *desc));
+        ok(w.write_event(Event::Empty(c)));
+    }
+    ok(w.write_event(Event::End(BytesEnd::new("LogCategories"))));
+}
+
+/// `<DefaultExperiment>` from the model's experiment.
+pub fn default_experiment<M: FmuModel>(w: &mut Writer<Vec<u8>>) {
+    let mut de = BytesStart::new("DefaultExperiment");
+    de.push_attribute(("startTime", "0"));
+    de.push_attribute(("stopTime", format_real(M::EXPERIMENT.stop_time).as_str()));
+    de.push_attribute(("tolerance", format_real(M::EXPERIMENT.tolerance).as_str()));
+    de.push_attribute(("stepSize", format_real(M::EXPERIMENT.step).as_str()));
+    ok(w.write_event(Event::Empty(de)));
+}
