@@ -5,6 +5,11 @@ writes the shift-force diagram and the lever angle over the sequence.
 
 Usage: python scripts/shiftrig.py [--ssp target/fmu/ShiftRig.ssp] [--tool libcosim|fmpy]
                                   [--step 0.001] [--no-limit-block] [--out out]
+                                  [--fmi3 target/fmu/3.0]
+
+With --fmi3 DIR the FMI 3.0 FMUs of DIR take the places of the SSP's FMI 2.0 ones, coupled as the
+SSD connects them and parameterized by its parameter set, through fmpy's FMI 3.0 functions: the
+SSP readers of libcosim (libcosimpy 0.0.6) and fmpy (0.3.32) load FMI 1.0 and 2.0 FMUs only.
 """
 
 import argparse
@@ -135,6 +140,89 @@ def run_fmpy(ssp, step=1e-3, overrides=(), t_max=30.0):
     return result
 
 
+def run_fmpy3(ssp, fmu_dir, step=1e-3, overrides=(), t_max=30.0):
+    """The SSD's system with the FMI 3.0 FMUs of `fmu_dir` in place of its FMI 2.0 ones: the
+    same parameter set and connections, stepped together as run_fmpy does."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi3 import FMU3Slave
+    from fmpy.ssp.ssd import find_components, get_connections, read_ssd
+
+    ssd = read_ssd(str(ssp))
+    components = {c.name: c for c in find_components(ssd.system)}
+    values = {}
+    for c in components.values():
+        for binding in c.parameterBindings:
+            for ps in binding.parameterValues:
+                for p in ps.parameters:
+                    values[(c.name, p.name)] = p.value
+    for comp, name, value in overrides:
+        values[(comp, name)] = value
+    fmus, variables = {}, {}
+    for c in components.values():
+        path = str(pathlib.Path(fmu_dir) / pathlib.Path(c.source).name)
+        md = read_model_description(path)
+        assert md.fmiVersion == "3.0", path
+        fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+                        instanceName=c.name)
+        fmu.instantiate()
+        fmus[c.name], variables[c.name] = fmu, {v.name: v for v in md.modelVariables}
+
+    def access(comp, name):
+        v = variables[comp][name]
+        fmu = fmus[comp]
+        return {"Float64": (fmu.getFloat64, fmu.setFloat64), "Int32": (fmu.getInt32, fmu.setInt32),
+                "Boolean": (fmu.getBoolean, fmu.setBoolean), "String": (fmu.getString, fmu.setString)}[v.type], v
+
+    def get(comp, name):
+        (getter, _), v = access(comp, name)
+        return getter([v.valueReference])[0]
+
+    def put(comp, name, value):
+        (_, setter), v = access(comp, name)
+        cast = {"Float64": float, "Int32": int, "String": str,
+                "Boolean": lambda x: x is True or str(x).lower() == "true"}[v.type]
+        setter([v.valueReference], [cast(value)])
+
+    for (comp, name), value in values.items():
+        put(comp, name, value)
+    for fmu in fmus.values():
+        fmu.enterInitializationMode(startTime=0.0)
+        fmu.exitInitializationMode()
+    links = [((a.parent.name, a.name), (b.parent.name, b.name)) for a, b in get_connections(ssd.system)]
+
+    # as run_fmpy's connectors do: every output is read after the step, and the inputs are set
+    # just before the next one (the robot's outputs feed through its rod position)
+    def outputs():
+        return [get(ca, na) for (ca, na), _ in links]
+
+    def set_inputs(values):
+        for (_, (cb, nb)), value in zip(links, values):
+            put(cb, nb, value)
+
+    pending = outputs()
+    series = {n: [] for n in ["time"] + SERIES["robot"] + SERIES["controller"]}
+    t, k = 0.0, 0
+    while True:
+        series["time"].append(t)
+        for comp, names in SERIES.items():
+            for n in names:
+                series[n].append(get(comp, n))
+        if get("controller", "done") or t >= t_max:
+            break
+        set_inputs(pending)
+        for fmu in fmus.values():
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        pending = outputs()
+        k += 1
+        t = k * step
+    result = dict(shifts=shifts_from(lambda n: get("controller", n)), series=series,
+                  stage=get("controller", "stage"), t_end=t)
+    for fmu in fmus.values():
+        fmu.terminate()
+        fmu.freeInstance()
+    return result
+
+
 def report(result):
     lines = ["shift  released at (deg)  peak effort (N m)  displacement (deg)  rest (deg)  gear  skip  settle (s)"]
     for s in result["shifts"]:
@@ -188,10 +276,15 @@ def main():
     ap.add_argument("--step", type=float, default=1e-3)
     ap.add_argument("--no-limit-block", action="store_true", help="run without the SSP's limit block")
     ap.add_argument("--out", default="out")
+    ap.add_argument("--fmi3", metavar="DIR", help="the FMI 3.0 FMUs of DIR in the SSP's places (fmpy)")
     args = ap.parse_args()
     overrides = [("robot", "limit_block_enabled", False)] if args.no_limit_block else []
-    run = run_libcosim if args.tool == "libcosim" else run_fmpy
-    result = run(args.ssp, args.step, overrides)
+    if args.fmi3:
+        args.tool = "fmpy with the FMI 3.0 FMUs of " + args.fmi3
+        result = run_fmpy3(args.ssp, args.fmi3, args.step, overrides)
+    else:
+        run = run_libcosim if args.tool == "libcosim" else run_fmpy
+        result = run(args.ssp, args.step, overrides)
     print(f"Rig test sequence through {args.ssp} in {args.tool}, communication step {args.step * 1e3:g} ms, "
           + ("no limit block" if args.no_limit_block else "limit block as in the SSP's parameter set"))
     print(report(result))

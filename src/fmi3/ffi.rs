@@ -991,7 +991,7 @@ fn co_simulation_in<M: FmuModel>(
     }
     if inst.state != want {
         return Err(err(format!(
-            "{function} may not be called in state {} (only in {})",
+            "{function}: illegal call sequence: not allowed in state `{}` (only in `{}`)",
             inst.state.name(),
             want.name()
         )));

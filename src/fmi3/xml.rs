@@ -3,7 +3,7 @@
 //! Model Exchange's event indicators are variables in FMI 3.0: they are declared here as locals
 //! at [`EVENT_INDICATOR_VR`] + k, and the FMI 3.0 getters serve them.
 
-use crate::fmu::schema::{by_name, states, Causality, Deps, VarType};
+use crate::fmu::schema::{by_name, states, Causality, Deps, VarType, Variable};
 use crate::fmu::xml as parts;
 use crate::fmu::FmuModel;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
@@ -61,6 +61,30 @@ fn dependencies<M: FmuModel>(deps: Deps) -> String {
     vrs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
 }
 
+/// The name of the Float64 type of a unit shown in a display unit.
+fn type_name_of(unit: &str, display: Option<&str>) -> String {
+    match display {
+        Some(d) => format!("{unit} [{d}]"),
+        None => unit.to_string(),
+    }
+}
+
+/// The Float64 types the table's units need: (name, unit, display unit), in table order.
+fn float_types<S, O>(
+    table: &[Variable<S, O>],
+) -> Vec<(String, &'static str, Option<&'static str>)> {
+    let mut out: Vec<(String, &'static str, Option<&'static str>)> = Vec::new();
+    for v in table {
+        if let Some(u) = v.unit {
+            let name = type_name_of(u, v.display_unit);
+            if !out.iter().any(|t| t.0 == name) {
+                out.push((name, u, v.display_unit));
+            }
+        }
+    }
+    out
+}
+
 fn render<M: FmuModel>(token: &str) -> String {
     let table = M::VARIABLES;
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
@@ -111,6 +135,22 @@ fn render<M: FmuModel>(token: &str) -> String {
     ok(w.write_event(Event::Empty(cs)));
 
     parts::unit_definitions(&mut w, table);
+    // one Float64 type per unit and display unit, which the variables declare (as importers
+    // that read units from types only, such as rust-fmi, need)
+    let types = float_types(table);
+    if !types.is_empty() {
+        ok(w.write_event(Event::Start(BytesStart::new("TypeDefinitions"))));
+        for (name, unit, display) in &types {
+            let mut t = BytesStart::new("Float64Type");
+            t.push_attribute(("name", name.as_str()));
+            t.push_attribute(("unit", *unit));
+            if let Some(d) = display {
+                t.push_attribute(("displayUnit", *d));
+            }
+            ok(w.write_event(Event::Empty(t)));
+        }
+        ok(w.write_event(Event::End(BytesEnd::new("TypeDefinitions"))));
+    }
     parts::log_categories_element::<M>(&mut w);
     parts::default_experiment::<M>(&mut w);
 
@@ -150,10 +190,7 @@ fn render<M: FmuModel>(token: &str) -> String {
             e.push_attribute(("derivative", st.vr.to_string().as_str()));
         }
         if let Some(u) = v.unit {
-            e.push_attribute(("unit", u));
-        }
-        if let Some(d) = v.display_unit {
-            e.push_attribute(("displayUnit", d));
+            e.push_attribute(("declaredType", type_name_of(u, v.display_unit).as_str()));
         }
         let start = v.start_text();
         match (v.var_type(), start) {

@@ -80,3 +80,16 @@ def test_communication_steps_of_1_ms_and_5_ms_give_the_same_sequence_of_gears_in
     a = shiftrig.run_libcosim(SSP, 1e-3)["shifts"]
     b = shiftrig.run_libcosim(SSP, 5e-3)["shifts"]
     assert [s["gear_reached"] for s in a] == [s["gear_reached"] for s in b] == [1, 2, 3, 4]
+
+
+@pytest.mark.parametrize("block", [True, False])
+def test_the_fmi3_pair_coupled_as_the_ssd_says_runs_the_rig_as_the_fmi2_pair_does(block):
+    # libcosim's and fmpy's SSP readers load FMI 1.0 and 2.0 FMUs only: the FMI 3.0 pair takes
+    # the places of the SSP's FMUs with the same parameter set and connections
+    overrides = [] if block else [("robot", "limit_block_enabled", False)]
+    fmi3 = shiftrig.run_fmpy3(SSP, ROOT / "target" / "fmu" / "3.0", 1e-3, overrides)
+    fmi2 = shiftrig.run_fmpy(SSP, 1e-3, overrides)
+    assert fmi3["shifts"] == fmi2["shifts"], "bit for bit"
+    assert fmi3["series"]["phi1"] == fmi2["series"]["phi1"]
+    gears = [GEARS[s["gear_reached"]] for s in fmi3["shifts"]]
+    assert gears == (["R", "N", "D", "S"] if block else ["R", "N", "S"])
