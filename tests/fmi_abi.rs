@@ -652,6 +652,15 @@ fn checked_in_model_description_is_current() {
         kept == shift_robot::fmi2::xml::model_description::<shift_robot::model::ShiftRobot>(),
         "modelDescription/ShiftRobot/modelDescription.xml is stale: run `cargo run --release -p fmu-build -- --update-model-description`"
     );
+    let kept3 = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/ShiftRobot/3.0/modelDescription.xml"
+    ))
+    .unwrap();
+    assert!(
+        kept3 == shift_robot::fmi3::xml::model_description::<shift_robot::model::ShiftRobot>(),
+        "modelDescription/ShiftRobot/3.0/modelDescription.xml is stale: run `cargo run --release -p fmu-build -- --update-model-description`"
+    );
 }
 
 #[test]

@@ -67,3 +67,9 @@ def test_readme_dask_study_example_recommends_the_native_position_with_the_nativ
     for x, y in zip(a, b):
         for u, v in zip(x.split(","), y.split(",")):
             assert u == v or float(u) == float(v), (x, y)
+
+
+def test_readme_fmpy_fmi3_example_returns_early_at_the_events():
+    out = run([sys.executable, "-c", example("fmpy3")]).strip()
+    m = re.fullmatch(r"ND ends in S; steps returned early at (\d+) events", out)
+    assert m and int(m.group(1)) >= 4, out
