@@ -72,6 +72,19 @@ def run_libcosim(ssp, step=1e-3, overrides=(), t_max=30.0):
                 stage=get("controller", "stage"), t_end=t)
 
 
+def parameter_values(components, overrides):
+    """{(component, parameter): value} from the SSD's inline parameter sets, then `overrides`."""
+    values = {}
+    for c in components.values():
+        for binding in c.parameterBindings:
+            for ps in binding.parameterValues:
+                for p in ps.parameters:
+                    values[(c.name, p.name)] = p.value
+    for comp, name, value in overrides:
+        values[(comp, name)] = value
+    return values
+
+
 def run_fmpy(ssp, step=1e-3, overrides=(), t_max=30.0):
     """Run the SSP with fmpy's SSP functions: the SSD's parameter bindings are applied and the
     connections exchanged once before the first step (fmpy's simulate_ssp does neither: it starts
@@ -84,14 +97,7 @@ def run_fmpy(ssp, step=1e-3, overrides=(), t_max=30.0):
     add_path(ssd.system)
     components = {c.name: c for c in find_components(ssd.system)}
     unzipdir = extract(str(ssp))
-    values = {}
-    for c in components.values():
-        for binding in c.parameterBindings:
-            for ps in binding.parameterValues:
-                for p in ps.parameters:
-                    values[(c.name, p.name)] = p.value
-    for comp, name, value in overrides:
-        values[(comp, name)] = value
+    values = parameter_values(components, overrides)
     for c in components.values():
         instantiate_fmu(c, unzipdir, 0.0, None)
     # the FMUs are instantiated and initialized with their defaults; apply the parameter sets
@@ -149,14 +155,7 @@ def run_fmpy3(ssp, fmu_dir, step=1e-3, overrides=(), t_max=30.0):
 
     ssd = read_ssd(str(ssp))
     components = {c.name: c for c in find_components(ssd.system)}
-    values = {}
-    for c in components.values():
-        for binding in c.parameterBindings:
-            for ps in binding.parameterValues:
-                for p in ps.parameters:
-                    values[(c.name, p.name)] = p.value
-    for comp, name, value in overrides:
-        values[(comp, name)] = value
+    values = parameter_values(components, overrides)
     fmus, variables = {}, {}
     for c in components.values():
         path = str(pathlib.Path(fmu_dir) / pathlib.Path(c.source).name)

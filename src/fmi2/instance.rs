@@ -99,12 +99,6 @@ impl<M: FmuModel> Instance<M> {
         resource_uri: Option<&str>,
         logging_on: bool,
     ) -> Result<Instance<M>, String> {
-        if kind == FmuKind::ModelExchange && !M::MODEL_EXCHANGE {
-            return Err(format!(
-                "{} offers Co-Simulation only, not Model Exchange",
-                M::MODEL_IDENTIFIER
-            ));
-        }
         let want = xml::guid::<M>();
         if guid != want {
             return Err(format!("fmuGUID `{guid}` does not match this FMU's GUID `{want}`: the modelDescription.xml and the binary are from different builds"));

@@ -31,33 +31,10 @@ pub fn model_description<M: FmuModel>() -> String {
 /// The indices of what `deps` names, ascending, as the text of a `dependencies` attribute.
 fn dependencies<M: FmuModel>(deps: Deps) -> String {
     let table = M::VARIABLES;
-    let named = |n: &str| {
-        index_of(
-            table,
-            by_name(table, n).unwrap_or_else(|| panic!("dependency `{n}` is not in the table")),
-        )
-    };
-    let mut ix: Vec<usize> = match deps {
-        Deps::None => Vec::new(),
-        Deps::States | Deps::StatesAnd(_) => states(table)
-            .iter()
-            .map(|(s, _, _)| index_of(table, s))
-            .chain(match deps {
-                Deps::StatesAnd(names) => names.iter().map(|n| named(n)).collect(),
-                _ => Vec::new(),
-            })
-            .collect(),
-        Deps::On(names) => names
-            .iter()
-            .map(|n| {
-                index_of(
-                    table,
-                    by_name(table, n)
-                        .unwrap_or_else(|| panic!("dependency `{n}` is not in the table")),
-                )
-            })
-            .collect(),
-    };
+    let mut ix: Vec<usize> = parts::dependency_variables(table, deps)
+        .into_iter()
+        .map(|v| index_of(table, v))
+        .collect();
     ix.sort_unstable();
     ix.iter()
         .map(|i| i.to_string())

@@ -197,6 +197,48 @@ fn same_length(function: &str, nvr: usize, nvalues: usize) -> Result<(), CallErr
     }
 }
 
+/// A getter's value references and values, their counts checked.
+///
+/// # Safety
+/// Non-null pointers must point to their counts of elements, `values` writable.
+unsafe fn scalar_outputs<'a, T>(
+    function: &str,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut T,
+    nvalues: usize,
+) -> Result<(&'a [fmi3ValueReference], &'a mut [T]), CallError> {
+    same_length(function, nvr, nvalues)?;
+    // SAFETY: the caller's contract.
+    unsafe {
+        Ok((
+            slice_in(vrs, nvr, "valueReferences")?,
+            slice_out(values, nvalues, "values")?,
+        ))
+    }
+}
+
+/// A setter's value references and values, their counts checked.
+///
+/// # Safety
+/// Non-null pointers must point to their counts of elements.
+unsafe fn scalar_inputs<'a, T>(
+    function: &str,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const T,
+    nvalues: usize,
+) -> Result<(&'a [fmi3ValueReference], &'a [T]), CallError> {
+    same_length(function, nvr, nvalues)?;
+    // SAFETY: the caller's contract.
+    unsafe {
+        Ok((
+            slice_in(vrs, nvr, "valueReferences")?,
+            slice_in(values, nvalues, "values")?,
+        ))
+    }
+}
+
 // ---------------------------------------------------------------- inquiry and life cycle
 
 /// # Safety
@@ -473,14 +515,16 @@ pub unsafe fn fmi3GetFloat64<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     call::<M>(c, "fmi3GetFloat64", Some(Api::Get), |inst| {
-        same_length("fmi3GetFloat64", nValueReferences, nValues)?;
         // SAFETY: arrays of the given lengths by the FMI contract.
         let (vrs, out) = unsafe {
-            (
-                slice_in(valueReferences, nValueReferences, "valueReferences")?,
-                slice_out(values, nValues, "values")?,
+            scalar_outputs(
+                "fmi3GetFloat64",
+                valueReferences,
+                nValueReferences,
+                values,
+                nValues,
             )
-        };
+        }?;
         let indicator = |vr: u32| {
             (M::MODEL_EXCHANGE && vr >= EVENT_INDICATOR_VR)
                 .then(|| (vr - EVENT_INDICATOR_VR) as usize)
@@ -522,14 +566,16 @@ pub unsafe fn fmi3GetInt32<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     call::<M>(c, "fmi3GetInt32", Some(Api::Get), |inst| {
-        same_length("fmi3GetInt32", nValueReferences, nValues)?;
         // SAFETY: arrays of the given lengths by the FMI contract.
         let (vrs, out) = unsafe {
-            (
-                slice_in(valueReferences, nValueReferences, "valueReferences")?,
-                slice_out(values, nValues, "values")?,
+            scalar_outputs(
+                "fmi3GetInt32",
+                valueReferences,
+                nValueReferences,
+                values,
+                nValues,
             )
-        };
+        }?;
         inst.get_integer(vrs, out)?;
         ok()
     })
@@ -545,14 +591,16 @@ pub unsafe fn fmi3GetBoolean<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     call::<M>(c, "fmi3GetBoolean", Some(Api::Get), |inst| {
-        same_length("fmi3GetBoolean", nValueReferences, nValues)?;
         // SAFETY: arrays of the given lengths by the FMI contract.
         let (vrs, out) = unsafe {
-            (
-                slice_in(valueReferences, nValueReferences, "valueReferences")?,
-                slice_out(values, nValues, "values")?,
+            scalar_outputs(
+                "fmi3GetBoolean",
+                valueReferences,
+                nValueReferences,
+                values,
+                nValues,
             )
-        };
+        }?;
         let mut b = vec![false; vrs.len()];
         inst.get_boolean(vrs, &mut b)?;
         for (o, v) in out.iter_mut().zip(b) {
@@ -573,14 +621,16 @@ pub unsafe fn fmi3GetString<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     call::<M>(c, "fmi3GetString", Some(Api::Get), |inst| {
-        same_length("fmi3GetString", nValueReferences, nValues)?;
         // SAFETY: arrays of the given lengths by the FMI contract.
         let (vrs, out) = unsafe {
-            (
-                slice_in(valueReferences, nValueReferences, "valueReferences")?,
-                slice_out(values, nValues, "values")?,
+            scalar_outputs(
+                "fmi3GetString",
+                valueReferences,
+                nValueReferences,
+                values,
+                nValues,
             )
-        };
+        }?;
         inst.get_string(vrs)?;
         for (o, s) in out.iter_mut().zip(inst.strings.iter()) {
             *o = s.as_ptr();
@@ -599,14 +649,16 @@ pub unsafe fn fmi3SetFloat64<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     call::<M>(c, "fmi3SetFloat64", Some(Api::Set), |inst| {
-        same_length("fmi3SetFloat64", nValueReferences, nValues)?;
         // SAFETY: arrays of the given lengths by the FMI contract.
         let (vrs, vals) = unsafe {
-            (
-                slice_in(valueReferences, nValueReferences, "valueReferences")?,
-                slice_in(values, nValues, "values")?,
+            scalar_inputs(
+                "fmi3SetFloat64",
+                valueReferences,
+                nValueReferences,
+                values,
+                nValues,
             )
-        };
+        }?;
         inst.set_real(vrs, vals)?;
         ok()
     })
@@ -622,14 +674,16 @@ pub unsafe fn fmi3SetInt32<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     call::<M>(c, "fmi3SetInt32", Some(Api::Set), |inst| {
-        same_length("fmi3SetInt32", nValueReferences, nValues)?;
         // SAFETY: arrays of the given lengths by the FMI contract.
         let (vrs, vals) = unsafe {
-            (
-                slice_in(valueReferences, nValueReferences, "valueReferences")?,
-                slice_in(values, nValues, "values")?,
+            scalar_inputs(
+                "fmi3SetInt32",
+                valueReferences,
+                nValueReferences,
+                values,
+                nValues,
             )
-        };
+        }?;
         inst.set_integer(vrs, vals)?;
         ok()
     })
@@ -645,14 +699,16 @@ pub unsafe fn fmi3SetBoolean<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     call::<M>(c, "fmi3SetBoolean", Some(Api::Set), |inst| {
-        same_length("fmi3SetBoolean", nValueReferences, nValues)?;
         // SAFETY: arrays of the given lengths by the FMI contract.
         let (vrs, vals) = unsafe {
-            (
-                slice_in(valueReferences, nValueReferences, "valueReferences")?,
-                slice_in(values, nValues, "values")?,
+            scalar_inputs(
+                "fmi3SetBoolean",
+                valueReferences,
+                nValueReferences,
+                values,
+                nValues,
             )
-        };
+        }?;
         let b: Vec<bool> = vals.iter().map(|v| *v != 0).collect();
         inst.set_boolean(vrs, &b)?;
         ok()
@@ -670,14 +726,16 @@ pub unsafe fn fmi3SetString<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     call::<M>(c, "fmi3SetString", Some(Api::Set), |inst| {
-        same_length("fmi3SetString", nValueReferences, nValues)?;
         // SAFETY: arrays of the given lengths by the FMI contract.
         let (vrs, vals) = unsafe {
-            (
-                slice_in(valueReferences, nValueReferences, "valueReferences")?,
-                slice_in(values, nValues, "values")?,
+            scalar_inputs(
+                "fmi3SetString",
+                valueReferences,
+                nValueReferences,
+                values,
+                nValues,
             )
-        };
+        }?;
         let mut texts = Vec::with_capacity(vals.len());
         for &s in vals {
             // SAFETY: each value is a NUL-terminated string by the FMI contract.

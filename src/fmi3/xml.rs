@@ -41,22 +41,10 @@ fn ok(r: std::io::Result<()>) {
 
 /// The value references that `deps` names, ascending, as a `dependencies` attribute.
 fn dependencies<M: FmuModel>(deps: Deps) -> String {
-    let table = M::VARIABLES;
-    let named = |n: &str| {
-        by_name(table, n)
-            .unwrap_or_else(|| panic!("dependency `{n}` is not in the table"))
-            .vr
-    };
-    let mut vrs: Vec<u32> = match deps {
-        Deps::None => Vec::new(),
-        Deps::States => states(table).iter().map(|(s, _, _)| s.vr).collect(),
-        Deps::StatesAnd(names) => states(table)
-            .iter()
-            .map(|(s, _, _)| s.vr)
-            .chain(names.iter().map(|n| named(n)))
-            .collect(),
-        Deps::On(names) => names.iter().map(|n| named(n)).collect(),
-    };
+    let mut vrs: Vec<u32> = parts::dependency_variables(M::VARIABLES, deps)
+        .into_iter()
+        .map(|v| v.vr)
+        .collect();
     vrs.sort_unstable();
     vrs.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
 }

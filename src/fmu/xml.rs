@@ -2,7 +2,7 @@
 //! log categories, the default experiment, and the interface hash that becomes the GUID (2.0) or
 //! the instantiation token (3.0).
 
-use super::schema::{format_real, units_of, Variable};
+use super::schema::{by_name, format_real, states, units_of, Deps, Variable};
 use super::FmuModel;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -84,4 +84,22 @@ pub fn default_experiment<M: FmuModel>(w: &mut Writer<Vec<u8>>) {
     de.push_attribute(("tolerance", format_real(M::EXPERIMENT.tolerance).as_str()));
     de.push_attribute(("stepSize", format_real(M::EXPERIMENT.step).as_str()));
     ok(w.write_event(Event::Empty(de)));
+}
+
+/// The variables an unknown depends on by its row's `deps`: the continuous states, named
+/// variables, or both (the version layers write them as indices or value references).
+pub fn dependency_variables<S, O>(
+    table: &'static [Variable<S, O>],
+    deps: Deps,
+) -> Vec<&'static Variable<S, O>> {
+    let named = |n: &&str| {
+        by_name(table, n).unwrap_or_else(|| panic!("dependency `{n}` is not in the table"))
+    };
+    let state_vars = || states(table).into_iter().map(|(s, _, _)| s);
+    match deps {
+        Deps::None => Vec::new(),
+        Deps::States => state_vars().collect(),
+        Deps::StatesAnd(names) => state_vars().chain(names.iter().map(named)).collect(),
+        Deps::On(names) => names.iter().map(named).collect(),
+    }
 }
