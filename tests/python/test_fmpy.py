@@ -2,6 +2,7 @@
 simulate_fmu with start_values, compared with the native solver."""
 
 import math
+import pathlib
 
 import fmpy
 import pytest
@@ -102,7 +103,7 @@ def test_bad_start_value_fails_with_the_fmus_message(fmu_path):
                for m in messages), messages
 
 
-def test_win64_binary_exports_exactly_the_fmi2_api_and_needs_only_system_dlls(fmu_path):
+def test_win64_binary_exports_exactly_the_fmi2_and_fmi3_apis_and_needs_only_system_dlls(fmu_path):
     import shutil
     import subprocess
     import zipfile
@@ -121,9 +122,16 @@ def test_win64_binary_exports_exactly_the_fmi2_api_and_needs_only_system_dlls(fm
                                   text=True, check=True).stdout
     table = text.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
     exports = [line.split()[-1] for line in table.strip().splitlines()]
-    assert len(exports) == 44 and all(e.startswith("fmi2") for e in exports), exports
+    # the 44 FMI 2.0 functions and the 75 of FMI 3.0 (the library serves both FMUs), nothing else
+    assert sum(e.startswith("fmi2") for e in exports) == 44, exports
+    assert sum(e.startswith("fmi3") for e in exports) == 75, exports
+    assert len(exports) == 44 + 75, exports
     dlls = {line.split(":", 1)[1].strip().lower() for line in text.splitlines() if "DLL Name:" in line}
     allowed = {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "userenv.dll", "ws2_32.dll", "bcryptprimitives.dll",
                "api-ms-win-core-synch-l1-2-0.dll", "advapi32.dll"}
     assert dlls <= allowed, dlls
     assert "win64" in fmpy.supported_platforms(fmu_path)
+    fmi3 = str(pathlib.Path(fmu_path).parent / "3.0" / "ShiftRobot.fmu")
+    with zipfile.ZipFile(fmi3) as z:
+        assert "binaries/x86_64-windows/ShiftRobot.dll" in z.namelist()
+    assert "win64" in fmpy.supported_platforms(fmi3)
