@@ -88,10 +88,11 @@ const RENAMES: &[(&str, &str)] = &[
     ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
     ("fmi2Instantiate", "fmi3Instantiate"),
     ("fmuGUID", "instantiationToken"),
-    ("fmi2", "fmi3"),
 ];
 
-/// A message of the engine in FMI 3.0's words.
+/// A message of the engine in FMI 3.0's words: the renamed functions, then every other FMI 2.0
+/// name (`fmi2` and a capital: `fmi2DoStep`, `fmi2Error`) with its 3.0 prefix. The rest of the
+/// text (a file name, a value) is kept as it is.
 pub fn fmi3_text(text: &str) -> String {
     let mut t = text.to_string();
     for (from, to) in RENAMES {
@@ -99,7 +100,35 @@ pub fn fmi3_text(text: &str) -> String {
             t = t.replace(from, to);
         }
     }
-    t
+    let mut out = String::with_capacity(t.len());
+    let mut rest = t.as_str();
+    while let Some(k) = rest.find("fmi2") {
+        let before = rest[..k].chars().last().or_else(|| out.chars().last());
+        let starts_word = !before.is_some_and(|c| c.is_ascii_alphanumeric());
+        let names = rest[k + 4..].starts_with(|c: char| c.is_ascii_uppercase());
+        out.push_str(&rest[..k]);
+        out.push_str(if starts_word && names { "fmi3" } else { "fmi2" });
+        rest = &rest[k + 4..];
+    }
+    out.push_str(rest);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmi3_text;
+
+    #[test]
+    fn engine_messages_take_fmi3_names_and_keep_the_rest_of_the_text() {
+        assert_eq!(
+            fmi3_text("fmi2GetReal: vr 7 refused; fmi2SetupExperiment returned fmi2Error"),
+            "fmi3GetFloat64: vr 7 refused; fmi3EnterInitializationMode returned fmi3Error"
+        );
+        assert_eq!(
+            fmi3_text("fmi2DoStep: /data/fmi2plates/p.csv: xfmi2Foo"),
+            "fmi3DoStep: /data/fmi2plates/p.csv: xfmi2Foo"
+        );
+    }
 }
 
 fn send_log(
