@@ -1,0 +1,210 @@
+//! `shift-robot rig`: the rig's test sequence (P to S) with the rig controller coupled
+//! in-process, one row per shift.
+
+use crate::common::*;
+use crate::plot;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use shift_robot::model::scenario::{self, Process};
+use shift_robot::model::Config;
+use shift_robot::physics::{Detent, DEG};
+use std::io::Write;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// The rig's test sequence (P to S) with the rig controller coupled in-process: one row per
+/// shift (released at, peak effort, shift displacement, gear reached, gear-skip, settle time).
+#[derive(Args)]
+pub struct RigArgs {
+    /// Limit block at this lever angle (deg) for ND (phi0 = 76.3 deg), as in sweep-limit.
+    #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle")]
+    pub limit_lever_angle: Option<f64>,
+    /// Limit block at this passive-joint angle (deg).
+    #[arg(long, value_parser = finite)]
+    pub limit_joint_angle: Option<f64>,
+    /// Gears in the order they are shifted, each the next toward S.
+    #[arg(long, default_value = "PRNDS")]
+    pub shift_order: String,
+    /// Communication step between controller and robot (s).
+    #[arg(long, default_value_t = 1e-3, value_parser = positive)]
+    pub step: f64,
+    /// X slider speed limit (mm/s).
+    #[arg(long, default_value_t = 40.0, value_parser = positive)]
+    pub slider_speed: f64,
+    /// Release when robot_torque rises above this (N m) after the rod met resistance.
+    #[arg(long, default_value_t = 0.1, value_parser = finite)]
+    pub release_torque: f64,
+    /// Longest simulated time (s).
+    #[arg(long, default_value_t = 30.0, value_parser = positive)]
+    pub t_max: f64,
+    /// Write the time series of robot and controller at every communication point (CSV).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Write PNG figures (effort against lever angle per shift, lever angle against time).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+}
+
+pub fn run(cli: &Global, a: &RigArgs) -> Result<(), String> {
+    rig(cli, &cli.config()?, cli.detent()?, a)
+}
+
+/// One shift of the rig's report, for `--json`.
+#[derive(Serialize)]
+struct ShiftRow {
+    from: String,
+    to: String,
+    released_at_deg: f64,
+    release_time_s: f64,
+    peak_effort_nm: f64,
+    shift_displacement_deg: f64,
+    rest_angle_deg: f64,
+    gear_reached: String,
+    gear_skip: bool,
+    settle_time_s: f64,
+}
+
+fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<(), String> {
+    use shift_robot::rig::{system, RigController, RigParams, Stage, GEARS};
+    let params =
+        RigParams {
+            shift_order: a.shift_order.clone(),
+            h: base.robot.h,
+            crests: detent.crests.clone().try_into().map_err(|_| {
+                "the rig needs a plate with the five gears P, R, N, D, S".to_string()
+            })?,
+            slider_speed: a.slider_speed * 1e-3,
+            release_torque: a.release_torque,
+            ..RigParams::default()
+        };
+    params.validate()?;
+    let limit = match (a.limit_lever_angle, a.limit_joint_angle) {
+        (Some(q), _) => Some(scenario::joint_angle_for_lever(
+            base,
+            Process::ND.phi0(),
+            q * DEG,
+        )),
+        (None, Some(j)) => Some(j * DEG),
+        (None, None) => None,
+    };
+    let first = params.shifts()?[0].0;
+    let mut robot = system::robot_at_start(base, detent.clone(), first, limit)?;
+    let mut ctrl = RigController::new(params, 0.0, robot.outputs().phi1)?;
+    let bar = ProgressBar::new(ctrl.shifts().len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} shifts")
+            .map_err(|e| e.to_string())?,
+    );
+    bar.set_message("rig");
+    let mut samples = Vec::new();
+    let mut done = 0;
+    system::run(&mut robot, &mut ctrl, a.step, a.t_max, |s| {
+        samples.push(*s);
+        if s.shift > done {
+            done = s.shift;
+            bar.set_position(done as u64);
+        }
+    })
+    .map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    if let Some(w) = ctrl.take_message() {
+        eprintln!("shift-robot: warning: {w}");
+    }
+    let rows: Vec<ShiftRow> = ctrl
+        .records
+        .iter()
+        .map(|r| ShiftRow {
+            from: GEARS[r.from].to_string(),
+            to: GEARS[r.to].to_string(),
+            released_at_deg: r.released_at / DEG,
+            release_time_s: r.release_time,
+            peak_effort_nm: r.peak_effort,
+            shift_displacement_deg: r.displacement / DEG,
+            rest_angle_deg: r.rest_angle / DEG,
+            gear_reached: GEARS[r.gear_reached].to_string(),
+            gear_skip: r.gear_skip,
+            settle_time_s: r.settle_time,
+        })
+        .collect();
+    if cli.json {
+        print_json(&rows)?;
+    } else {
+        println!(
+            "Rig test sequence {} (communication step {} ms{}): one row per shift",
+            a.shift_order,
+            a.step * 1e3,
+            match limit {
+                Some(j) => format!(", limit block at joint angle {:.3} deg", j / DEG),
+                None => ", no limit block".into(),
+            }
+        );
+        println!("shift  released at (deg)  peak effort (N m)  displacement (deg)  rest (deg)  gear  skip  settle (s)");
+        for r in &rows {
+            println!(
+                "{}->{}  {:>17.4}  {:>17.3}  {:>18.4}  {:>10.4}  {:>4}  {:<4}  {:>10.4}",
+                r.from,
+                r.to,
+                r.released_at_deg,
+                r.peak_effort_nm,
+                r.shift_displacement_deg,
+                r.rest_angle_deg,
+                r.gear_reached,
+                if r.gear_skip { "SKIP" } else { "-" },
+                r.settle_time_s
+            );
+        }
+        match ctrl.stage {
+            Stage::Done if rows.len() < ctrl.shifts().len() => println!(
+                "The sequence ended after shift {} (gear-skip): the next shift would start from a gear the lever is not in.",
+                rows.len()
+            ),
+            Stage::Done => println!("All {} shifts done.", rows.len()),
+            Stage::Fault => println!("The sequence stopped with a fault after {} shifts.", rows.len()),
+            _ => println!("The sequence did not end within --t-max {} s.", a.t_max),
+        }
+    }
+    if let Some(path) = &a.csv {
+        write_rig_csv(path, &samples)?;
+        eprintln!("wrote {} ({} rows)", path.display(), samples.len());
+    }
+    if let Some(dir) = &a.plot {
+        for f in plot::rig_figures(dir, &samples)? {
+            eprintln!("wrote {}", f.display());
+        }
+    }
+    Ok(())
+}
+
+/// The rig's time series: robot outputs the rig reads and the controller's commands.
+fn write_rig_csv(
+    path: &PathBuf,
+    samples: &[shift_robot::rig::system::RigSample],
+) -> Result<(), String> {
+    let io = |e: std::io::Error| format!("{}: {e}", path.display());
+    let f = std::fs::File::create(path).map_err(io)?;
+    let mut w = std::io::BufWriter::new(f);
+    writeln!(
+        w,
+        "time,phi1,phi1_dot,joint_angle,robot_torque,gear,x,locked,stage,shift"
+    )
+    .map_err(io)?;
+    for s in samples {
+        writeln!(
+            w,
+            "{:.9},{:.12e},{:.12e},{:.12e},{:.12e},{},{:.12e},{},{},{}",
+            s.t,
+            s.robot.phi1,
+            s.robot.phi1_dot,
+            s.robot.joint_angle,
+            s.robot.robot_torque,
+            s.robot.gear,
+            s.command.x,
+            s.command.locked as u8,
+            s.stage as u8,
+            s.shift + 1
+        )
+        .map_err(io)?;
+    }
+    w.flush().map_err(io)
+}

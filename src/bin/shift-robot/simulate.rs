@@ -1,0 +1,182 @@
+//! `shift-robot simulate`: one passive process, or an active push followed by the passive
+//! process, with a CSV time series and figures.
+
+use crate::common::*;
+use crate::plot;
+use clap::Args;
+use shift_robot::fmu::schema::{Causality, Kind};
+use shift_robot::fmus::shift_robot::variables::VARIABLES;
+use shift_robot::model::scenario::{self, Process};
+use shift_robot::model::{Config, Outputs};
+use shift_robot::physics::{Detent, DEG};
+use std::io::Write;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// One passive process, or an active push followed by the passive process.
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Shifting process (sets phi0): PR, RN, ND or DS.
+    #[arg(long, value_parser = parse_process)]
+    pub process: Option<Process>,
+    /// Start angle (deg); overrides --process.
+    #[arg(long, value_parser = finite)]
+    pub phi0: Option<f64>,
+    /// The lever alone (Eq. 11), without the robot.
+    #[arg(long)]
+    pub no_robot: bool,
+    /// Limit block at this lever angle (deg) for the process's phi0.
+    #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle")]
+    pub limit_lever_angle: Option<f64>,
+    /// Limit block at this passive-joint angle (deg).
+    #[arg(long, value_parser = finite)]
+    pub limit_joint_angle: Option<f64>,
+    /// Active push: start unlocked with the lever at this angle (deg), push to phi0, then lock.
+    #[arg(long, value_parser = finite)]
+    pub push_from: Option<f64>,
+    /// Push speed (deg/s).
+    #[arg(long, default_value_t = 20.0, value_parser = positive)]
+    pub push_speed: f64,
+    /// End time (s); the run also ends when the lever settles.
+    #[arg(long, default_value_t = 2.0, value_parser = positive)]
+    pub t_end: f64,
+    /// Write the time series of every output to FILE (CSV).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Output interval of the CSV (s).
+    #[arg(long, default_value_t = 1e-3, value_parser = positive)]
+    pub dt: f64,
+    /// Write PNG figures (lever angle against time; effort against travel for a push) into DIR.
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+}
+
+pub fn run(cli: &Global, a: &SimulateArgs) -> Result<(), String> {
+    simulate(cli, &cli.config()?, cli.detent()?, a)
+}
+
+fn simulate(
+    cli: &Global,
+    base: &Config,
+    detent: Arc<Detent>,
+    a: &SimulateArgs,
+) -> Result<(), String> {
+    let phi0 = match (a.phi0, a.process) {
+        (Some(d), _) => d * DEG,
+        (None, Some(p)) => p.phi0(),
+        (None, None) => Process::PR.phi0(),
+    };
+    let (lo, hi) = detent.lever_range();
+    if !(lo..=hi).contains(&phi0) {
+        return Err(format!(
+            "phi0 = {:.3} deg is outside the profile's range [{:.3}, {:.3}] deg",
+            phi0 / DEG,
+            lo / DEG,
+            hi / DEG
+        ));
+    }
+    let mut cfg = Config {
+        phi0,
+        robot_attached: !a.no_robot,
+        ..base.clone()
+    };
+    if let Some(q) = a.limit_lever_angle {
+        if q * DEG >= phi0 {
+            return Err(format!(
+                "--limit-lever-angle {q} must be below phi0 = {:.3} deg",
+                phi0 / DEG
+            ));
+        }
+        cfg.limit_block_enabled = true;
+        cfg.limit_block_joint_angle = scenario::joint_angle_for_lever(&cfg, phi0, q * DEG);
+    }
+    if let Some(th) = a.limit_joint_angle {
+        if th <= 180.0 {
+            return Err(format!(
+                "--limit-joint-angle {th} must exceed 180 deg (the self-lock angle)"
+            ));
+        }
+        cfg.limit_block_enabled = true;
+        cfg.limit_block_joint_angle = th * DEG;
+    }
+    if cfg.limit_block_enabled && a.no_robot {
+        return Err(
+            "a limit block needs the robot (it sits on the passive joint); drop --no-robot".into(),
+        );
+    }
+    cfg.validate().map_err(|e| e.to_string())?;
+    let mut samples: Vec<Outputs> = Vec::new();
+    let want_series = a.csv.is_some() || a.plot.is_some();
+    let dt = if want_series { a.dt } else { f64::INFINITY };
+    let collect = |o: &Outputs| samples.push(*o);
+    let outcome = match a.push_from {
+        Some(from) => {
+            if from * DEG <= phi0 {
+                return Err(format!("--push-from {from} must be above phi0 = {:.3} deg (the push goes toward smaller angles)", phi0 / DEG));
+            }
+            scenario::run_push(&cfg, detent.clone(), scenario::Push { from: from * DEG, lock: phi0, speed: a.push_speed * DEG }, a.t_end, dt, collect)
+        }
+        None => scenario::run_passive(&cfg, detent.clone(), a.t_end, dt, collect),
+    }
+    .map_err(|e| e.to_string())?;
+    if let Some(path) = &a.csv {
+        write_csv(path, &samples)?;
+        eprintln!("wrote {} ({} rows)", path.display(), samples.len());
+    }
+    if let Some(dir) = &a.plot {
+        for f in plot::simulate_figures(dir, &samples, a.push_from.is_some())? {
+            eprintln!("wrote {}", f.display());
+        }
+    }
+    if cli.json {
+        print_json(&outcome)
+    } else {
+        println!(
+            "phi0 {:.3} deg, robot {}: {} in {} (target {}), final angle {:.4} deg, settle time {:.4} s, impacts: self-lock {}, limit {}{}",
+            outcome.phi0_deg,
+            if outcome.robot_attached { "attached" } else { "detached" },
+            outcome.rest,
+            outcome.final_gear,
+            outcome.target_gear,
+            outcome.final_angle_deg,
+            outcome.settle_time,
+            outcome.lock_hits,
+            outcome.limit_hits,
+            if outcome.gear_skip { ", GEAR-SKIP" } else { "" }
+        );
+        Ok(())
+    }
+}
+
+/// CSV with the time and every output of the variable table, in SI units.
+fn write_csv(path: &PathBuf, samples: &[Outputs]) -> Result<(), String> {
+    let f = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut w = std::io::BufWriter::new(f);
+    let outputs: Vec<_> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
+    let mut line = String::from("time");
+    for v in &outputs {
+        line.push(',');
+        line.push_str(v.name);
+    }
+    let io = |e: std::io::Error| format!("{}: {e}", path.display());
+    writeln!(w, "{line}").map_err(io)?;
+    for o in samples {
+        line.clear();
+        line.push_str(&format!("{:.9}", o.time));
+        for v in &outputs {
+            let cell = match v.kind {
+                Kind::RealOutput(g) => format!("{:.12e}", g(o)),
+                Kind::IntegerOutput(g) => g(o).to_string(),
+                Kind::BoolOutput(g) => (g(o) as u8).to_string(),
+                _ => unreachable!("outputs are Real, Integer or Boolean"),
+            };
+            line.push(',');
+            line.push_str(&cell);
+        }
+        writeln!(w, "{line}").map_err(io)?;
+    }
+    w.flush().map_err(io)
+}

@@ -1,0 +1,171 @@
+//! `shift-robot study`: a design study from a TOML file, natively on every core, or its plan
+//! for another runner, or the summary of another runner's results.
+
+use crate::common::*;
+use crate::plot;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::PathBuf;
+
+/// A design study (TOML): a grid of block positions or parameters under sampled tolerances,
+/// run on every core; writes the results table and the summary.
+#[derive(Args)]
+pub struct StudyArgs {
+    /// The study file.
+    pub file: PathBuf,
+    /// Directory for runs.csv (one row per run) and summary.json.
+    #[arg(long, value_name = "DIR", default_value = "out/study")]
+    pub out: PathBuf,
+    /// Threads (default: every core).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Write the plan (every run's FMU parameter values) to FILE and run nothing: the input
+    /// of another runner, such as scripts/study_dask.py through the FMU.
+    #[arg(long, value_name = "FILE", conflicts_with = "summarize")]
+    pub plan: Option<PathBuf>,
+    /// Summarize a results table of this study written by another runner instead of running.
+    #[arg(long, value_name = "RUNS_CSV")]
+    pub summarize: Option<PathBuf>,
+    /// Write the probabilities and the settle-time spread against the grid (PNG) into DIR.
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+}
+
+/// Only a native run reads the plate.
+pub fn run(cli: &Global, a: &StudyArgs) -> Result<(), String> {
+    study(
+        cli,
+        &cli.profile_path(),
+        &a.file,
+        &a.out,
+        a.threads,
+        a.plan.as_ref(),
+        a.summarize.as_ref(),
+        a.plot.as_ref(),
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn study(
+    cli: &Global,
+    profile: &std::path::Path,
+    file: &std::path::Path,
+    out: &std::path::Path,
+    threads: Option<usize>,
+    plan_file: Option<&PathBuf>,
+    summarize: Option<&PathBuf>,
+    plot: Option<&PathBuf>,
+) -> Result<(), String> {
+    use shift_robot::study;
+    let spec = study::load(file)?;
+    let runs = study::plan(&spec);
+    if let Some(path) = plan_file {
+        write_file(path, &study::plan_csv(&spec, &runs))?;
+        eprintln!("wrote {} ({} runs)", path.display(), runs.len());
+        return Ok(());
+    }
+    let outcomes = match summarize {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+            study::read_results(&runs, &text, &path.display().to_string())?
+        }
+        None => {
+            let plate = shift_robot::physics::Profile::load(profile).map_err(|e| e.to_string())?;
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads.unwrap_or(0))
+                .build()
+                .map_err(|e| e.to_string())?;
+            let bar = ProgressBar::new(runs.len() as u64);
+            bar.set_style(
+                ProgressStyle::with_template(
+                    "{msg} [{bar:30}] {pos}/{len} runs, {per_sec}, eta {eta}",
+                )
+                .map_err(|e| e.to_string())?,
+            );
+            bar.set_message(format!("study on {} threads", pool.current_num_threads()));
+            let outcomes = pool.install(|| study::run_native(&spec, &plate, &runs, &|| bar.inc(1)));
+            bar.finish_and_clear();
+            std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+            let table = out.join("runs.csv");
+            write_file(&table, &study::results_csv(&spec, &runs, &outcomes))?;
+            eprintln!("wrote {} ({} runs)", table.display(), runs.len());
+            outcomes
+        }
+    };
+    let summary = study::summarize(&spec, &runs, &outcomes);
+    if summarize.is_none() {
+        let path = out.join("summary.json");
+        write_file(
+            &path,
+            &serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?,
+        )?;
+        eprintln!("wrote {}", path.display());
+    }
+    if let Some(dir) = plot {
+        for f in plot::study_figures(dir, &summary)? {
+            eprintln!("wrote {}", f.display());
+        }
+    }
+    if cli.json {
+        print_json(&summary)
+    } else {
+        print_study(&summary);
+        Ok(())
+    }
+}
+
+fn print_study(s: &shift_robot::study::Summary) {
+    println!(
+        "{}: {} with {} samples per grid point (seed {}); 95 % Wilson intervals",
+        s.study, s.process, s.samples, s.seed
+    );
+    let axes: Vec<&str> = s
+        .points
+        .first()
+        .map(|p| p.values.iter().map(|v| v.0.as_str()).collect())
+        .unwrap_or_default();
+    println!(
+        "{:>28} | {:>21} | {:>21} | {:>21} | {:>21} | settle p05/p50/p95 (s) | failed",
+        axes.join(" "),
+        "P(target gear)",
+        "P(single hit, target)",
+        "P(gear-skip)",
+        "P(secondary hit)"
+    );
+    let pc = |p: &shift_robot::study::summary::Proportion| {
+        format!(
+            "{:5.1} % [{:5.1}, {:5.1}]",
+            100.0 * p.p,
+            100.0 * p.low,
+            100.0 * p.high
+        )
+    };
+    for p in &s.points {
+        let values: Vec<String> = p.values.iter().map(|v| format!("{:.4}", v.1)).collect();
+        let settle = p
+            .settle_time
+            .map(|t| format!("{:.3}/{:.3}/{:.3}", t.p05, t.median, t.p95))
+            .unwrap_or_else(|| "-".into());
+        println!(
+            "{:>28} | {} | {} | {} | {} | {:>22} | {}{}",
+            values.join(" "),
+            pc(&p.target_gear),
+            pc(&p.single_hit_in_target),
+            pc(&p.gear_skip),
+            pc(&p.secondary_collision),
+            settle,
+            p.failed,
+            if s.recommended == Some(p.grid_point) {
+                "  <- recommended"
+            } else {
+                ""
+            }
+        );
+    }
+    match (s.recommended, s.recommended_lever_angle_deg) {
+        (_, Some(a)) => println!("Recommended limit-block position: {a:.3} deg lever angle"),
+        (Some(g), None) => println!("Recommended grid point: {g}"),
+        _ => println!("No grid point lands a single hit in the target gear"),
+    }
+}

@@ -1,0 +1,122 @@
+//! `shift-robot sweep-limit`: ND with the limit block at a range or list of lever angles (the
+//! paper's Fig. 11), and the best position.
+
+use crate::common::*;
+use crate::plot;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use shift_robot::model::scenario::{self, Process, SweepRow};
+use shift_robot::model::Config;
+use shift_robot::physics::{Detent, DEG};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// ND with the limit block at a range or list of lever angles (the paper's Fig. 11).
+#[derive(Args)]
+pub struct SweepArgs {
+    /// Lever angles (deg), comma separated; overrides --from/--to/--step.
+    #[arg(long, value_delimiter = ',', value_parser = finite)]
+    pub angles: Option<Vec<f64>>,
+    #[arg(long, default_value_t = 71.0, value_parser = finite)]
+    pub from: f64,
+    #[arg(long, default_value_t = 72.5, value_parser = finite)]
+    pub to: f64,
+    #[arg(long, default_value_t = 0.25, value_parser = positive)]
+    pub step: f64,
+    /// Write the sweep figure (Fig. 11) as PNG into DIR.
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+}
+
+pub fn run(cli: &Global, a: &SweepArgs) -> Result<(), String> {
+    let list: Vec<f64> = match &a.angles {
+        Some(angles) => angles.clone(),
+        None => {
+            if a.to < a.from {
+                return Err(format!("--to {} is below --from {}", a.to, a.from));
+            }
+            let n = ((a.to - a.from) / a.step + 1e-9).floor() as usize;
+            (0..=n).map(|i| a.from + i as f64 * a.step).collect()
+        }
+    };
+    sweep(cli, &cli.config()?, cli.detent()?, &list, a.plot.as_ref())
+}
+
+#[derive(Serialize)]
+struct SweepReport<'a> {
+    rows: &'a [SweepRow],
+    best_lever_angle_deg: Option<f64>,
+}
+
+fn sweep(
+    cli: &Global,
+    base: &Config,
+    detent: Arc<Detent>,
+    angles: &[f64],
+    plot: Option<&PathBuf>,
+) -> Result<(), String> {
+    let (lo, _) = detent.lever_range();
+    let phi0 = Process::ND.phi0();
+    for &a in angles {
+        if a * DEG >= phi0 || a * DEG <= lo {
+            return Err(format!("limit-block lever angle {a} deg must lie between the profile's end {:.3} deg and phi0 = 76.3 deg", lo / DEG));
+        }
+    }
+    let bar = ProgressBar::new(angles.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} block positions")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let qs: Vec<f64> = angles.iter().map(|a| a * DEG).collect();
+    let rows = scenario::sweep_limit(base, detent.clone(), &qs, || bar.inc(1))
+        .map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    let best = scenario::best_position(&rows);
+    if cli.json {
+        print_json(&SweepReport {
+            rows: &rows,
+            best_lever_angle_deg: best.map(|b| b.lever_angle_deg),
+        })?;
+    } else {
+        println!("ND with the limit block (Fig. 11): lever angle and joint angle of the block (deg), impacts on it, secondary collision, settle time (s), final gear");
+        println!(
+            "{:>8} {:>9} {:>7} {:>9} {:>9} {:>5} {:>9}",
+            "lever", "joint", "impacts", "secondary", "settle", "gear", "final"
+        );
+        for r in &rows {
+            println!(
+                "{:>8.3} {:>9.3} {:>7} {:>9} {:>9.4} {:>5} {:>9.3}",
+                r.lever_angle_deg,
+                r.joint_angle_deg,
+                r.outcome.limit_hits,
+                if r.secondary_collision { "yes" } else { "no" },
+                r.outcome.settle_time,
+                r.outcome.final_gear,
+                r.outcome.final_angle_deg
+            );
+        }
+        match best {
+            Some(b) => println!("best position (closest to D without secondary collision): lever {:.3} deg, joint {:.3} deg", b.lever_angle_deg, b.joint_angle_deg),
+            None => println!("no position in the sweep is hit once and settles in D"),
+        }
+    }
+    if let Some(dir) = plot {
+        let mut series = Vec::new();
+        for r in &rows {
+            let cfg = Config {
+                phi0,
+                limit_block_enabled: true,
+                limit_block_joint_angle: r.joint_angle_deg * DEG,
+                ..base.clone()
+            };
+            let mut pts = Vec::new();
+            scenario::run_passive(&cfg, detent.clone(), 1.0, 1e-3, |o| pts.push(*o))
+                .map_err(|e| e.to_string())?;
+            series.push((r.lever_angle_deg, pts));
+        }
+        let f = plot::sweep_figure(dir, &series, &detent)?;
+        eprintln!("wrote {}", f.display());
+    }
+    Ok(())
+}
