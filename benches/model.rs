@@ -4,7 +4,7 @@
 //! the detent's set-up from the plate. Run with `cargo bench`; the README reports the figures as ratios.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use shift_robot::fmi2::instance::Instance;
+use shift_robot::fmu::instance::Instance;
 use shift_robot::model::scenario::{self, Process};
 use shift_robot::model::{Config, Inputs, ShiftRobot};
 use shift_robot::physics::{default_resources_dir, load_detent, Detent, DetentParams, DEG};
@@ -55,9 +55,9 @@ fn model(c: &mut Criterion) {
 /// An initialized instance running ND, with the resources of the crate.
 fn nd_instance() -> Instance<ShiftRobot> {
     let uri = format!("file://{}", default_resources_dir().display());
-    let mut inst = Instance::<ShiftRobot>::new(
+    let mut inst = shift_robot::fmi2::new_instance::<ShiftRobot>(
         "bench",
-        shift_robot::fmi2::instance::FmuKind::CoSimulation,
+        shift_robot::fmu::instance::FmuKind::CoSimulation,
         &shift_robot::fmi2::xml::guid::<shift_robot::model::ShiftRobot>(),
         Some(&uri),
         false,
@@ -125,9 +125,9 @@ fn rig(c: &mut Criterion) {
     eprintln!("rig sequence: {:.3} s simulated", sequence());
     c.bench_function("rig_sequence_prnds_1ms_native", |b| b.iter(sequence));
     let uri = format!("file://{}", default_resources_dir().display());
-    let mut inst = Instance::<RigControllerFmu>::new(
+    let mut inst = shift_robot::fmi2::new_instance::<RigControllerFmu>(
         "bench",
-        shift_robot::fmi2::instance::FmuKind::CoSimulation,
+        shift_robot::fmu::instance::FmuKind::CoSimulation,
         &shift_robot::fmi2::xml::guid::<RigControllerFmu>(),
         Some(&uri),
         false,

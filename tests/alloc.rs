@@ -2,8 +2,8 @@
 //! process (reversals, sticking, the gear-skip) and of ND with the limit block (impacts and
 //! resting contact), with logging off, for the robot and for the rig controller.
 
-use shift_robot::fmi2::instance::{FmuKind, Instance};
 use shift_robot::fmi2::xml::guid;
+use shift_robot::fmu::instance::{FmuKind, Instance};
 use shift_robot::fmu::FmuModel;
 use shift_robot::fmus::rig_controller::RigControllerFmu;
 use shift_robot::model::ShiftRobot;
@@ -50,7 +50,7 @@ static GLOBAL: Counting = Counting;
 
 fn instance<M: FmuModel>() -> Instance<M> {
     let uri = format!("file://{}", default_resources_dir().display());
-    Instance::new(
+    shift_robot::fmi2::new_instance(
         "alloc",
         FmuKind::CoSimulation,
         &guid::<M>(),

@@ -1,15 +1,43 @@
-//! The FMI layer and the packager are model-independent: no name of an exported model, of its
-//! types or of its table's variables appears in their code (tests excepted).
+//! The export layer's architecture, checked on its source: the engine (`src/fmu`), the C-ABI
+//! scaffold (`src/cabi.rs`) and the two C shells (`src/fmi2`, `src/fmi3`) name no exported
+//! model, none of its types and none of its table's variables, not even in their unit tests; the
+//! shells do not import each other; the engine's strings name no FMI function; and no file of
+//! the layer or of the CLI is over 800 lines.
 
 use shift_robot::fmu::FmuModel;
 use shift_robot::fmus::rig_controller::RigControllerFmu;
 use shift_robot::model::ShiftRobot;
 
-/// The code of a source file without its test module and comments.
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The Rust files under `dir` (a file or a folder), recursively.
+fn rust_files(dir: &str) -> Vec<String> {
+    let path = std::path::Path::new(ROOT).join(dir);
+    if path.is_file() {
+        return vec![dir.to_string()];
+    }
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(&path).unwrap() {
+        let name = e.unwrap().file_name().into_string().unwrap();
+        let rel = format!("{dir}/{name}");
+        if std::path::Path::new(ROOT).join(&rel).is_dir() {
+            out.extend(rust_files(&rel));
+        } else if name.ends_with(".rs") {
+            out.push(rel);
+        }
+    }
+    out.sort();
+    out
+}
+
+fn read(path: &str) -> String {
+    std::fs::read_to_string(format!("{ROOT}/{path}")).unwrap()
+}
+
+/// The code of a source file without comments (tests included).
 fn code(path: &str) -> String {
-    let text = std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    let text = text.split("#[cfg(test)]").next().unwrap();
-    text.lines()
+    read(path)
+        .lines()
         .map(|l| l.split("//").next().unwrap())
         .collect::<Vec<_>>()
         .join("\n")
@@ -22,30 +50,15 @@ fn words(s: &str) -> std::collections::HashSet<String> {
         .collect()
 }
 
+const LAYER: [&str; 4] = ["src/fmu", "src/cabi.rs", "src/fmi2", "src/fmi3"];
+
 #[test]
-fn fmi_layer_and_packager_name_no_model_and_no_model_variable() {
-    let files = [
-        "src/fmu/mod.rs",
-        "src/fmu/schema.rs",
-        "src/fmu/records.rs",
-        "src/fmu/xml.rs",
-        "src/fmi3/mod.rs",
-        "src/fmi3/xml.rs",
-        "src/fmi3/ffi.rs",
-        "src/fmi2/abi.rs",
-        "src/fmi2/ffi.rs",
-        "src/fmi2/fmu_state.rs",
-        "src/fmi2/get_set.rs",
-        "src/fmi2/instance.rs",
-        "src/fmi2/machine.rs",
-        "src/fmi2/me.rs",
-        "src/fmi2/xml.rs",
-        "src/fmi2/mod.rs",
-    ];
+fn the_layer_and_its_unit_tests_name_no_rig_model_and_no_rig_model_variable() {
     let mut forbidden: Vec<&str> = vec![
         "ShiftRobot",
         "RigController",
         "RigControllerFmu",
+        "shift_robot",
         "Config",
         "Detent",
         "detent",
@@ -65,15 +78,82 @@ fn fmi_layer_and_packager_name_no_model_and_no_model_variable() {
             forbidden.push(v);
         }
     }
-    for f in files {
-        let w = words(&code(f));
-        for name in &forbidden {
-            assert!(!w.contains(*name), "{f} names `{name}`");
+    for dir in LAYER {
+        for f in rust_files(dir) {
+            // the generation tool's name is the crate's, not the model's
+            let text = code(&f).replace("concat!(\"shift_robot \"", "");
+            let w = words(&text);
+            for name in &forbidden {
+                assert!(!w.contains(*name), "{f} names `{name}`");
+            }
         }
     }
-    // the packager's functions are generic; only its list of the FMUs to build names models
+    // the packager's functions are generic; only its registry and the rig's SSP name models
     let w = words(&code("fmu-build/src/lib.rs"));
-    for name in forbidden.iter().skip(4) {
-        assert!(!w.contains(*name), "fmu-build/src/lib.rs names `{name}`");
+    for name in [
+        "ShiftRobot",
+        "RigController",
+        "RigControllerFmu",
+        "BouncingBall",
+    ] {
+        assert!(!w.contains(name), "fmu-build/src/lib.rs names `{name}`");
+    }
+}
+
+#[test]
+fn the_fmi2_and_fmi3_shells_do_not_import_each_other() {
+    for (dir, other) in [("src/fmi2", "fmi3"), ("src/fmi3", "fmi2")] {
+        for f in rust_files(dir) {
+            let text = code(&f);
+            assert!(
+                !text.contains(&format!("crate::{other}"))
+                    && !text.contains(&format!("super::super::{other}")),
+                "{f} imports the {other} shell"
+            );
+        }
+    }
+    for f in rust_files("src/fmu")
+        .into_iter()
+        .chain(rust_files("src/cabi.rs"))
+    {
+        let text = code(&f);
+        for shell in ["crate::fmi2", "crate::fmi3"] {
+            assert!(
+                !text.contains(shell),
+                "{f} imports {shell}: the engine knows no shell"
+            );
+        }
+    }
+}
+
+#[test]
+fn no_string_of_the_engine_or_the_scaffold_names_an_fmi_function() {
+    for f in rust_files("src/fmu")
+        .into_iter()
+        .chain(rust_files("src/cabi.rs"))
+    {
+        let text = code(&f);
+        // every string literal of the file
+        for (k, lit) in text.split('"').enumerate().filter(|(k, _)| k % 2 == 1) {
+            for prefix in ["fmi2", "fmi3"] {
+                let names_function = lit
+                    .match_indices(prefix)
+                    .any(|(i, _)| lit[i + 4..].starts_with(|c: char| c.is_ascii_uppercase()));
+                assert!(
+                    !names_function,
+                    "{f}: string {k} `{lit}` names an FMI function"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn no_file_of_the_layer_or_the_cli_is_over_800_lines() {
+    for dir in LAYER.iter().chain(&["src/bin"]) {
+        for f in rust_files(dir) {
+            let n = read(&f).lines().count();
+            assert!(n <= 800, "{f} has {n} lines");
+        }
     }
 }

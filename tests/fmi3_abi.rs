@@ -1,180 +1,18 @@
-//! The FMI 3.0 C ABI of the cdylib, driven as an importer would (libloading): early return and
-//! event mode stop at the impacts the native solver finds, time and the event indicators are
-//! variables, and bad calls are refused with FMI 3.0 messages.
+//! The FMI 3.0 C ABI of ShiftRobot's binary, driven as an importer would (libloading, the
+//! shared harness in `common3`): early return and event mode stop at the impacts the native
+//! solver finds, a state taken in Co-Simulation Event Mode restores into a fresh instance, time
+//! and the event indicators are variables, and bad calls are refused with FMI 3.0 messages.
 #![allow(non_snake_case, unsafe_code)]
 
 mod common;
+mod common3;
 
-use common::{library_path, Lib};
-use shift_robot::fmu::schema::by_name;
-use shift_robot::fmus::shift_robot::variables::VARIABLES;
+use common3::*;
 use shift_robot::model::scenario::Process;
 use shift_robot::model::{Settings, ShiftRobot};
 use shift_robot::physics::default_resources_dir;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::CString;
 use std::sync::Mutex;
-
-type Inst = *mut c_void;
-type Logger = unsafe extern "C" fn(*mut c_void, i32, *const c_char, *const c_char);
-type InstantiateCs = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    u8,
-    u8,
-    u8,
-    u8,
-    *const u32,
-    usize,
-    *mut c_void,
-    Option<Logger>,
-    Option<unsafe extern "C" fn()>,
-) -> Inst;
-type InstantiateMe = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    u8,
-    u8,
-    *mut c_void,
-    Option<Logger>,
-) -> Inst;
-type EnterInit = unsafe extern "C" fn(Inst, u8, f64, f64, u8, f64) -> i32;
-type Simple = unsafe extern "C" fn(Inst) -> i32;
-type GetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *mut f64, usize) -> i32;
-type SetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *const f64, usize) -> i32;
-type SetBool = unsafe extern "C" fn(Inst, *const u32, usize, *const u8, usize) -> i32;
-type GetI32 = unsafe extern "C" fn(Inst, *const u32, usize, *mut i32, usize) -> i32;
-type GetI8 = unsafe extern "C" fn(Inst, *const u32, usize, *mut i8, usize) -> i32;
-type DoStep = unsafe extern "C" fn(Inst, f64, f64, u8, *mut u8, *mut u8, *mut u8, *mut f64) -> i32;
-type Update =
-    unsafe extern "C" fn(Inst, *mut u8, *mut u8, *mut u8, *mut u8, *mut u8, *mut f64) -> i32;
-type Indicators = unsafe extern "C" fn(Inst, *mut f64, usize) -> i32;
-type Free = unsafe extern "C" fn(Inst);
-
-const OK: i32 = 0;
-const ERROR: i32 = 3;
-
-/// The messages an instance logged (the environment pointer is a `&Mutex<Vec<String>>`).
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    status: i32,
-    _cat: *const c_char,
-    msg: *const c_char,
-) {
-    // SAFETY: env is the Mutex the test passed; msg is a NUL-terminated string for this call.
-    unsafe {
-        let log = &*(env as *const Mutex<Vec<(i32, String)>>);
-        let text = CStr::from_ptr(msg).to_string_lossy().into_owned();
-        log.lock().unwrap().push((status, text));
-    }
-}
-
-struct Fmi3 {
-    lib: Lib,
-}
-
-fn token() -> CString {
-    CString::new(shift_robot::fmi3::xml::instantiation_token::<ShiftRobot>()).unwrap()
-}
-
-fn resources() -> CString {
-    CString::new(format!("{}/", default_resources_dir().display())).unwrap()
-}
-
-fn vr(name: &str) -> u32 {
-    by_name(VARIABLES, name).unwrap().vr
-}
-
-impl Fmi3 {
-    fn new() -> Fmi3 {
-        assert!(library_path().exists());
-        Fmi3 { lib: Lib::load() }
-    }
-
-    fn cs(
-        &self,
-        log: &Mutex<Vec<(i32, String)>>,
-        token: &CStr,
-        event_mode: bool,
-        early: bool,
-    ) -> Inst {
-        let f: InstantiateCs = self.lib.sym("fmi3InstantiateCoSimulation");
-        let name = CString::new("cs").unwrap();
-        // SAFETY: valid strings and the test's logger and environment, which outlive the instance.
-        unsafe {
-            f(
-                name.as_ptr(),
-                token.as_ptr(),
-                resources().as_ptr(),
-                0,
-                0,
-                event_mode as u8,
-                early as u8,
-                std::ptr::null(),
-                0,
-                log as *const _ as *mut c_void,
-                Some(logger),
-                None,
-            )
-        }
-    }
-
-    fn call(&self, name: &str, i: Inst) -> i32 {
-        let f: Simple = self.lib.sym(name);
-        // SAFETY: a live instance.
-        unsafe { f(i) }
-    }
-
-    fn init(&self, i: Inst, phi0: f64) {
-        let set: SetF64 = self.lib.sym("fmi3SetFloat64");
-        let enter: EnterInit = self.lib.sym("fmi3EnterInitializationMode");
-        // SAFETY: a live instance and arrays of one element.
-        unsafe {
-            assert_eq!(set(i, &vr("phi0"), 1, &phi0, 1), OK);
-            assert_eq!(enter(i, 0, 0.0, 0.0, 0, 0.0), OK);
-        }
-        assert_eq!(self.call("fmi3ExitInitializationMode", i), OK);
-    }
-
-    fn f64(&self, i: Inst, vr: u32) -> f64 {
-        let get: GetF64 = self.lib.sym("fmi3GetFloat64");
-        let mut v = f64::NAN;
-        // SAFETY: a live instance and arrays of one element.
-        assert_eq!(unsafe { get(i, &vr, 1, &mut v, 1) }, OK);
-        v
-    }
-
-    fn i32(&self, i: Inst, vr: u32) -> i32 {
-        let get: GetI32 = self.lib.sym("fmi3GetInt32");
-        let mut v = 0;
-        // SAFETY: a live instance and arrays of one element.
-        assert_eq!(unsafe { get(i, &vr, 1, &mut v, 1) }, OK);
-        v
-    }
-
-    /// Event mode's service: update until no more is needed, then back to step mode.
-    fn serve_event(&self, i: Inst) {
-        let update: Update = self.lib.sym("fmi3UpdateDiscreteStates");
-        let (mut need, mut term, mut nom, mut val, mut def, mut next) = (1, 0, 0, 0, 0, 0.0);
-        while need != 0 {
-            // SAFETY: a live instance and writable results.
-            let s = unsafe {
-                update(
-                    i, &mut need, &mut term, &mut nom, &mut val, &mut def, &mut next,
-                )
-            };
-            assert_eq!((s, term), (OK, 0));
-        }
-        assert_eq!(self.call("fmi3EnterStepMode", i), OK);
-    }
-
-    fn free(&self, i: Inst) {
-        let f: Free = self.lib.sym("fmi3FreeInstance");
-        // SAFETY: a live instance, freed once.
-        unsafe { f(i) }
-    }
-}
 
 /// The limit block at 72.5 deg lever angle in ND: the lever hits it twice (a secondary collision).
 fn block_joint_angle() -> f64 {
@@ -212,51 +50,22 @@ fn early_return_and_event_mode_stop_the_steps_at_the_impacts_the_native_solver_f
     );
     let fmi = Fmi3::new();
     let log = Mutex::new(Vec::new());
-    let i = fmi.cs(&log, &token(), true, true);
-    assert!(!i.is_null(), "{:?}", log.lock().unwrap());
-    let set: SetF64 = fmi.lib.sym("fmi3SetFloat64");
-    let set_b: SetBool = fmi.lib.sym("fmi3SetBoolean");
-    // SAFETY: a live instance and arrays of one element.
-    unsafe {
-        assert_eq!(set_b(i, &vr("limit_block_enabled"), 1, &1u8, 1), OK);
-        assert_eq!(
-            set(
-                i,
-                &vr("limit_block_joint_angle"),
-                1,
-                &block_joint_angle(),
-                1
-            ),
-            OK
-        );
-    }
-    fmi.init(i, Process::ND.phi0());
+    let i = fmi.cs(&log, true, true);
+    assert_eq!(fmi.set_bool(i, "limit_block_enabled", true), OK);
+    assert_eq!(
+        fmi.set_f64(i, "limit_block_joint_angle", block_joint_angle()),
+        OK
+    );
+    init(&fmi, i, Process::ND.phi0());
     fmi.serve_event(i); // with event mode used, initialization ends in event mode
-    let step: DoStep = fmi.lib.sym("fmi3DoStep");
     let (mut t, mut got, mut hits) = (0.0, Vec::new(), 0);
     while t < 1.0 - 1e-12 {
-        let (mut ev, mut term, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
-        // SAFETY: a live instance and writable results.
-        let s = unsafe {
-            step(
-                i,
-                t,
-                0.1f64.min(1.0 - t),
-                0,
-                &mut ev,
-                &mut term,
-                &mut early,
-                &mut last,
-            )
-        };
-        assert_eq!((s, term), (OK, 0));
-        if early != 0 {
+        let (s, ev, early, last) = fmi.step(i, t, 0.1f64.min(1.0 - t));
+        assert_eq!(s, OK);
+        if early {
             assert!(last < t + 0.1 && last > t, "early return inside the step");
-            assert_eq!(
-                ev, 1,
-                "with event mode used, the FMU asks for it at the event"
-            );
-            let now = fmi.i32(i, vr("lock_hits")) + fmi.i32(i, vr("limit_hits"));
+            assert!(ev, "with event mode used, the FMU asks for it at the event");
+            let now = fmi.i32(i, fmi.vr("lock_hits")) + fmi.i32(i, fmi.vr("limit_hits"));
             if now > hits {
                 got.push(last);
                 hits = now;
@@ -279,18 +88,12 @@ fn early_return_and_event_mode_stop_the_steps_at_the_impacts_the_native_solver_f
 fn without_early_return_the_steps_end_on_the_grid_as_in_fmi2() {
     let fmi = Fmi3::new();
     let log = Mutex::new(Vec::new());
-    let i = fmi.cs(&log, &token(), false, false);
-    fmi.init(i, Process::ND.phi0());
-    let step: DoStep = fmi.lib.sym("fmi3DoStep");
+    let i = fmi.cs(&log, false, false);
+    init(&fmi, i, Process::ND.phi0());
     let mut t = 0.0;
     for _ in 0..10 {
-        let (mut ev, mut term, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
-        // SAFETY: a live instance and writable results.
-        assert_eq!(
-            unsafe { step(i, t, 0.1, 0, &mut ev, &mut term, &mut early, &mut last) },
-            OK
-        );
-        assert_eq!((ev, term, early), (0, 0, 0));
+        let (s, ev, early, last) = fmi.step(i, t, 0.1);
+        assert_eq!((s, ev, early), (OK, false, false));
         assert_eq!(last, t + 0.1);
         t = last;
     }
@@ -311,23 +114,17 @@ fn bad_calls_are_refused_in_fmi3_words_and_the_instance_stays_usable() {
     let fmi = Fmi3::new();
     let log = Mutex::new(Vec::new());
     let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
-    assert!(fmi.cs(&log, &bad, false, false).is_null());
+    assert!(fmi.cs_with(&log, &bad, false, false).is_null());
     assert!(
         log.lock().unwrap()[0].1.contains("instantiationToken"),
         "{:?}",
         log.lock().unwrap()
     );
-    let i = fmi.cs(&log, &token(), false, false);
-    let step: DoStep = fmi.lib.sym("fmi3DoStep");
-    let (mut ev, mut term, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
-    // SAFETY: a live instance and writable results.
-    assert_eq!(
-        unsafe { step(i, 0.0, 0.1, 0, &mut ev, &mut term, &mut early, &mut last) },
-        ERROR
-    );
-    fmi.init(i, Process::RN.phi0());
+    let i = fmi.cs(&log, false, false);
+    assert_eq!(fmi.step(i, 0.0, 0.1).0, ERROR);
+    init(&fmi, i, Process::RN.phi0());
     let get: GetF64 = fmi.lib.sym("fmi3GetFloat64");
-    let vrs = [vr("phi1"), vr("phi1_dot")];
+    let vrs = [fmi.vr("phi1"), fmi.vr("phi1_dot")];
     let mut out = [0.0; 2];
     // SAFETY: a live instance; the value array holds 2 elements, 1 is declared
     assert_eq!(
@@ -357,46 +154,19 @@ fn bad_calls_are_refused_in_fmi3_words_and_the_instance_stays_usable() {
     );
     // still usable
     for k in 0..10 {
-        // SAFETY: a live instance and writable results.
-        let s = unsafe {
-            step(
-                i,
-                k as f64 * 0.1,
-                0.1,
-                0,
-                &mut ev,
-                &mut term,
-                &mut early,
-                &mut last,
-            )
-        };
-        assert_eq!(s, OK);
+        assert_eq!(fmi.step(i, k as f64 * 0.1, 0.1).0, OK);
     }
-    assert_eq!(fmi.i32(i, vr("gear")), 2);
+    assert_eq!(fmi.i32(i, fmi.vr("gear")), 2);
     fmi.free(i);
 }
 
 #[test]
 fn model_exchange_event_indicators_are_float64_variables_too() {
     let fmi = Fmi3::new();
-    let log: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
-    let f: InstantiateMe = fmi.lib.sym("fmi3InstantiateModelExchange");
-    let name = CString::new("me").unwrap();
-    // SAFETY: valid strings and the test's logger and environment.
-    let i = unsafe {
-        f(
-            name.as_ptr(),
-            token().as_ptr(),
-            resources().as_ptr(),
-            0,
-            0,
-            &log as *const _ as *mut c_void,
-            Some(logger),
-        )
-    };
-    assert!(!i.is_null(), "{:?}", log.lock().unwrap());
-    fmi.init(i, Process::ND.phi0());
-    let ind: Indicators = fmi.lib.sym("fmi3GetEventIndicators");
+    let log = Mutex::new(Vec::new());
+    let i = fmi.me(&log);
+    init(&fmi, i, Process::ND.phi0());
+    let ind: Array = fmi.lib.sym("fmi3GetEventIndicators");
     let mut z = [0.0; shift_robot::model::EVENT_INDICATORS];
     // SAFETY: a live instance and a writable array of the declared length.
     assert_eq!(unsafe { ind(i, z.as_mut_ptr(), z.len()) }, OK);
@@ -406,4 +176,66 @@ fn model_exchange_event_indicators_are_float64_variables_too() {
     }
     assert_eq!(fmi.f64(i, 0), 0.0, "time");
     fmi.free(i);
+}
+
+/// Set the start angle and initialize.
+fn init(fmi: &Fmi3, i: Inst, phi0: f64) {
+    assert_eq!(fmi.set_f64(i, "phi0", phi0), OK);
+    fmi.init(i);
+}
+
+/// Step at 1 ms (serving every event) from `t` to `t_end`.
+fn run_to(fmi: &Fmi3, i: Inst, mut t: f64, t_end: f64) {
+    while t < t_end - 1e-12 {
+        let (s, ev, early, last) = fmi.step(i, t, 1e-3f64.min(t_end - t));
+        assert_eq!(s, OK);
+        if early && ev {
+            assert_eq!(fmi.call("fmi3EnterEventMode", i), OK);
+            fmi.serve_event(i);
+        }
+        t = last;
+    }
+}
+
+#[test]
+fn a_state_taken_in_co_simulation_event_mode_restores_into_a_fresh_instance_and_both_end_alike() {
+    let fmi = Fmi3::new();
+    let log = Mutex::new(Vec::new());
+    let a = fmi.cs(&log, true, true);
+    init(&fmi, a, Process::ND.phi0());
+    fmi.serve_event(a);
+    // step to the first early return of ND, and enter Event Mode there
+    let mut t = 0.0;
+    loop {
+        let (s, ev, early, last) = fmi.step(a, t, 1e-3);
+        assert_eq!(s, OK);
+        t = last;
+        if early {
+            assert!(ev);
+            break;
+        }
+        assert!(t < 2.0, "ND has an event");
+    }
+    assert_eq!(fmi.call("fmi3EnterEventMode", a), OK);
+    let bytes = fmi.serialize(a);
+    let log_b = Mutex::new(Vec::new());
+    let b = fmi.cs(&log_b, true, true);
+    assert_eq!(
+        fmi.restore(b, &bytes),
+        (OK, OK),
+        "{:?}",
+        log_b.lock().unwrap()
+    );
+    // the restored instance is in Event Mode at the event's time, as the original
+    assert_eq!(fmi.f64(b, 0), t);
+    for i in [a, b] {
+        fmi.serve_event(i);
+        run_to(&fmi, i, t, 2.0);
+    }
+    let (gear, phi1) = (fmi.vr("gear"), fmi.vr("phi1"));
+    assert_eq!(fmi.i32(a, gear), 4, "ND skips into S without the block");
+    assert_eq!(fmi.i32(b, gear), 4);
+    assert_eq!(fmi.f64(a, phi1).to_bits(), fmi.f64(b, phi1).to_bits());
+    fmi.free(a);
+    fmi.free(b);
 }

@@ -7,61 +7,19 @@
 #![allow(non_snake_case, unsafe_code)]
 
 mod common;
+mod common3;
 
-use common::{Lib, Rng};
-use shift_robot::model::ShiftRobot;
-use shift_robot::physics::default_resources_dir;
-use std::ffi::{c_char, c_void, CString};
-
-type Inst = *mut c_void;
-type InstantiateCs = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    u8,
-    u8,
-    u8,
-    u8,
-    *const u32,
-    usize,
-    *mut c_void,
-    Option<unsafe extern "C" fn(*mut c_void, i32, *const c_char, *const c_char)>,
-    Option<unsafe extern "C" fn()>,
-) -> Inst;
-type InstantiateMe = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    u8,
-    u8,
-    *mut c_void,
-    Option<unsafe extern "C" fn(*mut c_void, i32, *const c_char, *const c_char)>,
-) -> Inst;
-type Simple = unsafe extern "C" fn(Inst) -> i32;
-type EnterInit = unsafe extern "C" fn(Inst, u8, f64, f64, u8, f64) -> i32;
-type GetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *mut f64, usize) -> i32;
-type SetF64 = unsafe extern "C" fn(Inst, *const u32, usize, *const f64, usize) -> i32;
-type GetI32 = unsafe extern "C" fn(Inst, *const u32, usize, *mut i32, usize) -> i32;
-type SetBool = unsafe extern "C" fn(Inst, *const u32, usize, *const u8, usize) -> i32;
-type GetU64 = unsafe extern "C" fn(Inst, *const u32, usize, *mut u64, usize) -> i32;
-type DoStep = unsafe extern "C" fn(Inst, f64, f64, u8, *mut u8, *mut u8, *mut u8, *mut f64) -> i32;
-type Update =
-    unsafe extern "C" fn(Inst, *mut u8, *mut u8, *mut u8, *mut u8, *mut u8, *mut f64) -> i32;
-type Completed = unsafe extern "C" fn(Inst, u8, *mut u8, *mut u8) -> i32;
-type SetTime = unsafe extern "C" fn(Inst, f64) -> i32;
-type Array = unsafe extern "C" fn(Inst, *mut f64, usize) -> i32;
-type SetArray = unsafe extern "C" fn(Inst, *const f64, usize) -> i32;
-type GetState = unsafe extern "C" fn(Inst, *mut *mut c_void) -> i32;
-type SetState = unsafe extern "C" fn(Inst, *mut c_void) -> i32;
-type Free = unsafe extern "C" fn(Inst);
+use common::Rng;
+use common3::*;
+use std::ffi::{c_void, CString};
 
 const VRS: [u32; 12] = [0, 1, 14, 19, 21, 100, 102, 200, 214, 220, 999, 1_000_002];
 
 #[test]
 fn twenty_thousand_random_fmi3_calls_never_crash_and_never_return_ok_with_a_non_finite_value() {
-    let lib = Lib::load();
-    let token = CString::new(shift_robot::fmi3::xml::instantiation_token::<ShiftRobot>()).unwrap();
-    let res = CString::new(format!("{}/", default_resources_dir().display())).unwrap();
+    let fmi = Fmi3::new();
+    let lib = &fmi.lib;
+    let (token, res) = (fmi.token.clone(), fmi.resources.clone());
     let name = CString::new("fuzz").unwrap();
     let cs: InstantiateCs = lib.sym("fmi3InstantiateCoSimulation");
     let me: InstantiateMe = lib.sym("fmi3InstantiateModelExchange");

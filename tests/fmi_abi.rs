@@ -627,7 +627,7 @@ fn stop_time_is_enforced() {
 fn library_exports_the_44_fmi2_and_75_fmi3_functions_and_nothing_else() {
     let out = std::process::Command::new("nm")
         .args(["-D", "--defined-only"])
-        .arg(library_path())
+        .arg(library_path("ShiftRobot"))
         .output()
         .expect("nm");
     let text = String::from_utf8_lossy(&out.stdout);

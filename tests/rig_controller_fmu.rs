@@ -2,8 +2,8 @@
 //! parameters refused at set time, the sequence driven by hand-made sensor values, and FMU
 //! states that restore a bit-identical continuation in another instance.
 
-use shift_robot::fmi2::instance::{FmuKind, Instance, Status};
 use shift_robot::fmi2::xml::guid;
+use shift_robot::fmu::instance::{FmuKind, Instance, Status};
 use shift_robot::fmu::schema::{by_name, VarType};
 use shift_robot::fmu::FmuModel;
 use shift_robot::fmus::rig_controller::RigControllerFmu;
@@ -20,7 +20,7 @@ fn vr(name: &str) -> u32 {
 fn controller() -> Ctrl {
     let dir = std::env::temp_dir().join(format!("rig_ctrl_res_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    Instance::new(
+    shift_robot::fmi2::new_instance(
         "ctrl",
         FmuKind::CoSimulation,
         &guid::<RigControllerFmu>(),
@@ -118,7 +118,7 @@ fn controller_state_serialized_mid_push_restores_a_bit_identical_continuation() 
 #[test]
 fn the_controller_declares_no_model_exchange_and_refuses_it() {
     let dir = std::env::temp_dir();
-    let e = Instance::<RigControllerFmu>::new(
+    let e = shift_robot::fmi2::new_instance::<RigControllerFmu>(
         "ctrl",
         FmuKind::ModelExchange,
         &guid::<RigControllerFmu>(),

@@ -4,8 +4,8 @@
 
 mod common;
 use common::Rng;
-use shift_robot::fmi2::instance::{FmuKind, Instance, Status};
 use shift_robot::fmi2::xml::guid;
+use shift_robot::fmu::instance::{FmuKind, Instance, Status};
 use shift_robot::fmu::FmuModel;
 use shift_robot::fmus::rig_controller::RigControllerFmu;
 use shift_robot::model::ShiftRobot;
@@ -13,7 +13,7 @@ use shift_robot::physics::{default_resources_dir, DEG};
 
 fn instance<M: FmuModel>(kind: FmuKind) -> Instance<M> {
     let uri = format!("file://{}", default_resources_dir().display());
-    Instance::new("mutation", kind, &guid::<M>(), Some(&uri), false).unwrap()
+    shift_robot::fmi2::new_instance("mutation", kind, &guid::<M>(), Some(&uri), false).unwrap()
 }
 
 fn mutate(rng: &mut Rng, bytes: &[u8]) -> Vec<u8> {
@@ -55,8 +55,9 @@ fn survive<M: FmuModel>(
         match inst.deserialize(&m) {
             Err(e) => {
                 assert_eq!(e.status, Status::Error);
+                // the engine says what is wrong; the C shell adds its function's name
                 assert!(
-                    e.text.starts_with("fmi2DeSerializeFMUstate: "),
+                    !e.text.is_empty() && !e.text.contains("fmi2") && !e.text.contains("fmi3"),
                     "{}",
                     e.text
                 );
@@ -67,7 +68,7 @@ fn survive<M: FmuModel>(
                 if inst.restore(&snap).is_ok() && inst.kind == FmuKind::CoSimulation {
                     let t = inst.time();
                     // a restored state steps, or fails with a status; never OK with NaN
-                    if inst.state == shift_robot::fmi2::machine::MachineState::StepComplete {
+                    if inst.state == shift_robot::fmu::machine::MachineState::StepMode {
                         let _ = inst.do_step(t, 1e-3);
                     }
                 }

@@ -1,9 +1,11 @@
-//! The FMU packager (library part), model-independent: builds the cdylibs and writes, for each
-//! exported model, `<modelIdentifier>.fmu` with the generated `modelDescription.xml`,
+//! The FMU packager (library part), model-independent: for each model of the [`registry`] it
+//! builds the binary (the `fmu-binary` cdylib with `FMU_MODEL` naming the model) and writes
+//! `<modelIdentifier>.fmu` for FMI 2.0 and 3.0, each with its generated `modelDescription.xml`,
 //! `binaries/<platform>/`, `resources/` and a generated `documentation/index.html`; then the
 //! rig's SSP ([`ssp`]). The interface is taken from the crate as a library (the model's
 //! table), never from the built binary.
 
+pub mod registry;
 pub mod ssp;
 
 use clap::Parser;
@@ -11,11 +13,14 @@ use shift_robot::fmi2::xml;
 use shift_robot::fmu::schema::Causality;
 use shift_robot::fmu::FmuModel;
 use std::io::Write;
+use std::marker::PhantomData;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 #[derive(Parser)]
-#[command(about = "Build ShiftRobot.fmu, RigController.fmu (FMI 2.0) and the rig's ShiftRig.ssp")]
+#[command(
+    about = "Build the FMUs of the registry (FMI 2.0 and 3.0): the rig's two FMUs with its SSP, and the examples"
+)]
 pub struct Opts {
     /// Output directory.
     #[arg(long, default_value = "target/fmu")]
@@ -34,21 +39,85 @@ pub struct Opts {
     pub update_model_description: bool,
 }
 
-/// One FMU to build: the cargo package of its cdylib and the library's file stem.
-#[derive(Clone, Copy, Debug)]
-pub struct Binary {
-    pub package: &'static str,
-    pub lib: &'static str,
+/// Where a model's FMUs go: the rig's next to its SSP, the examples apart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Group {
+    /// `<out>/<id>.fmu` and `<out>/3.0/<id>.fmu`.
+    Rig,
+    /// `<out>/examples/<id>.fmu` and `<out>/examples/3.0/<id>.fmu`.
+    Example,
 }
 
-pub const SHIFT_ROBOT: Binary = Binary {
-    package: "shift-robot-fmu",
-    lib: "shift_robot_fmu",
-};
-pub const RIG_CONTROLLER: Binary = Binary {
-    package: "rig-controller-fmu",
-    lib: "rig_controller_fmu",
-};
+impl Group {
+    /// The directory of the FMI 2.0 FMUs under the output directory.
+    pub fn dir(self, out_dir: &Path) -> PathBuf {
+        match self {
+            Group::Rig => out_dir.to_path_buf(),
+            Group::Example => out_dir.join("examples"),
+        }
+    }
+}
+
+/// What fmu-build needs of a registered model, as an object (the registry is a list of them).
+pub trait Exported {
+    fn identifier(&self) -> &'static str;
+    /// The Rust path of the model's type (what `FMU_MODEL` names).
+    fn rust_type(&self) -> &str;
+    fn group(&self) -> Group;
+    fn model_description(&self, fmi: Fmi) -> String;
+    fn documentation(&self, fmi: Fmi) -> String;
+    fn variables_markdown(&self) -> String;
+    fn resource_files(&self) -> &'static [&'static str];
+}
+
+/// A registry entry: model `M` and its group.
+pub struct Model<M> {
+    rust_type: String,
+    group: Group,
+    model: PhantomData<M>,
+}
+
+impl<M> Model<M> {
+    /// `rust_type` as `stringify!` writes it (spaces around `::` are dropped).
+    pub fn new(rust_type: &str, group: Group) -> Self {
+        Model {
+            rust_type: rust_type.split_whitespace().collect(),
+            group,
+            model: PhantomData,
+        }
+    }
+}
+
+impl<M: FmuModel> Exported for Model<M> {
+    fn identifier(&self) -> &'static str {
+        M::MODEL_IDENTIFIER
+    }
+    fn rust_type(&self) -> &str {
+        &self.rust_type
+    }
+    fn group(&self) -> Group {
+        self.group
+    }
+    fn model_description(&self, fmi: Fmi) -> String {
+        fmi.model_description::<M>()
+    }
+    fn documentation(&self, fmi: Fmi) -> String {
+        documentation::<M>(fmi)
+    }
+    fn variables_markdown(&self) -> String {
+        variable_table_markdown::<M>()
+    }
+    fn resource_files(&self) -> &'static [&'static str] {
+        M::RESOURCE_FILES
+    }
+}
+
+/// The registered model with this identifier.
+pub fn model(identifier: &str) -> Option<Box<dyn Exported>> {
+    registry::models()
+        .into_iter()
+        .find(|m| m.identifier() == identifier)
+}
 
 pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -63,14 +132,63 @@ fn target_dir(root: &Path) -> PathBuf {
         .unwrap_or_else(|| root.join("target"))
 }
 
-fn cargo_build(root: &Path, binaries: &[Binary], target: Option<&str>) -> Result<(), String> {
+/// The platforms a binary is built for: the host (x86_64 Linux) and, with `--win64`, Windows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Platform {
+    Linux64,
+    Win64,
+}
+
+impl Platform {
+    fn target(self) -> Option<&'static str> {
+        match self {
+            Platform::Linux64 => None,
+            Platform::Win64 => Some("x86_64-pc-windows-gnu"),
+        }
+    }
+
+    /// Where cargo leaves the cdylib, under the target directory.
+    fn built(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "release/libfmu_binary.so",
+            Platform::Win64 => "x86_64-pc-windows-gnu/release/fmu_binary.dll",
+        }
+    }
+
+    /// The FMI 3.0 platform tuple, also the directory of the kept binaries.
+    fn tuple(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-linux",
+            Platform::Win64 => "x86_64-windows",
+        }
+    }
+
+    fn extension(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "so",
+            Platform::Win64 => "dll",
+        }
+    }
+}
+
+/// The built binary of model `identifier` for `platform`:
+/// `<target>/fmu-binaries/<platform tuple>/<identifier>.<so|dll>` (the test harnesses load it
+/// from there).
+pub fn binary_path(root: &Path, identifier: &str, platform: Platform) -> PathBuf {
+    target_dir(root)
+        .join("fmu-binaries")
+        .join(platform.tuple())
+        .join(format!("{identifier}.{}", platform.extension()))
+}
+
+/// Build the binary of `model` for `platform` and keep it at [`binary_path`].
+fn cargo_build(root: &Path, model: &dyn Exported, platform: Platform) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
-    cmd.current_dir(root).args(["build", "--release"]);
-    for b in binaries {
-        cmd.args(["-p", b.package]);
-    }
-    if let Some(t) = target {
+    cmd.current_dir(root)
+        .args(["build", "--release", "--quiet", "-p", "fmu-binary"])
+        .env("FMU_MODEL", model.rust_type());
+    if let Some(t) = platform.target() {
         cmd.args(["--target", t]);
         if t == "x86_64-pc-windows-gnu" {
             cmd.env(
@@ -80,14 +198,19 @@ fn cargo_build(root: &Path, binaries: &[Binary], target: Option<&str>) -> Result
         }
     }
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!(
-            "cargo build failed for {}",
-            target.unwrap_or("the host")
-        ))
+    if !status.success() {
+        return Err(format!(
+            "cargo build failed for {} ({})",
+            model.identifier(),
+            platform.tuple()
+        ));
     }
+    let kept = binary_path(root, model.identifier(), platform);
+    std::fs::create_dir_all(kept.parent().expect("has parent")).map_err(|e| e.to_string())?;
+    let built = target_dir(root).join(platform.built());
+    std::fs::copy(&built, &kept)
+        .map_err(|e| format!("{} -> {}: {e}", built.display(), kept.display()))?;
+    Ok(())
 }
 
 fn win64_available() -> Result<(), String> {
@@ -164,21 +287,34 @@ pub fn variable_table_markdown<M: FmuModel>() -> String {
     m
 }
 
-/// docs/variables.md: the variable tables of every FMU, generated from the code's tables.
+/// docs/variables.md: the variable tables of every FMU of the registry, generated from the
+/// code's tables.
 pub fn variables_markdown() -> String {
-    use shift_robot::fmus::rig_controller::RigControllerFmu;
-    use shift_robot::model::ShiftRobot;
+    let tables: Vec<String> = registry::models()
+        .iter()
+        .map(|m| m.variables_markdown())
+        .collect();
     format!(
         "# Variables of the FMUs\n\nGenerated by `cargo run --release -p fmu-build -- --update-model-description` from the \
 variable tables in `src/fmus/*/variables.rs`; a test fails when this file is stale. SI units; angles \
-display in degrees, lengths in millimetres. The model is described in [model.md](model.md).\n\n{}\n{}",
-        variable_table_markdown::<ShiftRobot>(),
-        variable_table_markdown::<RigControllerFmu>()
+display in degrees, lengths in millimetres. The model is described in [model.md](model.md).\n\n{}",
+        tables.join("\n")
     )
 }
 
-/// The generated documentation page: the model's prose and its variable table.
-pub fn documentation<M: FmuModel>() -> String {
+/// The generated documentation page of the FMU of version `fmi`: the model's prose and its
+/// variable table, in that version's words (its GUID or instantiation token).
+pub fn documentation<M: FmuModel>(fmi: Fmi) -> String {
+    let (version, identity) = match fmi {
+        Fmi::V2 => ("FMI 2.0", format!("GUID <code>{}</code>", xml::guid::<M>())),
+        Fmi::V3 => (
+            "FMI 3.0",
+            format!(
+                "instantiation token <code>{}</code>",
+                shift_robot::fmi3::xml::instantiation_token::<M>()
+            ),
+        ),
+    };
     let mut h = String::new();
     h.push_str(&format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{} FMU</title>\n",
@@ -186,7 +322,7 @@ pub fn documentation<M: FmuModel>() -> String {
     ));
     h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:.2em .5em;text-align:left}th{background:#eee}</style></head><body>\n");
     h.push_str(&format!(
-        "<h1>{} &mdash; FMI 2.0 {}</h1>\n",
+        "<h1>{} &mdash; {version} {}</h1>\n",
         M::MODEL_NAME,
         if M::MODEL_EXCHANGE {
             "Co-Simulation and Model Exchange"
@@ -195,8 +331,7 @@ pub fn documentation<M: FmuModel>() -> String {
         }
     ));
     h.push_str(&format!(
-        "<p>GUID <code>{}</code>, version {}.</p>\n",
-        xml::guid::<M>(),
+        "<p>{identity}, version {}.</p>\n",
         env!("CARGO_PKG_VERSION")
     ));
     h.push_str(M::DOCUMENTATION);
@@ -241,7 +376,7 @@ pub fn generate_header(crate_dir: &Path, out: &Path) -> Result<(), String> {
         &src,
         format!(
             "{abi}\n{}",
-            shift_robot::fmi2::ffi::EXPORTED_FUNCTIONS_SOURCE
+            shift_robot::fmi2::export::EXPORTED_FUNCTIONS_SOURCE
         ),
     )
     .map_err(|e| format!("{}: {e}", src.display()))?;
@@ -254,7 +389,7 @@ pub fn generate_header(crate_dir: &Path, out: &Path) -> Result<(), String> {
         .with_src(&src)
         .with_language(cbindgen::Language::C)
         .with_include_guard("SHIFT_ROBOT_FMI2_H")
-        .with_header("/* The FMI 2.0 C ABI exported by every FMU of this project, generated by cbindgen from\n   src/fmi2/abi.rs and the export macro's list of functions in src/fmi2/ffi.rs */")
+        .with_header("/* The FMI 2.0 C ABI exported by every FMU of this project, generated by cbindgen from\n   src/fmi2/abi.rs and the export macro's list of functions in src/fmi2/export.rs */")
         .with_sys_include("stddef.h")
         .with_sys_include("stdint.h")
         .generate()
@@ -299,54 +434,46 @@ impl Fmi {
         }
     }
 
-    /// The binaries' directories: linux, windows.
-    fn platforms(self) -> (&'static str, &'static str) {
-        match self {
-            Fmi::V2 => ("linux64", "win64"),
-            Fmi::V3 => ("x86_64-linux", "x86_64-windows"),
+    /// The directory of a platform's binary under `binaries/`.
+    fn platform(self, p: Platform) -> &'static str {
+        match (self, p) {
+            (Fmi::V2, Platform::Linux64) => "linux64",
+            (Fmi::V2, Platform::Win64) => "win64",
+            (Fmi::V3, p) => p.tuple(),
         }
     }
 }
 
-/// Write `<out_dir>/<modelIdentifier>.fmu` for model `M` from the built library `bin`, as an
-/// FMU of FMI version `fmi` (the library exports both versions' functions).
-pub fn package<M: FmuModel>(
+/// Write `<dir>/<modelIdentifier>.fmu` of `model` as an FMU of FMI version `fmi` from its built
+/// binaries (the library exports both versions' functions).
+pub fn package(
     root: &Path,
-    bin: Binary,
-    out_dir: &Path,
-    win64: bool,
+    model: &dyn Exported,
+    dir: &Path,
+    platforms: &[Platform],
     fmi: Fmi,
 ) -> Result<PathBuf, String> {
-    let target = target_dir(root);
-    let id = M::MODEL_IDENTIFIER;
-    let out = out_dir.join(format!("{id}.fmu"));
+    let id = model.identifier();
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let out = dir.join(format!("{id}.fmu"));
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     add_file(
         &mut zip,
         "modelDescription.xml",
-        fmi.model_description::<M>().as_bytes(),
+        model.model_description(fmi).as_bytes(),
     )?;
-    let (linux, windows) = fmi.platforms();
-    add_file(
-        &mut zip,
-        &format!("binaries/{linux}/{id}.so"),
-        &read(&target.join(format!("release/lib{}.so", bin.lib)))?,
-    )?;
-    if win64 {
-        add_file(
-            &mut zip,
-            &format!("binaries/{windows}/{id}.dll"),
-            &read(&target.join(format!("x86_64-pc-windows-gnu/release/{}.dll", bin.lib)))?,
-        )?;
+    for &p in platforms {
+        let name = format!("binaries/{}/{id}.{}", fmi.platform(p), p.extension());
+        add_file(&mut zip, &name, &read(&binary_path(root, id, p))?)?;
     }
-    // resources/ always exists: fmuResourceLocation points there
+    // resources/ always exists: the resource location points there
     let resources = root.join("resources");
-    if M::RESOURCE_FILES.is_empty() {
+    if model.resource_files().is_empty() {
         zip.add_directory("resources/", zip::write::SimpleFileOptions::default())
             .map_err(|e| format!("zip resources/: {e}"))?;
     }
-    for name in M::RESOURCE_FILES {
+    for name in model.resource_files() {
         add_file(
             &mut zip,
             &format!("resources/{name}"),
@@ -356,75 +483,77 @@ pub fn package<M: FmuModel>(
     add_file(
         &mut zip,
         "documentation/index.html",
-        documentation::<M>().as_bytes(),
+        model.documentation(fmi).as_bytes(),
     )?;
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     Ok(out)
 }
 
-/// Build everything as `opts` says: both FMUs, the C header and the SSP.
+/// The FMU of `model` for FMI version `fmi` under the output directory.
+pub fn fmu_path(out_dir: &Path, model: &dyn Exported, fmi: Fmi) -> PathBuf {
+    let dir = model.group().dir(out_dir);
+    let dir = match fmi {
+        Fmi::V2 => dir,
+        Fmi::V3 => dir.join("3.0"),
+    };
+    dir.join(format!("{}.fmu", model.identifier()))
+}
+
+/// Build everything as `opts` says: every registered model's binaries and FMUs, the checked-in
+/// generated files, the rig's SSP and the C header.
 pub fn run(opts: &Opts) -> Result<(), String> {
-    use shift_robot::model::ShiftRobot;
     let root = workspace_root();
     if opts.win64 {
         win64_available()?;
     }
-    use shift_robot::fmus::rig_controller::RigControllerFmu;
-    let binaries = [SHIFT_ROBOT, RIG_CONTROLLER];
-    if !opts.no_build {
-        cargo_build(&root, &binaries, None)?;
-        if opts.win64 {
-            cargo_build(&root, &binaries, Some("x86_64-pc-windows-gnu"))?;
+    let platforms: &[Platform] = if opts.win64 {
+        &[Platform::Linux64, Platform::Win64]
+    } else {
+        &[Platform::Linux64]
+    };
+    let models = registry::models();
+    let update = opts.update_model_description;
+    for m in &models {
+        for (fmi, rel) in [(Fmi::V2, ""), (Fmi::V3, "3.0/")] {
+            let path = format!(
+                "modelDescription/{}/{rel}modelDescription.xml",
+                m.identifier()
+            );
+            keep_generated(&root, &path, &m.model_description(fmi), update)?;
         }
     }
-    let update = opts.update_model_description;
-    for (rel, text) in [
-        (
-            "modelDescription/ShiftRobot/modelDescription.xml",
-            xml::model_description::<ShiftRobot>(),
-        ),
-        (
-            "modelDescription/RigController/modelDescription.xml",
-            xml::model_description::<RigControllerFmu>(),
-        ),
-        (
-            "modelDescription/ShiftRobot/3.0/modelDescription.xml",
-            shift_robot::fmi3::xml::model_description::<ShiftRobot>(),
-        ),
-        (
-            "modelDescription/RigController/3.0/modelDescription.xml",
-            shift_robot::fmi3::xml::model_description::<RigControllerFmu>(),
-        ),
-        ("docs/variables.md", variables_markdown()),
-    ] {
-        keep_generated(&root, rel, &text, update)?;
-    }
+    keep_generated(&root, "docs/variables.md", &variables_markdown(), update)?;
     let out_dir = if opts.out_dir.is_absolute() {
         opts.out_dir.clone()
     } else {
         root.join(&opts.out_dir)
     };
-    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let robot = package::<ShiftRobot>(&root, SHIFT_ROBOT, &out_dir, opts.win64, Fmi::V2)?;
-    let controller =
-        package::<RigControllerFmu>(&root, RIG_CONTROLLER, &out_dir, opts.win64, Fmi::V2)?;
-    let v3 = out_dir.join("3.0");
-    std::fs::create_dir_all(&v3).map_err(|e| format!("{}: {e}", v3.display()))?;
-    package::<ShiftRobot>(&root, SHIFT_ROBOT, &v3, opts.win64, Fmi::V3)?;
-    package::<RigControllerFmu>(&root, RIG_CONTROLLER, &v3, opts.win64, Fmi::V3)?;
+    let mut written = Vec::new();
+    for m in &models {
+        if !opts.no_build {
+            for &p in platforms {
+                cargo_build(&root, m.as_ref(), p)?;
+            }
+        }
+        for fmi in [Fmi::V2, Fmi::V3] {
+            let path = fmu_path(&out_dir, m.as_ref(), fmi);
+            let dir = path.parent().expect("has parent");
+            written.push(package(&root, m.as_ref(), dir, platforms, fmi)?);
+        }
+    }
     let ssp = ssp::write_rig(&out_dir)?;
     let header = out_dir.join("fmi2_exports.h");
     generate_header(&root, &header)?;
+    let names: Vec<String> = written
+        .iter()
+        .map(|p| p.strip_prefix(&out_dir).unwrap_or(p).display().to_string())
+        .collect();
+    let bins: Vec<&str> = platforms.iter().map(|p| p.tuple()).collect();
     eprintln!(
-        "wrote {}, {} and their FMI 3.0 versions in {} ({} binaries), {} and {}",
-        robot.display(),
-        controller.display(),
-        v3.display(),
-        if opts.win64 {
-            "linux64, win64"
-        } else {
-            "linux64"
-        },
+        "wrote in {}: {} ({} binaries), {} and {}",
+        out_dir.display(),
+        names.join(", "),
+        bins.join(", "),
         ssp.display(),
         header.display()
     );

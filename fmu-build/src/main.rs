@@ -1,6 +1,6 @@
-//! `cargo run --release -p fmu-build`: builds the cdylib and writes `ShiftRobot.fmu` with the
-//! generated `modelDescription.xml`, `binaries/<platform>/`, `resources/` and a generated
-//! `documentation/index.html`; `--win64` adds a Windows binary.
+//! `cargo run --release -p fmu-build`: builds every FMU of the registry (FMI 2.0 and 3.0) with
+//! its generated `modelDescription.xml`, `binaries/<platform>/`, `resources/` and generated
+//! `documentation/index.html`, the rig's SSP and the C header; `--win64` adds Windows binaries.
 
 use clap::Parser;
 

@@ -1,31 +1,30 @@
-//! The exported C ABI from C: the cbindgen header compiles, links against the cdylib and runs.
+//! The exported C ABI from C: the cbindgen header compiles, links against a model's binary (the
+//! model is the harness's parameter) and runs.
 
 use std::path::PathBuf;
 use std::process::Command;
 
-/// Compile `fmu-build/tests/c/<name>.c` against the generated header, linked to the robot's
-/// cdylib the workspace's tests were built with; the binary's path.
-fn compile(name: &str) -> PathBuf {
+/// Compile `fmu-build/tests/c/<name>.c` against the generated header, linked to the binary of
+/// model `identifier` that fmu-build built; the program's path.
+fn compile(name: &str, identifier: &str) -> PathBuf {
     let root = fmu_build::workspace_root();
     let dir = std::env::temp_dir().join(format!("shift_robot_c_{name}_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let header = dir.join("fmi2_exports.h");
     fmu_build::generate_header(&root, &header).unwrap();
-    let exe = std::env::current_exe().unwrap();
-    let deps: PathBuf = exe.parent().unwrap().to_path_buf();
-    let lib_dir = [deps.clone(), deps.parent().unwrap().to_path_buf()]
-        .into_iter()
-        .find(|d| d.join("libshift_robot_fmu.so").exists())
-        .expect("libshift_robot_fmu.so next to the test binary (built with the workspace)");
+    let lib = fmu_build::binary_path(&root, identifier, fmu_build::Platform::Linux64);
+    assert!(
+        lib.exists(),
+        "{} is missing: cargo run --release -p fmu-build",
+        lib.display()
+    );
     let bin = dir.join(name);
     let cc = Command::new("cc")
         .args(["-std=c99", "-g", "-Wall", "-Wextra", "-Werror", "-o"])
         .arg(&bin)
         .arg(root.join(format!("fmu-build/tests/c/{name}.c")))
         .arg(format!("-I{}", dir.display()))
-        .arg(format!("-L{}", lib_dir.display()))
-        .arg("-lshift_robot_fmu")
-        .arg(format!("-Wl,-rpath,{}", lib_dir.display()))
+        .arg(&lib)
         .output()
         .expect("cc");
     assert!(
@@ -45,7 +44,7 @@ fn args() -> (String, String) {
 
 #[test]
 fn c_program_compiled_against_the_generated_header_runs_the_nd_gear_skip() {
-    let bin = compile("smoke");
+    let bin = compile("smoke", "ShiftRobot");
     let (guid, uri) = args();
     let run = Command::new(&bin).arg(&guid).arg(&uri).output().unwrap();
     let out = String::from_utf8_lossy(&run.stdout);
@@ -62,7 +61,7 @@ fn c_program_compiled_against_the_generated_header_runs_the_nd_gear_skip() {
 /// installs valgrind.
 #[test]
 fn fifty_rounds_with_fmu_states_under_valgrind_have_no_error_and_lose_no_byte() {
-    let bin = compile("states");
+    let bin = compile("states", "ShiftRobot");
     let (guid, uri) = args();
     let run = Command::new("valgrind")
         .args([
@@ -95,7 +94,7 @@ fn fifty_rounds_with_fmu_states_under_valgrind_have_no_error_and_lose_no_byte() 
 
 #[test]
 fn generated_documentation_lists_every_variable() {
-    let html = fmu_build::documentation::<shift_robot::model::ShiftRobot>();
+    let html = fmu_build::documentation::<shift_robot::model::ShiftRobot>(fmu_build::Fmi::V2);
     for v in shift_robot::fmus::shift_robot::variables::VARIABLES {
         assert!(
             html.contains(&format!("<code>{}</code>", v.name)),
@@ -106,16 +105,82 @@ fn generated_documentation_lists_every_variable() {
 }
 
 #[test]
+fn each_version_s_documentation_page_is_in_its_own_words() {
+    use shift_robot::fmus::bouncing_ball::BouncingBall;
+    let v2 = fmu_build::documentation::<BouncingBall>(fmu_build::Fmi::V2);
+    let v3 = fmu_build::documentation::<BouncingBall>(fmu_build::Fmi::V3);
+    assert!(v2.contains("FMI 2.0") && v2.contains(&shift_robot::fmi2::xml::guid::<BouncingBall>()));
+    let token = shift_robot::fmi3::xml::instantiation_token::<BouncingBall>();
+    assert!(v3.contains("FMI 3.0") && v3.contains("instantiation token") && v3.contains(&token));
+    assert!(!v3.contains("FMI 2.0") && !v3.contains("GUID"), "{v3}");
+}
+
+/// The exact height of the ball at `t`: parabolas between impacts, then rest.
+fn exact_height(t: f64) -> f64 {
+    let (g, e, v_min) = (9.81, 0.7, 0.1);
+    let (mut t0, mut h0, mut v0): (f64, f64, f64) = (0.0, 1.0, 0.0);
+    loop {
+        let flight = (v0 + (v0 * v0 + 2.0 * g * h0).sqrt()) / g;
+        if t < t0 + flight {
+            let s = t - t0;
+            return h0 + v0 * s - 0.5 * g * s * s;
+        }
+        t0 += flight;
+        v0 = -e * (v0 - g * flight);
+        h0 = 0.0;
+        if v0 < v_min {
+            return 0.0;
+        }
+    }
+}
+
+#[test]
+fn a_c_program_runs_bouncing_ball_without_resources_on_the_exact_bounces_and_replays_a_state() {
+    use shift_robot::fmus::bouncing_ball::BouncingBall;
+    let bin = compile("bouncing_ball", "BouncingBall");
+    let guid = shift_robot::fmi2::xml::guid::<BouncingBall>();
+    let run = Command::new(&bin).arg(&guid).arg("-").output().unwrap();
+    let out = String::from_utf8_lossy(&run.stdout);
+    assert!(run.status.success(), "exit {:?}: {out}", run.status.code());
+    let rows: Vec<(u32, f64, f64)> = out
+        .lines()
+        .map(|l| {
+            let w: Vec<&str> = l.split_whitespace().collect();
+            (
+                w[0].parse().unwrap(),
+                w[1].parse().unwrap(),
+                w[2].parse().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(rows.len(), 600, "{out}");
+    for (pass, t, h) in &rows {
+        assert!(
+            (h - exact_height(*t)).abs() < 1e-6,
+            "pass {pass}, t = {t}: h = {h}, exact {}",
+            exact_height(*t)
+        );
+    }
+    // the run from the restored start state repeats the first bit for bit
+    for (a, b) in rows[..300].iter().zip(&rows[300..]) {
+        assert_eq!(a.2.to_bits(), b.2.to_bits(), "t = {}", a.1);
+    }
+}
+
+#[test]
 fn checked_in_generated_files_are_current() {
-    use shift_robot::fmi2::xml::model_description;
     let root = fmu_build::workspace_root();
-    let read = |rel: &str| std::fs::read_to_string(root.join(rel)).unwrap();
+    let read = |rel: &str| std::fs::read_to_string(root.join(rel)).unwrap_or_default();
     let stale = "is stale: run `cargo run --release -p fmu-build -- --update-model-description`";
-    assert!(
-        read("modelDescription/RigController/modelDescription.xml")
-            == model_description::<shift_robot::fmus::rig_controller::RigControllerFmu>(),
-        "modelDescription/RigController/modelDescription.xml {stale}"
-    );
+    for m in fmu_build::registry::models() {
+        for (fmi, rel) in [(fmu_build::Fmi::V2, ""), (fmu_build::Fmi::V3, "3.0/")] {
+            let path = format!(
+                "modelDescription/{}/{rel}modelDescription.xml",
+                m.identifier()
+            );
+            assert!(read(&path) == m.model_description(fmi), "{path} {stale}");
+        }
+    }
     assert!(
         read("docs/variables.md") == fmu_build::variables_markdown(),
         "docs/variables.md {stale}"

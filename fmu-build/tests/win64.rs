@@ -47,9 +47,8 @@ fn outcomes(text: &str) -> Vec<(String, [i64; 4], f64, f64)> {
 #[ignore = "needs the win64 DLL, MinGW and wine64; scripts/test.sh runs it"]
 fn win64_dll_under_wine_gives_the_linux64_outcomes_of_the_paper_table() {
     let root = fmu_build::workspace_root();
-    let target = root.join("target");
-    let dll = target.join("x86_64-pc-windows-gnu/release/shift_robot_fmu.dll");
-    let so = target.join("release/libshift_robot_fmu.so");
+    let dll = fmu_build::binary_path(&root, "ShiftRobot", fmu_build::Platform::Win64);
+    let so = fmu_build::binary_path(&root, "ShiftRobot", fmu_build::Platform::Linux64);
     assert!(
         dll.exists(),
         "{} is missing: cargo run --release -p fmu-build -- --win64",

@@ -5,8 +5,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use shift_robot::fmi2::instance::{FmuKind, Instance};
-use shift_robot::fmi2::machine::MachineState;
+use shift_robot::fmu::instance::{FmuKind, Instance};
+use shift_robot::fmu::machine::MachineState;
 use shift_robot::fmi2::xml::guid;
 use shift_robot::model::ShiftRobot;
 use shift_robot::physics::{default_resources_dir, DEG};
@@ -21,7 +21,7 @@ fn fixture() -> &'static Mutex<Fixture> {
     static F: OnceLock<Mutex<Fixture>> = OnceLock::new();
     F.get_or_init(|| {
         let uri = format!("file://{}", default_resources_dir().display());
-        let mut inst = Instance::<ShiftRobot>::new(
+        let mut inst = shift_robot::fmi2::new_instance::<ShiftRobot>(
             "fuzz",
             FmuKind::CoSimulation,
             &guid::<ShiftRobot>(),

@@ -2,7 +2,7 @@
 //! a hash of the interface (the XML with an empty GUID), so it changes exactly when the
 //! interface does.
 
-use crate::fmu::schema::{by_name, states, Causality, Deps, Variable};
+use crate::fmu::schema::{by_name, states, Causality, Deps, Variability, Variable};
 use crate::fmu::xml as parts;
 use crate::fmu::FmuModel;
 pub use parts::{log_categories, STATUS_LOG_CATEGORIES};
@@ -122,6 +122,7 @@ fn render<M: FmuModel>(guid: &str) -> String {
         sv.push_attribute(("causality", v.causality.as_str()));
         sv.push_attribute(("variability", v.variability.as_str()));
         match v.causality {
+            _ if v.variability == Variability::Constant => sv.push_attribute(("initial", "exact")),
             Causality::Parameter => sv.push_attribute(("initial", "exact")),
             Causality::Output | Causality::Local => sv.push_attribute(("initial", "calculated")),
             Causality::Input => {}
@@ -185,6 +186,7 @@ fn render<M: FmuModel>(guid: &str) -> String {
     let initial: Vec<_> = table
         .iter()
         .filter(|v| matches!(v.causality, Causality::Output | Causality::Local))
+        .filter(|v| v.variability != Variability::Constant)
         .map(|v| (v, None))
         .collect();
     section(&mut w, "InitialUnknowns", &initial);
@@ -198,23 +200,23 @@ fn render<M: FmuModel>(guid: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::ShiftRobot;
+    use crate::fmus::bouncing_ball::BouncingBall as Ball;
     use quick_xml::events::Event;
     use quick_xml::Reader;
 
     #[test]
     fn guid_changes_with_the_interface_and_is_stable_otherwise() {
-        assert_eq!(guid::<ShiftRobot>(), guid::<ShiftRobot>());
+        assert_eq!(guid::<Ball>(), guid::<Ball>());
         assert_ne!(
-            parts::token_from_hash(&render::<ShiftRobot>("")),
-            parts::token_from_hash(&render::<ShiftRobot>("").replace("phi1_dot", "phi1_rate"))
+            parts::token_from_hash(&render::<Ball>("")),
+            parts::token_from_hash(&render::<Ball>("").replace("der_h", "der_height"))
         );
-        assert!(model_description::<ShiftRobot>().contains(&guid::<ShiftRobot>()));
+        assert!(model_description::<Ball>().contains(&guid::<Ball>()));
     }
 
     #[test]
     fn xml_lists_every_table_variable_with_its_value_reference_in_order() {
-        let xml = model_description::<ShiftRobot>();
+        let xml = model_description::<Ball>();
         let mut reader = Reader::from_str(&xml);
         let mut seen = Vec::new();
         loop {
@@ -235,10 +237,37 @@ mod tests {
                 _ => {}
             }
         }
-        let want: Vec<(String, u32)> = <ShiftRobot as FmuModel>::VARIABLES
+        let want: Vec<(String, u32)> = <Ball as FmuModel>::VARIABLES
             .iter()
             .map(|v| (v.name.to_string(), v.vr))
             .collect();
         assert_eq!(seen, want);
+    }
+}
+
+#[cfg(test)]
+mod constant_tests {
+    use super::*;
+    use crate::fmus::bouncing_ball::BouncingBall;
+
+    #[test]
+    fn a_constant_is_a_local_with_its_value_and_no_initial_unknown() {
+        let xml = model_description::<BouncingBall>();
+        let line = xml
+            .lines()
+            .skip_while(|l| !l.contains("name=\"v_min\""))
+            .take(2)
+            .collect::<String>();
+        assert!(
+            line.contains("causality=\"local\"") && line.contains("variability=\"constant\""),
+            "{line}"
+        );
+        assert!(
+            line.contains("initial=\"exact\"") && line.contains("start=\"0.1\""),
+            "{line}"
+        );
+        let initial = xml.split("<InitialUnknowns>").nth(1).unwrap();
+        let index = index_of(BouncingBall::VARIABLES, &BouncingBall::VARIABLES[6]);
+        assert!(!initial.contains(&format!("index=\"{index}\"")));
     }
 }

@@ -1,7 +1,21 @@
-//! FMI 3.0 over any [`crate::fmu::FmuModel`]: the model description ([`xml`]) and the C ABI
-//! ([`ffi`]). The engine is the version-neutral instance of [`crate::fmi2::instance`] (life cycle,
-//! stepping, Model Exchange, FMU states, call-sequence masks); this module adds FMI 3.0's
-//! functions, types and names.
+//! The FMI 3.0 C shell (Co-Simulation with early return and Event Mode, Model Exchange), generic
+//! over the model: the C types ([`abi`]), the exported functions ([`ffi`], the getters and
+//! setters in [`get_set`]) over the version-neutral engine ([`crate::fmu`]) and the shared C-ABI
+//! scaffold (`crate::cabi`), the export macro ([`export`]) and the model description
+//! ([`xml`]). It knows a model only through [`crate::fmu::FmuModel`] and its table, and does not
+//! know the FMI 2.0 shell.
 
+pub mod abi;
+pub mod export;
 pub mod ffi;
+pub mod get_set;
 pub mod xml;
+
+pub use ffi::new_instance;
+
+/// Every exported function's generic shim and the C types, for the export macro.
+#[doc(hidden)]
+pub mod exported {
+    pub use super::ffi::*;
+    pub use super::get_set::*;
+}

@@ -3,7 +3,7 @@
 //! Model Exchange's event indicators are variables in FMI 3.0: they are declared here as locals
 //! at [`EVENT_INDICATOR_VR`] + k, and the FMI 3.0 getters serve them.
 
-use crate::fmu::schema::{by_name, states, Causality, Deps, VarType, Variable};
+use crate::fmu::schema::{by_name, states, Causality, Deps, VarType, Variability, Variable};
 use crate::fmu::xml as parts;
 use crate::fmu::FmuModel;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
@@ -169,6 +169,7 @@ fn render<M: FmuModel>(token: &str) -> String {
         e.push_attribute(("causality", v.causality.as_str()));
         e.push_attribute(("variability", v.variability.as_str()));
         match v.causality {
+            _ if v.variability == Variability::Constant => e.push_attribute(("initial", "exact")),
             Causality::Parameter => e.push_attribute(("initial", "exact")),
             Causality::Output | Causality::Local => e.push_attribute(("initial", "calculated")),
             Causality::Input => {}

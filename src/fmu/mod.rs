@@ -1,11 +1,22 @@
-//! The model-independent export layer: what any exported model provides ([`FmuModel`]), the
-//! generic variable schema ([`schema`]) and the record format of saved states ([`records`]).
-//! The FMI version layers ([`crate::fmi2`]) know a model only through this trait and its table;
-//! the models know nothing of FMI.
+//! The model-independent, version-neutral export engine: what any exported model provides
+//! ([`FmuModel`]), the generic variable schema ([`schema`]), the instance ([`instance`], with
+//! [`get_set`], [`me`] and [`fmu_state`]), the call-sequence rules of FMI 2.0 and 3.0 as data
+//! ([`machine`]), the record format of saved states ([`records`]) and the parts of a model
+//! description both versions write alike ([`xml`]). The C shells ([`crate::fmi2`],
+//! [`crate::fmi3`]) know a model only through this trait and its table, and the engine knows
+//! neither shell; the models know nothing of FMI.
 
+pub mod fmu_state;
+pub mod get_set;
+pub mod instance;
+pub mod machine;
+pub mod me;
 pub mod records;
 pub mod schema;
 pub mod xml;
+
+#[cfg(test)]
+mod tests;
 
 use records::{RecordWriter, Records};
 use schema::Variable;
@@ -14,9 +25,9 @@ use std::path::Path;
 /// Why a communication step or an event update failed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum StepError {
-    /// The model cannot go on (fmi2Error).
+    /// The model cannot go on (Error).
     Error(String),
-    /// A numerical failure the importer may retry with a smaller step (fmi2Discard).
+    /// A numerical failure the importer may retry with a smaller step (Discard).
     Discard(String),
 }
 
@@ -29,7 +40,7 @@ pub struct Experiment {
 }
 
 /// Everything the FMI layer needs from a model. Exporting a model means implementing this trait
-/// (with its variable table in [`FmuModel::VARIABLES`]) and invoking `export_fmi2!` in a cdylib.
+/// (with its variable table in [`FmuModel::VARIABLES`]) and adding it to fmu-build's registry (docs/export-layer.md).
 pub trait FmuModel: Clone + Sized + 'static {
     /// Parameters and inputs: everything a user sets. Start values are `Settings::default()`.
     type Settings: Clone + Default + PartialEq + 'static;
@@ -52,7 +63,7 @@ pub trait FmuModel: Clone + Sized + 'static {
     const EXPERIMENT: Experiment;
     /// Files shipped under `resources/`, from the repository's `resources/` directory.
     const RESOURCE_FILES: &'static [&'static str];
-    /// The Real parameter that `fmi2SetupExperiment`'s tolerance sets, if any (unless the user
+    /// The Real parameter that the experiment's tolerance sets, if any (unless the user
     /// set it explicitly, which wins).
     const TOLERANCE_VARIABLE: Option<&'static str>;
     /// Does the model offer Model Exchange (continuous states and event indicators)?

@@ -26,6 +26,8 @@ impl Causality {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
+    /// A constant of the model: its value is in the model description and never changes.
+    Constant,
     Fixed,
     Discrete,
     Continuous,
@@ -34,6 +36,7 @@ pub enum Variability {
 impl Variability {
     pub fn as_str(self) -> &'static str {
         match self {
+            Variability::Constant => "constant",
             Variability::Fixed => "fixed",
             Variability::Discrete => "discrete",
             Variability::Continuous => "continuous",
@@ -65,6 +68,8 @@ pub enum Kind<S: 'static, O: 'static> {
         set: fn(&mut S, &str),
     },
     RealOutput(fn(&O) -> f64),
+    /// A Real constant of the model (causality local, variability constant).
+    RealConstant(f64),
     IntegerOutput(fn(&O) -> i32),
     BoolOutput(fn(&O) -> bool),
 }
@@ -128,7 +133,7 @@ impl VarType {
 impl<S, O> Variable<S, O> {
     pub fn var_type(&self) -> VarType {
         match self.kind {
-            Kind::RealSetting { .. } | Kind::RealOutput(_) => VarType::Real,
+            Kind::RealSetting { .. } | Kind::RealOutput(_) | Kind::RealConstant(_) => VarType::Real,
             Kind::IntegerOutput(_) => VarType::Integer,
             Kind::BoolSetting { .. } | Kind::BoolOutput(_) => VarType::Boolean,
             Kind::StringSetting { .. } => VarType::String,
@@ -143,9 +148,11 @@ impl<S, O> Variable<S, O> {
         )
     }
 
-    /// The value of a setting in `s` as XML text (start values come from `S::default()`).
+    /// The value of a setting in `s` (or of a constant) as XML text (start values come from
+    /// `S::default()`).
     pub fn setting_text(&self, s: &S) -> Option<String> {
         match self.kind {
+            Kind::RealConstant(c) => Some(format_real(c)),
             Kind::RealSetting { get, .. } => Some(format_real(get(s))),
             Kind::BoolSetting { get, .. } => Some(get(s).to_string()),
             Kind::StringSetting { get, .. } => Some(get(s).to_string()),

@@ -1,7 +1,9 @@
-//! Loads the built cdylib with libloading and drives it through the FMI 2.0 C ABI, as an
-//! importer would. All of the tests' `unsafe` is here, one block per call into the library.
+//! Loads the built binary of a model (ShiftRobot unless a test names another) with libloading
+//! and drives it through the FMI 2.0 C ABI, as an importer would. All of the tests' `unsafe` is here, one block per call into the library.
 #![allow(dead_code, non_snake_case, unsafe_code)]
 
+use shift_robot::fmu::FmuModel;
+use shift_robot::model::ShiftRobot;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -57,21 +59,44 @@ unsafe extern "C" fn logger(
     }
 }
 
+/// The model a harness drives: its identifier (the binary's name), GUID, resource location
+/// and table.
+#[derive(Clone)]
+pub struct Model {
+    pub identifier: &'static str,
+    pub guid: String,
+    pub resources: String,
+    vr: fn(&str) -> Option<u32>,
+}
+
+/// The harness's description of model `M`.
+pub fn model<M: FmuModel>() -> Model {
+    Model {
+        identifier: M::MODEL_IDENTIFIER,
+        guid: shift_robot::fmi2::xml::guid::<M>(),
+        resources: resources_uri(),
+        vr: |name| M::VARIABLES.iter().find(|v| v.name == name).map(|v| v.vr),
+    }
+}
+
 /// The library and its FMI functions.
 pub struct Lib {
     lib: libloading::Library,
+    pub model: Model,
 }
 
-pub fn library_path() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    for dir in [deps.to_path_buf(), deps.parent().unwrap().to_path_buf()] {
-        let p = dir.join("libshift_robot_fmu.so");
-        if p.exists() {
-            return p;
-        }
-    }
-    panic!("libshift_robot_fmu.so not found next to {}", exe.display());
+/// The built binary of model `identifier`, where fmu-build keeps it.
+pub fn library_path(identifier: &str) -> PathBuf {
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target"));
+    let p = target.join(format!("fmu-binaries/x86_64-linux/{identifier}.so"));
+    assert!(
+        p.exists(),
+        "{} is missing: build the FMUs first (cargo run --release -p fmu-build)",
+        p.display()
+    );
+    p
 }
 
 pub fn resources_uri() -> String {
@@ -79,14 +104,28 @@ pub fn resources_uri() -> String {
 }
 
 pub fn guid() -> String {
-    shift_robot::fmi2::xml::guid::<shift_robot::model::ShiftRobot>()
+    shift_robot::fmi2::xml::guid::<ShiftRobot>()
 }
 
 impl Lib {
+    /// The ShiftRobot binary.
     pub fn load() -> Lib {
-        // SAFETY: the library is this crate's cdylib; loading runs no initializers of concern.
-        let lib = unsafe { libloading::Library::new(library_path()) }.expect("load cdylib");
-        Lib { lib }
+        Lib::of(model::<ShiftRobot>())
+    }
+
+    /// The binary of `model`.
+    pub fn of(model: Model) -> Lib {
+        // SAFETY: the library is one of this project's FMU binaries; loading runs no
+        // initializers of concern.
+        let lib = unsafe { libloading::Library::new(library_path(model.identifier)) }
+            .expect("load the FMU binary");
+        Lib { lib, model }
+    }
+
+    /// The value reference of the variable `name` of the harness's model.
+    pub fn vr(&self, name: &str) -> u32 {
+        (self.model.vr)(name)
+            .unwrap_or_else(|| panic!("{} has no variable {name}", self.model.identifier))
     }
 
     pub fn sym<T: Copy>(&self, name: &str) -> T {
@@ -151,12 +190,14 @@ impl Lib {
     }
 
     pub fn instantiate_me(&self) -> (Fmu<'_>, Arc<Log>) {
-        let (f, log) = self.instantiate_with("me", 0, &guid(), Some(&resources_uri()), true);
+        let (guid, uri) = (self.model.guid.clone(), self.model.resources.clone());
+        let (f, log) = self.instantiate_with("me", 0, &guid, Some(&uri), true);
         (f.expect("instantiate ME"), log)
     }
 
     pub fn instantiate(&self) -> (Fmu<'_>, Arc<Log>) {
-        let (f, log) = self.instantiate_with("test", 1, &guid(), Some(&resources_uri()), true);
+        let (guid, uri) = (self.model.guid.clone(), self.model.resources.clone());
+        let (f, log) = self.instantiate_with("test", 1, &guid, Some(&uri), true);
         (f.expect("instantiate"), log)
     }
 }
@@ -172,12 +213,9 @@ pub struct Fmu<'a> {
 // SAFETY: the FMU has no global state; one instance is used by one thread at a time.
 unsafe impl Send for Fmu<'_> {}
 
+/// The value reference of ShiftRobot's variable `name`.
 pub fn vr(name: &str) -> u32 {
-    shift_robot::fmus::shift_robot::variables::VARIABLES
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
+    (model::<ShiftRobot>().vr)(name).unwrap_or_else(|| panic!("no variable {name}"))
 }
 
 impl Fmu<'_> {
@@ -237,7 +275,7 @@ impl Fmu<'_> {
         (s, out)
     }
     pub fn real(&self, name: &str) -> f64 {
-        let (s, v) = self.get_reals(&[vr(name)]);
+        let (s, v) = self.get_reals(&[self.lib.vr(name)]);
         assert_eq!(s, OK, "get {name}");
         v[0]
     }
@@ -248,7 +286,7 @@ impl Fmu<'_> {
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
     }
     pub fn set_real(&self, name: &str, v: f64) -> Status {
-        self.set_reals(&[vr(name)], &[v])
+        self.set_reals(&[self.lib.vr(name)], &[v])
     }
     /// fmi2SetReal with raw pointers (for null-pointer tests).
     pub fn set_real_raw(&self, vrs: *const u32, n: usize, vals: *const f64) -> Status {
@@ -261,7 +299,7 @@ impl Fmu<'_> {
         let f: unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut c_int) -> Status =
             self.lib.sym("fmi2GetInteger");
         let mut out = 0;
-        let r = vr(name);
+        let r = self.lib.vr(name);
         // SAFETY: arrays of one element.
         assert_eq!(unsafe { f(self.c, &r, 1, &mut out) }, OK);
         out
@@ -270,7 +308,7 @@ impl Fmu<'_> {
         let f: unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut c_int) -> Status =
             self.lib.sym("fmi2GetBoolean");
         let mut out = 0;
-        let r = vr(name);
+        let r = self.lib.vr(name);
         // SAFETY: arrays of one element.
         assert_eq!(unsafe { f(self.c, &r, 1, &mut out) }, OK);
         out != 0
@@ -278,7 +316,7 @@ impl Fmu<'_> {
     pub fn set_bool(&self, name: &str, v: bool) -> Status {
         let f: unsafe extern "C" fn(*mut c_void, *const u32, usize, *const c_int) -> Status =
             self.lib.sym("fmi2SetBoolean");
-        let r = vr(name);
+        let r = self.lib.vr(name);
         let b = v as c_int;
         // SAFETY: arrays of one element.
         unsafe { f(self.c, &r, 1, &b) }
@@ -290,7 +328,7 @@ impl Fmu<'_> {
             usize,
             *const *const c_char,
         ) -> Status = self.lib.sym("fmi2SetString");
-        let r = vr(name);
+        let r = self.lib.vr(name);
         let s = CString::new(v).unwrap();
         let p = s.as_ptr();
         // SAFETY: arrays of one element; the string outlives the call.
@@ -299,7 +337,7 @@ impl Fmu<'_> {
     pub fn string(&self, name: &str) -> String {
         let f: unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut *const c_char) -> Status =
             self.lib.sym("fmi2GetString");
-        let r = vr(name);
+        let r = self.lib.vr(name);
         let mut p: *const c_char = std::ptr::null();
         // SAFETY: arrays of one element; the returned pointer is valid until the next call.
         unsafe {

@@ -1,4 +1,4 @@
-//! FMU states of the instance: snapshots for fmi2GetFMUstate/fmi2SetFMUstate and their
+//! FMU states of the instance: snapshots to get and set by handle, and their
 //! serialized form, a versioned, self-describing little-endian format (magic, version, GUID,
 //! then named records) that another instance or another process can restore.
 
@@ -6,7 +6,7 @@ use super::instance::{error, CallError, FmuKind, Instance, MachineState};
 use crate::fmu::records::{read_settings, write_settings, RecordWriter, Records};
 use crate::fmu::FmuModel;
 
-/// A saved FMU state (`fmi2FMUstate`).
+/// A saved FMU state (the importer's opaque FMU-state handle stands for one).
 #[derive(Clone)]
 pub struct Snapshot<M: FmuModel> {
     /// The interface it was saved from: a state is restored only into an instance of the same.
@@ -21,7 +21,7 @@ pub struct Snapshot<M: FmuModel> {
 }
 
 /// The FMU states an instance has handed out, by handle. The importer holds only the handle
-/// (an opaque `fmi2FMUstate`, never dereferenced): a freed handle, or one of another instance, is
+/// (an opaque pointer, never dereferenced): a freed handle, or one of another instance, is
 /// simply not found, and the states still live are freed with the instance.
 pub struct StateStore<M: FmuModel> {
     /// Random per instance, so that handles of different instances do not collide.
@@ -65,9 +65,9 @@ impl<M: FmuModel> StateStore<M> {
     }
 }
 
-fn not_live(function: &str, h: u64) -> CallError {
+fn not_live(h: u64) -> CallError {
     error(format!(
-        "{function}: FMUstate {h:#x} is not a live state of this instance (already freed, or from another instance)"
+        "FMU state {h:#x} is not a live state of this instance (already freed, or from another instance)"
     ))
 }
 /// Magic and version of the serialized FMU state.
@@ -91,7 +91,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn restore(&mut self, s: &Snapshot<M>) -> Result<(), CallError> {
         if s.kind != self.kind {
             return Err(error(format!(
-                "fmi2SetFMUstate: the state was saved by a {:?} instance; this one is {:?}",
+                "the state was saved by a {:?} instance; this one is {:?}",
                 s.kind, self.kind
             )));
         }
@@ -108,7 +108,7 @@ impl<M: FmuModel> Instance<M> {
             }
             None => {
                 self.dirty = true;
-                self.ensure_model("fmi2SetFMUstate")?;
+                self.ensure_model()?;
             }
         }
         self.state = s.machine;
@@ -148,7 +148,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn deserialize(&mut self, bytes: &[u8]) -> Result<Snapshot<M>, CallError> {
-        let e = |m: String| error(format!("fmi2DeSerializeFMUstate: {m}"));
+        let e = |m: String| error(m);
         if bytes.len() < 16 || &bytes[..8] != STATE_MAGIC {
             return Err(e(format!(
                 "the buffer is not a {} FMU state (bad magic)",
@@ -202,20 +202,10 @@ impl<M: FmuModel> Instance<M> {
                 self.kind
             )));
         }
-        let machine_ok = match kind {
-            FmuKind::ModelExchange => !matches!(
-                machine,
-                MachineState::StepComplete | MachineState::StepFailed
-            ),
-            FmuKind::CoSimulation => !matches!(
-                machine,
-                MachineState::EventMode | MachineState::ContinuousTimeMode
-            ),
-        };
-        if !machine_ok || machine == MachineState::Fatal {
+        if !self.rules.has_state(kind, machine) {
             return Err(e(format!(
                 "machine state `{}` is not one a {kind:?} state can be restored to",
-                machine.name()
+                machine.name(self.rules.version)
             )));
         }
         let settings: M::Settings = read_settings(&r, M::VARIABLES).map_err(e)?;
@@ -256,57 +246,45 @@ impl<M: FmuModel> Instance<M> {
 
     // ---------------------------------------------------------------- by handle
 
-    /// fmi2GetFMUstate: save into the live state `slot` (0: a new one); the handle.
+    /// Save the current state into the live state `slot` (0: a new one); the handle.
     pub fn get_fmu_state(&mut self, slot: u64) -> Result<u64, CallError> {
         let snap = self.snapshot();
-        self.put_state(slot, snap, "fmi2GetFMUstate")
+        self.put_state(slot, snap)
     }
 
-    fn put_state(
-        &mut self,
-        slot: u64,
-        snap: Snapshot<M>,
-        function: &str,
-    ) -> Result<u64, CallError> {
+    fn put_state(&mut self, slot: u64, snap: Snapshot<M>) -> Result<u64, CallError> {
         if slot == 0 {
             return Ok(self.states.insert(snap));
         }
-        let live = self
-            .states
-            .get_mut(slot)
-            .ok_or_else(|| not_live(function, slot))?;
+        let live = self.states.get_mut(slot).ok_or_else(|| not_live(slot))?;
         *live = snap;
         Ok(slot)
     }
 
-    /// fmi2SetFMUstate.
+    /// Restore a live state.
     pub fn set_fmu_state(&mut self, h: u64) -> Result<(), CallError> {
-        let snap = self
-            .states
-            .get(h)
-            .ok_or_else(|| not_live("fmi2SetFMUstate", h))?
-            .clone();
+        let snap = self.states.get(h).ok_or_else(|| not_live(h))?.clone();
         self.restore(&snap)
     }
 
-    /// fmi2FreeFMUstate (0 is a no-op).
+    /// Free a live state (0 is a no-op).
     pub fn free_fmu_state(&mut self, h: u64) -> Result<(), CallError> {
         if h == 0 || self.states.remove(h) {
             Ok(())
         } else {
-            Err(not_live("fmi2FreeFMUstate", h))
+            Err(not_live(h))
         }
     }
 
-    /// fmi2SerializeFMUstate's bytes (and fmi2SerializedFMUstateSize's length).
-    pub fn serialize_state(&self, h: u64, function: &str) -> Result<Vec<u8>, CallError> {
-        let snap = self.states.get(h).ok_or_else(|| not_live(function, h))?;
+    /// A live state's serialized bytes (their length is the serialized size).
+    pub fn serialize_state(&self, h: u64) -> Result<Vec<u8>, CallError> {
+        let snap = self.states.get(h).ok_or_else(|| not_live(h))?;
         Ok(self.serialize(snap))
     }
 
-    /// fmi2DeSerializeFMUstate into the live state `slot` (0: a new one); the handle.
+    /// Deserialize into the live state `slot` (0: a new one); the handle.
     pub fn deserialize_state(&mut self, bytes: &[u8], slot: u64) -> Result<u64, CallError> {
         let snap = self.deserialize(bytes)?;
-        self.put_state(slot, snap, "fmi2DeSerializeFMUstate")
+        self.put_state(slot, snap)
     }
 }

@@ -1,68 +1,41 @@
-//! The FMI 2.0 instance in safe Rust, generic over the model: life cycle, settings, the lazily
-//! built model, logging and Co-Simulation stepping. Getters and setters are in
-//! [`super::get_set`], Model Exchange in [`super::me`], FMU states in [`super::fmu_state`]; the
-//! C shims in [`super::ffi`] only convert arguments and forward the log messages queued here.
+//! The version-neutral FMU instance in safe Rust, generic over the model: life cycle, settings,
+//! the lazily built model, logging, Co-Simulation stepping and Co-Simulation Event Mode.
+//! Getters and setters are in [`super::get_set`], Model Exchange in [`super::me`], FMU states
+//! in [`super::fmu_state`]. The call-sequence rules are those of the version the instance was
+//! created through ([`super::machine::Rules`]). The C shells (`crate::fmi2`, `crate::fmi3`) only
+//! convert arguments, add their function's name to the messages queued here and forward them.
 
 pub use super::machine::{
-    error, Api, CallError, EventInfo, FmuKind, LogMessage, MachineState, Status,
+    error, Api, CallError, EventInfo, FmuKind, LogMessage, MachineState, Rules, Status, Version,
 };
 use super::xml;
 use crate::fmu::schema::{by_name, Causality};
 use crate::fmu::{FmuModel, StepError};
 use std::path::PathBuf;
 
-/// Parse an FMI resource location URI into a directory path.
-pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
-    let rest = uri
-        .strip_prefix("file://localhost/")
-        .map(|r| format!("/{r}"))
-        .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
-        .or_else(|| uri.strip_prefix("file:/").map(|r| format!("/{r}")))
-        .ok_or_else(|| format!("fmuResourceLocation `{uri}` is not a file URI (file:///...)"))?;
-    let bytes = rest.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        if bytes[i] == b'%' {
-            let hex = rest
-                .get(i + 1..i + 3)
-                .and_then(|h| u8::from_str_radix(h, 16).ok());
-            match hex {
-                Some(b) => {
-                    out.push(b);
-                    i += 3;
-                    continue;
-                }
-                None => {
-                    return Err(format!(
-                        "fmuResourceLocation `{uri}` has a bad percent escape at byte {i}"
-                    ))
-                }
-            }
-        }
-        out.push(bytes[i]);
-        i += 1;
-    }
-    let mut path =
-        String::from_utf8(out).map_err(|_| format!("fmuResourceLocation `{uri}` is not UTF-8"))?;
-    // A Windows drive path: file:///C:/dir -> C:/dir
-    if path.len() > 2 && path.as_bytes()[2] == b':' {
-        path.remove(0);
-    }
-    while path.len() > 1 && path.ends_with('/') {
-        path.pop();
-    }
-    Ok(PathBuf::from(path))
+/// What a Co-Simulation importer chose at instantiation (FMI 3.0; FMI 2.0 has neither).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CoSimulationOptions {
+    /// The importer handles events in Event Mode between steps.
+    pub event_mode_used: bool,
+    /// A step may end early, at the model's first event.
+    pub early_return_allowed: bool,
 }
 
 /// One FMU instance of model `M`.
 pub struct Instance<M: FmuModel> {
     pub name: String,
-    /// The GUID checked at instantiation (rendering the model description to hash it again
+    /// The GUID or instantiation token checked at instantiation (rendering the model description to hash it again
     /// would cost more than a whole communication step).
     pub(super) guid: String,
     pub kind: FmuKind,
     pub state: MachineState,
+    /// The call-sequence rules of the version the instance was created through.
+    pub rules: &'static Rules,
+    /// The importer's Co-Simulation options.
+    pub cs: CoSimulationOptions,
+    /// The status of the last communication step (FMI 2.0's status query for the step).
+    pub last_step: Status,
     pub(super) settings: M::Settings,
     pub(super) resources: PathBuf,
     pub(super) model: Option<M>,
@@ -73,54 +46,31 @@ pub struct Instance<M: FmuModel> {
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
     pub(super) last_successful_time: f64,
-    /// The tolerance variable was set by the user: it wins over fmi2SetupExperiment's tolerance.
+    /// The tolerance variable was set by the user: it wins over the experiment's tolerance.
     pub(super) tolerance_explicit: bool,
     /// Co-Simulation: an input changed since the last step, so outputs with direct
     /// feedthrough are recomputed on the next get (otherwise the step's outputs stand).
     pub(super) inputs_since_step: bool,
-    /// Model Exchange: the time of the last event (fmi2SetTime may not go before it).
+    /// Model Exchange: the time of the last event (time may not be set before it).
     pub(super) event_time: f64,
     /// The FMU states handed out to the importer.
     pub(super) states: super::fmu_state::StateStore<M>,
     logging_on: bool,
     categories: Vec<&'static str>,
     pub log: Vec<LogMessage>,
-    /// Storage behind the pointers returned by fmi2GetString (valid until the next call).
+    /// Storage behind the pointers the String getters return (valid until the next call).
     pub strings: Vec<std::ffi::CString>,
 }
 
 impl<M: FmuModel> Instance<M> {
-    /// fmi2Instantiate: checks the interface type, GUID and resources, and builds the model
-    /// from its defaults so that a broken FMU fails here.
-    pub fn new(
-        name: &str,
-        kind: FmuKind,
-        guid: &str,
-        resource_uri: Option<&str>,
-        logging_on: bool,
-    ) -> Result<Instance<M>, String> {
-        let want = xml::guid::<M>();
-        if guid != want {
-            return Err(format!("fmuGUID `{guid}` does not match this FMU's GUID `{want}`: the modelDescription.xml and the binary are from different builds"));
-        }
-        let resources = match resource_uri {
-            Some(uri) => resource_dir(uri)?,
-            None => {
-                return Err(format!(
-                    "fmuResourceLocation is NULL: {} needs its resources/ directory",
-                    M::MODEL_IDENTIFIER
-                ))
-            }
-        };
-        Instance::create(name, kind, want, resources, logging_on)
-    }
-
     /// The instance once the interface (`identity`: the GUID or instantiation token it was
     /// checked against, kept in saved states) and the resource directory are known: every FMI
     /// version's instantiation ends here.
     pub fn create(
         name: &str,
         kind: FmuKind,
+        rules: &'static Rules,
+        cs: CoSimulationOptions,
         identity: String,
         resources: PathBuf,
         logging_on: bool,
@@ -131,7 +81,8 @@ impl<M: FmuModel> Instance<M> {
                 M::MODEL_IDENTIFIER
             ));
         }
-        if !resources.is_dir() {
+        // a model that reads no resources does not look at the directory
+        if !M::RESOURCE_FILES.is_empty() && !resources.is_dir() {
             return Err(format!(
                 "resource directory `{}` does not exist",
                 resources.display()
@@ -142,6 +93,9 @@ impl<M: FmuModel> Instance<M> {
             guid: identity,
             kind,
             state: MachineState::Instantiated,
+            rules,
+            cs,
+            last_step: Status::Ok,
             settings: M::Settings::default(),
             resources,
             model: None,
@@ -164,7 +118,7 @@ impl<M: FmuModel> Instance<M> {
         let mut m = M::build(&inst.settings, &inst.resources, &mut inst.cache)?;
         inst.finite_outputs(&m.outputs())?;
         if let Some(w) = m.take_message() {
-            inst.push_warning("fmi2Instantiate", w);
+            inst.push_warning(w);
         }
         inst.outputs = m.outputs();
         inst.model = Some(m);
@@ -195,7 +149,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// Log (category logEvents) what the model reports between `before` and the current
     /// outputs; messages are formatted only when that category is on.
-    pub(super) fn log_transitions(&mut self, function: &str, before: &M::Outputs) {
+    pub(super) fn log_transitions(&mut self, before: &M::Outputs) {
         if !self.events_logged() {
             return;
         }
@@ -204,16 +158,16 @@ impl<M: FmuModel> Instance<M> {
             log.push(LogMessage {
                 status: Status::Ok,
                 category: "logEvents",
-                text: format!("{function}: {text}"),
+                text,
             })
         });
     }
 
-    pub(super) fn push_warning(&mut self, function: &str, w: String) {
+    pub(super) fn push_warning(&mut self, w: String) {
         self.log.push(LogMessage {
             status: Status::Warning,
             category: "logStatusWarning",
-            text: format!("{function}: {w}"),
+            text: w,
         });
     }
 
@@ -232,8 +186,8 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// The call-sequence check at the top of every function.
-    pub fn check(&self, api: Api, function: &str) -> Result<(), CallError> {
-        super::machine::check(self.kind, self.state, api, function)
+    pub fn check(&self, api: Api) -> Result<(), CallError> {
+        self.rules.check(self.kind, self.state, api)
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), CallError> {
@@ -241,11 +195,7 @@ impl<M: FmuModel> Instance<M> {
         for c in categories {
             match xml::log_categories::<M>().find(|k| k.0 == *c) {
                 Some(k) => cats.push(k.0),
-                None => {
-                    return Err(error(format!(
-                        "fmi2SetDebugLogging: unknown log category `{c}`"
-                    )))
-                }
+                None => return Err(error(format!("unknown log category `{c}`"))),
             }
         }
         self.logging_on = on;
@@ -264,21 +214,19 @@ impl<M: FmuModel> Instance<M> {
         stop: Option<f64>,
     ) -> Result<(), CallError> {
         if !start.is_finite() {
-            return Err(error(format!(
-                "fmi2SetupExperiment: startTime = {start} is not finite"
-            )));
+            return Err(error(format!("startTime = {start} is not finite")));
         }
         if let Some(t) = stop {
             if !(t.is_finite() && t >= start) {
-                return Err(error(format!("fmi2SetupExperiment: stopTime = {t} is not a finite time at or after startTime = {start}")));
+                return Err(error(format!(
+                    "stopTime = {t} is not a finite time at or after startTime = {start}"
+                )));
             }
         }
         let tol_var = M::TOLERANCE_VARIABLE.and_then(|n| by_name(M::VARIABLES, n));
         if let (Some(tol), Some(var)) = (tolerance, tol_var) {
             if !(tol.is_finite() && tol > 0.0) {
-                return Err(error(format!(
-                    "fmi2SetupExperiment: tolerance = {tol} must be finite and > 0"
-                )));
+                return Err(error(format!("tolerance = {tol} must be finite and > 0")));
             }
             // an explicitly set tolerance parameter is the more specific setting and wins
             if !self.tolerance_explicit {
@@ -286,7 +234,7 @@ impl<M: FmuModel> Instance<M> {
                     let mut trial = self.settings.clone();
                     set(&mut trial, tol);
                     M::validate(&trial, &self.settings, &self.resources)
-                        .map_err(|e| error(format!("fmi2SetupExperiment: tolerance: {e}")))?;
+                        .map_err(|e| error(format!("tolerance: {e}")))?;
                     self.settings = trial;
                     self.dirty = true;
                 }
@@ -299,19 +247,16 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Rebuild the model from the settings if they changed.
-    pub(super) fn ensure_model(&mut self, function: &str) -> Result<&mut M, CallError> {
+    pub(super) fn ensure_model(&mut self) -> Result<&mut M, CallError> {
         if self.dirty || self.model.is_none() {
-            let mut m = M::build(&self.settings, &self.resources, &mut self.cache)
-                .map_err(|e| error(format!("{function}: {e}")))?;
+            let mut m =
+                M::build(&self.settings, &self.resources, &mut self.cache).map_err(error)?;
             m.set_start_time(self.start_time);
             // parameters that make the model non-finite are refused here, never stepped
-            self.finite_outputs(&m.outputs()).map_err(|e| {
-                error(format!(
-                    "{function}: the parameters give a non-finite model: {e}"
-                ))
-            })?;
+            self.finite_outputs(&m.outputs())
+                .map_err(|e| error(format!("the parameters give a non-finite model: {e}")))?;
             if let Some(w) = m.take_message() {
-                self.push_warning(function, w);
+                self.push_warning(w);
             }
             self.outputs = m.outputs();
             self.model = Some(m);
@@ -322,20 +267,28 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), CallError> {
         self.dirty = true; // start time may have changed
-        self.ensure_model("fmi2EnterInitializationMode")?;
+        self.ensure_model()?;
         self.state = MachineState::InitializationMode;
         Ok(())
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), CallError> {
-        self.ensure_model("fmi2ExitInitializationMode")?;
+        self.ensure_model()?;
         self.time = self.start_time;
         self.last_successful_time = self.start_time;
         self.event_time = self.start_time;
         self.state = match self.kind {
-            FmuKind::CoSimulation => MachineState::StepComplete,
+            // a Co-Simulation importer that uses event mode starts in it
+            FmuKind::CoSimulation if self.cs.event_mode_used => MachineState::EventMode,
+            FmuKind::CoSimulation => MachineState::StepMode,
             FmuKind::ModelExchange => MachineState::EventMode,
         };
+        Ok(())
+    }
+
+    /// Co-Simulation: leave Event Mode for Step Mode (FMI 3.0).
+    pub fn enter_step_mode(&mut self) -> Result<(), CallError> {
+        self.state = MachineState::StepMode;
         Ok(())
     }
 
@@ -352,30 +305,32 @@ impl<M: FmuModel> Instance<M> {
         self.time = 0.0;
         self.last_successful_time = 0.0;
         self.dirty = true;
-        self.ensure_model("fmi2Reset")?;
+        self.ensure_model()?;
         self.state = MachineState::Instantiated;
         Ok(())
     }
 
-    /// fmi2DoStep: integrate from `t` to `t + h` with the inputs held.
+    /// [`Instance::step`] without the early-return time.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallError> {
-        self.step(t, h, false).map(|_| ())
+        self.step(t, h).map(|_| ())
     }
 
-    /// A communication step from `t` to `t + h`; with `early`, it ends at the first event on
-    /// the way (the model's [`FmuModel::advance_to_event`]) and returns its time.
-    pub fn step(&mut self, t: f64, h: f64, early: bool) -> Result<Option<f64>, CallError> {
+    /// A communication step from `t` to `t + h` with the inputs held. When the importer allowed
+    /// early return, it ends at the first event on the way (the model's
+    /// [`FmuModel::advance_to_event`]) and returns that event's time.
+    pub fn step(&mut self, t: f64, h: f64) -> Result<Option<f64>, CallError> {
+        let early = self.cs.early_return_allowed;
         if !(t.is_finite() && h.is_finite()) {
-            return Err(error(format!("fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite")));
+            return Err(error(format!(
+                "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite"
+            )));
         }
         if h <= 0.0 {
-            return Err(error(format!(
-                "fmi2DoStep: communicationStepSize = {h} must be > 0"
-            )));
+            return Err(error(format!("communicationStepSize = {h} must be > 0")));
         }
         if (t - self.time).abs() > 1e-9 * (1.0 + self.time.abs()) {
             return Err(error(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} does not match the FMU's time {}",
+                "currentCommunicationPoint = {t} does not match the FMU's time {}",
                 self.time
             )));
         }
@@ -383,7 +338,7 @@ impl<M: FmuModel> Instance<M> {
         if let Some(stop) = self.stop_time {
             if t_end > stop + 1e-9 * (1.0 + stop.abs()) {
                 return Err(error(format!(
-                    "fmi2DoStep: the step to {t_end} passes stopTime = {stop}"
+                    "the step to {t_end} passes stopTime = {stop}"
                 )));
             }
         }
@@ -403,16 +358,16 @@ impl<M: FmuModel> Instance<M> {
         let warning = model.take_message();
         let reached = model.time();
         self.outputs = model.outputs();
-        // a step that produced a non-finite value fails; it never returns fmi2OK with it
+        // a step that produced a non-finite value fails; it never returns OK with it
         let result = result.and_then(|stopped| {
             self.finite_outputs(&self.outputs)
                 .map_err(|e| StepError::Error(format!("the step produced a non-finite value: {e}")))
                 .map(|_| stopped)
         });
         if let Some(w) = warning {
-            self.push_warning("fmi2DoStep", w);
+            self.push_warning(w);
         }
-        self.log_transitions("fmi2DoStep", &before);
+        self.log_transitions(&before);
         match result {
             Ok(Some(te)) if te < t_end => {
                 self.time = te;
@@ -429,13 +384,13 @@ impl<M: FmuModel> Instance<M> {
                 self.state = MachineState::StepFailed;
                 Err(CallError {
                     status: Status::Discard,
-                    text: format!("fmi2DoStep: {m}"),
+                    text: m,
                 })
             }
             Err(StepError::Error(m)) => {
                 self.last_successful_time = reached;
                 self.state = MachineState::Error;
-                Err(error(format!("fmi2DoStep: {m}")))
+                Err(error(m))
             }
         }
     }
@@ -465,30 +420,5 @@ impl<M: FmuModel> Instance<M> {
             .iter()
             .filter(|v| v.causality == causality)
             .any(|v| !v.same_setting(a, b))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn resource_uri_forms_and_percent_encoding_are_decoded() {
-        assert_eq!(
-            resource_dir("file:///tmp/a%20b/resources/").unwrap(),
-            PathBuf::from("/tmp/a b/resources")
-        );
-        assert_eq!(
-            resource_dir("file:/tmp/x").unwrap(),
-            PathBuf::from("/tmp/x")
-        );
-        assert_eq!(
-            resource_dir("file://localhost/tmp/x").unwrap(),
-            PathBuf::from("/tmp/x")
-        );
-        assert!(resource_dir("http://example/x").is_err());
-        assert!(resource_dir("file:///tmp/%zz")
-            .unwrap_err()
-            .contains("percent"));
     }
 }

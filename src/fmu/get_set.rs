@@ -1,4 +1,4 @@
-//! fmi2Get*/fmi2Set* of the instance, generated from the model's variable table: each value
+//! The getters and setters of the instance, generated from the model's variable table: each value
 //! reference is looked up in the table, checked for legality in the current state, and read from
 //! the settings or the outputs. A rejected set call changes nothing.
 
@@ -9,27 +9,23 @@ use crate::fmu::FmuModel;
 type Row<M> = Variable<<M as FmuModel>::Settings, <M as FmuModel>::Outputs>;
 
 impl<M: FmuModel> Instance<M> {
-    fn variable(ty: VarType, vr: u32, function: &str) -> Result<&'static Row<M>, CallError> {
-        lookup(M::VARIABLES, ty, vr).ok_or_else(|| {
-            error(format!(
-                "{function}: unknown value reference {vr} for type {ty:?}"
-            ))
-        })
+    fn variable(ty: VarType, vr: u32) -> Result<&'static Row<M>, CallError> {
+        lookup(M::VARIABLES, ty, vr)
+            .ok_or_else(|| error(format!("unknown value reference {vr} for type {ty:?}")))
     }
 
-    fn refresh_for_get(&mut self, function: &str) -> Result<(), CallError> {
+    fn refresh_for_get(&mut self) -> Result<(), CallError> {
         if matches!(self.state, MachineState::InitializationMode) && self.dirty {
-            self.ensure_model(function)?;
+            self.ensure_model()?;
         }
         // Model Exchange: the importer moves time and states, and outputs follow them.
         // Co-Simulation: the step's outputs stand unless an input changed since; outputs with
         // direct feedthrough then take the inputs set last.
-        let inputs_changed = self.inputs_since_step && self.state == MachineState::StepComplete;
+        let inputs_changed = self.inputs_since_step && self.state == MachineState::StepMode;
         if self.kind == FmuKind::ModelExchange || inputs_changed {
             if let Some(m) = &self.model {
                 self.outputs = m.outputs_with(&self.settings);
-                self.finite_outputs(&self.outputs)
-                    .map_err(|e| error(format!("{function}: {e}")))?;
+                self.finite_outputs(&self.outputs).map_err(error)?;
             }
         }
         Ok(())
@@ -40,61 +36,56 @@ impl<M: FmuModel> Instance<M> {
     fn get_values<T>(
         &mut self,
         ty: VarType,
-        function: &str,
         vrs: &[u32],
         out: &mut [T],
         read: impl Fn(&Kind<M::Settings, M::Outputs>, &M::Settings, &M::Outputs) -> T,
     ) -> Result<(), CallError> {
-        self.refresh_for_get(function)?;
+        self.refresh_for_get()?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = Self::variable(ty, *vr, function)?;
+            let v = Self::variable(ty, *vr)?;
             *o = read(&v.kind, &self.settings, &self.outputs);
         }
         Ok(())
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), CallError> {
-        self.get_values(VarType::Real, "fmi2GetReal", vrs, out, |k, s, o| match k {
+        self.get_values(VarType::Real, vrs, out, |k, s, o| match k {
             Kind::RealSetting { get, .. } => get(s),
             Kind::RealOutput(get) => get(o),
+            Kind::RealConstant(c) => *c,
             _ => unreachable!("Real variables are Real settings or outputs"),
         })
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), CallError> {
-        self.get_values(
-            VarType::Integer,
-            "fmi2GetInteger",
-            vrs,
-            out,
-            |k, _, o| match k {
-                Kind::IntegerOutput(get) => get(o),
-                _ => unreachable!("Integer variables are outputs"),
-            },
-        )
+        self.get_values(VarType::Integer, vrs, out, |k, _, o| match k {
+            Kind::IntegerOutput(get) => get(o),
+            _ => unreachable!("Integer variables are outputs"),
+        })
     }
 
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), CallError> {
-        self.get_values(
-            VarType::Boolean,
-            "fmi2GetBoolean",
-            vrs,
-            out,
-            |k, s, o| match k {
+    /// The Boolean getter, into the C shell's boolean type (an int in FMI 2.0, a byte in 3.0).
+    pub fn get_boolean<T: From<bool>>(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [T],
+    ) -> Result<(), CallError> {
+        self.get_values(VarType::Boolean, vrs, out, |k, s, o| {
+            T::from(match k {
                 Kind::BoolSetting { get, .. } => get(s),
                 Kind::BoolOutput(get) => get(o),
                 _ => unreachable!("Boolean variables are Boolean settings or outputs"),
-            },
-        )
+            })
+        })
     }
 
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<(), CallError> {
         self.strings.clear();
         for vr in vrs {
-            let v = Self::variable(VarType::String, *vr, "fmi2GetString")?;
+            let v = Self::variable(VarType::String, *vr)?;
             if let Kind::StringSetting { get, .. } = v.kind {
                 let s = std::ffi::CString::new(get(&self.settings))
-                    .map_err(|_| error("fmi2GetString: value contains a NUL byte"))?;
+                    .map_err(|_| error("value contains a NUL byte"))?;
                 self.strings.push(s);
             }
         }
@@ -102,24 +93,24 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Legality of setting `v` now.
-    fn check_settable(&self, v: &Row<M>, function: &str) -> Result<(), CallError> {
+    fn check_settable(&self, v: &Row<M>) -> Result<(), CallError> {
         match (self.state, v.causality) {
             (_, Causality::Output | Causality::Local) => {
-                Err(error(format!("{function}: `{}` is computed by the model and cannot be set", v.name)))
+                Err(error(format!("`{}` is computed by the model and cannot be set", v.name)))
             }
             (MachineState::Instantiated | MachineState::InitializationMode, _) => Ok(()),
-            (MachineState::StepComplete | MachineState::EventMode, Causality::Input) => Ok(()),
+            (MachineState::StepMode | MachineState::EventMode, Causality::Input) => Ok(()),
             (MachineState::ContinuousTimeMode, Causality::Input) if v.variability == Variability::Continuous => Ok(()),
             (MachineState::ContinuousTimeMode, Causality::Input) => Err(error(format!(
-                "{function}: the discrete input `{}` can be set only in event mode (state `{}`)",
+                "the discrete input `{}` can be set only in event mode (state `{}`)",
                 v.name,
-                self.state.name()
+                self.state.name(self.rules.version)
             ))),
             _ => Err(error(format!(
-                "{function}: `{}` is a fixed {} and can be set only before fmi2ExitInitializationMode (state `{}`)",
+                "`{}` is a fixed {} and can be set only before initialization mode ends (state `{}`)",
                 v.name,
                 v.causality.as_str(),
-                self.state.name()
+                self.state.name(self.rules.version)
             ))),
         }
     }
@@ -129,17 +120,15 @@ impl<M: FmuModel> Instance<M> {
     fn set_values<T: Copy>(
         &mut self,
         ty: VarType,
-        function: &str,
         vrs: &[u32],
         values: &[T],
         apply: impl Fn(&Row<M>, &mut M::Settings, T) -> Result<(), String>,
     ) -> Result<(), CallError> {
         let mut trial = self.settings.clone();
         for (vr, val) in vrs.iter().zip(values.iter()) {
-            let v = Self::variable(ty, *vr, function)?;
-            let settable = self.check_settable(v, function);
-            apply(v, &mut trial, *val)
-                .map_err(|e| error(format!("{function}: `{}`: {e}", v.name)))?;
+            let v = Self::variable(ty, *vr)?;
+            let settable = self.check_settable(v);
+            apply(v, &mut trial, *val).map_err(|e| error(format!("`{}`: {e}", v.name)))?;
             // an importer may set every input at every step: setting a variable to the value
             // it already has is no change, and allowed whatever the state
             if settable.is_err()
@@ -148,8 +137,7 @@ impl<M: FmuModel> Instance<M> {
                 return settable;
             }
         }
-        M::validate(&trial, &self.settings, &self.resources)
-            .map_err(|e| error(format!("{function}: {e}")))?;
+        M::validate(&trial, &self.settings, &self.resources).map_err(error)?;
         let params_changed = Self::settings_differ(&trial, &self.settings, Causality::Parameter);
         // inputs given before the end of initialization change the start state; later ones
         // act at the next step or event and never rebuild the model (that would throw away the
@@ -172,7 +160,7 @@ impl<M: FmuModel> Instance<M> {
             lookup(M::VARIABLES, VarType::Real, *vr)
                 .is_some_and(|v| Some(v.name) == M::TOLERANCE_VARIABLE)
         });
-        self.set_values(VarType::Real, "fmi2SetReal", vrs, values, |v, s, x| {
+        self.set_values(VarType::Real, vrs, values, |v, s, x| {
             if !x.is_finite() {
                 return Err(format!("value {x} is not finite"));
             }
@@ -189,47 +177,36 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), CallError> {
-        self.set_values(
-            VarType::Integer,
-            "fmi2SetInteger",
-            vrs,
-            values,
-            |_, _, _| Err("not settable".into()),
-        )
+        self.set_values(VarType::Integer, vrs, values, |_, _, _| {
+            Err("not settable".into())
+        })
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), CallError> {
-        self.set_values(
-            VarType::Boolean,
-            "fmi2SetBoolean",
-            vrs,
-            values,
-            |v, s, b| match v.kind {
-                Kind::BoolSetting { set, .. } => {
-                    set(s, b);
-                    Ok(())
-                }
-                _ => Err("not a Boolean parameter or input".into()),
-            },
-        )
+    /// The Boolean setter, from the C shell's boolean type (anything but zero is true).
+    pub fn set_boolean<T: Copy + PartialEq + Default>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+    ) -> Result<(), CallError> {
+        self.set_values(VarType::Boolean, vrs, values, |v, s, b| match v.kind {
+            Kind::BoolSetting { set, .. } => {
+                set(s, b != T::default());
+                Ok(())
+            }
+            _ => Err("not a Boolean parameter or input".into()),
+        })
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), CallError> {
-        self.set_values(
-            VarType::String,
-            "fmi2SetString",
-            vrs,
-            values,
-            |v, s, t| match v.kind {
-                Kind::StringSetting { set, .. } => {
-                    if t.is_empty() {
-                        return Err("empty file name".into());
-                    }
-                    set(s, t);
-                    Ok(())
+        self.set_values(VarType::String, vrs, values, |v, s, t| match v.kind {
+            Kind::StringSetting { set, .. } => {
+                if t.is_empty() {
+                    return Err("empty file name".into());
                 }
-                _ => Err("not a String parameter".into()),
-            },
-        )
+                set(s, t);
+                Ok(())
+            }
+            _ => Err("not a String parameter".into()),
+        })
     }
 }
