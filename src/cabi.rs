@@ -50,6 +50,38 @@ impl<M: FmuModel, S: Shell> Component<M, S> {
     }
 }
 
+thread_local! {
+    /// How many calls into this library the thread is inside (a call may run inside another's
+    /// logger callback); while above zero, a panic is the library's own and is reported through
+    /// the importer's logger only.
+    static IN_CALL: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+}
+
+/// Install, once per process, a panic hook that prints nothing for a panic inside a call into
+/// this library (the call frame catches it and logs it as Fatal) and hands every other panic to
+/// the hook that was there before. The hook belongs to this library's own copy of the Rust
+/// runtime (a Rust host has its own), so it neither changes the host's panics nor outlives the
+/// library.
+pub fn quiet_panics() {
+    static INSTALL: std::sync::Once = std::sync::Once::new();
+    INSTALL.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_CALL.with(|n| n.get()) == 0 {
+                previous(info)
+            }
+        }));
+    });
+}
+
+/// Run `f` marked as inside a call into this library, with panics caught.
+fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
+    IN_CALL.with(|n| n.set(n.get() + 1));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_CALL.with(|n| n.set(n.get() - 1));
+    r
+}
+
 /// The text of a caught panic.
 pub fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
@@ -92,12 +124,12 @@ pub fn call<M: FmuModel, S: Shell>(
     let Some(comp) = (unsafe { component::<M, S>(c) }) else {
         return Status::Error;
     };
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let result = guarded(|| {
         if let Some(api) = api {
             comp.inst.check(api)?;
         }
         body(&mut comp.inst)
-    }));
+    });
     let status = match result {
         Ok(Ok(s)) => s,
         Ok(Err(e)) => {
@@ -134,7 +166,8 @@ pub fn instantiate<M: FmuModel, S: Shell>(
     logger: S::Logger,
     make: impl FnOnce() -> Result<Instance<M>, (String, String)>,
 ) -> *mut c_void {
-    match catch_unwind(AssertUnwindSafe(make)) {
+    quiet_panics();
+    match guarded(make) {
         Ok(Ok(inst)) => {
             let mut comp = Box::new(Component::<M, S> {
                 magic: S::MAGIC,
@@ -170,7 +203,7 @@ pub unsafe fn free<M: FmuModel, S: Shell>(c: *mut c_void) {
     // SAFETY: the pointer came from Box::into_raw in `instantiate` and is freed once (the
     // magic is cleared above, so a second free finds none).
     let boxed = unsafe { Box::from_raw(c as *mut Component<M, S>) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+    let _ = guarded(move || drop(boxed));
 }
 
 /// An error of a call with status Error.
@@ -610,6 +643,48 @@ mod tests {
             .starts_with("testNext: the instance is in the fatal state"));
         // SAFETY: c came from `instantiate` and is freed once.
         unsafe { free::<BouncingBall, Test>(c) };
+    }
+
+    #[test]
+    #[ignore = "the child process of a_panic_inside_a_call_prints_nothing_even_with_rust_backtrace"]
+    fn child_panics_inside_calls() {
+        let log = Mutex::new(Vec::new());
+        let c = instance(&log);
+        for _ in 0..3 {
+            let s = call::<BouncingBall, Test>(c, "testCall", None, |_| panic!("boom"));
+            assert_eq!(s, Status::Fatal);
+        }
+        // SAFETY: c came from `instantiate` and is freed once.
+        unsafe { free::<BouncingBall, Test>(c) };
+        println!("child: {} messages", log.lock().unwrap().len());
+    }
+
+    #[test]
+    fn a_panic_inside_a_call_prints_nothing_even_with_rust_backtrace() {
+        let out = std::process::Command::new(std::env::current_exe().unwrap())
+            .args([
+                "--ignored",
+                "--exact",
+                "cabi::tests::child_panics_inside_calls",
+            ])
+            .args(["--nocapture", "--test-threads=1"])
+            .env("RUST_BACKTRACE", "full")
+            .output()
+            .unwrap();
+        let (stdout, stderr) = (
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr),
+        );
+        assert!(out.status.success(), "{stdout}\n{stderr}");
+        assert!(stdout.contains("child: 3 messages"), "{stdout}");
+        assert!(
+            !stderr.contains("panicked") && !stderr.contains("boom"),
+            "{stderr}"
+        );
+        assert!(
+            !stdout.contains("panicked") && !stdout.contains("backtrace"),
+            "{stdout}"
+        );
     }
 
     #[test]

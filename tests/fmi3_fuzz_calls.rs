@@ -3,7 +3,7 @@
 //! Model Exchange, getters and setters of every type, and FMU states, with valid and invalid
 //! arguments (NaN, infinities, unknown value references, wrong counts, NULL arrays, made-up state
 //! handles), over instances of both interfaces. Nothing may crash, every status is an
-//! fmi3Status, and no call returns fmi3OK with a non-finite Float64.
+//! fmi3Status but fmi3Fatal, and no call returns fmi3OK with a non-finite Float64.
 #![allow(non_snake_case, unsafe_code)]
 
 mod common;
@@ -239,7 +239,8 @@ fn twenty_thousand_random_fmi3_calls_never_crash_and_never_return_ok_with_a_non_
                     }
                 }
             };
-            assert!((0..=4).contains(&status), "status {status}");
+            // an fmi3Status, and never fmi3Fatal
+            assert!((0..=3).contains(&status), "status {status}");
         }
         // SAFETY: a live instance, freed once.
         unsafe { free(i) };

@@ -1,7 +1,7 @@
 //! A seeded, bounded fuzz of the FMI 2.0 C ABI: random sequences of every function, with valid
 //! and invalid arguments (NaN, infinities, huge values, unknown value references, freed and
 //! made-up state handles, NULL arrays), over several instances of both interfaces. It asserts
-//! that nothing crashes, that every status is an fmi2Status, that no call returns fmi2OK with a
+//! that nothing crashes, that every status is an fmi2Status and none fmi2Fatal, that no call returns fmi2OK with a
 //! non-finite value, and the documented status of the illegal calls it can tell apart.
 
 mod common;
@@ -57,7 +57,8 @@ impl Slot<'_> {
     }
 }
 
-const STATUSES: std::ops::RangeInclusive<c_int> = 0..=4;
+/// No call returns fmi2Fatal: nothing an importer does is fatal for the instance.
+const STATUSES: std::ops::RangeInclusive<c_int> = 0..=3;
 
 #[test]
 fn random_call_sequences_never_crash_never_return_ok_with_non_finite_values() {

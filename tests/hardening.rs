@@ -245,3 +245,141 @@ fn in_the_active_phase_a_new_rod_position_moves_the_lever_output_before_the_next
     assert_eq!(f.do_step(1e-3, 1e-3), OK);
     assert!((f.real("phi1") - 78.0f64.to_radians()).abs() < 1e-9);
 }
+
+// ---------------------------------------------------------------- values a model cannot run
+
+/// Run `steps` steps of 1 ms from the start: every one OK.
+fn steps_ok(f: &Fmu<'_>, steps: usize) {
+    for k in 0..steps {
+        assert_eq!(f.do_step(k as f64 * 1e-3, 1e-3), OK, "step {k}");
+    }
+}
+
+#[test]
+fn rig_controller_values_it_cannot_run_are_refused_at_the_set_and_the_instance_runs_on() {
+    use shift_robot::fmus::rig_controller::RigControllerFmu;
+    let lib = Lib::of(model::<RigControllerFmu>());
+    for (name, v) in [
+        ("overtravel", 3.5),
+        ("overtravel", 1e300),
+        ("overtravel", std::f64::consts::PI),
+        ("crest_DS", 1e-300),
+        ("crest_DS", 5e-324),
+    ] {
+        let (f, log) = lib.instantiate();
+        assert_eq!(f.set_real(name, v), ERROR, "{name} = {v}");
+        let m = last_message(&log);
+        assert!(m.starts_with("fmi2SetReal: ") && m.contains(name), "{m}");
+        assert!(
+            m.contains("allowed") || m.contains("must") || m.contains("outside its range"),
+            "the range is stated: {m}"
+        );
+        f.init();
+        steps_ok(&f, 300);
+    }
+}
+
+#[test]
+fn rig_controller_instantiates_without_a_resource_location() {
+    use shift_robot::fmus::rig_controller::RigControllerFmu;
+    let lib = Lib::of(model::<RigControllerFmu>());
+    let (f, log) = lib.instantiate_with("no-resources", 1, &lib.model.guid.clone(), None, true);
+    let f = f.unwrap_or_else(|| panic!("{:?}", log.messages.lock().unwrap()));
+    f.init();
+    steps_ok(&f, 10);
+    // the robot reads its plate from resources/: it still needs the location
+    let robot = Lib::load();
+    let (r, log) = robot.instantiate_with("no-resources", 1, &guid(), None, true);
+    assert!(r.is_none());
+    assert!(last_message(&log).contains("fmuResourceLocation is NULL"));
+}
+
+#[test]
+fn a_limit_block_outside_the_lever_s_travel_is_refused_at_initialization_not_silently_dropped() {
+    let lib = Lib::load();
+    // beyond any joint angle: refused at the set, by the variable's range
+    for j in [100.0, 1e6, 3.29 + 2.0 * std::f64::consts::PI] {
+        let (f, log) = lib.instantiate();
+        assert_eq!(
+            f.set_real("limit_block_joint_angle", j),
+            ERROR,
+            "joint angle {j}"
+        );
+        let m = last_message(&log);
+        assert!(
+            m.contains("limit_block_joint_angle") && m.contains("outside its range"),
+            "{m}"
+        );
+    }
+    // a joint angle the lever does not reach in this process (before phi0, or past the
+    // plate's end): refused when the process is known, at initialization
+    for j in [2.0, 6.0] {
+        let (f, log) = lib.instantiate();
+        assert_eq!(f.set_real("phi0", 76.3f64.to_radians()), OK);
+        assert_eq!(f.set_bool("limit_block_enabled", true), OK);
+        assert_eq!(f.set_real("limit_block_joint_angle", j), OK);
+        assert_eq!(f.setup(0.0), OK);
+        assert_eq!(f.enter_init(), ERROR, "joint angle {j}");
+        let m = last_message(&log);
+        assert!(
+            m.starts_with("fmi2EnterInitializationMode: limit_block_joint_angle = ")
+                && m.contains("must lie in"),
+            "{m}"
+        );
+        // a position in the travel, and the instance runs
+        assert_eq!(
+            f.set_real("limit_block_joint_angle", 190.08f64.to_radians()),
+            OK
+        );
+        assert_eq!(f.enter_init(), OK);
+        assert_eq!(f.exit_init(), OK);
+        steps_ok(&f, 500);
+        assert!(f.integer("limit_hits") > 0, "the block is there");
+    }
+}
+
+#[test]
+fn an_absurd_rod_position_is_refused_at_the_set() {
+    let lib = Lib::load();
+    let (f, log) = cs_initialized(&lib);
+    assert_eq!(f.set_real("x", 1e300), ERROR);
+    assert!(
+        last_message(&log).contains("`x`") || last_message(&log).contains("x = "),
+        "{}",
+        last_message(&log)
+    );
+    steps_ok(&f, 10);
+}
+
+#[test]
+fn a_file_that_is_not_a_plate_is_refused_without_quoting_any_of_its_lines() {
+    let dir = std::env::temp_dir().join(format!("shift_robot_not_a_plate_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("passwd");
+    let lines = [
+        "root:x:0:0:root:/root:/bin/bash",
+        "daemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin",
+        "alice:x:1000:1000:Alice Secret:/home/alice:/bin/zsh",
+    ];
+    std::fs::write(&path, lines.join("\n")).unwrap();
+    let lib = Lib::load();
+    let (f, log) = lib.instantiate();
+    assert_eq!(
+        f.set_string("detent_profile", path.to_str().unwrap()),
+        ERROR
+    );
+    let m = last_message(&log);
+    assert!(
+        m.contains("the first line has 7 fields separated by ':', expected the header `x_mm,y_mm`"),
+        "{m}"
+    );
+    for l in lines {
+        for field in l.split(':').filter(|f| f.len() > 1) {
+            assert!(!m.contains(field), "`{field}` leaked: {m}");
+        }
+    }
+    // the plate in force is unchanged, and the instance runs on it
+    f.init();
+    assert_eq!(f.string("detent_profile"), "detent_profile.csv");
+    steps_ok(&f, 10);
+}

@@ -264,22 +264,36 @@ pub fn variable_table<M: FmuModel>() -> String {
     h
 }
 
+/// A row's fixed range as text (empty if it has none).
+fn range_text(min: Option<f64>, max: Option<f64>) -> String {
+    use shift_robot::fmu::schema::format_real;
+    match (min, max) {
+        (None, None) => String::new(),
+        (a, b) => format!(
+            "[{}, {}]",
+            a.map(format_real).unwrap_or_else(|| "..".into()),
+            b.map(format_real).unwrap_or_else(|| "..".into())
+        ),
+    }
+}
+
 /// A model's variable table in Markdown (for docs/variables.md).
 pub fn variable_table_markdown<M: FmuModel>() -> String {
     let mut m = format!(
-        "## {}\n\n{}.\n\n| name | value reference | causality | variability | type | start | unit | description |\n|---|---|---|---|---|---|---|---|\n",
+        "## {}\n\n{}.\n\n| name | value reference | causality | variability | type | start | range | unit | description |\n|---|---|---|---|---|---|---|---|---|\n",
         M::MODEL_IDENTIFIER,
         M::DESCRIPTION
     );
     for v in M::VARIABLES {
         m.push_str(&format!(
-            "| `{}` | {} | {} | {} | {:?} | {} | {} | {} |\n",
+            "| `{}` | {} | {} | {} | {:?} | {} | {} | {} | {} |\n",
             v.name,
             v.vr,
             v.causality.as_str(),
             v.variability.as_str(),
             v.var_type(),
             v.start_text().map(|s| format!("`{s}`")).unwrap_or_default(),
+            range_text(v.min, v.max),
             v.unit.unwrap_or(""),
             v.description.replace('|', "\\|")
         ));

@@ -115,28 +115,9 @@ fn each_version_s_documentation_page_is_in_its_own_words() {
     assert!(!v3.contains("FMI 2.0") && !v3.contains("GUID"), "{v3}");
 }
 
-/// The exact height of the ball at `t`: parabolas between impacts, then rest.
-fn exact_height(t: f64) -> f64 {
-    let (g, e, v_min) = (9.81, 0.7, 0.1);
-    let (mut t0, mut h0, mut v0): (f64, f64, f64) = (0.0, 1.0, 0.0);
-    loop {
-        let flight = (v0 + (v0 * v0 + 2.0 * g * h0).sqrt()) / g;
-        if t < t0 + flight {
-            let s = t - t0;
-            return h0 + v0 * s - 0.5 * g * s * s;
-        }
-        t0 += flight;
-        v0 = -e * (v0 - g * flight);
-        h0 = 0.0;
-        if v0 < v_min {
-            return 0.0;
-        }
-    }
-}
-
 #[test]
 fn a_c_program_runs_bouncing_ball_without_resources_on_the_exact_bounces_and_replays_a_state() {
-    use shift_robot::fmus::bouncing_ball::BouncingBall;
+    use shift_robot::fmus::bouncing_ball::{exact_height, BouncingBall};
     let bin = compile("bouncing_ball", "BouncingBall");
     let guid = shift_robot::fmi2::xml::guid::<BouncingBall>();
     let run = Command::new(&bin).arg(&guid).arg("-").output().unwrap();

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BouncingBall" guid="{e28b2641-f039-e543-0d7b-04f95a834d34}" description="This model calculates the trajectory, over time, of a ball dropped from a height of 1 m" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
+<fmiModelDescription fmiVersion="2.0" modelName="BouncingBall" guid="{9d6e69c6-9dda-0041-1871-a2efc8c1bbd4}" description="This model calculates the trajectory, over time, of a ball dropped from a height of 1 m" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="BouncingBall" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="BouncingBall" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -41,11 +41,11 @@
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="g" valueReference="5" description="Gravity acting on the ball (negative: downward)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-9.81" unit="m/s2"/>
+      <Real start="-9.81" max="0" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="e" valueReference="6" description="Coefficient of restitution" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.7"/>
+      <Real start="0.7" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="v_min" valueReference="7" description="Velocity below which the ball stops bouncing" causality="local" variability="constant" initial="exact">

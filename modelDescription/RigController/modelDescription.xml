@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RigController" guid="{3d9be88b-fc93-efa9-704e-1e0d052d07c7}" description="Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RigController" guid="{475799ac-e70d-5a3d-03bf-65c6f95de93d}" description="Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RigController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -42,55 +42,55 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="H" valueReference="2" description="Height of the actuator carriage above the lever pivot: x = H / tan(phi1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6779" unit="m" displayUnit="mm"/>
+      <Real start="0.6779" min="0" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="crest_PR" valueReference="3" description="Lever angle of the crest between P and R" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5861552242124466" unit="rad" displayUnit="deg"/>
+      <Real start="1.5861552242124466" min="0" max="3.141592653589793" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="crest_RN" valueReference="4" description="Lever angle of the crest between R and N" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.4433872913993107" unit="rad" displayUnit="deg"/>
+      <Real start="1.4433872913993107" min="0" max="3.141592653589793" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="crest_ND" valueReference="5" description="Lever angle of the crest between N and D" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.3433799252600354" unit="rad" displayUnit="deg"/>
+      <Real start="1.3433799252600354" min="0" max="3.141592653589793" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="crest_DS" valueReference="6" description="Lever angle of the crest between D and S" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.2349949787111876" unit="rad" displayUnit="deg"/>
+      <Real start="1.2349949787111876" min="0" max="3.141592653589793" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="slider_speed" valueReference="7" description="Speed limit of the X slider&apos;s trapezoidal profile" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.04" unit="m/s"/>
+      <Real start="0.04" min="0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="slider_accel" valueReference="8" description="Acceleration limit of the X slider&apos;s trapezoidal profile" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1" unit="m/s2"/>
+      <Real start="1" min="0" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="overtravel" valueReference="9" description="The push ends this far past the crest if the release rule has not fired" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.03490658503988659" unit="rad" displayUnit="deg"/>
+      <Real start="0.03490658503988659" min="0" max="3.141592653589793" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="release_torque" valueReference="10" description="Release when robot_torque rises above this after the rod met resistance" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1" unit="N.m"/>
+      <Real start="0.1" min="0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="rest_speed" valueReference="11" description="The lever is at rest below this measured speed ..." causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.003490658503988659" unit="rad/s" displayUnit="deg/s"/>
+      <Real start="0.003490658503988659" min="0" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="hold_time" valueReference="12" description="... held for this long" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.05" unit="s"/>
+      <Real start="0.05" min="0" unit="s"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="dwell" valueReference="13" description="Pause with the actuators locked before each push" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1" unit="s"/>
+      <Real start="0.1" min="0" unit="s"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="timeout" valueReference="14" description="Longest time a phase may take before the sequence stops with a fault" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5" unit="s"/>
+      <Real start="5" min="0" unit="s"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="phi1" valueReference="100" description="Lever angle (lever encoder)" causality="input" variability="continuous">

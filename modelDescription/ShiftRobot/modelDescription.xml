@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{d92717c1-bbc8-fdae-e00a-d1c971fd382b}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{18071837-6350-c856-3819-b54da27dab9e}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ShiftRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ShiftRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -57,55 +57,55 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="l1" valueReference="1" description="Length of Link 1 (shift lever), A to B" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.367" unit="m" displayUnit="mm"/>
+      <Real start="0.367" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="rho1" valueReference="2" description="A to centroid of Link 1" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2784325" unit="m" displayUnit="mm"/>
+      <Real start="0.2784325" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="m1" valueReference="3" description="Mass of Link 1" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.321" unit="kg"/>
+      <Real start="1.321" min="0" max="1000" unit="kg"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="J1" valueReference="4" description="Inertia of Link 1 about its centroid" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="kg.m2"/>
+      <Real start="0" min="0" max="100" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="l2" valueReference="5" description="Length of Link 2, B to C" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2105" unit="m" displayUnit="mm"/>
+      <Real start="0.2105" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="rho2" valueReference="6" description="Centroid of Link 2 measured from C" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.059091" unit="m" displayUnit="mm"/>
+      <Real start="0.059091" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="m2" valueReference="7" description="Mass of Link 2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.63" unit="kg"/>
+      <Real start="0.63" min="0" max="1000" unit="kg"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="J2" valueReference="8" description="Inertia of Link 2 about its centroid" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="kg.m2"/>
+      <Real start="0" min="0" max="100" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="rho3" valueReference="9" description="D to centroid of Link 3" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.067897" unit="m" displayUnit="mm"/>
+      <Real start="0.067897" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="m3" valueReference="10" description="Mass of Link 3" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.252" unit="kg"/>
+      <Real start="0.252" min="0" max="1000" unit="kg"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="J3" valueReference="11" description="Inertia of Link 3 about its centroid" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="kg.m2"/>
+      <Real start="0" min="0" max="100" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="H" valueReference="12" description="Height of D (actuator carriage) above the lever pivot A" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.6779" unit="m" displayUnit="mm"/>
+      <Real start="0.6779" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="g" valueReference="13" description="Gravity" causality="parameter" variability="fixed" initial="exact">
-      <Real start="9.81" unit="m/s2"/>
+      <Real start="9.81" min="0" max="100" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="robot_attached" valueReference="30" description="Robot attached (false: the lever alone, Eq. 11)" causality="parameter" variability="fixed" initial="exact">
@@ -113,7 +113,7 @@
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="phi0" valueReference="14" description="Start lever angle when starting locked (passive process from rest)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.5707963267948966" unit="rad" displayUnit="deg"/>
+      <Real start="1.5707963267948966" min="0" max="3.141592653589793" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="detent_profile" valueReference="40" description="Plate profile CSV (x_mm,y_mm): a file name under resources/ or an absolute path" causality="parameter" variability="fixed" initial="exact">
@@ -121,39 +121,39 @@
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="detent_k" valueReference="15" description="Detent spring stiffness k" causality="parameter" variability="fixed" initial="exact">
-      <Real start="12700" unit="N/m"/>
+      <Real start="12700" min="0" max="100000000" unit="N/m"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="detent_x0" valueReference="16" description="Spring deformation with the ball in P, x0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.004" unit="m" displayUnit="mm"/>
+      <Real start="0.004" min="-10" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="detent_R0" valueReference="17" description="Ball-centre radius in P, R0" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.11911" unit="m" displayUnit="mm"/>
+      <Real start="0.11911" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="detent_ball_radius" valueReference="18" description="Ball radius r" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0015" unit="m" displayUnit="mm"/>
+      <Real start="0.0015" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="detent_offset" valueReference="19" description="Spring-lever offset delta (alpha = phi1 - delta)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.40282199136029123" unit="rad" displayUnit="deg"/>
+      <Real start="0.40282199136029123" min="-3.141592653589793" max="3.141592653589793" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="mu" valueReference="20" description="Friction coefficient between ball and plate" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.15"/>
+      <Real start="0.15" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="restitution" valueReference="21" description="Restitution coefficient e of the passive-joint blocks" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.55"/>
+      <Real start="0.55" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="profile_noise" valueReference="26" description="Standard deviation of the plate profile&apos;s measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0" unit="m" displayUnit="mm"/>
+      <Real start="0" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="detent_min_depth" valueReference="27" description="Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0001" unit="m" displayUnit="mm"/>
+      <Real start="0.0001" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="limit_block_enabled" valueReference="31" description="Limit block on the passive joint fitted" causality="parameter" variability="fixed" initial="exact">
@@ -161,23 +161,23 @@
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="limit_block_joint_angle" valueReference="22" description="Passive-joint angle at which the limit block stops Link 2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.3175218421908217" unit="rad" displayUnit="deg"/>
+      <Real start="3.3175218421908217" min="0" max="6.283185307179586" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="rel_tol" valueReference="23" description="Relative tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-8"/>
+      <Real start="1e-8" min="1e-14" max="0.1"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="abs_tol" valueReference="24" description="Absolute tolerance of the integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-10"/>
+      <Real start="1e-10" min="0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="rest_speed" valueReference="25" description="Rebound speed below which the lever comes to rest on a block" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0001" unit="rad/s" displayUnit="deg/s"/>
+      <Real start="0.0001" min="0" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="x" valueReference="100" description="X actuator position: D at (x, H)" causality="input" variability="continuous">
-      <Real start="0" unit="m" displayUnit="mm"/>
+      <Real start="0" min="-10" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="y" valueReference="101" description="Y actuator position (transverse angle gamma = atan2(H, y))" causality="input" variability="continuous">

@@ -2,7 +2,7 @@
 //! a hash of the interface (the XML with an empty GUID), so it changes exactly when the
 //! interface does.
 
-use crate::fmu::schema::{by_name, states, Causality, Deps, Variability, Variable};
+use crate::fmu::schema::{by_name, format_real, states, Causality, Deps, Variability, Variable};
 use crate::fmu::xml as parts;
 use crate::fmu::FmuModel;
 pub use parts::{log_categories, STATUS_LOG_CATEGORIES};
@@ -135,6 +135,11 @@ fn render<M: FmuModel>(guid: &str) -> String {
         }
         if let Some(s) = v.start_text() {
             t.push_attribute(("start", s.as_str()));
+        }
+        for (k, b) in [("min", v.min), ("max", v.max)] {
+            if let Some(b) = b {
+                t.push_attribute((k, format_real(b).as_str()));
+            }
         }
         if let Some(u) = v.unit {
             t.push_attribute(("unit", u));

@@ -3,7 +3,9 @@
 //! Model Exchange's event indicators are variables in FMI 3.0: they are declared here as locals
 //! at [`EVENT_INDICATOR_VR`] + k, and the FMI 3.0 getters serve them.
 
-use crate::fmu::schema::{by_name, states, Causality, Deps, VarType, Variability, Variable};
+use crate::fmu::schema::{
+    by_name, format_real, states, Causality, Deps, VarType, Variability, Variable,
+};
 use crate::fmu::xml as parts;
 use crate::fmu::FmuModel;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
@@ -180,6 +182,11 @@ fn render<M: FmuModel>(token: &str) -> String {
         }
         if let Some(u) = v.unit {
             e.push_attribute(("declaredType", type_name_of(u, v.display_unit).as_str()));
+        }
+        for (k, b) in [("min", v.min), ("max", v.max)] {
+            if let Some(b) = b {
+                e.push_attribute((k, format_real(b).as_str()));
+            }
         }
         let start = v.start_text();
         match (v.var_type(), start) {

@@ -95,7 +95,7 @@ impl<M: FmuModel> Instance<M> {
                 s.kind, self.kind
             )));
         }
-        self.settings = s.settings.clone();
+        self.replace_settings(s.settings.clone());
         self.time = s.time;
         self.last_successful_time = s.last_successful_time;
         self.start_time = s.start_time;
@@ -209,6 +209,13 @@ impl<M: FmuModel> Instance<M> {
             )));
         }
         let settings: M::Settings = read_settings(&r, M::VARIABLES).map_err(e)?;
+        // the table's fixed ranges, as a set call checks them
+        for v in M::VARIABLES {
+            if let crate::fmu::schema::Kind::RealSetting { get, .. } = v.kind {
+                v.check_range(get(&settings))
+                    .map_err(|m| e(format!("state field `setting.{}`: {m}", v.name)))?;
+            }
+        }
         M::validate(&settings, &settings, &self.resources).map_err(e)?;
         let model = if r.bool("has_model").map_err(e)? {
             let mut m = M::build(&settings, &self.resources, &mut self.cache).map_err(e)?;

@@ -115,8 +115,9 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Apply a batch of settings to a trial copy; commit only if every value is valid, so a
-    /// rejected call changes nothing.
+    /// Apply a batch of settings to the scratch copy; commit only if every value is valid, so a
+    /// rejected call changes nothing. Only the rows the call names are copied between the
+    /// scratch copy and the settings (Reals and Booleans without allocating).
     fn set_values<T: Copy>(
         &mut self,
         ty: VarType,
@@ -124,35 +125,74 @@ impl<M: FmuModel> Instance<M> {
         values: &[T],
         apply: impl Fn(&Row<M>, &mut M::Settings, T) -> Result<(), String>,
     ) -> Result<(), CallError> {
-        let mut trial = self.settings.clone();
+        let result = self.try_set(ty, vrs, values, apply);
+        let touched = vrs.iter().filter_map(|vr| lookup(M::VARIABLES, ty, *vr));
+        if result.is_ok() {
+            let params_changed = Self::rows_differ(
+                touched.clone(),
+                Causality::Parameter,
+                &self.trial,
+                &self.settings,
+            );
+            let inputs_changed = Self::rows_differ(
+                touched.clone(),
+                Causality::Input,
+                &self.trial,
+                &self.settings,
+            );
+            // inputs given before the end of initialization change the start state; later
+            // ones act at the next step or event and never rebuild the model (that would throw
+            // away the importer's continuous states)
+            let before_init_end = matches!(
+                self.state,
+                MachineState::Instantiated | MachineState::InitializationMode
+            );
+            self.inputs_since_step |= inputs_changed;
+            if params_changed || (inputs_changed && before_init_end) {
+                self.dirty = true;
+            }
+            for v in touched {
+                copy_setting(v, &self.trial, &mut self.settings);
+            }
+        } else {
+            for v in touched {
+                copy_setting(v, &self.settings, &mut self.trial);
+            }
+        }
+        result
+    }
+
+    /// The checks and writes of a set call, into the scratch copy.
+    fn try_set<T: Copy>(
+        &mut self,
+        ty: VarType,
+        vrs: &[u32],
+        values: &[T],
+        apply: impl Fn(&Row<M>, &mut M::Settings, T) -> Result<(), String>,
+    ) -> Result<(), CallError> {
         for (vr, val) in vrs.iter().zip(values.iter()) {
             let v = Self::variable(ty, *vr)?;
             let settable = self.check_settable(v);
-            apply(v, &mut trial, *val).map_err(|e| error(format!("`{}`: {e}", v.name)))?;
+            apply(v, &mut self.trial, *val).map_err(|e| error(format!("`{}`: {e}", v.name)))?;
             // an importer may set every input at every step: setting a variable to the value
             // it already has is no change, and allowed whatever the state
             if settable.is_err()
-                && !(v.causality == Causality::Input && v.same_setting(&trial, &self.settings))
+                && !(v.causality == Causality::Input && v.same_setting(&self.trial, &self.settings))
             {
                 return settable;
             }
         }
-        M::validate(&trial, &self.settings, &self.resources).map_err(error)?;
-        let params_changed = Self::settings_differ(&trial, &self.settings, Causality::Parameter);
-        // inputs given before the end of initialization change the start state; later ones
-        // act at the next step or event and never rebuild the model (that would throw away the
-        // importer's continuous states)
-        let init_inputs_changed = Self::settings_differ(&trial, &self.settings, Causality::Input)
-            && matches!(
-                self.state,
-                MachineState::Instantiated | MachineState::InitializationMode
-            );
-        self.inputs_since_step |= Self::settings_differ(&trial, &self.settings, Causality::Input);
-        self.settings = trial;
-        if params_changed || init_inputs_changed {
-            self.dirty = true;
-        }
-        Ok(())
+        M::validate(&self.trial, &self.settings, &self.resources).map_err(error)
+    }
+
+    /// Do any of `rows` of this causality differ between `a` and `b`?
+    fn rows_differ<'a>(
+        mut rows: impl Iterator<Item = &'a Row<M>>,
+        causality: Causality,
+        a: &M::Settings,
+        b: &M::Settings,
+    ) -> bool {
+        rows.any(|v| v.causality == causality && !v.same_setting(a, b))
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), CallError> {
@@ -164,6 +204,7 @@ impl<M: FmuModel> Instance<M> {
             if !x.is_finite() {
                 return Err(format!("value {x} is not finite"));
             }
+            v.check_range(x)?;
             match v.kind {
                 Kind::RealSetting { set, .. } => {
                     set(s, x);
@@ -208,5 +249,16 @@ impl<M: FmuModel> Instance<M> {
             }
             _ => Err("not a String parameter".into()),
         })
+    }
+}
+
+/// Copy one setting of the table from `from` to `to` (a String only if it differs, so that
+/// copying an unchanged one allocates nothing).
+fn copy_setting<S, O>(v: &Variable<S, O>, from: &S, to: &mut S) {
+    match v.kind {
+        Kind::RealSetting { get, set } => set(to, get(from)),
+        Kind::BoolSetting { get, set } => set(to, get(from)),
+        Kind::StringSetting { get, set } if get(from) != get(to) => set(to, get(from)),
+        _ => {}
     }
 }

@@ -9,7 +9,7 @@ pub use super::machine::{
     error, Api, CallError, EventInfo, FmuKind, LogMessage, MachineState, Rules, Status, Version,
 };
 use super::xml;
-use crate::fmu::schema::{by_name, Causality};
+use crate::fmu::schema::by_name;
 use crate::fmu::{FmuModel, StepError};
 use std::path::PathBuf;
 
@@ -37,6 +37,9 @@ pub struct Instance<M: FmuModel> {
     /// The status of the last communication step (FMI 2.0's status query for the step).
     pub last_step: Status,
     pub(super) settings: M::Settings,
+    /// Scratch copy of the settings that a set call changes first (equal to `settings` between
+    /// calls), so that a rejected call changes nothing and an accepted one allocates nothing.
+    pub(super) trial: M::Settings,
     pub(super) resources: PathBuf,
     pub(super) model: Option<M>,
     pub(super) cache: M::Cache,
@@ -97,6 +100,7 @@ impl<M: FmuModel> Instance<M> {
             cs,
             last_step: Status::Ok,
             settings: M::Settings::default(),
+            trial: M::Settings::default(),
             resources,
             model: None,
             cache: M::Cache::default(),
@@ -235,7 +239,7 @@ impl<M: FmuModel> Instance<M> {
                     set(&mut trial, tol);
                     M::validate(&trial, &self.settings, &self.resources)
                         .map_err(|e| error(format!("tolerance: {e}")))?;
-                    self.settings = trial;
+                    self.replace_settings(trial);
                     self.dirty = true;
                 }
             }
@@ -298,7 +302,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn reset(&mut self) -> Result<(), CallError> {
-        self.settings = M::Settings::default();
+        self.replace_settings(M::Settings::default());
         self.tolerance_explicit = false;
         self.start_time = 0.0;
         self.stop_time = None;
@@ -413,12 +417,9 @@ impl<M: FmuModel> Instance<M> {
         &self.outputs
     }
 
-    /// Which variables of the table are settings of the given causality and differ between
-    /// `a` and `b`?
-    pub(super) fn settings_differ(a: &M::Settings, b: &M::Settings, causality: Causality) -> bool {
-        M::VARIABLES
-            .iter()
-            .filter(|v| v.causality == causality)
-            .any(|v| !v.same_setting(a, b))
+    /// Replace the settings outside a set call (the scratch copy follows).
+    pub(super) fn replace_settings(&mut self, s: M::Settings) {
+        self.trial.clone_from(&s);
+        self.settings = s;
     }
 }

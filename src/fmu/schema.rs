@@ -109,6 +109,11 @@ pub struct Variable<S: 'static, O: 'static> {
     /// For a state derivative: the continuous state it is the derivative of, and what the
     /// derivative depends on.
     pub derivative_of: Option<(&'static str, Deps)>,
+    /// For a Real parameter or input: the fixed range the model can run, inclusive, written as
+    /// `min`/`max` in the model descriptions and checked at every set. Ranges that depend on
+    /// other values are the model's own checks (`FmuModel::validate`, the build).
+    pub min: Option<f64>,
+    pub max: Option<f64>,
 }
 
 impl<S, O> Clone for Variable<S, O> {
@@ -175,6 +180,24 @@ impl<S: Default, O> Variable<S, O> {
     /// Start value as XML text (parameters and inputs), from `S::default()`.
     pub fn start_text(&self) -> Option<String> {
         self.setting_text(&S::default())
+    }
+}
+
+impl<S, O> Variable<S, O> {
+    /// A Real setting's value `x` against the row's fixed range.
+    pub fn check_range(&self, x: f64) -> Result<(), String> {
+        let below = self.min.is_some_and(|m| x < m);
+        let above = self.max.is_some_and(|m| x > m);
+        if below || above {
+            let bound = |b: Option<f64>| b.map(format_real).unwrap_or_else(|| "..".into());
+            return Err(format!(
+                "value {x} is outside its range [{}, {}]{}",
+                bound(self.min),
+                bound(self.max),
+                self.unit.map(|u| format!(" {u}")).unwrap_or_default()
+            ));
+        }
+        Ok(())
     }
 }
 

@@ -4,7 +4,7 @@
 
 use super::instance::{CoSimulationOptions, FmuKind, Instance, MachineState, Status};
 use super::machine::{Rules, FMI2, FMI3};
-use crate::fmus::bouncing_ball::{BouncingBall, H0, V_MIN};
+use crate::fmus::bouncing_ball::{exact_height, BouncingBall, H0};
 use std::path::PathBuf;
 
 type Ball = Instance<BouncingBall>;
@@ -34,25 +34,6 @@ fn height(b: &mut Ball) -> f64 {
     let mut h = [0.0];
     b.get_real(&[1], &mut h).unwrap();
     h[0]
-}
-
-/// The exact height at `t`: parabolas between impacts, then rest.
-fn exact_height(t: f64) -> f64 {
-    let (g, e) = (9.81, 0.7);
-    let (mut t0, mut h0, mut v0): (f64, f64, f64) = (0.0, H0, 0.0);
-    loop {
-        let flight = (v0 + (v0 * v0 + 2.0 * g * h0).sqrt()) / g;
-        if t < t0 + flight {
-            let s = t - t0;
-            return h0 + v0 * s - 0.5 * g * s * s;
-        }
-        t0 += flight;
-        v0 = -e * (v0 - g * flight);
-        h0 = 0.0;
-        if v0 < V_MIN {
-            return 0.0;
-        }
-    }
 }
 
 const EARLY_EVENTS: CoSimulationOptions = CoSimulationOptions {
@@ -226,4 +207,31 @@ fn engine_messages_name_no_fmi_function() {
             e.text
         );
     }
+}
+
+#[test]
+fn a_value_outside_a_row_s_range_is_refused_at_the_set_and_in_a_saved_state() {
+    let mut b = ball(FmuKind::CoSimulation, &FMI2, CoSimulationOptions::default());
+    // e (value reference 6) lies in [0, 1]
+    let e = b.set_real(&[6], &[1.5]).unwrap_err();
+    assert!(
+        e.text.contains("`e`") && e.text.contains("outside its range [0, 1]"),
+        "{}",
+        e.text
+    );
+    b.set_real(&[6], &[0.5]).unwrap();
+    // a saved state that holds an out-of-range value is refused on deserialization
+    let mut bytes = b.serialize(&b.snapshot());
+    let half = 0.5f64.to_le_bytes();
+    let at = bytes
+        .windows(8)
+        .position(|w| w == half)
+        .expect("e in the state");
+    bytes[at..at + 8].copy_from_slice(&2.5f64.to_le_bytes());
+    let e = b.deserialize_state(&bytes, 0).unwrap_err();
+    assert!(
+        e.text.contains("setting.e") && e.text.contains("outside its range"),
+        "{}",
+        e.text
+    );
 }

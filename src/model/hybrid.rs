@@ -128,6 +128,8 @@ pub enum ModelError {
     OutOfProfile { t: f64, q: f64, range: (f64, f64) },
     /// The integrator failed.
     Solver(String),
+    /// Parameters that are valid one by one do not fit together (the message names them).
+    Parameter(String),
 }
 
 impl fmt::Display for ModelError {
@@ -141,6 +143,7 @@ impl fmt::Display for ModelError {
                 range.1 / DEG
             ),
             ModelError::Solver(m) => write!(f, "integrator failure: {m}"),
+            ModelError::Parameter(m) => f.write_str(m),
         }
     }
 }
@@ -292,6 +295,7 @@ impl ShiftRobot {
                     range,
                 });
             }
+            m.check_limit_block()?;
             m.start_passive(m.state.x_lock);
         } else {
             let q = kinematics::lever_angle_for_x(&m.cfg.robot, inputs.x);
@@ -302,6 +306,31 @@ impl ShiftRobot {
             m.state.phase = Phase::Active { q_hold: q };
         }
         Ok(m)
+    }
+
+    /// With the block enabled, its joint angle must put it inside the lever's travel in this
+    /// process, between phi0 and the plate's end: otherwise the block would silently never be
+    /// met.
+    fn check_limit_block(&self) -> Result<(), ModelError> {
+        if !self.limit_active() {
+            return Ok(());
+        }
+        let (lo, _) = self.detent.lever_range();
+        let (p, phi0) = (&self.cfg.robot, self.cfg.phi0);
+        let joint = self.cfg.limit_block_joint_angle;
+        if kinematics::lever_angle_for_joint_angle(p, phi0, joint, lo).is_some_and(|q| q > lo) {
+            return Ok(());
+        }
+        let x_lock = kinematics::x_for_lever_angle(p, phi0);
+        let at = |q: f64| kinematics::robot_pose(p, x_lock, q).theta_j.v / DEG;
+        Err(ModelError::Parameter(format!(
+            "limit_block_joint_angle = {:.4} deg puts the enabled limit block outside the lever's travel from phi0 = {:.4} deg to the plate's end at {:.4} deg: it must lie in ({:.4}, {:.4}) deg",
+            joint / DEG,
+            phi0 / DEG,
+            lo / DEG,
+            at(phi0),
+            at(lo)
+        )))
     }
 
     /// Move the starting state to time `t0` (before any step).

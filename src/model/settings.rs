@@ -25,6 +25,9 @@ impl Default for Settings {
     }
 }
 
+/// Largest magnitude of the rod position input `x` (m).
+pub const MAX_ROD_POSITION: f64 = 10.0;
+
 /// The default plate profile file name.
 pub const DEFAULT_PROFILE: &str = "detent_profile.csv";
 
@@ -36,6 +39,14 @@ impl Settings {
         self.detent.validate()?;
         check("x", self.inputs.x, Rule::Finite)?;
         check("y", self.inputs.y, Rule::Finite)?;
+        // the carriage rides on the rig: a rod position beyond 10 m is no rig's
+        if self.inputs.x.abs() > MAX_ROD_POSITION {
+            return Err(crate::physics::ParamError {
+                name: "x",
+                value: self.inputs.x,
+                requirement: "within [-10, 10] m (the carriage's travel on a rig)",
+            });
+        }
         Ok(())
     }
 

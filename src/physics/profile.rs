@@ -91,7 +91,10 @@ impl Profile {
         if cols != ["x_mm", "y_mm"] {
             return Err(err(
                 Some(hline + 1),
-                format!("header must be `x_mm,y_mm`, found `{}`", header.trim()),
+                format!(
+                    "the first line has {}, expected the header `x_mm,y_mm`",
+                    describe_fields(header)
+                ),
             ));
         }
         let mut points = Vec::new();
@@ -111,7 +114,14 @@ impl Profile {
                     .ok()
                     .filter(|v| v.is_finite())
                     .ok_or_else(|| {
-                        err(Some(i + 1), format!("cell `{cell}` is not a finite number"))
+                        let column = ["x_mm", "y_mm"][k];
+                        err(
+                            Some(i + 1),
+                            format!(
+                                "the {column} cell ({} characters) is not a finite number",
+                                cell.chars().count()
+                            ),
+                        )
                     })?;
             }
             points.push(Vector2::new(xy[0] * 1e-3, xy[1] * 1e-3));
@@ -336,6 +346,27 @@ impl PlateSpline {
     }
 }
 
+/// The shape of a line that is not the header, without quoting it (a message may reach a
+/// user who must not read the file): its number of fields and their separator.
+fn describe_fields(line: &str) -> String {
+    let line = line.trim();
+    let (sep, n) = [',', ';', ':', '\t', ' ']
+        .iter()
+        .map(|&c| (c, line.split(c).filter(|f| !f.trim().is_empty()).count()))
+        .max_by_key(|&(_, n)| n)
+        .expect("candidates");
+    let shown = match sep {
+        '\t' => "a tab".to_string(),
+        ' ' => "spaces".to_string(),
+        c => format!("'{c}'"),
+    };
+    match n {
+        0 => "no field".into(),
+        1 => format!("1 field of {} characters", line.chars().count()),
+        n => format!("{n} fields separated by {shown}"),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -346,7 +377,11 @@ mod tests {
         let e = Profile::parse(text, "plate.csv").unwrap_err();
         assert_eq!(e.line, Some(4));
         assert!(e.to_string().starts_with("plate.csv:4:"), "{e}");
-        assert!(e.to_string().contains("abc"));
+        assert!(
+            e.to_string()
+                .contains("the x_mm cell (3 characters) is not a finite number"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -361,6 +396,29 @@ mod tests {
         let e = Profile::parse(text, "p.csv").unwrap_err();
         assert_eq!(e.line, Some(5), "{e}");
         assert!(e.message.contains("crosses itself"), "{e}");
+    }
+
+    #[test]
+    fn a_file_that_is_not_a_plate_is_described_and_never_quoted() {
+        let passwd =
+            "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n";
+        let e = Profile::parse(passwd, "/etc/passwd")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains(
+                "the first line has 7 fields separated by ':', expected the header `x_mm,y_mm`"
+            ),
+            "{e}"
+        );
+        assert!(!e.contains("root") && !e.contains("bash"), "{e}");
+        let e = Profile::parse("x_mm,y_mm\n1,secret\n", "p.csv")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("y_mm cell (6 characters)") && !e.contains("secret"),
+            "{e}"
+        );
     }
 
     #[test]

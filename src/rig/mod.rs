@@ -77,11 +77,14 @@ fn positive(name: &str, v: f64) -> Result<(), String> {
     }
 }
 
+/// The FMU names of the crests, P-R to D-S.
+pub const CREST_NAMES: [&str; 4] = ["crest_PR", "crest_RN", "crest_ND", "crest_DS"];
+
 impl RigParams {
-    /// The shifts of `shift_order` as (from, to) gear indices, or why the order is not one.
-    pub fn shifts(&self) -> Result<Vec<(usize, usize)>, String> {
-        let gears: Vec<usize> = self
-            .shift_order
+    /// The gears of `shift_order`, in order (separators skipped), or the first character that is
+    /// not a gear.
+    fn gears(&self) -> impl Iterator<Item = Result<usize, String>> + '_ {
+        self.shift_order
             .chars()
             .filter(|c| !c.is_whitespace() && *c != ',' && *c != '-' && *c != '>')
             .map(|c| {
@@ -95,39 +98,69 @@ impl RigParams {
                         )
                     })
             })
-            .collect::<Result<_, _>>()?;
-        if gears.len() < 2 {
+    }
+
+    /// Check `shift_order` without allocating (it runs at every set call): the number of gears.
+    fn check_order(&self) -> Result<usize, String> {
+        let (mut n, mut prev) = (0, None);
+        for g in self.gears() {
+            let g = g?;
+            if let Some(p) = prev.filter(|p: &usize| g != p + 1) {
+                return Err(format!(
+                    "shift_order `{}`: {} to {} is not a shift to the next gear toward S (the robot pushes toward smaller lever angles, one gear at a time)",
+                    self.shift_order, GEARS[p], GEARS[g]
+                ));
+            }
+            prev = Some(g);
+            n += 1;
+        }
+        if n < 2 {
             return Err(format!(
                 "shift_order `{}` needs at least two gears",
                 self.shift_order
             ));
         }
-        for w in gears.windows(2) {
-            if w[1] != w[0] + 1 {
-                return Err(format!(
-                    "shift_order `{}`: {} to {} is not a shift to the next gear toward S (the robot pushes toward smaller lever angles, one gear at a time)",
-                    self.shift_order, GEARS[w[0]], GEARS[w[1]]
-                ));
-            }
-        }
+        Ok(n)
+    }
+
+    /// The shifts of `shift_order` as (from, to) gear indices, or why the order is not one.
+    pub fn shifts(&self) -> Result<Vec<(usize, usize)>, String> {
+        self.check_order()?;
+        let gears: Vec<usize> = self.gears().collect::<Result<_, _>>()?;
         Ok(gears.windows(2).map(|w| (w[0], w[1])).collect())
     }
 
     /// Check every parameter; the message names the parameter.
     pub fn validate(&self) -> Result<(), String> {
-        self.shifts()?;
+        self.check_order()?;
         positive("H", self.h)?;
-        for (i, c) in self.crests.iter().enumerate() {
-            if !(c.is_finite() && *c > 0.0 && *c < std::f64::consts::PI) {
-                return Err(format!("crest {} = {c} rad must lie in (0, pi)", i + 1));
+        for (name, c) in CREST_NAMES.iter().zip(self.crests) {
+            if !(c.is_finite() && c > 0.0 && c < std::f64::consts::PI) {
+                return Err(format!(
+                    "{name} = {c} rad must lie in (0, pi): a lever angle the rod can reach"
+                ));
             }
         }
         if self.crests.windows(2).any(|w| w[1] >= w[0]) {
-            return Err("the crests must decrease from P-R to D-S".into());
+            return Err("the crests must decrease from crest_PR to crest_DS".into());
         }
         positive("slider_speed", self.slider_speed)?;
         positive("slider_accel", self.slider_accel)?;
         positive("overtravel", self.overtravel)?;
+        // each push ends `overtravel` past its crest: before the next crest, and at a lever
+        // angle the rod reaches (the D-S push ends above 0)
+        let spacing = self
+            .crests
+            .windows(2)
+            .map(|w| w[0] - w[1])
+            .chain([self.crests[3]])
+            .fold(f64::INFINITY, f64::min);
+        if self.overtravel >= spacing {
+            return Err(format!(
+                "overtravel = {} rad must be below the smallest gap between crests, and below crest_DS ({spacing} rad): allowed (0, {spacing})",
+                self.overtravel
+            ));
+        }
         positive("rest_speed", self.rest_speed)?;
         positive("hold_time", self.hold_time)?;
         positive("timeout", self.timeout)?;
@@ -272,7 +305,8 @@ impl RigController {
             release: None,
             last_phi1: None,
             still_since: None,
-            records: Vec::new(),
+            // a sequence holds at most MAX_SHIFTS records: no allocation while it runs
+            records: Vec::with_capacity(MAX_SHIFTS),
             message: None,
         })
     }
@@ -343,7 +377,8 @@ impl RigController {
                     self.motion = Some(Trapezoid::new(
                         t,
                         self.command.x,
-                        self.params.x_for(target).expect("crests lie in (0, pi)"),
+                        // validate() keeps every push target in (0, pi)
+                        self.params.x_for(target).unwrap_or(self.command.x),
                         self.params.slider_speed,
                         self.params.slider_accel,
                     ));

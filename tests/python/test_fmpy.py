@@ -99,8 +99,8 @@ def test_bad_start_value_fails_with_the_fmus_message(fmu_path):
     with pytest.raises(Exception, match="status 3"):
         fmpy.simulate_fmu(fmu_path, start_values={"restitution": 1.5}, stop_time=0.01, logger=logger)
     # fmpy's logger proxy formats the "%s" message: the text arrives whole, in the error category
-    assert any(m[2] == 3 and m[3] == b"logStatusError" and b"restitution = 1.5" in m[4] and b"[0, 1]" in m[4]
-               for m in messages), messages
+    assert any(m[2] == 3 and m[3] == b"logStatusError" and b"`restitution`: value 1.5" in m[4]
+               and b"outside its range [0, 1]" in m[4] for m in messages), messages
 
 
 def test_win64_binary_exports_exactly_the_fmi2_and_fmi3_apis_and_needs_only_system_dlls(fmu_path):

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BouncingBall" instantiationToken="{164d58e8-68fe-778c-4b80-a97f758e0dc4}" description="This model calculates the trajectory, over time, of a ball dropped from a height of 1 m" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="BouncingBall" instantiationToken="{5d072032-9f30-3cc7-0e60-7955fd1101fb}" description="This model calculates the trajectory, over time, of a ball dropped from a height of 1 m" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="BouncingBall" needsCompletedIntegratorStep="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true"/>
   <CoSimulation modelIdentifier="BouncingBall" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
@@ -33,8 +33,8 @@
     <Float64 name="der_h" valueReference="2" description="Derivative of h" causality="local" variability="continuous" initial="calculated" derivative="1" declaredType="m/s"/>
     <Float64 name="v" valueReference="3" description="Velocity of the ball (upward positive)" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
     <Float64 name="der_v" valueReference="4" description="Derivative of v" causality="local" variability="continuous" initial="calculated" derivative="3" declaredType="m/s2"/>
-    <Float64 name="g" valueReference="5" description="Gravity acting on the ball (negative: downward)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="-9.81"/>
-    <Float64 name="e" valueReference="6" description="Coefficient of restitution" causality="parameter" variability="fixed" initial="exact" start="0.7"/>
+    <Float64 name="g" valueReference="5" description="Gravity acting on the ball (negative: downward)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" max="0" start="-9.81"/>
+    <Float64 name="e" valueReference="6" description="Coefficient of restitution" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
     <Float64 name="v_min" valueReference="7" description="Velocity below which the ball stops bouncing" causality="local" variability="constant" initial="exact" declaredType="m/s" start="0.1"/>
     <Float64 name="event_indicator_1" valueReference="1000000" description="Model Exchange event indicator (mode-dependent; a sign change is an event)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>

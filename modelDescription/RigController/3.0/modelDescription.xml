@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RigController" instantiationToken="{57c8bd91-3284-77a7-02b1-64cdf2b582c4}" description="Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RigController" instantiationToken="{999a6b16-1c34-7cf4-c89e-2f4370b7acad}" description="Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RigController" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -49,19 +49,19 @@
     <String name="shift_order" valueReference="1" description="Gears in the order they are shifted, each the next toward S (PRNDS)" causality="parameter" variability="fixed" initial="exact">
       <Start value="PRNDS"/>
     </String>
-    <Float64 name="H" valueReference="2" description="Height of the actuator carriage above the lever pivot: x = H / tan(phi1)" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.6779"/>
-    <Float64 name="crest_PR" valueReference="3" description="Lever angle of the crest between P and R" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" start="1.5861552242124466"/>
-    <Float64 name="crest_RN" valueReference="4" description="Lever angle of the crest between R and N" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" start="1.4433872913993107"/>
-    <Float64 name="crest_ND" valueReference="5" description="Lever angle of the crest between N and D" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" start="1.3433799252600354"/>
-    <Float64 name="crest_DS" valueReference="6" description="Lever angle of the crest between D and S" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" start="1.2349949787111876"/>
-    <Float64 name="slider_speed" valueReference="7" description="Speed limit of the X slider&apos;s trapezoidal profile" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0.04"/>
-    <Float64 name="slider_accel" valueReference="8" description="Acceleration limit of the X slider&apos;s trapezoidal profile" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="1"/>
-    <Float64 name="overtravel" valueReference="9" description="The push ends this far past the crest if the release rule has not fired" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" start="0.03490658503988659"/>
-    <Float64 name="release_torque" valueReference="10" description="Release when robot_torque rises above this after the rod met resistance" causality="parameter" variability="fixed" initial="exact" declaredType="N.m" start="0.1"/>
-    <Float64 name="rest_speed" valueReference="11" description="The lever is at rest below this measured speed ..." causality="parameter" variability="fixed" initial="exact" declaredType="rad/s [deg/s]" start="0.003490658503988659"/>
-    <Float64 name="hold_time" valueReference="12" description="... held for this long" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0.05"/>
-    <Float64 name="dwell" valueReference="13" description="Pause with the actuators locked before each push" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0.1"/>
-    <Float64 name="timeout" valueReference="14" description="Longest time a phase may take before the sequence stops with a fault" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="5"/>
+    <Float64 name="H" valueReference="2" description="Height of the actuator carriage above the lever pivot: x = H / tan(phi1)" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" start="0.6779"/>
+    <Float64 name="crest_PR" valueReference="3" description="Lever angle of the crest between P and R" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" min="0" max="3.141592653589793" start="1.5861552242124466"/>
+    <Float64 name="crest_RN" valueReference="4" description="Lever angle of the crest between R and N" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" min="0" max="3.141592653589793" start="1.4433872913993107"/>
+    <Float64 name="crest_ND" valueReference="5" description="Lever angle of the crest between N and D" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" min="0" max="3.141592653589793" start="1.3433799252600354"/>
+    <Float64 name="crest_DS" valueReference="6" description="Lever angle of the crest between D and S" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" min="0" max="3.141592653589793" start="1.2349949787111876"/>
+    <Float64 name="slider_speed" valueReference="7" description="Speed limit of the X slider&apos;s trapezoidal profile" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" min="0" start="0.04"/>
+    <Float64 name="slider_accel" valueReference="8" description="Acceleration limit of the X slider&apos;s trapezoidal profile" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="1"/>
+    <Float64 name="overtravel" valueReference="9" description="The push ends this far past the crest if the release rule has not fired" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" min="0" max="3.141592653589793" start="0.03490658503988659"/>
+    <Float64 name="release_torque" valueReference="10" description="Release when robot_torque rises above this after the rod met resistance" causality="parameter" variability="fixed" initial="exact" declaredType="N.m" min="0" start="0.1"/>
+    <Float64 name="rest_speed" valueReference="11" description="The lever is at rest below this measured speed ..." causality="parameter" variability="fixed" initial="exact" declaredType="rad/s [deg/s]" min="0" start="0.003490658503988659"/>
+    <Float64 name="hold_time" valueReference="12" description="... held for this long" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="0.05"/>
+    <Float64 name="dwell" valueReference="13" description="Pause with the actuators locked before each push" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="0.1"/>
+    <Float64 name="timeout" valueReference="14" description="Longest time a phase may take before the sequence stops with a fault" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="5"/>
     <Float64 name="phi1" valueReference="100" description="Lever angle (lever encoder)" causality="input" variability="continuous" declaredType="rad [deg]" start="1.5707963267948966"/>
     <Float64 name="joint_angle" valueReference="101" description="Passive-joint angle (joint encoder)" causality="input" variability="continuous" declaredType="rad [deg]" start="3.141592653589793"/>
     <Float64 name="robot_torque" valueReference="102" description="Torque the robot applies to the lever (negative while resisting)" causality="input" variability="continuous" declaredType="N.m" start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ShiftRobot" instantiationToken="{3bb4b155-6ee1-eac3-71a6-7ad1a7b2b7e8}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="ShiftRobot" instantiationToken="{29349516-6324-0f1a-c6fa-a471b6d41b76}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="ShiftRobot" needsCompletedIntegratorStep="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true"/>
   <CoSimulation modelIdentifier="ShiftRobot" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
@@ -71,39 +71,39 @@
   <DefaultExperiment startTime="0" stopTime="2" tolerance="1e-8" stepSize="0.001"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous"/>
-    <Float64 name="l1" valueReference="1" description="Length of Link 1 (shift lever), A to B" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.367"/>
-    <Float64 name="rho1" valueReference="2" description="A to centroid of Link 1" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.2784325"/>
-    <Float64 name="m1" valueReference="3" description="Mass of Link 1" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="1.321"/>
-    <Float64 name="J1" valueReference="4" description="Inertia of Link 1 about its centroid" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0"/>
-    <Float64 name="l2" valueReference="5" description="Length of Link 2, B to C" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.2105"/>
-    <Float64 name="rho2" valueReference="6" description="Centroid of Link 2 measured from C" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.059091"/>
-    <Float64 name="m2" valueReference="7" description="Mass of Link 2" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="0.63"/>
-    <Float64 name="J2" valueReference="8" description="Inertia of Link 2 about its centroid" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0"/>
-    <Float64 name="rho3" valueReference="9" description="D to centroid of Link 3" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.067897"/>
-    <Float64 name="m3" valueReference="10" description="Mass of Link 3" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="0.252"/>
-    <Float64 name="J3" valueReference="11" description="Inertia of Link 3 about its centroid" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0"/>
-    <Float64 name="H" valueReference="12" description="Height of D (actuator carriage) above the lever pivot A" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.6779"/>
-    <Float64 name="g" valueReference="13" description="Gravity" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="9.81"/>
+    <Float64 name="l1" valueReference="1" description="Length of Link 1 (shift lever), A to B" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.367"/>
+    <Float64 name="rho1" valueReference="2" description="A to centroid of Link 1" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.2784325"/>
+    <Float64 name="m1" valueReference="3" description="Mass of Link 1" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" max="1000" start="1.321"/>
+    <Float64 name="J1" valueReference="4" description="Inertia of Link 1 about its centroid" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" min="0" max="100" start="0"/>
+    <Float64 name="l2" valueReference="5" description="Length of Link 2, B to C" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.2105"/>
+    <Float64 name="rho2" valueReference="6" description="Centroid of Link 2 measured from C" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.059091"/>
+    <Float64 name="m2" valueReference="7" description="Mass of Link 2" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" max="1000" start="0.63"/>
+    <Float64 name="J2" valueReference="8" description="Inertia of Link 2 about its centroid" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" min="0" max="100" start="0"/>
+    <Float64 name="rho3" valueReference="9" description="D to centroid of Link 3" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.067897"/>
+    <Float64 name="m3" valueReference="10" description="Mass of Link 3" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" max="1000" start="0.252"/>
+    <Float64 name="J3" valueReference="11" description="Inertia of Link 3 about its centroid" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" min="0" max="100" start="0"/>
+    <Float64 name="H" valueReference="12" description="Height of D (actuator carriage) above the lever pivot A" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.6779"/>
+    <Float64 name="g" valueReference="13" description="Gravity" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" max="100" start="9.81"/>
     <Boolean name="robot_attached" valueReference="30" description="Robot attached (false: the lever alone, Eq. 11)" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="phi0" valueReference="14" description="Start lever angle when starting locked (passive process from rest)" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" start="1.5707963267948966"/>
+    <Float64 name="phi0" valueReference="14" description="Start lever angle when starting locked (passive process from rest)" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" min="0" max="3.141592653589793" start="1.5707963267948966"/>
     <String name="detent_profile" valueReference="40" description="Plate profile CSV (x_mm,y_mm): a file name under resources/ or an absolute path" causality="parameter" variability="fixed" initial="exact">
       <Start value="detent_profile.csv"/>
     </String>
-    <Float64 name="detent_k" valueReference="15" description="Detent spring stiffness k" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="12700"/>
-    <Float64 name="detent_x0" valueReference="16" description="Spring deformation with the ball in P, x0" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.004"/>
-    <Float64 name="detent_R0" valueReference="17" description="Ball-centre radius in P, R0" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.11911"/>
-    <Float64 name="detent_ball_radius" valueReference="18" description="Ball radius r" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.0015"/>
-    <Float64 name="detent_offset" valueReference="19" description="Spring-lever offset delta (alpha = phi1 - delta)" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" start="0.40282199136029123"/>
-    <Float64 name="mu" valueReference="20" description="Friction coefficient between ball and plate" causality="parameter" variability="fixed" initial="exact" start="0.15"/>
-    <Float64 name="restitution" valueReference="21" description="Restitution coefficient e of the passive-joint blocks" causality="parameter" variability="fixed" initial="exact" start="0.55"/>
-    <Float64 name="profile_noise" valueReference="26" description="Standard deviation of the plate profile&apos;s measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0"/>
-    <Float64 name="detent_min_depth" valueReference="27" description="Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.0001"/>
+    <Float64 name="detent_k" valueReference="15" description="Detent spring stiffness k" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" min="0" max="100000000" start="12700"/>
+    <Float64 name="detent_x0" valueReference="16" description="Spring deformation with the ball in P, x0" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="-10" max="10" start="0.004"/>
+    <Float64 name="detent_R0" valueReference="17" description="Ball-centre radius in P, R0" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.11911"/>
+    <Float64 name="detent_ball_radius" valueReference="18" description="Ball radius r" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.0015"/>
+    <Float64 name="detent_offset" valueReference="19" description="Spring-lever offset delta (alpha = phi1 - delta)" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" min="-3.141592653589793" max="3.141592653589793" start="0.40282199136029123"/>
+    <Float64 name="mu" valueReference="20" description="Friction coefficient between ball and plate" causality="parameter" variability="fixed" initial="exact" min="0" max="10" start="0.15"/>
+    <Float64 name="restitution" valueReference="21" description="Restitution coefficient e of the passive-joint blocks" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.55"/>
+    <Float64 name="profile_noise" valueReference="26" description="Standard deviation of the plate profile&apos;s measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0"/>
+    <Float64 name="detent_min_depth" valueReference="27" description="Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" min="0" max="10" start="0.0001"/>
     <Boolean name="limit_block_enabled" valueReference="31" description="Limit block on the passive joint fitted" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="limit_block_joint_angle" valueReference="22" description="Passive-joint angle at which the limit block stops Link 2" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" start="3.3175218421908217"/>
-    <Float64 name="rel_tol" valueReference="23" description="Relative tolerance of the integrator" causality="parameter" variability="fixed" initial="exact" start="1e-8"/>
-    <Float64 name="abs_tol" valueReference="24" description="Absolute tolerance of the integrator" causality="parameter" variability="fixed" initial="exact" start="1e-10"/>
-    <Float64 name="rest_speed" valueReference="25" description="Rebound speed below which the lever comes to rest on a block" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s [deg/s]" start="0.0001"/>
-    <Float64 name="x" valueReference="100" description="X actuator position: D at (x, H)" causality="input" variability="continuous" declaredType="m [mm]" start="0"/>
+    <Float64 name="limit_block_joint_angle" valueReference="22" description="Passive-joint angle at which the limit block stops Link 2" causality="parameter" variability="fixed" initial="exact" declaredType="rad [deg]" min="0" max="6.283185307179586" start="3.3175218421908217"/>
+    <Float64 name="rel_tol" valueReference="23" description="Relative tolerance of the integrator" causality="parameter" variability="fixed" initial="exact" min="1e-14" max="0.1" start="1e-8"/>
+    <Float64 name="abs_tol" valueReference="24" description="Absolute tolerance of the integrator" causality="parameter" variability="fixed" initial="exact" min="0" start="1e-10"/>
+    <Float64 name="rest_speed" valueReference="25" description="Rebound speed below which the lever comes to rest on a block" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s [deg/s]" min="0" start="0.0001"/>
+    <Float64 name="x" valueReference="100" description="X actuator position: D at (x, H)" causality="input" variability="continuous" declaredType="m [mm]" min="-10" max="10" start="0"/>
     <Float64 name="y" valueReference="101" description="Y actuator position (transverse angle gamma = atan2(H, y))" causality="input" variability="continuous" declaredType="m [mm]" start="0"/>
     <Boolean name="locked" valueReference="102" description="Actuators locked: true = passive process, false = active push" causality="input" variability="discrete" start="true"/>
     <Float64 name="phi1" valueReference="200" description="Shift-lever angle" causality="output" variability="continuous" initial="calculated" declaredType="rad [deg]"/>

@@ -25,6 +25,30 @@ pub const H0: f64 = 1.0;
 /// The impact time is located to this many seconds.
 const EVENT_TOLERANCE: f64 = 1e-13;
 
+/// The exact height at time `t` of the ball with the default parameters, dropped from `H0` at
+/// rest at time 0: the parabolas between impacts, each impact reversing the speed times `e`,
+/// and rest once the speed after an impact is below [`V_MIN`]. The analytic solution the
+/// integrated model is checked against.
+pub fn exact_height(t: f64) -> f64 {
+    let d = BallSettings::default();
+    let (g, e) = (-d.g, d.e);
+    let (mut t0, mut h0, mut v0): (f64, f64, f64) = (0.0, H0, 0.0);
+    loop {
+        // time to the ground from (h0, v0 upward)
+        let flight = (v0 + (v0 * v0 + 2.0 * g * h0).sqrt()) / g;
+        if t < t0 + flight {
+            let s = t - t0;
+            return h0 + v0 * s - 0.5 * g * s * s;
+        }
+        t0 += flight;
+        v0 = -e * (v0 - g * flight);
+        h0 = 0.0;
+        if v0 < V_MIN {
+            return 0.0;
+        }
+    }
+}
+
 /// The parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BallSettings {
@@ -282,29 +306,6 @@ impl FmuModel for BouncingBall {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The exact height at `t` (the parabolas between impacts, then rest).
-    pub fn exact_height(t: f64) -> f64 {
-        let (g, e) = (9.81, 0.7);
-        let mut t0 = 0.0;
-        let mut h0 = H0;
-        let mut v0: f64 = 0.0;
-        loop {
-            // time to the ground from (h0, v0 up)
-            let flight = (v0 + (v0 * v0 + 2.0 * g * h0).sqrt()) / g;
-            if t < t0 + flight {
-                let s = t - t0;
-                return h0 + v0 * s - 0.5 * g * s * s;
-            }
-            t0 += flight;
-            let v_impact = v0 - g * flight;
-            v0 = -e * v_impact;
-            h0 = 0.0;
-            if v0 < V_MIN {
-                return 0.0;
-            }
-        }
-    }
 
     #[test]
     fn the_height_follows_the_exact_parabolas_bounces_and_rest() {

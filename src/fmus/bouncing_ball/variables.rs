@@ -27,6 +27,8 @@ const fn row(
         kind,
         deps: Deps::States,
         derivative_of: None,
+        min: None,
+        max: None,
     }
 }
 
@@ -42,6 +44,8 @@ pub static VARIABLES: &[Row] = &[
     ),
     Variable {
         derivative_of: Some(("h", Deps::On(&["v"]))),
+        min: None,
+        max: None,
         ..row(
             2,
             "der_h",
@@ -63,6 +67,8 @@ pub static VARIABLES: &[Row] = &[
     ),
     Variable {
         derivative_of: Some(("v", Deps::None)),
+        min: None,
+        max: None,
         ..row(
             4,
             "der_v",
@@ -75,6 +81,7 @@ pub static VARIABLES: &[Row] = &[
     },
     Variable {
         deps: Deps::None,
+        max: Some(0.0),
         ..row(
             5,
             "g",
@@ -90,6 +97,8 @@ pub static VARIABLES: &[Row] = &[
     },
     Variable {
         deps: Deps::None,
+        min: Some(0.0),
+        max: Some(1.0),
         ..row(
             6,
             "e",

@@ -323,7 +323,17 @@ impl FmuModel for RigControllerFmu {
         if recs.len() % RECORD_FIELDS != 0 || recs.len() / RECORD_FIELDS > MAX_SHIFTS {
             return Err("state field `records` has the wrong length".into());
         }
-        c.records = recs.chunks(RECORD_FIELDS).map(record_from_f64s).collect();
+        c.records = Vec::with_capacity(MAX_SHIFTS);
+        c.records
+            .extend(recs.chunks(RECORD_FIELDS).map(record_from_f64s));
+        // the stage's invariants: a running shift is one of the sequence, a push has a motion
+        let running = matches!(c.stage, Stage::Dwell | Stage::Push | Stage::Passive);
+        if running && c.current >= c.shifts().len() {
+            return Err("state field `current` names no shift of the sequence".into());
+        }
+        if c.stage == Stage::Push && c.motion.is_none() {
+            return Err("state field `motion` is empty in the push stage".into());
+        }
         self.sensors = Sensors {
             phi1: r.finite("sensors.phi1")?,
             joint_angle: r.finite("sensors.joint_angle")?,

@@ -21,6 +21,8 @@ macro_rules! param {
             kind: Kind::RealSetting { get: |s| s.params.$($path)+, set: |s, v| s.params.$($path)+ = v },
             deps: Deps::None,
             derivative_of: None,
+            min: None,
+            max: None,
         }
     };
 }
@@ -41,6 +43,8 @@ macro_rules! input {
             },
             deps: Deps::None,
             derivative_of: None,
+            min: None,
+            max: None,
         }
     };
 }
@@ -59,6 +63,8 @@ macro_rules! output {
             // outputs at the end of a step come from the inputs at its start: no feedthrough
             deps: Deps::None,
             derivative_of: None,
+            min: None,
+            max: None,
         }
     };
 }
@@ -243,111 +249,165 @@ const FIXED: [Row; 26] = [
         },
         deps: Deps::None,
         derivative_of: None,
+        min: None,
+        max: None,
     },
-    param!(
-        2,
-        "H",
-        M,
-        MM,
-        "Height of the actuator carriage above the lever pivot: x = H / tan(phi1)",
-        h
-    ),
-    param!(
-        3,
-        "crest_PR",
-        RAD,
-        DEG,
-        "Lever angle of the crest between P and R",
-        crests[0]
-    ),
-    param!(
-        4,
-        "crest_RN",
-        RAD,
-        DEG,
-        "Lever angle of the crest between R and N",
-        crests[1]
-    ),
-    param!(
-        5,
-        "crest_ND",
-        RAD,
-        DEG,
-        "Lever angle of the crest between N and D",
-        crests[2]
-    ),
-    param!(
-        6,
-        "crest_DS",
-        RAD,
-        DEG,
-        "Lever angle of the crest between D and S",
-        crests[3]
-    ),
-    param!(
-        7,
-        "slider_speed",
-        Some("m/s"),
-        NONE,
-        "Speed limit of the X slider's trapezoidal profile",
-        slider_speed
-    ),
-    param!(
-        8,
-        "slider_accel",
-        Some("m/s2"),
-        NONE,
-        "Acceleration limit of the X slider's trapezoidal profile",
-        slider_accel
-    ),
-    param!(
-        9,
-        "overtravel",
-        RAD,
-        DEG,
-        "The push ends this far past the crest if the release rule has not fired",
-        overtravel
-    ),
-    param!(
-        10,
-        "release_torque",
-        NM,
-        NONE,
-        "Release when robot_torque rises above this after the rod met resistance",
-        release_torque
-    ),
-    param!(
-        11,
-        "rest_speed",
-        Some("rad/s"),
-        Some("deg/s"),
-        "The lever is at rest below this measured speed ...",
-        rest_speed
-    ),
-    param!(
-        12,
-        "hold_time",
-        S,
-        NONE,
-        "... held for this long",
-        hold_time
-    ),
-    param!(
-        13,
-        "dwell",
-        S,
-        NONE,
-        "Pause with the actuators locked before each push",
-        dwell
-    ),
-    param!(
-        14,
-        "timeout",
-        S,
-        NONE,
-        "Longest time a phase may take before the sequence stops with a fault",
-        timeout
-    ),
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            2,
+            "H",
+            M,
+            MM,
+            "Height of the actuator carriage above the lever pivot: x = H / tan(phi1)",
+            h
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: Some(std::f64::consts::PI),
+        ..param!(
+            3,
+            "crest_PR",
+            RAD,
+            DEG,
+            "Lever angle of the crest between P and R",
+            crests[0]
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: Some(std::f64::consts::PI),
+        ..param!(
+            4,
+            "crest_RN",
+            RAD,
+            DEG,
+            "Lever angle of the crest between R and N",
+            crests[1]
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: Some(std::f64::consts::PI),
+        ..param!(
+            5,
+            "crest_ND",
+            RAD,
+            DEG,
+            "Lever angle of the crest between N and D",
+            crests[2]
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: Some(std::f64::consts::PI),
+        ..param!(
+            6,
+            "crest_DS",
+            RAD,
+            DEG,
+            "Lever angle of the crest between D and S",
+            crests[3]
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            7,
+            "slider_speed",
+            Some("m/s"),
+            NONE,
+            "Speed limit of the X slider's trapezoidal profile",
+            slider_speed
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            8,
+            "slider_accel",
+            Some("m/s2"),
+            NONE,
+            "Acceleration limit of the X slider's trapezoidal profile",
+            slider_accel
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: Some(std::f64::consts::PI),
+        ..param!(
+            9,
+            "overtravel",
+            RAD,
+            DEG,
+            "The push ends this far past the crest if the release rule has not fired",
+            overtravel
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            10,
+            "release_torque",
+            NM,
+            NONE,
+            "Release when robot_torque rises above this after the rod met resistance",
+            release_torque
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            11,
+            "rest_speed",
+            Some("rad/s"),
+            Some("deg/s"),
+            "The lever is at rest below this measured speed ...",
+            rest_speed
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            12,
+            "hold_time",
+            S,
+            NONE,
+            "... held for this long",
+            hold_time
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            13,
+            "dwell",
+            S,
+            NONE,
+            "Pause with the actuators locked before each push",
+            dwell
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            14,
+            "timeout",
+            S,
+            NONE,
+            "Longest time a phase may take before the sequence stops with a fault",
+            timeout
+        )
+    },
     input!(100, "phi1", RAD, DEG, "Lever angle (lever encoder)", phi1),
     input!(
         101,

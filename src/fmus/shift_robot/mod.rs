@@ -26,7 +26,9 @@ pub struct DetentCache {
 
 fn step_error(e: ModelError) -> StepError {
     match e {
-        ModelError::OutOfProfile { .. } => StepError::Error(e.to_string()),
+        ModelError::OutOfProfile { .. } | ModelError::Parameter(_) => {
+            StepError::Error(e.to_string())
+        }
         ModelError::Solver(_) => StepError::Discard(e.to_string()),
     }
 }
@@ -57,6 +59,9 @@ impl FmuModel for ShiftRobot {
 
     fn validate(trial: &Settings, current: &Settings, resources: &Path) -> Result<(), String> {
         trial.validate().map_err(|e| e.to_string())?;
+        if trial.detent_profile.trim().is_empty() {
+            return Err("detent_profile is empty: it names the plate profile CSV".into());
+        }
         if trial.detent_profile != current.detent_profile {
             // a missing or malformed profile is rejected here, while the old one stays in force
             crate::physics::Profile::load(&trial.profile_path(resources))

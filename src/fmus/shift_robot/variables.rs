@@ -22,6 +22,8 @@ macro_rules! real_setting {
             kind: Kind::RealSetting { get: |s| s.$($path).+, set: |s, v| s.$($path).+ = v },
             deps: Deps::None,
             derivative_of: None,
+            min: None,
+            max: None,
         }
     };
 }
@@ -39,6 +41,8 @@ macro_rules! bool_setting {
             kind: Kind::BoolSetting { get: |s| s.$($path).+, set: |s, v| s.$($path).+ = v },
             deps: Deps::None,
             derivative_of: None,
+            min: None,
+            max: None,
         }
     };
 }
@@ -56,6 +60,8 @@ macro_rules! output {
             kind: Kind::$kind(|o| o.$field),
             deps: ROD,
             derivative_of: None,
+            min: None,
+            max: None,
         }
     };
     ($vr:expr, $name:expr, Real, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
@@ -73,6 +79,8 @@ macro_rules! output {
             kind: Kind::RealOutput(|o| o.$field),
             deps: ROD,
             derivative_of: $der,
+            min: None,
+            max: None,
         }
     };
     ($vr:expr, $name:expr, Integer, $desc:expr, $field:ident) => {
@@ -107,136 +115,201 @@ const MECHANICAL: Deps = Deps::On(&["phi1", "phi1_dot"]);
 /// pinned here and never follow the order.
 pub static VARIABLES: &[Row] = &[
     // ---- robot geometry and inertia (docs/model.md section 1)
-    real_setting!(
-        1,
-        "l1",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Length of Link 1 (shift lever), A to B",
-        config.robot.l1
-    ),
-    real_setting!(
-        2,
-        "rho1",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "A to centroid of Link 1",
-        config.robot.rho1
-    ),
-    real_setting!(
-        3,
-        "m1",
-        Parameter,
-        Fixed,
-        KG,
-        NONE,
-        "Mass of Link 1",
-        config.robot.m1
-    ),
-    real_setting!(
-        4,
-        "J1",
-        Parameter,
-        Fixed,
-        KGM2,
-        NONE,
-        "Inertia of Link 1 about its centroid",
-        config.robot.j1
-    ),
-    real_setting!(
-        5,
-        "l2",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Length of Link 2, B to C",
-        config.robot.l2
-    ),
-    real_setting!(
-        6,
-        "rho2",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Centroid of Link 2 measured from C",
-        config.robot.rho2
-    ),
-    real_setting!(
-        7,
-        "m2",
-        Parameter,
-        Fixed,
-        KG,
-        NONE,
-        "Mass of Link 2",
-        config.robot.m2
-    ),
-    real_setting!(
-        8,
-        "J2",
-        Parameter,
-        Fixed,
-        KGM2,
-        NONE,
-        "Inertia of Link 2 about its centroid",
-        config.robot.j2
-    ),
-    real_setting!(
-        9,
-        "rho3",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "D to centroid of Link 3",
-        config.robot.rho3
-    ),
-    real_setting!(
-        10,
-        "m3",
-        Parameter,
-        Fixed,
-        KG,
-        NONE,
-        "Mass of Link 3",
-        config.robot.m3
-    ),
-    real_setting!(
-        11,
-        "J3",
-        Parameter,
-        Fixed,
-        KGM2,
-        NONE,
-        "Inertia of Link 3 about its centroid",
-        config.robot.j3
-    ),
-    real_setting!(
-        12,
-        "H",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Height of D (actuator carriage) above the lever pivot A",
-        config.robot.h
-    ),
-    real_setting!(
-        13,
-        "g",
-        Parameter,
-        Fixed,
-        Some("m/s2"),
-        NONE,
-        "Gravity",
-        config.robot.g
-    ),
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            1,
+            "l1",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Length of Link 1 (shift lever), A to B",
+            config.robot.l1
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            2,
+            "rho1",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "A to centroid of Link 1",
+            config.robot.rho1
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(1000.0),
+        ..real_setting!(
+            3,
+            "m1",
+            Parameter,
+            Fixed,
+            KG,
+            NONE,
+            "Mass of Link 1",
+            config.robot.m1
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(100.0),
+        ..real_setting!(
+            4,
+            "J1",
+            Parameter,
+            Fixed,
+            KGM2,
+            NONE,
+            "Inertia of Link 1 about its centroid",
+            config.robot.j1
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            5,
+            "l2",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Length of Link 2, B to C",
+            config.robot.l2
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            6,
+            "rho2",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Centroid of Link 2 measured from C",
+            config.robot.rho2
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(1000.0),
+        ..real_setting!(
+            7,
+            "m2",
+            Parameter,
+            Fixed,
+            KG,
+            NONE,
+            "Mass of Link 2",
+            config.robot.m2
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(100.0),
+        ..real_setting!(
+            8,
+            "J2",
+            Parameter,
+            Fixed,
+            KGM2,
+            NONE,
+            "Inertia of Link 2 about its centroid",
+            config.robot.j2
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            9,
+            "rho3",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "D to centroid of Link 3",
+            config.robot.rho3
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(1000.0),
+        ..real_setting!(
+            10,
+            "m3",
+            Parameter,
+            Fixed,
+            KG,
+            NONE,
+            "Mass of Link 3",
+            config.robot.m3
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(100.0),
+        ..real_setting!(
+            11,
+            "J3",
+            Parameter,
+            Fixed,
+            KGM2,
+            NONE,
+            "Inertia of Link 3 about its centroid",
+            config.robot.j3
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            12,
+            "H",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Height of D (actuator carriage) above the lever pivot A",
+            config.robot.h
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(100.0),
+        ..real_setting!(
+            13,
+            "g",
+            Parameter,
+            Fixed,
+            Some("m/s2"),
+            NONE,
+            "Gravity",
+            config.robot.g
+        )
+    },
+
     bool_setting!(
         30,
         "robot_attached",
@@ -245,16 +318,21 @@ pub static VARIABLES: &[Row] = &[
         "Robot attached (false: the lever alone, Eq. 11)",
         config.robot_attached
     ),
-    real_setting!(
-        14,
-        "phi0",
-        Parameter,
-        Fixed,
-        RAD,
-        DEGU,
-        "Start lever angle when starting locked (passive process from rest)",
-        config.phi0
-    ),
+    Variable {
+        min: Some(0.0),
+        max: Some(std::f64::consts::PI),
+        ..real_setting!(
+            14,
+            "phi0",
+            Parameter,
+            Fixed,
+            RAD,
+            DEGU,
+            "Start lever angle when starting locked (passive process from rest)",
+            config.phi0
+        )
+    },
+
     // ---- detent (docs/model.md sections 4-5)
     Variable {
         vr: 40,
@@ -271,97 +349,144 @@ pub static VARIABLES: &[Row] = &[
         },
         deps: Deps::None,
         derivative_of: None,
+        min: None,
+        max: None,
     },
-    real_setting!(
-        15,
-        "detent_k",
-        Parameter,
-        Fixed,
-        Some("N/m"),
-        NONE,
-        "Detent spring stiffness k",
-        detent.k
-    ),
-    real_setting!(
-        16,
-        "detent_x0",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Spring deformation with the ball in P, x0",
-        detent.x0
-    ),
-    real_setting!(
-        17,
-        "detent_R0",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Ball-centre radius in P, R0",
-        detent.r0
-    ),
-    real_setting!(
-        18,
-        "detent_ball_radius",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Ball radius r",
-        detent.ball_radius
-    ),
-    real_setting!(
-        19,
-        "detent_offset",
-        Parameter,
-        Fixed,
-        RAD,
-        DEGU,
-        "Spring-lever offset delta (alpha = phi1 - delta)",
-        detent.offset
-    ),
-    real_setting!(
-        20,
-        "mu",
-        Parameter,
-        Fixed,
-        NONE,
-        NONE,
-        "Friction coefficient between ball and plate",
-        detent.mu
-    ),
-    real_setting!(
-        21,
-        "restitution",
-        Parameter,
-        Fixed,
-        NONE,
-        NONE,
-        "Restitution coefficient e of the passive-joint blocks",
-        detent.restitution
-    ),
-    real_setting!(
-        26,
-        "profile_noise",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Standard deviation of the plate profile's measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it",
-        detent.profile_noise
-    ),
-    real_setting!(
-        27,
-        "detent_min_depth",
-        Parameter,
-        Fixed,
-        M,
-        MM,
-        "Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named",
-        detent.min_depth
-    ),
+    Variable {
+        min: Some(0.0),
+        max: Some(1.000000e08),
+        ..real_setting!(
+            15,
+            "detent_k",
+            Parameter,
+            Fixed,
+            Some("N/m"),
+            NONE,
+            "Detent spring stiffness k",
+            detent.k
+        )
+    },
+
+    Variable {
+        min: Some(-10.0),
+        max: Some(10.0),
+        ..real_setting!(
+            16,
+            "detent_x0",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Spring deformation with the ball in P, x0",
+            detent.x0
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            17,
+            "detent_R0",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Ball-centre radius in P, R0",
+            detent.r0
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            18,
+            "detent_ball_radius",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Ball radius r",
+            detent.ball_radius
+        )
+    },
+
+    Variable {
+        min: Some(-std::f64::consts::PI),
+        max: Some(std::f64::consts::PI),
+        ..real_setting!(
+            19,
+            "detent_offset",
+            Parameter,
+            Fixed,
+            RAD,
+            DEGU,
+            "Spring-lever offset delta (alpha = phi1 - delta)",
+            detent.offset
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            20,
+            "mu",
+            Parameter,
+            Fixed,
+            NONE,
+            NONE,
+            "Friction coefficient between ball and plate",
+            detent.mu
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(1.0),
+        ..real_setting!(
+            21,
+            "restitution",
+            Parameter,
+            Fixed,
+            NONE,
+            NONE,
+            "Restitution coefficient e of the passive-joint blocks",
+            detent.restitution
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            26,
+            "profile_noise",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Standard deviation of the plate profile's measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it",
+            detent.profile_noise
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: Some(10.0),
+        ..real_setting!(
+            27,
+            "detent_min_depth",
+            Parameter,
+            Fixed,
+            M,
+            MM,
+            "Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named",
+            detent.min_depth
+        )
+    },
+
     bool_setting!(
         31,
         "limit_block_enabled",
@@ -370,57 +495,82 @@ pub static VARIABLES: &[Row] = &[
         "Limit block on the passive joint fitted",
         config.limit_block_enabled
     ),
-    real_setting!(
-        22,
-        "limit_block_joint_angle",
-        Parameter,
-        Fixed,
-        RAD,
-        DEGU,
-        "Passive-joint angle at which the limit block stops Link 2",
-        config.limit_block_joint_angle
-    ),
-    real_setting!(
-        23,
-        "rel_tol",
-        Parameter,
-        Fixed,
-        NONE,
-        NONE,
-        "Relative tolerance of the integrator",
-        config.tol.rel
-    ),
-    real_setting!(
-        24,
-        "abs_tol",
-        Parameter,
-        Fixed,
-        NONE,
-        NONE,
-        "Absolute tolerance of the integrator",
-        config.tol.abs
-    ),
-    real_setting!(
-        25,
-        "rest_speed",
-        Parameter,
-        Fixed,
-        Some("rad/s"),
-        Some("deg/s"),
-        "Rebound speed below which the lever comes to rest on a block",
-        config.rest_speed
-    ),
+    Variable {
+        min: Some(0.0),
+        max: Some(std::f64::consts::TAU),
+        ..real_setting!(
+            22,
+            "limit_block_joint_angle",
+            Parameter,
+            Fixed,
+            RAD,
+            DEGU,
+            "Passive-joint angle at which the limit block stops Link 2",
+            config.limit_block_joint_angle
+        )
+    },
+
+    Variable {
+        min: Some(1.000000e-14),
+        max: Some(0.1),
+        ..real_setting!(
+            23,
+            "rel_tol",
+            Parameter,
+            Fixed,
+            NONE,
+            NONE,
+            "Relative tolerance of the integrator",
+            config.tol.rel
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..real_setting!(
+            24,
+            "abs_tol",
+            Parameter,
+            Fixed,
+            NONE,
+            NONE,
+            "Absolute tolerance of the integrator",
+            config.tol.abs
+        )
+    },
+
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..real_setting!(
+            25,
+            "rest_speed",
+            Parameter,
+            Fixed,
+            Some("rad/s"),
+            Some("deg/s"),
+            "Rebound speed below which the lever comes to rest on a block",
+            config.rest_speed
+        )
+    },
+
     // ---- inputs (docs/model.md section 6)
-    real_setting!(
-        100,
-        "x",
-        Input,
-        Continuous,
-        M,
-        MM,
-        "X actuator position: D at (x, H)",
-        inputs.x
-    ),
+    Variable {
+        min: Some(-10.0),
+        max: Some(10.0),
+        ..real_setting!(
+            100,
+            "x",
+            Input,
+            Continuous,
+            M,
+            MM,
+            "X actuator position: D at (x, H)",
+            inputs.x
+        )
+    },
+
     real_setting!(
         101,
         "y",
