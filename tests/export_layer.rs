@@ -1,5 +1,5 @@
-//! The export layer's architecture, checked on its source: the engine (`src/fmu`), the C-ABI
-//! scaffold (`src/cabi.rs`) and the two C shells (`src/fmi2`, `src/fmi3`) name no exported
+//! The export layer's architecture, checked on its source: the engine (`src/fmu`, with the C-ABI
+//! scaffold `src/fmu/cabi.rs`) and the two C shells (`src/fmi2`, `src/fmi3`) name no exported
 //! model, none of its types and none of its table's variables, not even in their unit tests; the
 //! shells do not import each other; the engine's strings name no FMI function; and no file of
 //! the layer or of the CLI is over 800 lines.
@@ -50,7 +50,7 @@ fn words(s: &str) -> std::collections::HashSet<String> {
         .collect()
 }
 
-const LAYER: [&str; 4] = ["src/fmu", "src/cabi.rs", "src/fmi2", "src/fmi3"];
+const LAYER: [&str; 3] = ["src/fmu", "src/fmi2", "src/fmi3"];
 
 #[test]
 fn the_layer_and_its_unit_tests_name_no_rig_model_and_no_rig_model_variable() {
@@ -112,10 +112,7 @@ fn the_fmi2_and_fmi3_shells_do_not_import_each_other() {
             );
         }
     }
-    for f in rust_files("src/fmu")
-        .into_iter()
-        .chain(rust_files("src/cabi.rs"))
-    {
+    for f in rust_files("src/fmu") {
         let text = code(&f);
         for shell in ["crate::fmi2", "crate::fmi3"] {
             assert!(
@@ -128,10 +125,7 @@ fn the_fmi2_and_fmi3_shells_do_not_import_each_other() {
 
 #[test]
 fn no_string_of_the_engine_or_the_scaffold_names_an_fmi_function() {
-    for f in rust_files("src/fmu")
-        .into_iter()
-        .chain(rust_files("src/cabi.rs"))
-    {
+    for f in rust_files("src/fmu") {
         let text = code(&f);
         // every string literal of the file
         for (k, lit) in text.split('"').enumerate().filter(|(k, _)| k % 2 == 1) {

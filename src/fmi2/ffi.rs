@@ -1,12 +1,12 @@
 //! The exported FMI 2.0 functions, generic over the model: each converts its C arguments and
-//! runs the engine ([`crate::fmu::instance`]) in the shared call frame (`crate::cabi::call`),
+//! runs the engine ([`crate::fmu::instance`]) in the shared call frame (`crate::fmu::cabi::call`),
 //! which adds the function's name to every message. The export macro is in [`super::export`].
 #![allow(unsafe_code)]
 #![allow(non_snake_case, non_camel_case_types, non_upper_case_globals)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub use super::abi::*;
-use crate::cabi::{self, err, ok, out_param, slice_in, str_in};
+use crate::fmu::cabi::{self, err, ok, out_param, slice_in, str_in};
 use crate::fmu::instance::{
     Api, CallError, CoSimulationOptions, EventInfo, FmuKind, Instance, Status,
 };

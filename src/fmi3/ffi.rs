@@ -1,6 +1,6 @@
 //! The exported FMI 3.0 functions, generic over the model (the getters and setters are in
 //! [`super::get_set`]): each converts its C arguments and runs the engine
-//! ([`crate::fmu::instance`]) in the shared call frame (`crate::cabi::call`), which adds the
+//! ([`crate::fmu::instance`]) in the shared call frame (`crate::fmu::cabi::call`), which adds the
 //! function's name to every message and logs through FMI 3.0's logger.
 //!
 //! Supported: Co-Simulation with early return at the model's events (`earlyReturnAllowed`) and
@@ -15,7 +15,7 @@
 
 pub use super::abi::*;
 use super::xml::instantiation_token;
-use crate::cabi::{self, ok, out_param, slice_in, str_in};
+use crate::fmu::cabi::{self, ok, out_param, slice_in, str_in};
 use crate::fmu::instance::{Api, CallError, CoSimulationOptions, FmuKind, Instance, Status};
 use crate::fmu::machine::FMI3;
 use crate::fmu::FmuModel;

@@ -1,5 +1,5 @@
 //! The FMI 3.0 getters and setters: the engine's Float64, Int32, Boolean and String variables
-//! through the shared scaffold (`crate::cabi::get`, `crate::cabi::set`), `time` and Model
+//! through the shared scaffold (`crate::fmu::cabi::get`, `crate::fmu::cabi::set`), `time` and Model
 //! Exchange's event indicators as the Float64 variables FMI 3.0 makes of them, and the types this
 //! FMU has no variables of.
 #![allow(unsafe_code)]
@@ -9,7 +9,7 @@
 use super::abi::*;
 use super::ffi::{call, Fmi3};
 use super::xml::{EVENT_INDICATOR_VR, TIME_VR};
-use crate::cabi::{self, err, ok, slice_in};
+use crate::fmu::cabi::{self, err, ok, slice_in};
 use crate::fmu::instance::{Api, CallError, Instance};
 use crate::fmu::FmuModel;
 

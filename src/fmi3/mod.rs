@@ -1,7 +1,7 @@
 //! The FMI 3.0 C shell (Co-Simulation with early return and Event Mode, Model Exchange), generic
 //! over the model: the C types ([`abi`]), the exported functions ([`ffi`], the getters and
 //! setters in [`get_set`]) over the version-neutral engine ([`crate::fmu`]) and the shared C-ABI
-//! scaffold (`crate::cabi`), the export macro ([`export`]) and the model description
+//! scaffold (`crate::fmu::cabi`), the export macro ([`export`]) and the model description
 //! ([`xml`]). It knows a model only through [`crate::fmu::FmuModel`] and its table, and does not
 //! know the FMI 2.0 shell.
 

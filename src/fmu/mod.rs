@@ -1,11 +1,13 @@
 //! The model-independent, version-neutral export engine: what any exported model provides
 //! ([`FmuModel`]), the generic variable schema ([`schema`]), the instance ([`instance`], with
 //! [`get_set`], [`me`] and [`fmu_state`]), the call-sequence rules of FMI 2.0 and 3.0 as data
-//! ([`machine`]), the record format of saved states ([`records`]) and the parts of a model
-//! description both versions write alike ([`xml`]). The C shells ([`crate::fmi2`],
+//! ([`machine`]), the record format of saved states ([`records`]), the parts of a model
+//! description both versions write alike ([`xml`]) and the C-ABI scaffold both shells stand on
+//! (`cabi`, the only module of the engine with `unsafe`). The C shells ([`crate::fmi2`],
 //! [`crate::fmi3`]) know a model only through this trait and its table, and the engine knows
 //! neither shell; the models know nothing of FMI.
 
+pub(crate) mod cabi;
 pub mod fmu_state;
 pub mod get_set;
 pub mod instance;
