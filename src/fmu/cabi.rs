@@ -661,12 +661,11 @@ mod tests {
 
     #[test]
     fn a_panic_inside_a_call_prints_nothing_even_with_rust_backtrace() {
+        // the test's name as libtest knows it: the module path without the crate's name
+        let module = module_path!().split_once("::").map_or("", |m| m.1);
+        let child = format!("{module}::child_panics_inside_calls");
         let out = std::process::Command::new(std::env::current_exe().unwrap())
-            .args([
-                "--ignored",
-                "--exact",
-                "cabi::tests::child_panics_inside_calls",
-            ])
+            .args(["--ignored", "--exact", &child])
             .args(["--nocapture", "--test-threads=1"])
             .env("RUST_BACKTRACE", "full")
             .output()
