@@ -680,9 +680,12 @@ fn a_measured_plate_warns_once_in_the_log_and_profile_noise_smooths_it() {
     };
     let lib = Lib::load();
     let (fmu, log) = lib.instantiate();
+    // the call that builds the plate's table says so, and returns fmi2Warning with it
     assert_eq!(fmu.set_string("detent_profile", path.to_str().unwrap()), OK);
     assert_eq!(fmu.set_real("phi0", Process::RN.phi0()), OK);
-    fmu.init();
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter_init(), WARNING);
+    assert_eq!(fmu.exit_init(), OK);
     assert_eq!(warnings(&log), 1);
     // a reset and a second run rebuild from the same plate: said once
     assert_eq!(fmu.reset(), OK);

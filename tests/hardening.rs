@@ -383,3 +383,47 @@ fn a_file_that_is_not_a_plate_is_refused_without_quoting_any_of_its_lines() {
     assert_eq!(f.string("detent_profile"), "detent_profile.csv");
     steps_ok(&f, 10);
 }
+
+#[test]
+fn rig_controller_statuses_agree_with_its_messages_which_carry_the_time_of_their_event() {
+    use shift_robot::fmus::rig_controller::RigControllerFmu;
+    let lib = Lib::of(model::<RigControllerFmu>());
+    let (f, log) = lib.instantiate();
+    f.init();
+    // a push that only ever meets resistance reaches the end of its travel: a fault
+    let mut warned = None;
+    for k in 0..20_000 {
+        let t = k as f64 * 1e-3;
+        assert_eq!(f.set_real("robot_torque", -2.0), OK);
+        assert_eq!(f.set_real("phi1", (90.0f64 - 2.0 * t).to_radians()), OK);
+        let s = f.do_step(t, 1e-3);
+        assert!(s == OK || s == WARNING, "status {s}");
+        if s == WARNING {
+            warned = Some(t);
+            break;
+        }
+    }
+    let t = warned.expect("the end of the push is a warning, returned as fmi2Warning");
+    let messages = log.messages.lock().unwrap().clone();
+    let warning = messages.iter().find(|m| m.0 == WARNING).unwrap();
+    let stage = messages
+        .iter()
+        .rev()
+        .find(|m| m.2.contains("push -> fault"))
+        .unwrap();
+    let stamp = |m: &str| {
+        m.split("t = ")
+            .nth(1)
+            .unwrap()
+            .split(' ')
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(stamp(&warning.2), stamp(&stage.2), "{warning:?} {stage:?}");
+    assert_eq!(stamp(&warning.2), format!("{t:.4}"));
+    // an effort of zero reads 0, not -0
+    assert_eq!(f.set_real("robot_torque", 0.0), OK);
+    assert_eq!(f.do_step(t + 1e-3, 1e-3), OK);
+    assert_eq!(f.real("effort").to_bits(), 0.0f64.to_bits());
+}

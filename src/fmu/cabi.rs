@@ -131,6 +131,10 @@ pub fn call<M: FmuModel, S: Shell>(
         body(&mut comp.inst)
     });
     let status = match result {
+        // the worst status wins: a call that logged a warning returns Warning
+        Ok(Ok(Status::Ok)) if comp.inst.log.iter().any(|m| m.status == Status::Warning) => {
+            Status::Warning
+        }
         Ok(Ok(s)) => s,
         Ok(Err(e)) => {
             comp.inst.log_error(&e);
@@ -699,6 +703,31 @@ mod tests {
         assert_eq!(
             text,
             "testStep: illegal call sequence: not allowed in state `instantiated`"
+        );
+        // SAFETY: c came from `instantiate` and is freed once.
+        unsafe { free::<BouncingBall, Test>(c) };
+    }
+
+    #[test]
+    fn a_call_that_logs_a_warning_returns_warning() {
+        let log = Mutex::new(Vec::new());
+        let c = instance(&log);
+        let s = call::<BouncingBall, Test>(c, "testWarn", None, |i| {
+            i.log.push(crate::fmu::instance::LogMessage {
+                status: Status::Warning,
+                category: "logStatusWarning",
+                text: "careful".into(),
+            });
+            ok()
+        });
+        assert_eq!(s, Status::Warning);
+        assert_eq!(
+            call::<BouncingBall, Test>(c, "testQuiet", None, |_| ok()),
+            Status::Ok
+        );
+        assert_eq!(
+            log.lock().unwrap()[0],
+            (Status::Warning, "testWarn: careful".into())
         );
         // SAFETY: c came from `instantiate` and is freed once.
         unsafe { free::<BouncingBall, Test>(c) };

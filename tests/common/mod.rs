@@ -10,6 +10,7 @@ use std::sync::{Arc, Mutex};
 
 pub type Status = c_int;
 pub const OK: Status = 0;
+pub const WARNING: Status = 1;
 pub const DISCARD: Status = 2;
 pub const ERROR: Status = 3;
 

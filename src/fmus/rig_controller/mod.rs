@@ -69,6 +69,9 @@ impl From<&ShiftRecord> for SlotOutputs {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RigOutputs {
     pub time: f64,
+    /// When the current stage began: the time of the controller's last decision (a stage change
+    /// happens at a sample, the start of the step that makes it).
+    pub stage_time: f64,
     pub x: f64,
     pub y: f64,
     pub locked: bool,
@@ -204,6 +207,7 @@ impl FmuModel for RigControllerFmu {
         }
         RigOutputs {
             time: c.time(),
+            stage_time: c.stage_start,
             x,
             y,
             locked,
@@ -212,7 +216,8 @@ impl FmuModel for RigControllerFmu {
             shifts_done: c.records.len() as i32,
             done: matches!(c.stage, Stage::Done | Stage::Fault),
             gear: c.params().gear_of(self.sensors.phi1) as i32,
-            effort: -self.sensors.robot_torque,
+            // 0 - torque, not -torque: an effort of zero reads 0, never -0
+            effort: 0.0 - self.sensors.robot_torque,
             slots,
         }
     }
@@ -230,14 +235,14 @@ impl FmuModel for RigControllerFmu {
         if before.stage != o.stage {
             push(format!(
                 "t = {:.4} s: shift {}: {} -> {}",
-                o.time, o.shift, name[before.stage as usize], name[o.stage as usize]
+                o.stage_time, o.shift, name[before.stage as usize], name[o.stage as usize]
             ));
         }
         if o.shifts_done > before.shifts_done {
             let s = &o.slots[o.shifts_done as usize - 1];
             push(format!(
                 "t = {:.4} s: shift {} from gear {} to {} came to rest in gear {}{}",
-                o.time,
+                o.stage_time,
                 o.shifts_done,
                 s.from,
                 s.to,
