@@ -121,6 +121,40 @@ fn bad_values_are_rejected_with_a_message() {
 }
 
 #[test]
+fn options_that_cannot_apply_are_refused_not_ignored() {
+    for (args, names) in [
+        (vec!["simulate", "--push-speed", "5"], "--push-from"),
+        (vec!["simulate", "--dt", "0.01"], "--csv"),
+        (
+            vec!["simulate", "--process", "ND", "--phi0", "76"],
+            "--process",
+        ),
+        (
+            vec!["sweep-limit", "--angles", "71", "--step", "0.5"],
+            "--step",
+        ),
+    ] {
+        let (ok, _, err) = cli(&args);
+        assert!(!ok, "{args:?} must fail");
+        assert!(
+            err.contains(names),
+            "{args:?}: the message names {names}: {err}"
+        );
+    }
+    // with what they apply to, they are taken
+    let (ok, _, err) = cli(&[
+        "simulate",
+        "--process",
+        "ND",
+        "--push-from",
+        "79.2",
+        "--push-speed",
+        "40",
+    ]);
+    assert!(ok, "{err}");
+}
+
+#[test]
 fn malformed_profile_error_names_the_file_and_line() {
     let dir = std::env::temp_dir().join(format!("shift_robot_cli_prof_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

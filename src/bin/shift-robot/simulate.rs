@@ -13,14 +13,16 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// One passive process, or an active push followed by the passive process.
+/// One passive process, or an active push followed by the passive process. Options that cannot
+/// apply are refused: a push speed without a push, an output interval without a series to write.
 #[derive(Args)]
+#[command(group(clap::ArgGroup::new("series").args(["csv", "plot"]).multiple(true)))]
 pub struct SimulateArgs {
     /// Shifting process (sets phi0): PR, RN, ND or DS.
     #[arg(long, value_parser = parse_process)]
     pub process: Option<Process>,
-    /// Start angle (deg); overrides --process.
-    #[arg(long, value_parser = finite)]
+    /// Start angle (deg), instead of --process.
+    #[arg(long, value_parser = finite, conflicts_with = "process")]
     pub phi0: Option<f64>,
     /// The lever alone (Eq. 11), without the robot.
     #[arg(long)]
@@ -34,18 +36,18 @@ pub struct SimulateArgs {
     /// Active push: start unlocked with the lever at this angle (deg), push to phi0, then lock.
     #[arg(long, value_parser = finite)]
     pub push_from: Option<f64>,
-    /// Push speed (deg/s).
-    #[arg(long, default_value_t = 20.0, value_parser = positive)]
-    pub push_speed: f64,
+    /// Push speed (deg/s) of --push-from [default: 20].
+    #[arg(long, value_parser = positive, requires = "push_from")]
+    pub push_speed: Option<f64>,
     /// End time (s); the run also ends when the lever settles.
     #[arg(long, default_value_t = 2.0, value_parser = positive)]
     pub t_end: f64,
     /// Write the time series of every output to FILE (CSV).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Output interval of the CSV (s).
-    #[arg(long, default_value_t = 1e-3, value_parser = positive)]
-    pub dt: f64,
+    /// Output interval of the CSV and the figures (s) [default: 0.001].
+    #[arg(long, value_parser = positive, requires = "series")]
+    pub dt: Option<f64>,
     /// Write PNG figures (lever angle against time; effort against travel for a push) into DIR.
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
@@ -107,14 +109,18 @@ fn simulate(
     cfg.validate().map_err(|e| e.to_string())?;
     let mut samples: Vec<Outputs> = Vec::new();
     let want_series = a.csv.is_some() || a.plot.is_some();
-    let dt = if want_series { a.dt } else { f64::INFINITY };
+    let dt = if want_series {
+        a.dt.unwrap_or(1e-3)
+    } else {
+        f64::INFINITY
+    };
     let collect = |o: &Outputs| samples.push(*o);
     let outcome = match a.push_from {
         Some(from) => {
             if from * DEG <= phi0 {
                 return Err(format!("--push-from {from} must be above phi0 = {:.3} deg (the push goes toward smaller angles)", phi0 / DEG));
             }
-            scenario::run_push(&cfg, detent.clone(), scenario::Push { from: from * DEG, lock: phi0, speed: a.push_speed * DEG }, a.t_end, dt, collect)
+            scenario::run_push(&cfg, detent.clone(), scenario::Push { from: from * DEG, lock: phi0, speed: a.push_speed.unwrap_or(20.0) * DEG }, a.t_end, dt, collect)
         }
         None => scenario::run_passive(&cfg, detent.clone(), a.t_end, dt, collect),
     }

@@ -15,8 +15,8 @@ use std::sync::Arc;
 /// ND with the limit block at a range or list of lever angles (the paper's Fig. 11).
 #[derive(Args)]
 pub struct SweepArgs {
-    /// Lever angles (deg), comma separated; overrides --from/--to/--step.
-    #[arg(long, value_delimiter = ',', value_parser = finite)]
+    /// Lever angles (deg), comma separated, instead of --from/--to/--step.
+    #[arg(long, value_delimiter = ',', value_parser = finite, conflicts_with_all = ["from", "to", "step"])]
     pub angles: Option<Vec<f64>>,
     #[arg(long, default_value_t = 71.0, value_parser = finite)]
     pub from: f64,
