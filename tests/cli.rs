@@ -168,11 +168,14 @@ fn malformed_profile_error_names_the_file_and_line() {
 }
 
 #[test]
-fn rig_json_lists_the_shifts_in_order_with_the_nd_gear_skip() {
+fn rig_json_lists_the_shifts_in_order_with_the_nd_gear_skip_and_how_the_sequence_ended() {
     let (ok, out, err) = cli(&["--json", "rig"]);
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let shifts = v.as_array().unwrap();
+    // without the limit block ND skips into S, and the JSON says how the sequence ended
+    assert_eq!(v["ended"], "gear-skip", "{v}");
+    assert!(v["summary"].as_str().unwrap().contains("(gear-skip)"));
+    let shifts = v["shifts"].as_array().unwrap();
     let got: Vec<(String, String, bool)> = shifts
         .iter()
         .map(|s| {
@@ -415,4 +418,14 @@ fn study_json_recommends_a_block_position_and_refuses_a_bad_file_with_its_line()
         "{err}"
     );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_rig_sequence_cut_by_t_max_says_so_in_json_too() {
+    let (ok, out, err) = cli(&["--json", "rig", "--t-max", "5"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["ended"], "t-max", "{v}");
+    assert_eq!(v["summary"], "The sequence did not end within --t-max 5 s.");
+    assert!(v["shifts"].as_array().unwrap().len() < 4);
 }

@@ -51,8 +51,8 @@ def native_rigs():
     block = math.degrees(float(ssp_parameter("robot", "limit_block_joint_angle")))
     runs = {}
     for step in (1e-3, 5e-3):
-        runs[(step, True)] = native("rig", "--step", repr(step), "--limit-joint-angle", repr(block))
-        runs[(step, False)] = native("rig", "--step", repr(step))
+        runs[(step, True)] = native("rig", "--step", repr(step), "--limit-joint-angle", repr(block))["shifts"]
+        runs[(step, False)] = native("rig", "--step", repr(step))["shifts"]
     return runs
 
 

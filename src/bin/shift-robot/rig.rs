@@ -65,6 +65,15 @@ struct ShiftRow {
     settle_time_s: f64,
 }
 
+/// The rig's report, for `--json`: the shifts, and how the sequence ended ("done",
+/// "gear-skip", "fault" or "t-max") in the words of the text output.
+#[derive(Serialize)]
+struct RigReport<'a> {
+    shifts: &'a [ShiftRow],
+    ended: &'static str,
+    summary: &'a str,
+}
+
 fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<(), String> {
     use shift_robot::rig::{system, RigController, RigParams, Stage, GEARS};
     let params =
@@ -127,8 +136,21 @@ fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<
             settle_time_s: r.settle_time,
         })
         .collect();
+    let (ended, summary) = match ctrl.stage {
+        Stage::Done if rows.len() < ctrl.shifts().len() => ("gear-skip", format!(
+            "The sequence ended after shift {} (gear-skip): the next shift would start from a gear the lever is not in.",
+            rows.len()
+        )),
+        Stage::Done => ("done", format!("All {} shifts done.", rows.len())),
+        Stage::Fault => ("fault", format!("The sequence stopped with a fault after {} shifts.", rows.len())),
+        _ => ("t-max", format!("The sequence did not end within --t-max {} s.", a.t_max)),
+    };
     if cli.json {
-        print_json(&rows)?;
+        print_json(&RigReport {
+            shifts: &rows,
+            ended,
+            summary: &summary,
+        })?;
     } else {
         println!(
             "Rig test sequence {} (communication step {} ms{}): one row per shift",
@@ -154,15 +176,7 @@ fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<
                 r.settle_time_s
             );
         }
-        match ctrl.stage {
-            Stage::Done if rows.len() < ctrl.shifts().len() => println!(
-                "The sequence ended after shift {} (gear-skip): the next shift would start from a gear the lever is not in.",
-                rows.len()
-            ),
-            Stage::Done => println!("All {} shifts done.", rows.len()),
-            Stage::Fault => println!("The sequence stopped with a fault after {} shifts.", rows.len()),
-            _ => println!("The sequence did not end within --t-max {} s.", a.t_max),
-        }
+        println!("{summary}");
     }
     if let Some(path) = &a.csv {
         write_rig_csv(path, &samples)?;
