@@ -167,3 +167,103 @@ fn checked_in_generated_files_are_current() {
         "docs/variables.md {stale}"
     );
 }
+
+/// The step cycle of an importer (set inputs, step, get outputs) through model `identifier`'s
+/// binary, loaded with dlopen by a C program with a malloc counter: the output line.
+fn cycle(identifier: &str, uri: &str, mode: &str, vrs: &[u32]) -> String {
+    let root = fmu_build::workspace_root();
+    let dir = std::env::temp_dir().join(format!("shift_robot_c_cycle_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    fmu_build::generate_header(&root, &dir.join("fmi2_exports.h")).unwrap();
+    let bin = dir.join("cycle");
+    let cc = Command::new("cc")
+        .args([
+            "-std=gnu99",
+            "-O1",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-rdynamic",
+            "-o",
+        ])
+        .arg(&bin)
+        .arg(root.join("fmu-build/tests/c/cycle.c"))
+        .arg(root.join("fmu-build/tests/c/alloc_counter.c"))
+        .arg(format!("-I{}", dir.display()))
+        .args(["-ldl", "-lm"])
+        .output()
+        .expect("cc");
+    assert!(
+        cc.status.success(),
+        "{}",
+        String::from_utf8_lossy(&cc.stderr)
+    );
+    let lib = fmu_build::binary_path(&root, identifier, fmu_build::Platform::Linux64);
+    let guid = fmu_build::model(identifier)
+        .unwrap()
+        .model_description(fmu_build::Fmi::V2);
+    let guid = guid
+        .split("guid=\"")
+        .nth(1)
+        .unwrap()
+        .split('"')
+        .next()
+        .unwrap();
+    let run = Command::new(&bin)
+        .arg(&lib)
+        .arg(guid)
+        .arg(uri)
+        .arg(mode)
+        .args(vrs.iter().map(|v| v.to_string()))
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&run.stdout).into_owned();
+    assert!(run.status.success(), "exit {:?}: {out}", run.status.code());
+    assert!(
+        !out.contains("instantiation: 0 allocations"),
+        "the counter counts the library's allocations: {out}"
+    );
+    out
+}
+
+#[test]
+fn the_step_cycle_through_the_c_abi_calls_malloc_not_once_for_either_fmu() {
+    use shift_robot::fmu::schema::by_name;
+    use shift_robot::fmu::FmuModel;
+    use shift_robot::fmus::rig_controller::RigControllerFmu;
+    use shift_robot::model::ShiftRobot;
+    let robot = |n: &str| by_name(ShiftRobot::VARIABLES, n).unwrap().vr;
+    let ctrl = |n: &str| by_name(RigControllerFmu::VARIABLES, n).unwrap().vr;
+    let uri = format!("file://{}/resources", fmu_build::workspace_root().display());
+    let names = [
+        "phi0",
+        "x",
+        "y",
+        "locked",
+        "phi1",
+        "joint_angle",
+        "robot_torque",
+        "gear",
+        "settled",
+    ];
+    let vrs: Vec<u32> = names.iter().map(|n| robot(n)).collect();
+    let out = cycle("ShiftRobot", &uri, "robot", &vrs);
+    assert!(out.contains("robot: 0 allocations in 1500 cycles"), "{out}");
+    let names = [
+        "robot_torque",
+        "phi1",
+        "joint_angle",
+        "x",
+        "y",
+        "stage",
+        "locked",
+    ];
+    let vrs: Vec<u32> = names.iter().map(|n| ctrl(n)).collect();
+    let out = cycle("RigController", "-", "controller", &vrs);
+    assert!(
+        out.contains("controller: 0 allocations in 600 cycles"),
+        "{out}"
+    );
+    // the controller released the lever: the cycles went through the push and the passive run
+    assert!(out.contains("final integer output 2"), "{out}");
+}
