@@ -10,6 +10,7 @@ systems that include the user's own FMUs: replace `run_batch` with the system's 
 Usage:
   python scripts/study_dask.py studies/limit_block.toml [--scheduler ADDRESS] [--out DIR]
       [--workers N] [--batch N] [--step H] [--json]
+      [--profile FILE] [--profile-noise SIGMA] [--min-detent-depth D] [--rel-tol R] [--abs-tol A]
 
 Without --scheduler a LocalCluster with one single-threaded worker process per core runs it.
 """
@@ -31,6 +32,13 @@ DEG = 3.141592653589793 / 180
 OUTCOMES = ["gear", "target_gear", "gear_skip", "limit_hits", "secondary_collision", "settled",
             "settle_time", "final_angle"]
 _WORKER = {}
+# the plan's columns that are not FMU variables: where a run sits in the study, and the grid axis
+# that places the limit block by its lever angle (the plan has its joint angle too)
+PLAN_COLUMNS = {"run", "grid_point", "sample", "limit_block_lever_angle_deg"}
+# the CLI's global options that the plan and the summary take (a measured plate, its noise, the
+# gears' least depth, the tolerances): given here, they reach both, and the plan hands them to
+# the FMU
+CLI_OPTIONS = ["--profile", "--profile-noise", "--min-detent-depth", "--rel-tol", "--abs-tol"]
 
 
 def _fmu_on_worker(fmu_bytes):
@@ -64,11 +72,13 @@ def run_batch(fmu_bytes, names, rows, t_end, step):
         try:
             slave.setupExperiment(startTime=0.0)
             for name, cell in zip(names, row):
-                v = variables.get(name)
-                if v is None or v.causality != "parameter":
+                if name in PLAN_COLUMNS:
                     continue  # run, grid_point, sample, the block's lever angle
+                v = variables[name]  # checked against the FMU before the study ran
                 if v.type == "Boolean":
-                    slave.setBoolean([v.valueReference], [float(cell) != 0.0])
+                    slave.setBoolean([v.valueReference], [cell in ("true", "1", "1.0")])
+                elif v.type == "String":
+                    slave.setString([v.valueReference], [cell])
                 else:
                     slave.setReal([v.valueReference], [float(cell)])
             slave.enterInitializationMode()
@@ -107,7 +117,14 @@ def main():
     ap.add_argument("--fmu", default=str(ROOT / "target/fmu/ShiftRobot.fmu"))
     ap.add_argument("--cli", default=str(ROOT / "target/release/shift-robot"))
     ap.add_argument("--json", action="store_true", help="print the summary as JSON")
+    for opt in CLI_OPTIONS:
+        ap.add_argument(opt, help=f"the CLI's {opt}, for the plan and the summary")
     args = ap.parse_args()
+    cli_options = []
+    for opt in CLI_OPTIONS:
+        value = getattr(args, opt.lstrip("-").replace("-", "_"))
+        if value is not None:
+            cli_options += [opt, value]
 
     from dask.distributed import Client, LocalCluster, progress
 
@@ -117,11 +134,18 @@ def main():
     outcomes = spec.get("outcomes", OUTCOMES)
     t_end = float(spec.get("t_end", 10.0))
     plan_path = out / "plan.csv"
-    subprocess.run([args.cli, "study", args.study, "--plan", str(plan_path)], check=True)
+    subprocess.run([args.cli, *cli_options, "study", args.study, "--plan", str(plan_path)], check=True)
     with open(plan_path, newline="") as f:
         reader = csv.reader(f)
         names = next(reader)
         rows = list(reader)
+    # every start value of the plan must reach the FMU: refuse a column it does not have
+    import fmpy
+    md = fmpy.read_model_description(args.fmu)
+    parameters = {v.name for v in md.modelVariables if v.causality == "parameter"}
+    unknown = [n for n in names if n not in PLAN_COLUMNS and n not in parameters]
+    if unknown:
+        sys.exit(f"study_dask.py: the plan sets {', '.join(unknown)}, which {args.fmu} has no parameter of")
 
     if args.scheduler:
         client = Client(args.scheduler)
@@ -151,7 +175,7 @@ def main():
     print(f"wrote {table} ({len(rows)} runs through the FMU on {workers} Dask workers in {wall:.2f} s: "
           f"{len(rows) / wall:.0f} runs/s, {1e3 * wall * workers / len(rows):.2f} ms per run per worker)",
           file=sys.stderr)
-    cmd = [args.cli] + (["--json"] if args.json else []) + ["study", args.study, "--summarize", str(table)]
+    cmd = [args.cli, *cli_options] + (["--json"] if args.json else []) + ["study", args.study, "--summarize", str(table)]
     subprocess.run(cmd, check=True)
 
 

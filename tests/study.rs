@@ -110,7 +110,7 @@ fn the_results_table_reads_back_to_the_same_outcomes_and_summary() {
     let runs = study::plan(&s);
     let outcomes = run_on(2, &s, &runs);
     let csv = study::results_csv(&s, &runs, &outcomes);
-    let back = study::read_results(&runs, &csv, "runs.csv").unwrap();
+    let back = study::read_results(&s, &runs, &csv, "runs.csv").unwrap();
     for (a, b) in outcomes.iter().zip(&back) {
         assert_eq!(
             (a.gear, a.target_gear, a.gear_skip, a.limit_hits, a.settled),
@@ -126,7 +126,7 @@ fn the_results_table_reads_back_to_the_same_outcomes_and_summary() {
     // a table of another plan is refused with its line
     let mut lines: Vec<&str> = csv.lines().collect();
     lines.remove(5);
-    let e = study::read_results(&runs, &lines.join("\n"), "runs.csv").unwrap_err();
+    let e = study::read_results(&s, &runs, &lines.join("\n"), "runs.csv").unwrap_err();
     assert!(e.starts_with("runs.csv:6:") && e.contains("order"), "{e}");
 }
 
@@ -134,7 +134,7 @@ fn the_results_table_reads_back_to_the_same_outcomes_and_summary() {
 fn the_plan_sets_the_fmu_parameters_by_name_and_a_run_rebuilt_from_them_is_the_same() {
     let s = Study::parse(SMALL, "small.toml").unwrap();
     let runs = study::plan(&s);
-    let csv = study::plan_csv(&s, &runs);
+    let csv = study::plan_csv(&s, &runs).unwrap();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     assert_eq!(
         &header[..4],
@@ -163,4 +163,107 @@ fn the_plan_sets_the_fmu_parameters_by_name_and_a_run_rebuilt_from_them_is_the_s
     assert_eq!(st.detent.k, p("detent_k"));
     assert_eq!(st.config.phi0, p("phi0"));
     assert!(st.config.limit_block_enabled);
+}
+
+const ND_NO_PHI0: &str = r#"
+[study]
+name = "nd"
+process = "ND"
+samples = 3
+seed = 7
+
+[uncertain]
+mu = { distribution = "uniform", low = 0.13, high = 0.17 }
+"#;
+
+#[test]
+fn the_plan_holds_every_start_value_a_run_needs_phi0_the_plate_its_noise_and_the_tolerances() {
+    let s = Study::parse(ND_NO_PHI0, "nd.toml").unwrap();
+    let runs = study::plan(&s);
+    let csv = study::plan_csv(&s, &runs).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(
+        header,
+        ["run", "grid_point", "sample", "phi0", "mu"],
+        "phi0 though not sampled"
+    );
+    let first: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(first[3].parse::<f64>().unwrap(), Process::ND.phi0());
+    // on the command line's settings, the plan carries them too, and the runs use them
+    let mut base = shift_robot::model::Settings {
+        detent_profile: "/data/plates/measured.csv".into(),
+        ..Default::default()
+    };
+    base.detent.profile_noise = 5e-6;
+    base.config.tol.rel = 1e-10;
+    let s = s.on(base);
+    let runs = study::plan(&s);
+    let csv = study::plan_csv(&s, &runs).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    for name in ["detent_profile", "profile_noise", "rel_tol", "phi0", "mu"] {
+        assert!(header.contains(&name), "{name} in {header:?}");
+    }
+    let st = study::settings_of(&s, &runs[0]);
+    assert_eq!(
+        (st.detent.profile_noise, st.config.tol.rel, st.config.phi0),
+        (5e-6, 1e-10, Process::ND.phi0())
+    );
+    // a cell CSV cannot hold is refused, not mangled
+    let base = shift_robot::model::Settings {
+        detent_profile: "/data/a,b.csv".into(),
+        ..Default::default()
+    };
+    let s = s.on(base);
+    assert!(study::plan_csv(&s, &study::plan(&s))
+        .unwrap_err()
+        .contains("comma"));
+}
+
+#[test]
+fn a_study_fixing_the_block_s_joint_angle_enables_the_block_and_nd_lands_in_d_with_one_hit() {
+    let cfg = shift_robot::model::Config::default();
+    let joint = shift_robot::model::scenario::joint_angle_for_lever(
+        &cfg,
+        Process::ND.phi0(),
+        72.25f64.to_radians(),
+    );
+    let text = format!(
+        "[study]\nprocess = \"ND\"\nsamples = 1\nseed = 1\n\n[fixed]\nlimit_block_joint_angle = {joint:?}\n"
+    );
+    let s = Study::parse(&text, "block.toml").unwrap();
+    let runs = study::plan(&s);
+    let st = study::settings_of(&s, &runs[0]);
+    assert!(
+        st.config.limit_block_enabled,
+        "the joint angle enables the block"
+    );
+    let o = &run_on(1, &s, &runs)[0];
+    assert_eq!(
+        (o.gear, o.target_gear, o.limit_hits, o.gear_skip),
+        (3, 3, 1, false),
+        "{o:?}"
+    );
+    // the flag itself is a Boolean a study can fix; a number is refused for it
+    let off = text.replace("[fixed]\n", "[fixed]\nlimit_block_enabled = false\n");
+    let s = Study::parse(&off, "block.toml").unwrap();
+    let o = &run_on(1, &s, &study::plan(&s))[0];
+    assert_eq!(o.limit_hits, 0, "{o:?}");
+    let bad = text.replace("[fixed]\n", "[fixed]\nmu = true\n");
+    assert!(Study::parse(&bad, "block.toml")
+        .unwrap_err()
+        .contains("not a Boolean parameter"));
+}
+
+#[test]
+fn a_results_table_of_another_study_is_refused() {
+    let s = Study::parse(ND_NO_PHI0, "nd.toml").unwrap();
+    let runs = study::plan(&s);
+    let outcomes = run_on(1, &s, &runs);
+    let csv = study::results_csv(&s, &runs, &outcomes);
+    let other = Study::parse(&ND_NO_PHI0.replace("seed = 7", "seed = 8"), "nd.toml").unwrap();
+    let e = study::read_results(&other, &study::plan(&other), &csv, "runs.csv").unwrap_err();
+    assert!(e.contains("another study") && e.contains("mu"), "{e}");
+    let pr = Study::parse(&ND_NO_PHI0.replace("\"ND\"", "\"PR\""), "nd.toml").unwrap();
+    let e = study::read_results(&pr, &study::plan(&pr), &csv, "runs.csv").unwrap_err();
+    assert!(e.contains("phi0"), "{e}");
 }

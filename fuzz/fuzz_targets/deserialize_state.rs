@@ -54,7 +54,7 @@ fuzz_target!(|data: &[u8]| {
         bytes.truncate(usize::from(data[0]) * bytes.len() / 256);
     }
     if let Ok(snap) = f.inst.deserialize(&bytes) {
-        if f.inst.restore(&snap).is_ok() && f.inst.state == MachineState::StepComplete {
+        if f.inst.restore(&snap).is_ok() && f.inst.state == MachineState::StepMode {
             let t = f.inst.time();
             if f.inst.do_step(t, 1e-3).is_ok() {
                 let mut out = [0.0; 4];

@@ -71,17 +71,19 @@ impl RunOutcome {
 /// `i` draws from stream `i` of the seed at every grid point (common random numbers: the grid
 /// points are compared on the same shifters).
 pub fn plan(study: &Study) -> Vec<PlannedRun> {
-    let nominal = Settings {
-        config: crate::model::Config {
-            phi0: study.process.phi0(),
-            ..Default::default()
-        },
-        ..Default::default()
-    };
-    let mut base = nominal.clone();
+    let mut base = study.base.clone();
     for (name, v) in &study.fixed {
         set(&mut base, name, *v);
     }
+    // a block placed by its joint angle is a block: the study enables it
+    let names_block = study
+        .fixed
+        .iter()
+        .map(|f| f.0.as_str())
+        .chain(study.grid.iter().map(|a| a.name.as_str()))
+        .chain(study.uncertain.iter().map(|u| u.0.as_str()))
+        .any(|n| n == "limit_block_joint_angle");
+    let enables_block = names_block && !study.fixed.iter().any(|f| f.0 == "limit_block_enabled");
     let draws: Vec<Vec<f64>> = (0..study.samples)
         .map(|i| {
             let mut rng = Random::stream(study.seed, i as u64);
@@ -107,6 +109,9 @@ pub fn plan(study: &Study) -> Vec<PlannedRun> {
             }
             for ((name, _), v) in study.uncertain.iter().zip(draw) {
                 parameters.push((name.clone(), *v));
+            }
+            if enables_block {
+                parameters.push(("limit_block_enabled".into(), 1.0));
             }
             if let Some(lever) = block {
                 // the block is a part on the passive joint: its joint angle follows from the
@@ -136,17 +141,52 @@ fn set(s: &mut Settings, name: &str, v: f64) {
     }
 }
 
-/// The settings of one run: the process's start, then the run's parameters.
+/// The settings of one run: the study's base (the process's start and the command line's plate,
+/// noise and tolerances), then the run's parameters. The native runner runs exactly these, and
+/// the plan hands another runner every one of them that differs from the FMU's start values
+/// ([`start_values`]): the two cannot drift apart.
 pub fn settings_of(study: &Study, run: &PlannedRun) -> Settings {
-    let mut s = Settings::default();
-    s.config.phi0 = study.process.phi0();
+    let mut s = study.base.clone();
     for (name, v) in &run.parameters {
         set(&mut s, name, *v);
     }
     s
 }
 
-/// The key of a run's radius table: the ball and the measurement noise (nothing else changes it).
+/// The FMU variables a study's runs set, in table order: every setting that the study's base
+/// or any run's parameters take from the FMU's start value, and `phi0` always (the process).
+pub fn start_value_names(study: &Study, runs: &[PlannedRun]) -> Vec<&'static str> {
+    let default = Settings::default();
+    VARIABLES
+        .iter()
+        .filter(|v| v.is_setting())
+        .filter(|v| {
+            v.name == "phi0"
+                || !v.same_setting(&study.base, &default)
+                || runs
+                    .first()
+                    .is_some_and(|r| r.parameters.iter().any(|p| p.0 == v.name))
+        })
+        .map(|v| v.name)
+        .collect()
+}
+
+/// The start values of `names` for a run, as the model description writes them (a Real in its
+/// shortest exact form, a Boolean as `true`/`false`, a String as it is).
+pub fn start_values(study: &Study, run: &PlannedRun, names: &[&str]) -> Vec<String> {
+    let s = settings_of(study, run);
+    names
+        .iter()
+        .map(|n| {
+            by_name(VARIABLES, n)
+                .and_then(|v| v.setting_text(&s))
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+/// The key of a run's radius table: the ball and the measurement noise (nothing else changes it;
+/// the plate is the study's).
 fn table_key(s: &Settings) -> (u64, u64) {
     (
         s.detent.ball_radius.to_bits(),

@@ -35,7 +35,7 @@ pub const MAX_RUNS: u64 = 50_000_000;
 struct File {
     study: Spanned<Header>,
     #[serde(default)]
-    fixed: BTreeMap<Spanned<String>, Spanned<f64>>,
+    fixed: BTreeMap<Spanned<String>, Spanned<FixedValue>>,
     #[serde(default)]
     grid: BTreeMap<Spanned<String>, Spanned<AxisSpec>>,
     #[serde(default)]
@@ -51,6 +51,14 @@ struct Header {
     seed: u64,
     outcomes: Option<Vec<Spanned<String>>>,
     t_end: Option<Spanned<f64>>,
+}
+
+/// A fixed value: a number for a Real parameter, true/false for a Boolean one.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum FixedValue {
+    Number(f64),
+    Bool(bool),
 }
 
 #[derive(Deserialize)]
@@ -106,10 +114,13 @@ pub struct Study {
     pub seed: u64,
     pub outcomes: Vec<&'static str>,
     pub t_end: f64,
-    /// Parameters set for every run.
+    /// Parameters set for every run (a Boolean as 0 or 1).
     pub fixed: Vec<(String, f64)>,
     pub grid: Vec<Axis>,
     pub uncertain: Vec<(String, Distribution)>,
+    /// The settings every run starts from: the FMU's start values with the process's `phi0`,
+    /// and what the command line sets ([`Study::on`]).
+    pub base: Settings,
 }
 
 /// 1-based line of byte offset `at` in `text`.
@@ -141,6 +152,21 @@ fn real_parameter(name: &str) -> Result<(), String> {
                 names.join(", ")
             ))
         }
+    }
+}
+
+/// A Boolean parameter of the FMU by name, or why not.
+fn bool_parameter(name: &str) -> Result<(), String> {
+    match by_name(VARIABLES, name) {
+        Some(v)
+            if matches!(v.kind, Kind::BoolSetting { .. })
+                && v.causality == Causality::Parameter =>
+        {
+            Ok(())
+        }
+        _ => Err(format!(
+            "`{name}` is not a Boolean parameter of ShiftRobot (true/false is for those)"
+        )),
     }
 }
 
@@ -215,14 +241,23 @@ impl Study {
         };
         let mut fixed = Vec::new();
         for (name, value) in &parsed.fixed {
-            real_parameter(name.get_ref()).map_err(|m| at(name.span(), m))?;
-            if !value.get_ref().is_finite() {
-                return Err(at(
-                    value.span(),
-                    format!("{} must be finite", name.get_ref()),
-                ));
-            }
-            fixed.push((name.get_ref().clone(), *value.get_ref()));
+            let v = match value.get_ref() {
+                FixedValue::Number(v) => {
+                    real_parameter(name.get_ref()).map_err(|m| at(name.span(), m))?;
+                    if !v.is_finite() {
+                        return Err(at(
+                            value.span(),
+                            format!("{} must be finite", name.get_ref()),
+                        ));
+                    }
+                    *v
+                }
+                FixedValue::Bool(b) => {
+                    bool_parameter(name.get_ref()).map_err(|m| at(name.span(), m))?;
+                    *b as u8 as f64
+                }
+            };
+            fixed.push((name.get_ref().clone(), v));
         }
         let mut grid = Vec::new();
         let mut points: u64 = 1;
@@ -354,7 +389,10 @@ impl Study {
             };
             uncertain.push((n.clone(), dist));
         }
+        let mut base = Settings::default();
+        base.config.phi0 = process.phi0();
         Ok(Study {
+            base,
             name: h.name.clone().unwrap_or_else(|| file.to_string()),
             process,
             samples: samples as usize,
@@ -365,6 +403,14 @@ impl Study {
             grid,
             uncertain,
         })
+    }
+
+    /// The study on the command line's settings (plate, measurement noise, gear depth,
+    /// tolerances): every run starts from `base`, at the process's start angle.
+    pub fn on(mut self, mut base: Settings) -> Study {
+        base.config.phi0 = self.process.phi0();
+        self.base = base;
+        self
     }
 
     /// Number of grid points (1 without a grid).

@@ -168,20 +168,21 @@ pub fn summarize(study: &Study, runs: &[PlannedRun], outcomes: &[RunOutcome]) ->
     }
 }
 
-/// The results table's columns: run, grid point, sample, the grid's axes, every parameter the
-/// runs set, then the study's outcomes and `error`.
+/// The results table's columns: run, grid point, sample, the grid's axes, then every FMU start
+/// value the runs set (their start values, phi0 always), then the study's outcomes and `error`.
 pub fn header(study: &Study, runs: &[PlannedRun]) -> Vec<String> {
     let mut h: Vec<String> = ["run", "grid_point", "sample"].map(String::from).to_vec();
     h.extend(study.grid.iter().map(|a| a.name.clone()));
-    if let Some(r) = runs.first() {
-        h.extend(
-            r.parameters
-                .iter()
-                .map(|p| p.0.clone())
-                .filter(|n| !study.grid.iter().any(|a| a.name == *n)),
-        );
-    }
+    h.extend(value_columns(study, runs).iter().map(|n| n.to_string()));
     h
+}
+
+/// The start-value columns: the FMU variables the runs set, less the grid's axes.
+fn value_columns(study: &Study, runs: &[PlannedRun]) -> Vec<&'static str> {
+    super::run::start_value_names(study, runs)
+        .into_iter()
+        .filter(|n| !study.grid.iter().any(|a| a.name == *n))
+        .collect()
 }
 
 fn outcome_cells(study: &Study, o: &RunOutcome) -> Vec<String> {
@@ -201,30 +202,38 @@ fn outcome_cells(study: &Study, o: &RunOutcome) -> Vec<String> {
         .collect()
 }
 
-fn input_cells(study: &Study, r: &PlannedRun) -> Vec<String> {
+fn input_cells(study: &Study, r: &PlannedRun, columns: &[&str]) -> Vec<String> {
     let mut c = vec![
         r.run.to_string(),
         r.grid_point.to_string(),
         r.sample.to_string(),
     ];
     c.extend(r.grid.iter().map(|v| format!("{v:?}")));
-    c.extend(
-        r.parameters
-            .iter()
-            .filter(|p| !study.grid.iter().any(|a| a.name == p.0))
-            .map(|p| format!("{:?}", p.1)),
-    );
+    c.extend(super::run::start_values(study, r, columns));
     c
 }
 
+/// A cell of the plan must survive CSV as it is.
+fn check_cells(cells: &[String]) -> Result<(), String> {
+    match cells.iter().find(|c| c.contains([',', '"', '\n', '\r'])) {
+        Some(c) => Err(format!(
+            "the value `{c}` has a comma, quote or line break, which the plan's CSV cannot hold (a plate's path, say: move the file)"
+        )),
+        None => Ok(()),
+    }
+}
+
 /// The plan as CSV (inputs only): what another runner needs to run the study.
-pub fn plan_csv(study: &Study, runs: &[PlannedRun]) -> String {
+pub fn plan_csv(study: &Study, runs: &[PlannedRun]) -> Result<String, String> {
+    let columns = value_columns(study, runs);
     let mut out = header(study, runs).join(",") + "\n";
     for r in runs {
-        out += &input_cells(study, r).join(",");
+        let cells = input_cells(study, r, &columns);
+        check_cells(&cells)?;
+        out += &cells.join(",");
         out.push('\n');
     }
-    out
+    Ok(out)
 }
 
 /// The results table as CSV: inputs and outcomes, one row per run.
@@ -238,9 +247,10 @@ pub fn results_csv(study: &Study, runs: &[PlannedRun], outcomes: &[RunOutcome]) 
         }
     }));
     h.push("error".into());
+    let columns = value_columns(study, runs);
     let mut out = h.join(",") + "\n";
     for (r, o) in runs.iter().zip(outcomes) {
-        let mut cells = input_cells(study, r);
+        let mut cells = input_cells(study, r, &columns);
         cells.extend(outcome_cells(study, o));
         cells.push(o.error.as_deref().unwrap_or("").replace([',', '\n'], ";"));
         out += &cells.join(",");
@@ -252,10 +262,13 @@ pub fn results_csv(study: &Study, runs: &[PlannedRun], outcomes: &[RunOutcome]) 
 /// Read the outcomes back from a results table of this study (written by any runner), checking
 /// that its runs are the plan's; errors name the file and line.
 pub fn read_results(
+    study: &Study,
     runs: &[PlannedRun],
     text: &str,
     file: &str,
 ) -> Result<Vec<RunOutcome>, String> {
+    let plan_header = header(study, runs);
+    let columns = value_columns(study, runs);
     let mut lines = text.lines().enumerate();
     let (_, head) = lines
         .next()
@@ -290,6 +303,26 @@ pub fn read_results(
         let run: usize = cells[c_run]
             .parse()
             .map_err(|_| at(format!("run `{}`", cells[c_run])))?;
+        // the run's inputs are the plan's, cell for cell: a table of another study (another
+        // process, seed, grid, plate or tolerance) is refused
+        if let Some(r) = runs.get(run) {
+            for (name, want) in plan_header.iter().zip(input_cells(study, r, &columns)) {
+                let got = cols
+                    .iter()
+                    .position(|c| c == name)
+                    .map(|k| cells[k])
+                    .ok_or_else(|| {
+                        format!("{file}:1: no column `{name}`: not a table of this study")
+                    })?;
+                let same = got == want
+                    || matches!((got.parse::<f64>(), want.parse::<f64>()), (Ok(a), Ok(b)) if a == b);
+                if !same {
+                    return Err(at(format!(
+                        "run {run} has {name} = {got}, this study's plan has {want}: a results table of another study"
+                    )));
+                }
+            }
+        }
         if run != out.len() || run >= runs.len() {
             return Err(at(format!(
                 "run {run} out of the plan's order (expected {})",

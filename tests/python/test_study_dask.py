@@ -88,3 +88,72 @@ def test_the_fmu_path_runs_on_an_existing_scheduler(tmp_path):
         got = dask(study, tmp_path / "dask", "--scheduler", cluster.scheduler_address)
     assert got == ref
     assert_same_tables(tmp_path / "native" / "runs.csv", tmp_path / "dask" / "runs.csv")
+
+
+PHI0_NOT_SAMPLED = """
+[study]
+name = "nd-block"
+process = "ND"
+samples = 20
+seed = 7
+
+[grid]
+limit_block_lever_angle_deg = [71.5, 71.75]
+
+[uncertain]
+mu = { distribution = "uniform", low = 0.13, high = 0.17 }
+detent_ball_radius = { distribution = "normal", std = 5.0e-6 }
+"""
+
+
+def outcome_rows(path):
+    t = rows(path)
+    col = {n: k for k, n in enumerate(t[0])}
+    keys = ["gear", "target_gear", "gear_skip", "limit_hits"]
+    return [(tuple(r[col[k]] for k in keys), float(r[col["final_angle_deg"]])) for r in t[1:]]
+
+
+def test_a_study_that_does_not_sample_phi0_runs_its_process_through_the_fmu_too(tmp_path):
+    study = tmp_path / "nd.toml"
+    study.write_text(PHI0_NOT_SAMPLED)
+    native(study, tmp_path / "native")
+    dask(study, tmp_path / "dask", "--workers", "2")
+    a, b = outcome_rows(tmp_path / "native" / "runs.csv"), outcome_rows(tmp_path / "dask" / "runs.csv")
+    assert len(a) == len(b) == 40
+    for (ka, qa), (kb, qb) in zip(a, b):
+        assert ka == kb and abs(qa - qb) < 1e-6, ((ka, qa), (kb, qb))
+    # ND, as its phi0 says: released at 76.3 deg, every run lands in D
+    assert all(k[0] == "3" and k[1] == "3" for k, _ in a), a
+
+
+def noisy_plate(path, sigma, seed):
+    import numpy as np
+    lines = (ROOT / "resources" / "detent_profile.csv").read_text().splitlines()
+    rng = np.random.default_rng(seed)
+    out = [lines[0]]
+    for line in lines[1:]:
+        x, y = (float(c) for c in line.split(","))
+        out.append(f"{x!r},{y + 1e3 * sigma * rng.standard_normal()!r}")
+    path.write_text("\n".join(out) + "\n")
+
+
+def test_a_study_takes_the_command_lines_plate_and_noise_natively_and_through_the_fmu(tmp_path):
+    plate = tmp_path / "noisy.csv"
+    noisy_plate(plate, 1e-5, 3)
+    options = ["--profile", str(plate), "--profile-noise", "1e-5"]
+    res = subprocess.run([CLI, "--json", *options, "simulate", "--process", "PR"],
+                         capture_output=True, text=True, check=True)
+    want = json.loads(res.stdout)["final_angle_deg"]
+    study = tmp_path / "pr.toml"
+    study.write_text('[study]\nprocess = "PR"\nsamples = 1\nseed = 1\n')
+    subprocess.run([CLI, *options, "study", str(study), "--out", str(tmp_path / "native")],
+                   capture_output=True, text=True, check=True)
+    dask(study, tmp_path / "dask", "--workers", "1", *options)
+    for runner in ("native", "dask"):
+        (_, angle), = outcome_rows(tmp_path / runner / "runs.csv")
+        assert abs(angle - want) < 1e-6, (runner, angle, want)
+    # without the noise the unsmoothed plate sticks elsewhere: the option is not ignored
+    subprocess.run([CLI, "--profile", str(plate), "study", str(study), "--out", str(tmp_path / "raw")],
+                   capture_output=True, text=True, check=True)
+    (_, raw), = outcome_rows(tmp_path / "raw" / "runs.csv")
+    assert abs(raw - want) > 1e-3, (raw, want)

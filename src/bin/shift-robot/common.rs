@@ -69,6 +69,23 @@ impl Global {
         Ok(detent)
     }
 
+    /// The FMU settings these options stand for: the plate (an absolute path when `--profile`
+    /// names one), its measurement noise, the gears' least depth and the tolerances. A study's
+    /// runs start from them, natively and in the plan for another runner.
+    pub fn settings(&self) -> Result<shift_robot::model::Settings, String> {
+        let mut s = shift_robot::model::Settings {
+            config: self.config()?,
+            ..Default::default()
+        };
+        s.detent.profile_noise = self.plate.profile_noise;
+        s.detent.min_depth = self.plate.min_detent_depth;
+        if let Some(p) = &self.profile {
+            let abs = std::fs::canonicalize(p).map_err(|e| format!("{}: {e}", p.display()))?;
+            s.detent_profile = abs.display().to_string();
+        }
+        Ok(s)
+    }
+
     /// The model's configuration with the tolerances.
     pub fn config(&self) -> Result<Config, String> {
         let mut base = Config::default();

@@ -57,10 +57,11 @@ fn study(
     plot: Option<&PathBuf>,
 ) -> Result<(), String> {
     use shift_robot::study;
-    let spec = study::load(file)?;
+    // the runs start from the command line's plate, noise and tolerances, in every runner
+    let spec = study::load(file)?.on(cli.settings()?);
     let runs = study::plan(&spec);
     if let Some(path) = plan_file {
-        write_file(path, &study::plan_csv(&spec, &runs))?;
+        write_file(path, &study::plan_csv(&spec, &runs)?)?;
         eprintln!("wrote {} ({} runs)", path.display(), runs.len());
         return Ok(());
     }
@@ -68,10 +69,11 @@ fn study(
         Some(path) => {
             let text = std::fs::read_to_string(path)
                 .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-            study::read_results(&runs, &text, &path.display().to_string())?
+            study::read_results(&spec, &runs, &text, &path.display().to_string())?
         }
         None => {
             let plate = shift_robot::physics::Profile::load(profile).map_err(|e| e.to_string())?;
+            // the native runner's table builds use the study's noise and depth (its base)
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads.unwrap_or(0))
                 .build()
