@@ -4,27 +4,30 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-/// Compile `fmu-build/tests/c/<name>.c` against the generated header, linked to the binary of
-/// model `identifier` that fmu-build built; the program's path.
-fn compile(name: &str, identifier: &str) -> PathBuf {
+/// Compile `fmu-build/tests/c/<name>.c` and the `extra` sources of that folder against the
+/// generated header, with the compiler's `args` (a library to link, flags); the program's path.
+fn build(name: &str, extra: &[&str], args: &[std::ffi::OsString]) -> PathBuf {
     let root = fmu_build::workspace_root();
     let dir = std::env::temp_dir().join(format!("shift_robot_c_{name}_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let header = dir.join("fmi2_exports.h");
-    fmu_build::generate_header(&root, &header).unwrap();
-    let lib = fmu_build::binary_path(&root, identifier, fmu_build::Platform::Linux64);
-    assert!(
-        lib.exists(),
-        "{} is missing: cargo run --release -p fmu-build",
-        lib.display()
-    );
+    fmu_build::generate_header(&root, &dir.join("fmi2_exports.h")).unwrap();
     let bin = dir.join(name);
+    let c = |f: &str| root.join(format!("fmu-build/tests/c/{f}.c"));
     let cc = Command::new("cc")
-        .args(["-std=c99", "-g", "-Wall", "-Wextra", "-Werror", "-o"])
+        .args([
+            "-std=gnu99",
+            "-g",
+            "-O1",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-o",
+        ])
         .arg(&bin)
-        .arg(root.join(format!("fmu-build/tests/c/{name}.c")))
+        .arg(c(name))
+        .args(extra.iter().map(|f| c(f)))
         .arg(format!("-I{}", dir.display()))
-        .arg(&lib)
+        .args(args)
         .output()
         .expect("cc");
     assert!(
@@ -33,6 +36,26 @@ fn compile(name: &str, identifier: &str) -> PathBuf {
         String::from_utf8_lossy(&cc.stderr)
     );
     bin
+}
+
+/// The built binary of model `identifier` (fmu-build keeps it).
+fn binary(identifier: &str) -> PathBuf {
+    let lib = fmu_build::binary_path(
+        &fmu_build::workspace_root(),
+        identifier,
+        fmu_build::Platform::Linux64,
+    );
+    assert!(
+        lib.exists(),
+        "{} is missing: cargo run --release -p fmu-build",
+        lib.display()
+    );
+    lib
+}
+
+/// A program linked to the binary of model `identifier`.
+fn compile(name: &str, identifier: &str) -> PathBuf {
+    build(name, &[], &[binary(identifier).into()])
 }
 
 fn args() -> (String, String) {
@@ -171,34 +194,10 @@ fn checked_in_generated_files_are_current() {
 /// The step cycle of an importer (set inputs, step, get outputs) through model `identifier`'s
 /// binary, loaded with dlopen by a C program with a malloc counter: the output line.
 fn cycle(identifier: &str, uri: &str, mode: &str, vrs: &[u32]) -> String {
-    let root = fmu_build::workspace_root();
-    let dir = std::env::temp_dir().join(format!("shift_robot_c_cycle_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    fmu_build::generate_header(&root, &dir.join("fmi2_exports.h")).unwrap();
-    let bin = dir.join("cycle");
-    let cc = Command::new("cc")
-        .args([
-            "-std=gnu99",
-            "-O1",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-rdynamic",
-            "-o",
-        ])
-        .arg(&bin)
-        .arg(root.join("fmu-build/tests/c/cycle.c"))
-        .arg(root.join("fmu-build/tests/c/alloc_counter.c"))
-        .arg(format!("-I{}", dir.display()))
-        .args(["-ldl", "-lm"])
-        .output()
-        .expect("cc");
-    assert!(
-        cc.status.success(),
-        "{}",
-        String::from_utf8_lossy(&cc.stderr)
-    );
-    let lib = fmu_build::binary_path(&root, identifier, fmu_build::Platform::Linux64);
+    // -rdynamic: the binary's calls to malloc resolve to the program's counter
+    let flags: Vec<std::ffi::OsString> = ["-rdynamic", "-ldl", "-lm"].map(Into::into).to_vec();
+    let bin = build("cycle", &["alloc_counter"], &flags);
+    let lib = binary(identifier);
     let guid = fmu_build::model(identifier)
         .unwrap()
         .model_description(fmu_build::Fmi::V2);

@@ -10,27 +10,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include "fmi2_exports.h"
+#include "fmi2_pointers.h"
 
 void alloc_counter_start(void);
 long alloc_counter_stop(void);
 
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
-                   fmi2String message, ...) {
-    (void)env; (void)name; (void)category;
-    if (status >= 3) printf("log: %s\n", message);
-}
-
-typedef fmi2Component (*Instantiate)(fmi2String, fmi2Type, fmi2String, fmi2String,
-                                     const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean);
-typedef fmi2Status (*Setup)(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real);
-typedef fmi2Status (*Simple)(fmi2Component);
-typedef fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Real *);
-typedef fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *);
-typedef fmi2Status (*SetBoolean)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Boolean *);
-typedef fmi2Status (*GetInteger)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Integer *);
-typedef fmi2Status (*GetBoolean)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Boolean *);
-typedef fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
-typedef void (*FreeInstance)(fmi2Component);
 
 #define DEG (3.14159265358979323846 / 180.0)
 #define CHECK(call) do { if ((call) != fmi2OK) { printf("failed: %s\n", #call); return 1; } } while (0)
