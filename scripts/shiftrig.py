@@ -47,7 +47,8 @@ def run_libcosim(ssp, step=1e-3, overrides=(), t_max=30.0):
     var = {n: {v.name.decode(): (v.reference, v.type) for v in ex.slave_variables(i)} for n, i in idx.items()}
     for comp, name, value in overrides:
         ref, _ = var[comp][name]
-        setter = {bool: ex.boolean_initial_value, int: ex.integer_initial_value}.get(type(value), ex.real_initial_value)
+        setter = {bool: ex.boolean_initial_value, int: ex.integer_initial_value,
+                  str: ex.string_initial_value}.get(type(value), ex.real_initial_value)
         setter(idx[comp], ref, value)
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)

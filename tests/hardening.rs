@@ -274,6 +274,8 @@ fn rig_controller_values_it_cannot_run_are_refused_at_the_set_and_the_instance_r
             m.contains("allowed") || m.contains("must") || m.contains("outside its range"),
             "the range is stated: {m}"
         );
+        // the lever in P, where the sequence starts
+        assert_eq!(f.set_real("phi1", 94f64.to_radians()), OK);
         f.init();
         steps_ok(&f, 300);
     }
@@ -395,7 +397,7 @@ fn rig_controller_statuses_agree_with_its_messages_which_carry_the_time_of_their
     for k in 0..20_000 {
         let t = k as f64 * 1e-3;
         assert_eq!(f.set_real("robot_torque", -2.0), OK);
-        assert_eq!(f.set_real("phi1", (90.0f64 - 2.0 * t).to_radians()), OK);
+        assert_eq!(f.set_real("phi1", (94.0f64 - 2.0 * t).to_radians()), OK);
         let s = f.do_step(t, 1e-3);
         assert!(s == OK || s == WARNING, "status {s}");
         if s == WARNING {
@@ -426,4 +428,35 @@ fn rig_controller_statuses_agree_with_its_messages_which_carry_the_time_of_their
     assert_eq!(f.set_real("robot_torque", 0.0), OK);
     assert_eq!(f.do_step(t + 1e-3, 1e-3), OK);
     assert_eq!(f.real("effort").to_bits(), 0.0f64.to_bits());
+}
+
+#[test]
+fn rig_controller_faults_when_the_lever_is_not_in_the_gear_a_shift_starts_from() {
+    use shift_robot::fmus::rig_controller::RigControllerFmu;
+    let lib = Lib::of(model::<RigControllerFmu>());
+    let (f, log) = lib.instantiate();
+    assert_eq!(f.set_string("shift_order", "NDS"), OK);
+    // the lever rests in P, the sequence starts from N
+    assert_eq!(f.set_real("phi1", 94f64.to_radians()), OK);
+    f.init();
+    let mut last = OK;
+    for k in 0..300 {
+        last = f.do_step(k as f64 * 1e-3, 1e-3);
+        if last != OK {
+            break;
+        }
+    }
+    assert_eq!(last, WARNING, "the fault is said with a warning");
+    let messages = log.messages.lock().unwrap().clone();
+    let warning = messages.iter().find(|m| m.0 == WARNING).unwrap();
+    assert!(
+        warning.2.contains("planned from N, but the lever is in P"),
+        "{warning:?}"
+    );
+    assert_eq!(f.integer("stage"), 4, "fault");
+    assert_eq!(
+        f.integer("shifts_done"),
+        0,
+        "no shift is recorded from the wrong gear"
+    );
 }

@@ -8,7 +8,7 @@
 mod common;
 mod common3;
 
-use common::{model, Lib, Rng, ERROR, OK};
+use common::{model, Lib, Rng, ERROR, OK, WARNING};
 use shift_robot::fmus::rig_controller::RigControllerFmu;
 use std::sync::Mutex;
 
@@ -137,9 +137,9 @@ fn fmi2_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_
                 "round {round}, t = {t}: {:?}",
                 log.messages.lock().unwrap()
             );
-            assert_eq!(
-                s,
-                OK,
+            // a fault of the sequence (a timeout, a push that never turns) is a warning
+            assert!(
+                s == OK || s == WARNING,
                 "round {round}, t = {t}: {:?}",
                 log.messages.lock().unwrap()
             );
@@ -190,7 +190,11 @@ fn fmi3_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_
                 assert!(s == OK || s == ERROR, "{name} = {v}: {s}");
             }
             let (s, ..) = fmi.step(i, t, 2e-3);
-            assert_eq!(s, OK, "round {round}, t = {t}: {:?}", log.lock().unwrap());
+            assert!(
+                s == OK || s == 1,
+                "round {round}, t = {t}: {:?}",
+                log.lock().unwrap()
+            );
         }
         for name in ["x", "y", "effort"] {
             assert!(fmi.f64(i, fmi.vr(name)).is_finite(), "{name}");

@@ -37,6 +37,10 @@ pub struct Opts {
     /// a test fails on it).
     #[arg(long)]
     pub update_model_description: bool,
+    /// The test sequence of the rig's SSP: the controller's `shift_order`, and the robot starts
+    /// in the notch of its first gear.
+    #[arg(long, default_value = "PRNDS")]
+    pub ssp_shift_order: String,
 }
 
 /// Where a model's FMUs go: the rig's next to its SSP, the examples apart.
@@ -555,7 +559,7 @@ pub fn run(opts: &Opts) -> Result<(), String> {
             written.push(package(&root, m.as_ref(), dir, platforms, fmi)?);
         }
     }
-    let ssp = ssp::write_rig(&out_dir)?;
+    let ssp = ssp::write_rig(&out_dir, &opts.ssp_shift_order)?;
     let header = out_dir.join("fmi2_exports.h");
     generate_header(&root, &header)?;
     let names: Vec<String> = written

@@ -68,8 +68,10 @@ pub fn best_limit_block() -> Result<(f64, f64), String> {
     Ok((best.joint_angle_deg * DEG, best.lever_angle_deg * DEG))
 }
 
-/// The two components of the shift rig with their parameter sets.
-pub fn rig_components() -> Result<Vec<Component>, String> {
+/// The two components of the shift rig with their parameter sets, for the test sequence
+/// `order` (gears, each the next toward S): the robot starts at rest in the notch of the order's
+/// first gear, and the controller's crests are the plate's.
+pub fn rig_components(order: &str) -> Result<Vec<Component>, String> {
     let det = load_detent(
         &default_resources_dir().join("detent_profile.csv"),
         DetentParams::default(),
@@ -85,14 +87,19 @@ pub fn rig_components() -> Result<Vec<Component>, String> {
         .map(|(n, c)| (*n, Value::Real(*c)))
         .collect();
     ctrl_params.push(("H", Value::Real(Config::default().robot.h)));
-    ctrl_params.push(("shift_order", Value::String("PRNDS".into())));
+    ctrl_params.push(("shift_order", Value::String(order.into())));
+    let rig = shift_robot::rig::RigParams {
+        shift_order: order.into(),
+        ..Default::default()
+    };
+    let first = rig.shifts()?[0].0;
     Ok(vec![
         Component {
             name: "robot",
             fmu: "resources/ShiftRobot.fmu",
             connectors: connectors_of(<ShiftRobot as FmuModel>::VARIABLES),
             parameters: vec![
-                ("phi0", Value::Real(det.gears[0].notch)),
+                ("phi0", Value::Real(det.gears[first].notch)),
                 ("limit_block_enabled", Value::Boolean(true)),
                 ("limit_block_joint_angle", Value::Real(limit_joint)),
             ],
@@ -218,9 +225,10 @@ pub fn system_structure(
     s
 }
 
-/// Write `<out_dir>/ShiftRig.ssp` holding the FMUs already written to `out_dir`.
-pub fn write_rig(out_dir: &Path) -> Result<PathBuf, String> {
-    let components = rig_components()?;
+/// Write `<out_dir>/ShiftRig.ssp` for the test sequence `order`, holding the FMUs already
+/// written to `out_dir`.
+pub fn write_rig(out_dir: &Path, order: &str) -> Result<PathBuf, String> {
+    let components = rig_components(order)?;
     let ssd = system_structure(
         "ShiftRig",
         &components,

@@ -372,7 +372,22 @@ impl RigController {
                     }
                 }
                 if t - self.stage_start >= self.params.dwell - 1e-12 {
-                    let (_, to) = self.shifts[self.current];
+                    let (from, to) = self.shifts[self.current];
+                    // the shift starts where the lever is: in the gear it is planned from
+                    let measured = self.params.gear_of(s.phi1);
+                    if measured != from {
+                        self.message = Some(format!(
+                            "t = {t:.4} s: shift {} is planned from {}, but the lever is in {} ({:.3} deg); the actuators hold",
+                            self.current + 1,
+                            GEARS[from],
+                            GEARS[measured],
+                            s.phi1 / DEG
+                        ));
+                        self.command.locked = true;
+                        self.enter(Stage::Fault, t);
+                        self.t = t_end;
+                        return;
+                    }
                     let target = self.params.crests[to - 1] - self.params.overtravel;
                     self.motion = Some(Trapezoid::new(
                         t,

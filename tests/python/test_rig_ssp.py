@@ -93,3 +93,25 @@ def test_the_fmi3_pair_coupled_as_the_ssd_says_runs_the_rig_as_the_fmi2_pair_doe
     assert fmi3["series"]["phi1"] == fmi2["series"]["phi1"]
     gears = [GEARS[s["gear_reached"]] for s in fmi3["shifts"]]
     assert gears == (["R", "N", "D", "S"] if block else ["R", "N", "S"])
+
+
+def test_an_ssp_written_for_another_shift_order_starts_in_its_first_gear_and_runs_it_as_the_native_rig(tmp_path):
+    import subprocess
+    subprocess.run([str(ROOT / "target" / "release" / "fmu-build"), "--no-build", "--out-dir", str(tmp_path),
+                    "--ssp-shift-order", "NDS"], check=True, capture_output=True)
+    got = shiftrig.run_libcosim(tmp_path / "ShiftRig.ssp")
+    want = native("rig", "--shift-order", "NDS", "--limit-lever-angle", "72.25")
+    assert want["ended"] == "done"
+    assert [(GEARS[s["from"]], GEARS[s["to"]], GEARS[s["gear_reached"]], bool(s["gear_skip"]))
+            for s in got["shifts"]] == [("N", "D", "D", False), ("D", "S", "S", False)]
+    for g, w in zip(got["shifts"], want["shifts"]):
+        assert (GEARS[g["gear_reached"]], bool(g["gear_skip"])) == (w["gear_reached"], w["gear_skip"])
+        assert abs(math.degrees(g["displacement"]) - w["shift_displacement_deg"]) < 0.05
+        assert abs(g["settle_time"] - w["settle_time_s"]) <= 1e-3 + 1e-9
+
+
+def test_a_shift_order_the_lever_is_not_in_is_a_fault_not_wrong_records():
+    # the shipped SSP starts the robot in P; told to shift from N, the controller stops
+    got = shiftrig.run_libcosim(SSP, overrides=[("controller", "shift_order", "NDS")], t_max=2.0)
+    assert got["shifts"] == []
+    assert got["stage"] == 4, "the controller faults"
