@@ -41,6 +41,13 @@ pub struct Opts {
     /// in the notch of its first gear.
     #[arg(long, default_value = "PRNDS")]
     pub ssp_shift_order: String,
+    /// A plate profile for the rig's SSP instead of the shipped one: the robot reads it (by its
+    /// absolute path), and the robot's start and the controller's crests come from it.
+    #[arg(long, value_name = "FILE")]
+    pub ssp_profile: Option<PathBuf>,
+    /// The measurement noise (m) of `--ssp-profile`, as the CLI's `--profile-noise`.
+    #[arg(long, default_value_t = 0.0, requires = "ssp_profile")]
+    pub ssp_profile_noise: f64,
 }
 
 /// Where a model's FMUs go: the rig's next to its SSP, the examples apart.
@@ -559,7 +566,14 @@ pub fn run(opts: &Opts) -> Result<(), String> {
             written.push(package(&root, m.as_ref(), dir, platforms, fmi)?);
         }
     }
-    let ssp = ssp::write_rig(&out_dir, &opts.ssp_shift_order)?;
+    let plate = match &opts.ssp_profile {
+        Some(p) => Some(ssp::Plate {
+            path: std::fs::canonicalize(p).map_err(|e| format!("{}: {e}", p.display()))?,
+            noise: opts.ssp_profile_noise,
+        }),
+        None => None,
+    };
+    let ssp = ssp::write_rig(&out_dir, &opts.ssp_shift_order, plate.as_ref())?;
     let header = out_dir.join("fmi2_exports.h");
     generate_header(&root, &header)?;
     let names: Vec<String> = written

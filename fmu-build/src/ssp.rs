@@ -71,13 +71,22 @@ pub fn best_limit_block() -> Result<(f64, f64), String> {
 /// The two components of the shift rig with their parameter sets, for the test sequence
 /// `order` (gears, each the next toward S): the robot starts at rest in the notch of the order's
 /// first gear, and the controller's crests are the plate's.
-pub fn rig_components(order: &str) -> Result<Vec<Component>, String> {
-    let det = load_detent(
-        &default_resources_dir().join("detent_profile.csv"),
-        DetentParams::default(),
-    )?;
+pub fn rig_components(order: &str, plate: Option<&Plate>) -> Result<Vec<Component>, String> {
+    let det = match plate {
+        None => load_detent(
+            &default_resources_dir().join("detent_profile.csv"),
+            DetentParams::default(),
+        )?,
+        Some(p) => load_detent(
+            &p.path,
+            DetentParams {
+                profile_noise: p.noise,
+                ..DetentParams::default()
+            },
+        )?,
+    };
     if det.gears.len() != 5 {
-        return Err("the default plate must have the five gears P, R, N, D, S".into());
+        return Err("the rig's plate must have the five gears P, R, N, D, S".into());
     }
     let (limit_joint, _) = best_limit_block()?;
     let crest_names = ["crest_PR", "crest_RN", "crest_ND", "crest_DS"];
@@ -98,11 +107,21 @@ pub fn rig_components(order: &str) -> Result<Vec<Component>, String> {
             name: "robot",
             fmu: "resources/ShiftRobot.fmu",
             connectors: connectors_of(<ShiftRobot as FmuModel>::VARIABLES),
-            parameters: vec![
-                ("phi0", Value::Real(det.gears[first].notch)),
-                ("limit_block_enabled", Value::Boolean(true)),
-                ("limit_block_joint_angle", Value::Real(limit_joint)),
-            ],
+            parameters: {
+                let mut p = vec![
+                    ("phi0", Value::Real(det.gears[first].notch)),
+                    ("limit_block_enabled", Value::Boolean(true)),
+                    ("limit_block_joint_angle", Value::Real(limit_joint)),
+                ];
+                if let Some(plate) = plate {
+                    p.push((
+                        "detent_profile",
+                        Value::String(plate.path.display().to_string()),
+                    ));
+                    p.push(("profile_noise", Value::Real(plate.noise)));
+                }
+                p
+            },
         },
         Component {
             name: "controller",
@@ -225,10 +244,18 @@ pub fn system_structure(
     s
 }
 
-/// Write `<out_dir>/ShiftRig.ssp` for the test sequence `order`, holding the FMUs already
-/// written to `out_dir`.
-pub fn write_rig(out_dir: &Path, order: &str) -> Result<PathBuf, String> {
-    let components = rig_components(order)?;
+/// A plate the rig's SSP is written for: its profile (an absolute path, which the robot reads)
+/// and the measurement noise to smooth it with.
+#[derive(Clone, Debug)]
+pub struct Plate {
+    pub path: PathBuf,
+    pub noise: f64,
+}
+
+/// Write `<out_dir>/ShiftRig.ssp` for the test sequence `order` (and a plate other than the
+/// shipped one), holding the FMUs already written to `out_dir`.
+pub fn write_rig(out_dir: &Path, order: &str, plate: Option<&Plate>) -> Result<PathBuf, String> {
+    let components = rig_components(order, plate)?;
     let ssd = system_structure(
         "ShiftRig",
         &components,

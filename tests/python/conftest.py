@@ -83,3 +83,15 @@ def controller_fmu(tmp_path_factory):
         capture_output=True,
     )
     return str(dest / "PushController.fmu")
+
+
+def noisy_plate(path, sigma, seed):
+    """The shipped plate with seeded Gaussian noise of `sigma` (m) on every y: a measured plate."""
+    import numpy as np
+    lines = (ROOT / "resources" / "detent_profile.csv").read_text().splitlines()
+    rng = np.random.default_rng(seed)
+    out = [lines[0]]
+    for line in lines[1:]:
+        x, y = (float(c) for c in line.split(","))
+        out.append(f"{x!r},{y + 1e3 * sigma * rng.standard_normal()!r}")
+    path.write_text("\n".join(out) + "\n")

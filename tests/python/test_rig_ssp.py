@@ -11,7 +11,7 @@ import pytest
 from fmpy.ssp.ssd import read_ssd
 from fmpy.validation import validate_fmu
 
-from conftest import GEARS, ROOT, native
+from conftest import GEARS, ROOT, native, noisy_plate
 
 sys.path.insert(0, str(ROOT / "scripts"))
 import shiftrig  # noqa: E402
@@ -115,3 +115,21 @@ def test_a_shift_order_the_lever_is_not_in_is_a_fault_not_wrong_records():
     got = shiftrig.run_libcosim(SSP, overrides=[("controller", "shift_order", "NDS")], t_max=2.0)
     assert got["shifts"] == []
     assert got["stage"] == 4, "the controller faults"
+
+
+def test_an_ssp_written_for_a_measured_plate_takes_its_start_and_crests_and_runs_as_the_native_rig(tmp_path):
+    import subprocess
+    plate = tmp_path / "measured.csv"
+    noisy_plate(plate, 5e-6, 3)
+    subprocess.run([str(ROOT / "target" / "release" / "fmu-build"), "--no-build", "--out-dir", str(tmp_path),
+                    "--ssp-profile", str(plate), "--ssp-profile-noise", "5e-6"], check=True, capture_output=True)
+    got = shiftrig.run_libcosim(tmp_path / "ShiftRig.ssp")
+    block = math.degrees(float(ssp_parameter("robot", "limit_block_joint_angle")))
+    want = native("--profile", str(plate), "--profile-noise", "5e-6", "rig", "--limit-joint-angle", repr(block))
+    assert len(got["shifts"]) == len(want["shifts"]) == 4
+    for g, w in zip(got["shifts"], want["shifts"]):
+        assert (GEARS[g["from"]], GEARS[g["to"]]) == (w["from"], w["to"])
+        assert (GEARS[g["gear_reached"]], bool(g["gear_skip"])) == (w["gear_reached"], w["gear_skip"])
+        # the same plate and the same start: the digits the native rig prints
+        assert abs(math.degrees(g["displacement"]) - w["shift_displacement_deg"]) < 5e-5
+        assert abs(g["settle_time"] - w["settle_time_s"]) < 5e-5

@@ -7,7 +7,7 @@ import json
 import subprocess
 import sys
 
-from conftest import ROOT
+from conftest import ROOT, noisy_plate
 
 STUDY = """
 [study]
@@ -124,17 +124,6 @@ def test_a_study_that_does_not_sample_phi0_runs_its_process_through_the_fmu_too(
         assert ka == kb and abs(qa - qb) < 1e-6, ((ka, qa), (kb, qb))
     # ND, as its phi0 says: released at 76.3 deg, every run lands in D
     assert all(k[0] == "3" and k[1] == "3" for k, _ in a), a
-
-
-def noisy_plate(path, sigma, seed):
-    import numpy as np
-    lines = (ROOT / "resources" / "detent_profile.csv").read_text().splitlines()
-    rng = np.random.default_rng(seed)
-    out = [lines[0]]
-    for line in lines[1:]:
-        x, y = (float(c) for c in line.split(","))
-        out.append(f"{x!r},{y + 1e3 * sigma * rng.standard_normal()!r}")
-    path.write_text("\n".join(out) + "\n")
 
 
 def test_a_study_takes_the_command_lines_plate_and_noise_natively_and_through_the_fmu(tmp_path):
