@@ -16,6 +16,7 @@ Without --scheduler a LocalCluster with one single-threaded worker process per c
 """
 
 import argparse
+from ctypes import byref
 import contextlib
 import csv
 import os
@@ -55,7 +56,20 @@ def _fmu_on_worker(fmu_bytes):
         unzipped = fmpy.extract(path, os.path.join(directory, "unzipped"))
         slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
                           modelIdentifier=md.coSimulation.modelIdentifier, instanceName="study")
-        slave.instantiate()
+        # the FMU's messages go to stderr: stdout is the summary's (JSON with --json)
+        from fmpy.fmi2 import (addLoggerProxy, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+        def logger(env, name, status, category, message):
+            print(f"[{name.decode()}] {message.decode(errors='replace')}", file=sys.stderr)
+
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
+        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
+        addLoggerProxy(byref(callbacks))
+        _WORKER[key + 1] = callbacks  # kept alive with the instance
+        slave.instantiate(callbacks=callbacks)
         variables = {v.name: v for v in md.modelVariables}
         _WORKER[key] = (slave, variables)
     return _WORKER[key]

@@ -4,8 +4,11 @@ scheduler (--scheduler)."""
 
 import csv
 import json
+import math
 import subprocess
 import sys
+
+import pytest
 
 from conftest import ROOT, noisy_plate
 
@@ -146,3 +149,31 @@ def test_a_study_takes_the_command_lines_plate_and_noise_natively_and_through_th
                    capture_output=True, text=True, check=True)
     (_, raw), = outcome_rows(tmp_path / "raw" / "runs.csv")
     assert abs(raw - want) > 1e-3, (raw, want)
+
+
+SHAPES = {
+    "grid-over-a-detent-parameter": ('process = "ND"', '[grid]\ndetent_k = [11500.0, 12700.0, 13900.0]\n', []),
+    "PR": ('process = "PR"', "", []),
+    "RN": ('process = "RN"', "", []),
+    "ND": ('process = "ND"', "", []),
+    "DS": ('process = "DS"', "", []),
+    "changed-tolerances": ('process = "ND"', "", ["--rel-tol", "1e-10", "--abs-tol", "1e-12"]),
+    "block-by-joint-angle": ('process = "ND"', "[fixed]\nlimit_block_joint_angle = 3.2903\n", []),
+}
+
+
+@pytest.mark.parametrize("shape", list(SHAPES))
+def test_the_fmu_on_dask_gives_the_native_rows_for_every_study_shape(tmp_path, shape):
+    process, extra, options = SHAPES[shape]
+    study = tmp_path / "shape.toml"
+    study.write_text(f'[study]\nname = "{shape}"\n{process}\nsamples = 3\nseed = 11\n\n{extra}\n'
+                     '[uncertain]\nmu = { distribution = "uniform", low = 0.13, high = 0.17 }\n')
+    subprocess.run([CLI, *options, "study", str(study), "--out", str(tmp_path / "native")],
+                   capture_output=True, text=True, check=True)
+    dask(study, tmp_path / "dask", "--workers", "1", *options)
+    a, b = outcome_rows(tmp_path / "native" / "runs.csv"), outcome_rows(tmp_path / "dask" / "runs.csv")
+    assert len(a) == len(b) > 0
+    for (ka, qa), (kb, qb) in zip(a, b):
+        # a run that leaves the plate (a weak spring skips past S) fails in both, with no angle
+        same_angle = abs(qa - qb) < 1e-6 or (math.isnan(qa) and math.isnan(qb))
+        assert ka == kb and same_angle, (shape, (ka, qa), (kb, qb))
