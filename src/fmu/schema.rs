@@ -191,7 +191,7 @@ impl<S, O> Variable<S, O> {
         if below || above {
             let bound = |b: Option<f64>| b.map(format_real).unwrap_or_else(|| "..".into());
             return Err(format!(
-                "value {x} is outside its range [{}, {}]{}",
+                "value {x:?} is outside its range [{}, {}]{}",
                 bound(self.min),
                 bound(self.max),
                 self.unit.map(|u| format!(" {u}")).unwrap_or_default()

@@ -73,7 +73,7 @@ fn positive(name: &str, v: f64) -> Result<(), String> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(format!("{name} = {v} must be finite and > 0"))
+        Err(format!("{name} = {v:?} must be finite and > 0"))
     }
 }
 
@@ -355,7 +355,7 @@ impl RigController {
             && t - self.stage_start > self.params.timeout
         {
             self.message = Some(format!(
-                "t = {t:.4} s: the {:?} phase of shift {} took longer than timeout = {} s; the actuators hold",
+                "t = {t:.4} s: the {:?} phase of shift {} took longer than timeout = {:?} s; the actuators hold",
                 self.stage,
                 self.current + 1,
                 self.params.timeout
