@@ -518,6 +518,28 @@ mod tests {
     }
 
     #[test]
+    fn a_shift_from_a_gear_the_lever_is_not_in_is_a_fault_naming_the_measured_gear() {
+        let p = RigParams {
+            dwell: 0.0,
+            ..RigParams::default()
+        };
+        let mut c = RigController::new(p, 0.0, 79.2 * DEG).unwrap();
+        let s = Sensors {
+            phi1: 79.2 * DEG,
+            ..Sensors::default()
+        };
+        c.step(&s, 1e-3);
+        assert_eq!(c.stage, Stage::Fault);
+        assert!(c.command().locked);
+        let m = c.take_message().unwrap();
+        assert!(
+            m.contains("shift 1 is planned from P, but the lever is in N"),
+            "{m}"
+        );
+        assert!(c.records.is_empty());
+    }
+
+    #[test]
     fn gears_by_measured_angle_follow_the_crests() {
         let p = RigParams::default();
         for (deg, gear) in [(94.0, 0), (86.0, 1), (79.2, 2), (72.95, 3), (67.5, 4)] {
@@ -527,8 +549,10 @@ mod tests {
 
     #[test]
     fn release_happens_when_the_effort_turns_from_resisting_to_assisting() {
+        // the lever rests in N: the sequence starts there
         let p = RigParams {
             dwell: 0.0,
+            shift_order: "NDS".into(),
             ..RigParams::default()
         };
         let mut c = RigController::new(p, 0.0, 79.2 * DEG).unwrap();
