@@ -191,26 +191,17 @@ fn checked_in_generated_files_are_current() {
     );
 }
 
-/// The step cycle of an importer (set inputs, step, get outputs) through model `identifier`'s
+/// The step cycle of an importer (set inputs, step, get outputs) through model `M`'s
 /// binary, loaded with dlopen by a C program with a malloc counter: the output line.
-fn cycle(identifier: &str, uri: &str, mode: &str, vrs: &[u32]) -> String {
+fn cycle<M: shift_robot::fmu::FmuModel>(uri: &str, mode: &str, vrs: &[u32]) -> String {
     // -rdynamic: the binary's calls to malloc resolve to the program's counter
     let flags: Vec<std::ffi::OsString> = ["-rdynamic", "-ldl", "-lm"].map(Into::into).to_vec();
     let bin = build("cycle", &["alloc_counter"], &flags);
-    let lib = binary(identifier);
-    let guid = fmu_build::model(identifier)
-        .unwrap()
-        .model_description(fmu_build::Fmi::V2);
-    let guid = guid
-        .split("guid=\"")
-        .nth(1)
-        .unwrap()
-        .split('"')
-        .next()
-        .unwrap();
+    let lib = binary(M::MODEL_IDENTIFIER);
+    let guid = shift_robot::fmi2::xml::guid::<M>();
     let run = Command::new(&bin)
         .arg(&lib)
-        .arg(guid)
+        .arg(&guid)
         .arg(uri)
         .arg(mode)
         .args(vrs.iter().map(|v| v.to_string()))
@@ -246,7 +237,7 @@ fn the_step_cycle_through_the_c_abi_calls_malloc_not_once_for_either_fmu() {
         "settled",
     ];
     let vrs: Vec<u32> = names.iter().map(|n| robot(n)).collect();
-    let out = cycle("ShiftRobot", &uri, "robot", &vrs);
+    let out = cycle::<ShiftRobot>(&uri, "robot", &vrs);
     assert!(out.contains("robot: 0 allocations in 1500 cycles"), "{out}");
     let names = [
         "robot_torque",
@@ -258,7 +249,7 @@ fn the_step_cycle_through_the_c_abi_calls_malloc_not_once_for_either_fmu() {
         "locked",
     ];
     let vrs: Vec<u32> = names.iter().map(|n| ctrl(n)).collect();
-    let out = cycle("RigController", "-", "controller", &vrs);
+    let out = cycle::<RigControllerFmu>("-", "controller", &vrs);
     assert!(
         out.contains("controller: 0 allocations in 600 cycles"),
         "{out}"
