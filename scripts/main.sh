@@ -2,7 +2,8 @@
 # The main job: build ShiftRobot.fmu, RigController.fmu and the rig's ShiftRig.ssp; run the rig's
 # whole P-R-N-D-S test sequence through the SSP in libcosim (with the limit block of the SSP's
 # parameter set, then without it: the ND gear-skip), printing the test report and writing the
-# rig's figures; then the paper's scenarios (docs/model.md section 8, Fig. 8, 10, 11) through
+# rig's figures, and with the characteristic (ShiftCharacteristic.ssp) the HTML test report
+# judged against the shipped spec (out/rig/report.html); then the paper's scenarios (docs/model.md section 8, Fig. 8, 10, 11) through
 # ShiftRobot.fmu in fmpy; then the limit-block design study under part tolerances
 # (studies/limit_block.toml) natively on every core. Figures go to out/ (or $OUT).
 set -euo pipefail
@@ -10,7 +11,8 @@ cd "$(dirname "$0")/.."
 source scripts/venv.sh
 OUT="${OUT:-out}"
 cargo run --release -p fmu-build
-python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --out "$OUT/rig"
+python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --out "$OUT/rig" \
+    --report "$OUT/rig" --spec specs/default_shifter.toml
 python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --no-limit-block --out "$OUT/rig-no-limit-block"
 python scripts/paper_fmu.py --fmu target/fmu/ShiftRobot.fmu --out "$OUT"
 cargo run --release -q -- study studies/limit_block.toml --out "$OUT/study" --plot "$OUT/study"

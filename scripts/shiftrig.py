@@ -8,6 +8,12 @@ sequence.
 Usage: python scripts/shiftrig.py [--ssp target/fmu/ShiftRig.ssp] [--tool libcosim|ecos|fmpy]
                                   [--step 0.001] [--no-limit-block] [--out out]
                                   [--fmi3 target/fmu/3.0] [--shifter FILE]
+                                  [--report DIR [--spec FILE]]
+
+With --report DIR it also runs the force-travel characteristic through the SSP beside --ssp,
+ShiftCharacteristic.ssp (the controller's sweep from P's notch to S's), in the same tool, and
+writes what both recorded (DIR/rig.json, DIR/rig.csv, DIR/characteristic.csv) and the test
+report DIR/report.html from them (`shift-robot report DIR`, with --spec judged there).
 
 With --shifter FILE (a shifter file, as the CLI's --shifter) the robot gets the file's parameters
 and plate, starts in the notch of P on that plate, and the controller gets its crests (from
@@ -31,7 +37,7 @@ GEARS = ["P", "R", "N", "D", "S"]
 NS = 1_000_000_000
 FIELDS = ["from", "to", "released_at", "peak_effort", "displacement", "rest_angle",
           "gear_reached", "gear_skip", "settle_time"]
-SERIES = {"robot": ["phi1", "robot_torque"], "controller": ["stage", "locked", "shift"]}
+SERIES = {"robot": ["phi1", "robot_torque"], "controller": ["stage", "locked", "shift", "effort"]}
 
 
 def shifts_from(get):
@@ -45,12 +51,16 @@ def shifts_from(get):
     return out
 
 
-def record(get, advance, step, t_max):
+def record(get, advance, step, t_max, from_start=True):
     """Step a system with `advance(t)` (one communication step from t) until the controller is
     done or `t_max`, recording SERIES at every communication point through `get(component,
-    name)`; the shifts, the series, the last stage and the end time."""
+    name)`; the shifts, the series, the last stage and the end time. Without `from_start` the
+    first point recorded is the first step's end (an engine that shows no values before it)."""
     series = {n: [] for n in ["time"] + SERIES["robot"] + SERIES["controller"]}
     t, k = 0.0, 0
+    if not from_start:
+        advance(t)
+        t, k = step, 1
     while True:
         series["time"].append(t)
         for comp, names in SERIES.items():
@@ -91,7 +101,8 @@ def run_libcosim(ssp, step=1e-3, overrides=(), t_max=30.0):
     def advance(_t):
         assert ex.step(), "libcosim step failed"
 
-    return record(get, advance, step, t_max)
+    # libcosim initializes the system in its first step: its observer has no values before it
+    return record(get, advance, step, t_max, from_start=False)
 
 
 PARAMETER_SET = "rig"
@@ -114,7 +125,10 @@ def shifter_overrides(path, cli=ROOT / "target" / "release" / "shift-robot"):
     if plate["controller"] is None:
         raise ValueError(f"{path}: the rig needs a plate with the five gears P, R, N, D, S")
     out += [("controller", name, value) for name, value in plate["controller"].items()]
-    out.append(("robot", "phi0", next(g["notch_rad"] for g in plate["gears"] if g["name"] == "P")))
+    notch = {g["name"]: g["notch_rad"] for g in plate["gears"]}
+    out.append(("robot", "phi0", notch["P"]))
+    # ShiftCharacteristic.ssp's sweep ends in S's notch of this plate (unused by ShiftRig.ssp)
+    out.append(("controller", "characteristic_end", notch["S"]))
     return out
 
 
@@ -273,13 +287,49 @@ def run_fmpy3(ssp, fmu_dir, step=1e-3, overrides=(), t_max=30.0):
     return result
 
 
+def outcome(s):
+    """SKIP past the target gear, BACK before it (fell back or stayed), - in it: as the rig prints."""
+    return "SKIP" if s["gear_skip"] else "BACK" if s["gear_reached"] < s["to"] else "-"
+
+
 def report(result):
     lines = ["shift  released at (deg)  peak effort (N m)  displacement (deg)  rest (deg)  gear  skip  settle (s)"]
     for s in result["shifts"]:
         lines.append("{}->{}  {:>17.4f}  {:>17.3f}  {:>18.4f}  {:>10.4f}  {:>4}  {:<4}  {:>10.4f}".format(
             GEARS[s["from"]], GEARS[s["to"]], s["released_at"] / DEG, s["peak_effort"], s["displacement"] / DEG,
-            s["rest_angle"] / DEG, GEARS[s["gear_reached"]], "SKIP" if s["gear_skip"] else "-", s["settle_time"]))
+            s["rest_angle"] / DEG, GEARS[s["gear_reached"]], outcome(s), s["settle_time"]))
     return "\n".join(lines)
+
+
+def summary(result):
+    done = len(result["shifts"])
+    return (f"{done} shift(s) done, sequence ended at t = {result['t_end']:.3f} s"
+            + (" after a gear-skip" if any(s["gear_skip"] for s in result["shifts"]) else ""))
+
+
+def write_recording(result, sweep, out):
+    """What `shift-robot report DIR` reads: the rig's shifts (rig.json, as `shift-robot --json
+    rig` names them), its series (rig.csv) and the characteristic's sweep (characteristic.csv)."""
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = [dict(from_=GEARS[s["from"]], to=GEARS[s["to"]], released_at_deg=s["released_at"] / DEG,
+                 release_time_s=None, peak_effort_nm=s["peak_effort"],
+                 shift_displacement_deg=s["displacement"] / DEG, rest_angle_deg=s["rest_angle"] / DEG,
+                 gear_reached=GEARS[s["gear_reached"]], gear_skip=bool(s["gear_skip"]),
+                 fall_back=s["gear_reached"] < s["to"], settle_time_s=s["settle_time"])
+            for s in result["shifts"]]
+    for r in rows:
+        r["from"] = r.pop("from_")
+    (out / "rig.json").write_text(json.dumps(dict(shifts=rows, summary=summary(result)), indent=1))
+
+    def csv(path, series, names):
+        lines = [",".join(names)]
+        for row in zip(*(series[n] for n in names)):
+            lines.append(",".join(repr(float(v)) for v in row))
+        path.write_text("\n".join(lines) + "\n")
+
+    csv(out / "rig.csv", result["series"], ["time", "phi1", "robot_torque", "locked", "stage", "shift"])
+    csv(out / "characteristic.csv", sweep["series"], ["time", "phi1", "effort", "stage"])
 
 
 def figures(result, out):
@@ -328,7 +378,11 @@ def main():
     ap.add_argument("--out", default="out")
     ap.add_argument("--fmi3", metavar="DIR", help="the FMI 3.0 FMUs of DIR in the SSP's places (fmpy)")
     ap.add_argument("--shifter", metavar="FILE", help="a shifter file for the robot and the controller's crests")
+    ap.add_argument("--report", metavar="DIR", help="also run ShiftCharacteristic.ssp and write DIR/report.html")
+    ap.add_argument("--spec", metavar="FILE", help="with --report: judge the shifts and the characteristic")
     args = ap.parse_args()
+    if args.spec and not args.report:
+        ap.error("--spec judges the report: give --report DIR with it")
     overrides = [("robot", "limit_block_enabled", False)] if args.no_limit_block else []
     if args.shifter:
         if args.tool == "ecos":
@@ -343,18 +397,35 @@ def main():
     args.tool = args.tool or "libcosim"
     if args.fmi3:
         args.tool = "fmpy with the FMI 3.0 FMUs of " + args.fmi3
-        result = run_fmpy3(args.ssp, args.fmi3, args.step, overrides)
+
+        def run(ssp, step, overrides):
+            return run_fmpy3(ssp, args.fmi3, step, overrides)
     else:
         run = {"libcosim": run_libcosim, "ecos": run_ecos, "fmpy": run_fmpy}[args.tool]
-        result = run(args.ssp, args.step, overrides)
+    result = run(args.ssp, args.step, overrides)
     print(f"Rig test sequence through {args.ssp} in {args.tool}, communication step {args.step * 1e3:g} ms, "
           + ("no limit block" if args.no_limit_block else "limit block as in the SSP's parameter set"))
     print(report(result))
-    done = len(result["shifts"])
-    print(f"{done} shift(s) done, sequence ended at t = {result['t_end']:.3f} s"
-          + (" after a gear-skip" if any(s["gear_skip"] for s in result["shifts"]) else ""))
+    print(summary(result))
     for f in figures(result, args.out):
         print(f"wrote {f}")
+    if args.report:
+        char_ssp = pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp")
+        # the characteristic has no limit block: the rig's switch does not apply to it
+        sweep = run(str(char_ssp), args.step, [o for o in overrides if o[1] != "limit_block_enabled"])
+        if sweep["stage"] != 3:
+            raise SystemExit(f"{char_ssp}: the controller's sweep did not end (stage {sweep['stage']})")
+        write_recording(result, sweep, args.report)
+        cmd = [str(ROOT / "target" / "release" / "shift-robot"), "--json"]
+        cmd += ["--shifter", args.shifter] if args.shifter else []
+        cmd += ["report", args.report] + (["--spec", args.spec] if args.spec else [])
+        made = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+        print(f"characteristic through {char_ssp}:")
+        for t in made["transitions"]:
+            print(f"  {t['from']}->{t['to']}  peak {t['peak_effort_Nm']:.3f} N m  snap ratio {t['snap_ratio']:.3f}")
+        if made["pass"] is not None:
+            print("Every metric passes the spec." if made["pass"] else "Some metric FAILS the spec.")
+        print(f"wrote {made['report']}")
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@
 //! [`fmus`] joins each model to the export layer.
 #![deny(unsafe_code)]
 
+pub mod csv_file;
 pub mod fmi2;
 pub mod fmi3;
 pub mod fmu;

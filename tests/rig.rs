@@ -167,3 +167,68 @@ fn communication_steps_of_1_ms_and_5_ms_agree_on_the_gears_and_the_displacements
         }
     }
 }
+
+#[test]
+fn the_controllers_characteristic_sweep_reproduces_the_quasi_static_characteristic() {
+    use shift_robot::model::quality::{characteristic, Characteristic};
+    let det = detent();
+    let cfg = Config::default();
+    let params = RigParams {
+        crests: det.crests.clone().try_into().unwrap(),
+        characteristic: true,
+        characteristic_end: det.gears[4].notch,
+        ..RigParams::default()
+    };
+    let mut robot = robot_at_start(&cfg, det.clone(), 0, None).unwrap();
+    let mut ctrl = RigController::new(params, 0.0, robot.outputs().phi1).unwrap();
+    let mut points = Vec::new();
+    run(&mut robot, &mut ctrl, 1e-3, 30.0, |s| {
+        if s.stage == Stage::Sweep {
+            points.push((s.robot.phi1, -s.robot.robot_torque));
+        }
+    })
+    .unwrap();
+    assert_eq!(ctrl.stage, Stage::Done, "{:?}", ctrl.message);
+    assert!(ctrl.records.is_empty(), "a sweep never releases");
+    let end = points.last().unwrap().0;
+    assert!(
+        (end - det.gears[4].notch).abs() < 0.01 * DEG,
+        "ends in S's notch"
+    );
+    let swept = Characteristic::from_points(points, &det.gears).unwrap();
+    let want = characteristic(&cfg.robot, &det).unwrap();
+    assert_eq!(swept.transitions.len(), 4);
+    for (got, want) in swept.transitions.iter().zip(&want.transitions) {
+        for (name, g, w) in [
+            ("peak", got.peak_effort_nm, want.peak_effort_nm),
+            ("min", got.min_effort_nm, want.min_effort_nm),
+            ("snap", got.snap_ratio, want.snap_ratio),
+            ("climb", got.climb_work_j, want.climb_work_j),
+        ] {
+            assert!(
+                (g - w).abs() <= 0.01 * w.abs() + 0.02,
+                "{}->{} {name}: sweep {g}, quasi-static {w}",
+                want.from,
+                want.to
+            );
+        }
+    }
+}
+
+#[test]
+fn a_characteristic_sweep_that_would_not_go_toward_s_is_a_fault_with_a_message() {
+    let det = detent();
+    let params = RigParams {
+        crests: det.crests.clone().try_into().unwrap(),
+        characteristic: true,
+        characteristic_end: 100.0 * DEG,
+        ..RigParams::default()
+    };
+    let mut robot = robot_at_start(&Config::default(), det.clone(), 0, None).unwrap();
+    let mut ctrl = RigController::new(params, 0.0, robot.outputs().phi1).unwrap();
+    run(&mut robot, &mut ctrl, 1e-3, 5.0, |_| {}).unwrap();
+    assert_eq!(ctrl.stage, Stage::Fault);
+    assert!(ctrl.command().locked);
+    let m = ctrl.take_message().unwrap();
+    assert!(m.contains("characteristic_end = 100.000 deg"), "{m}");
+}

@@ -704,8 +704,13 @@ pub fn run(opts: &Opts) -> Result<(), String> {
         shifter.detent_profile = abs.display().to_string();
         shifter.detent.profile_noise = opts.ssp_profile_noise;
     }
-    let ssp = ssp::write_rig(&out_dir, &opts.ssp_shift_order, &shifter)?;
-    let ssp3 = ssp::write_rig(&out_dir.join("3.0"), &opts.ssp_shift_order, &shifter)?;
+    let mut ssps = Vec::new();
+    for dir in [out_dir.clone(), out_dir.join("3.0")] {
+        for test in [ssp::RigTest::Sequence, ssp::RigTest::Characteristic] {
+            let p = ssp::write_rig(&dir, &opts.ssp_shift_order, &shifter, test)?;
+            ssps.push(p.strip_prefix(&out_dir).unwrap_or(&p).display().to_string());
+        }
+    }
     let cross = write_cross_check(&root, &out_dir, &models)?;
     let header = out_dir.join("fmi2_exports.h");
     generate_header(&root, &header)?;
@@ -715,12 +720,11 @@ pub fn run(opts: &Opts) -> Result<(), String> {
         .collect();
     let bins: Vec<&str> = platforms.iter().map(|p| p.tuple()).collect();
     eprintln!(
-        "wrote in {}: {} ({} binaries), {}, {} and {}",
+        "wrote in {}: {} ({} binaries), {} and {}",
         out_dir.display(),
         names.join(", "),
         bins.join(", "),
-        ssp.display(),
-        ssp3.display(),
+        ssps.join(", "),
         header.display()
     );
     eprintln!("wrote the cross-check files in {}", cross.display());

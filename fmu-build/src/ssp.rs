@@ -1,12 +1,14 @@
-//! The rig's SSP 1.0 packages, `ShiftRig.ssp` with the FMI 2.0 FMUs and `3.0/ShiftRig.ssp` with
-//! the FMI 3.0 ones: both FMUs under `resources/`, and a `SystemStructure.ssd` with the robot
-//! (component `robot`) and the controller (component `controller`), their connectors and
-//! connections, and inline parameter sets, all named [`PARAMETER_SET`] (engines such as Ecos
-//! apply sets by name): the start in the notch of the sequence's first gear, the limit block at
-//! the best position of the limit-block sweep, and the controller's crests from the same plate,
-//! each only where it differs from the FMU's default. The system carries OMSimulator's
-//! annotation (a fixed-step master) besides the standard content. Connectors come from the
-//! models' tables.
+//! The rig's SSP 1.0 packages: `ShiftRig.ssp` (the test sequence) and `ShiftCharacteristic.ssp`
+//! (the force–travel characteristic: the controller's sweep), each with the FMI 2.0 FMUs, and
+//! the same two under `3.0/` with the FMI 3.0 ones. Each holds both FMUs under `resources/`, and
+//! a `SystemStructure.ssd` with the robot (component `robot`) and the controller (component
+//! `controller`), their connectors and connections, and inline parameter sets, all named
+//! [`PARAMETER_SET`] (engines such as Ecos apply sets by name): the start in the notch of the
+//! sequence's first gear, the controller's crests from the same plate, for the sequence the
+//! limit block at the best position of the limit-block sweep, for the characteristic the sweep
+//! to the last gear's notch; each only where it differs from the FMU's default. The system
+//! carries OMSimulator's annotation (a fixed-step master) besides the standard content.
+//! Connectors come from the models' tables.
 
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -104,11 +106,34 @@ pub fn best_limit_block() -> Result<(f64, f64), String> {
     Ok((best.joint_angle_deg * DEG, best.lever_angle_deg * DEG))
 }
 
-/// The two components of the shift rig with their parameter sets, for the test sequence
+/// What a rig SSP runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RigTest {
+    /// The test sequence: pushes, releases, passive runs (`ShiftRig.ssp`).
+    Sequence,
+    /// The force–travel characteristic: the controller's sweep from the order's first gear to
+    /// its last gear's notch, without the limit block (`ShiftCharacteristic.ssp`).
+    Characteristic,
+}
+
+impl RigTest {
+    pub fn name(self) -> &'static str {
+        match self {
+            RigTest::Sequence => "ShiftRig",
+            RigTest::Characteristic => "ShiftCharacteristic",
+        }
+    }
+}
+
+/// The two components of the shift rig with their parameter sets, for the test `test` over
 /// `order` (gears, each the next toward S) and the shifter of `shifter` (the robot's FMU
 /// settings: the defaults, or a shifter file's or a plate's): the robot starts at rest in the
 /// notch of the order's first gear, and the controller's crests are the shifter's.
-pub fn rig_components(order: &str, shifter: &Settings) -> Result<Vec<Component>, String> {
+pub fn rig_components(
+    order: &str,
+    shifter: &Settings,
+    test: RigTest,
+) -> Result<Vec<Component>, String> {
     let det = load_detent(
         &shifter.profile_path(&default_resources_dir()),
         shifter.detent,
@@ -116,7 +141,6 @@ pub fn rig_components(order: &str, shifter: &Settings) -> Result<Vec<Component>,
     if det.gears.len() != 5 {
         return Err("the rig's plate must have the five gears P, R, N, D, S".into());
     }
-    let (limit_joint, _) = best_limit_block()?;
     let crest_names = ["crest_PR", "crest_RN", "crest_ND", "crest_DS"];
     let mut ctrl_params: Vec<(&'static str, Value)> = crest_names
         .iter()
@@ -129,17 +153,27 @@ pub fn rig_components(order: &str, shifter: &Settings) -> Result<Vec<Component>,
         shift_order: order.into(),
         ..Default::default()
     };
-    let first = rig.shifts()?[0].0;
+    let shifts = rig.shifts()?;
+    let (first, last) = (shifts[0].0, shifts[shifts.len() - 1].1);
     let robot = <ShiftRobot as FmuModel>::VARIABLES;
     let mut robot_params = vec![
         ("phi0", Value::Real(det.gears[first].notch)),
-        ("limit_block_enabled", Value::Boolean(true)),
-        ("limit_block_joint_angle", Value::Real(limit_joint)),
         (
             "detent_profile",
             Value::String(shifter.detent_profile.clone()),
         ),
     ];
+    match test {
+        RigTest::Sequence => {
+            let (limit_joint, _) = best_limit_block()?;
+            robot_params.push(("limit_block_enabled", Value::Boolean(true)));
+            robot_params.push(("limit_block_joint_angle", Value::Real(limit_joint)));
+        }
+        RigTest::Characteristic => {
+            ctrl_params.push(("characteristic", Value::Boolean(true)));
+            ctrl_params.push(("characteristic_end", Value::Real(det.gears[last].notch)));
+        }
+    }
     // the shifter's parameters (those the defaults already hold drop out below)
     for name in shifter::KEYS.iter().filter(|k| **k != "profile") {
         if let Some(Kind::RealSetting { get, .. }) =
@@ -296,20 +330,42 @@ pub fn system_structure(
     s
 }
 
-/// Write `<fmu_dir>/ShiftRig.ssp` for the test sequence `order` and the robot's shifter
-/// `shifter` (see [`rig_components`]), holding the FMUs already written to `fmu_dir` (the FMI
-/// 2.0 or the FMI 3.0 pair).
-pub fn write_rig(fmu_dir: &Path, order: &str, shifter: &Settings) -> Result<PathBuf, String> {
-    let components = rig_components(order, shifter)?;
+/// Write `<fmu_dir>/ShiftRig.ssp` or `ShiftCharacteristic.ssp` for the test `test` over `order`
+/// and the robot's shifter `shifter` (see [`rig_components`]), holding the FMUs already written
+/// to `fmu_dir` (the FMI 2.0 or the FMI 3.0 pair). The characteristic's stop time covers its
+/// sweep (the dwell, the sweep at the default rate, a second to spare).
+pub fn write_rig(
+    fmu_dir: &Path,
+    order: &str,
+    shifter: &Settings,
+    test: RigTest,
+) -> Result<PathBuf, String> {
+    let components = rig_components(order, shifter, test)?;
     let experiment = <RigControllerFmu as FmuModel>::EXPERIMENT;
+    let stop_time = match test {
+        RigTest::Sequence => experiment.stop_time,
+        RigTest::Characteristic => {
+            let det = load_detent(
+                &shifter.profile_path(&default_resources_dir()),
+                shifter.detent,
+            )?;
+            let rig = shift_robot::rig::RigParams {
+                shift_order: order.into(),
+                ..Default::default()
+            };
+            let shifts = rig.shifts()?;
+            let span = det.gears[shifts[0].0].notch - det.gears[shifts[shifts.len() - 1].1].notch;
+            (rig.dwell + span / rig.characteristic_rate + 1.0).ceil()
+        }
+    };
     let ssd = system_structure(
-        "ShiftRig",
+        test.name(),
         &components,
         CONNECTIONS,
-        experiment.stop_time,
+        stop_time,
         experiment.step,
     );
-    let out = fmu_dir.join("ShiftRig.ssp");
+    let out = fmu_dir.join(format!("{}.ssp", test.name()));
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     crate::add_file(&mut zip, "SystemStructure.ssd", ssd.as_bytes())?;

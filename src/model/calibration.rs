@@ -19,46 +19,14 @@ pub const EFFORT_HEADER: &str = "lever_angle_deg,effort_Nm,direction";
 
 /// Read an effort CSV (`lever_angle_deg,effort_Nm,direction`); errors name the file and line.
 pub fn parse_effort(text: &str, file: &str) -> Result<Vec<EffortPoint>, String> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty());
-    let (h, header) = lines
-        .next()
-        .ok_or_else(|| format!("{file}: file is empty"))?;
-    let cols: Vec<&str> = header.split(',').map(str::trim).collect();
-    if cols != EFFORT_HEADER.split(',').collect::<Vec<_>>() {
-        return Err(format!(
-            "{file}:{}: header must be `{EFFORT_HEADER}`, found `{}`",
-            h + 1,
-            header.trim()
-        ));
-    }
-    let mut out = Vec::new();
-    for (i, line) in lines {
-        let at = |m: String| format!("{file}:{}: {m}", i + 1);
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        if cells.len() != 3 {
-            return Err(at(format!("expected 3 cells, found {}", cells.len())));
-        }
-        let num = |k: usize| {
-            let c = cells[k];
-            c.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    at(format!(
-                        "{} `{c}` is not a finite number",
-                        EFFORT_HEADER.split(',').nth(k).unwrap_or("cell")
-                    ))
-                })
-        };
-        let (q, e, d) = (num(0)?, num(1)?, num(2)?);
+    let rows = crate::csv_file::read(text, file, &EFFORT_HEADER.split(',').collect::<Vec<_>>())?;
+    let mut out = Vec::with_capacity(rows.len());
+    for (line, row) in rows {
+        let (q, e, d) = (row[0], row[1], row[2]);
         if d != 1.0 && d != -1.0 {
-            return Err(at(format!(
-                "direction `{}` must be -1 (toward S) or 1 (toward P)",
-                cells[2]
-            )));
+            return Err(format!(
+                "{file}:{line}: direction `{d}` must be -1 (toward S) or 1 (toward P)"
+            ));
         }
         out.push(EffortPoint {
             lever_angle: q * DEG,

@@ -16,6 +16,11 @@ use toml::Spanned;
 /// The lever-angle step of the characteristic (rad).
 pub const STEP: f64 = 0.005 * DEG;
 
+/// How close to a notch a recorded characteristic must begin or end for the transition from
+/// or into that notch to count as covered (rad): a sweep's first sample lies a step past its
+/// start.
+pub const COVER: f64 = 0.05 * DEG;
+
 /// The metrics of one transition, from one gear's notch to the next's.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Transition {
@@ -66,19 +71,47 @@ pub fn characteristic(robot: &RobotParams, detent: &Detent) -> Result<Characteri
         let q = (start - i as f64 * STEP).max(end);
         points.push((q, effort(q)?));
     }
-    let mut transitions = Vec::new();
-    for w in gears.windows(2) {
-        let seg: Vec<(f64, f64)> = points
-            .iter()
-            .copied()
-            .filter(|p| p.0 <= w[0].notch && p.0 >= w[1].notch)
-            .collect();
-        transitions.push(metrics(&w[0].name, &w[1].name, &seg)?);
+    Characteristic::from_points(points, gears)
+}
+
+impl Characteristic {
+    /// The characteristic of measured or computed `points` (lever angle rad, effort N m, + where
+    /// it resists; lever angle decreasing, toward S): each transition between two neighbouring
+    /// `gears`' notches that the points cover (to within [`COVER`]) gets its metrics. Serves the quasi-static
+    /// [`characteristic`] and a sweep recorded through the rig (the SSP).
+    pub fn from_points(
+        points: Vec<(f64, f64)>,
+        gears: &[crate::physics::Gear],
+    ) -> Result<Characteristic, String> {
+        let (Some(first), Some(last)) = (points.first(), points.last()) else {
+            return Err("the characteristic has no points".into());
+        };
+        let (hi, lo) = (first.0.max(last.0), first.0.min(last.0));
+        let tol = COVER;
+        let mut transitions = Vec::new();
+        for w in gears.windows(2) {
+            if w[0].notch > hi + tol || w[1].notch < lo - tol {
+                continue;
+            }
+            let seg: Vec<(f64, f64)> = points
+                .iter()
+                .copied()
+                .filter(|p| p.0 <= w[0].notch && p.0 >= w[1].notch)
+                .collect();
+            transitions.push(metrics(&w[0].name, &w[1].name, &seg)?);
+        }
+        if transitions.is_empty() {
+            return Err(format!(
+                "the characteristic from {:.3} to {:.3} deg covers no transition from one notch to the next",
+                hi / DEG,
+                lo / DEG
+            ));
+        }
+        Ok(Characteristic {
+            points,
+            transitions,
+        })
     }
-    Ok(Characteristic {
-        points,
-        transitions,
-    })
 }
 
 /// The metrics of a transition from its points (lever angle decreasing). Shared with the test

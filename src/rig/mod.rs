@@ -47,8 +47,17 @@ pub struct RigParams {
     pub hold_time: f64,
     /// Pause between shifts with the actuators locked (s), also before the first.
     pub dwell: f64,
-    /// Longest time any phase may take (s) before the sequence stops with a fault.
+    /// Longest time any phase may take (s) before the sequence stops with a fault (the sweep
+    /// of a characteristic: this long beyond its planned duration).
     pub timeout: f64,
+    /// Instead of the shifts, run the force–travel characteristic: after the dwell the carriage
+    /// leads the lever from where it rests (in the first gear of `shift_order`) to
+    /// `characteristic_end` at the constant lever rate `characteristic_rate` (rad/s), and never
+    /// releases; the effort against the lever angle is the characteristic.
+    pub characteristic: bool,
+    pub characteristic_rate: f64,
+    /// Lever angle where the sweep ends (rad): the notch of the last gear.
+    pub characteristic_end: f64,
 }
 
 impl Default for RigParams {
@@ -65,6 +74,9 @@ impl Default for RigParams {
             hold_time: 0.05,
             dwell: 0.1,
             timeout: 5.0,
+            characteristic: false,
+            characteristic_rate: 2.0 * DEG,
+            characteristic_end: 67.501 * DEG,
         }
     }
 }
@@ -164,6 +176,13 @@ impl RigParams {
         positive("rest_speed", self.rest_speed)?;
         positive("hold_time", self.hold_time)?;
         positive("timeout", self.timeout)?;
+        positive("characteristic_rate", self.characteristic_rate)?;
+        if !(self.characteristic_end > 0.0 && self.characteristic_end < std::f64::consts::PI) {
+            return Err(format!(
+                "characteristic_end = {} rad must lie in (0, pi): a lever angle the rod can reach",
+                self.characteristic_end
+            ));
+        }
         if !(self.release_torque.is_finite() && self.release_torque >= 0.0) {
             return Err(format!(
                 "release_torque = {} must be finite and >= 0",
@@ -231,6 +250,8 @@ pub enum Stage {
     Done = 3,
     /// A phase timed out; the actuators hold.
     Fault = 4,
+    /// The characteristic's sweep: the carriage leads the lever at a constant lever rate.
+    Sweep = 5,
 }
 
 /// The result of one shift, as the rig measures it.
@@ -275,6 +296,8 @@ pub struct RigController {
     pub release: Option<(f64, f64, f64)>,
     pub last_phi1: Option<f64>,
     pub still_since: Option<f64>,
+    /// In the sweep: the lever angle it started from (at `stage_start`).
+    pub sweep_from: Option<f64>,
     pub records: Vec<ShiftRecord>,
     pub message: Option<String>,
 }
@@ -308,6 +331,7 @@ impl RigController {
             release: None,
             last_phi1: None,
             still_since: None,
+            sweep_from: None,
             // a sequence holds at most MAX_SHIFTS records: no allocation while it runs
             records: Vec::with_capacity(MAX_SHIFTS),
             message: None,
@@ -354,8 +378,14 @@ impl RigController {
         let h = t_end - t;
         let speed = self.last_phi1.filter(|_| h > 0.0).map(|q| (s.phi1 - q) / h);
         self.last_phi1 = Some(s.phi1);
-        if matches!(self.stage, Stage::Dwell | Stage::Push | Stage::Passive)
-            && t - self.stage_start > self.params.timeout
+        let planned = match (self.stage, self.sweep_from) {
+            (Stage::Sweep, Some(q0)) => self.sweep_duration(q0),
+            _ => 0.0,
+        };
+        if matches!(
+            self.stage,
+            Stage::Dwell | Stage::Push | Stage::Passive | Stage::Sweep
+        ) && t - self.stage_start > planned + self.params.timeout
         {
             self.message = Some(format!(
                 "t = {t:.4} s: the {:?} phase of shift {} took longer than timeout = {:?} s; the actuators hold",
@@ -388,6 +418,11 @@ impl RigController {
                         ));
                         self.command.locked = true;
                         self.enter(Stage::Fault, t);
+                        self.t = t_end;
+                        return;
+                    }
+                    if self.params.characteristic {
+                        self.start_sweep(s.phi1, t, t_end);
                         self.t = t_end;
                         return;
                     }
@@ -449,9 +484,50 @@ impl RigController {
                     }
                 }
             }
+            Stage::Sweep => {
+                let q0 = self.sweep_from.expect("a sweep has its start");
+                if t >= self.stage_start + self.sweep_duration(q0) {
+                    self.command.locked = true;
+                    self.enter(Stage::Done, t);
+                } else if let Some(x) = self.params.x_for(self.sweep_angle(q0, t_end)) {
+                    self.command.x = x;
+                }
+            }
             Stage::Done | Stage::Fault => {}
         }
         self.t = t_end;
+    }
+
+    /// How long the sweep from lever angle `q0` to `characteristic_end` takes (s).
+    pub fn sweep_duration(&self, q0: f64) -> f64 {
+        (q0 - self.params.characteristic_end).max(0.0) / self.params.characteristic_rate
+    }
+
+    /// The lever angle the sweep from `q0` leads the lever to at time `t`.
+    fn sweep_angle(&self, q0: f64, t: f64) -> f64 {
+        (q0 - self.params.characteristic_rate * (t - self.stage_start))
+            .max(self.params.characteristic_end)
+    }
+
+    /// Begin the characteristic's sweep at `t` from the measured lever angle `q0`, or fault if
+    /// the sweep's end is not toward S of it.
+    fn start_sweep(&mut self, q0: f64, t: f64, t_end: f64) {
+        if q0 <= self.params.characteristic_end {
+            self.message = Some(format!(
+                "t = {t:.4} s: the characteristic's sweep ends at characteristic_end = {:.3} deg, not toward S of the lever at {:.3} deg; the actuators hold",
+                self.params.characteristic_end / DEG,
+                q0 / DEG
+            ));
+            self.command.locked = true;
+            self.enter(Stage::Fault, t);
+            return;
+        }
+        self.sweep_from = Some(q0);
+        self.command.locked = false;
+        self.enter(Stage::Sweep, t);
+        if let Some(x) = self.params.x_for(self.sweep_angle(q0, t_end)) {
+            self.command.x = x;
+        }
     }
 
     fn finish_shift(&mut self, s: &Sensors, rest_from: f64, t: f64) {

@@ -1,14 +1,20 @@
 """The force-travel characteristic: `shift-robot characteristic`'s metrics against those of an
 active push of ShiftRobot.fmu at 2 deg/s through fmpy (the lever led by the rod from P's notch
-to S's, effort = -robot_torque), measured the same way; and the spec's verdicts in the CLI."""
+to S's, effort = -robot_torque), measured the same way; the same curve from RigController's sweep
+through ShiftCharacteristic.ssp in every engine; and the spec's verdicts in the CLI."""
 
 import json
 import math
+import sys
 
 import fmpy
 import numpy as np
+import pytest
 
 from conftest import ROOT, native
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import shiftrig  # noqa: E402
 
 RATE = math.radians(2.0)  # rad/s
 H = 0.6779
@@ -43,6 +49,36 @@ def test_the_characteristics_metrics_agree_with_a_slow_push_of_the_fmu():
         fmu = metrics(qf, ef, notch[k], notch[k + 1])
         for name, value in fmu.items():
             assert abs(want[name] - value) <= 0.01 * abs(value) + 0.02, (want["from"], name, want[name], value)
+
+
+CHAR_SSP = ROOT / "target" / "fmu" / "ShiftCharacteristic.ssp"
+CHAR_SSP3 = ROOT / "target" / "fmu" / "3.0" / "ShiftCharacteristic.ssp"
+ENGINES = {
+    "libcosim": lambda: shiftrig.run_libcosim(CHAR_SSP),
+    "ecos-fmi2": lambda: shiftrig.run_ecos(CHAR_SSP),
+    "ecos-fmi3": lambda: shiftrig.run_ecos(CHAR_SSP3),
+    "fmpy": lambda: shiftrig.run_fmpy(CHAR_SSP),
+    "fmpy-fmi3": lambda: shiftrig.run_fmpy3(CHAR_SSP, ROOT / "target" / "fmu" / "3.0"),
+}
+
+
+@pytest.mark.parametrize("engine", list(ENGINES))
+def test_the_characteristic_ssp_gives_the_characteristics_metrics_in_every_engine(engine):
+    """RigController's sweep (characteristic = true) as the SSP ships it: the lever led from P's
+    notch to S's at 2 deg/s, no release; the controller's effort against the robot's phi1."""
+    plate = native("plate")
+    notch = [math.radians(g["notch_deg"]) for g in plate["gears"]]
+    got = ENGINES[engine]()
+    assert got["stage"] == 3 and got["shifts"] == [], "the sweep ends done, with no shift"
+    s = got["series"]
+    sweep = [(q, e) for q, e, st in zip(s["phi1"], s["effort"], s["stage"]) if st == 5]
+    q, e = np.array([p[0] for p in sweep]), np.array([p[1] for p in sweep])
+    assert abs(q[-1] - notch[-1]) < math.radians(0.01), "the sweep ends in S's notch"
+    assert np.all(np.diff(q) <= 1e-12), "the lever angle falls monotonically"
+    for k, want in enumerate(native("characteristic")["transitions"]):
+        ssp = metrics(q, e, notch[k], notch[k + 1])
+        for name, value in ssp.items():
+            assert abs(want[name] - value) <= 0.01 * abs(value) + 0.02, (engine, want["from"], name, want[name], value)
 
 
 def test_a_spec_judges_the_characteristic_and_the_rig_and_the_json_says_so(tmp_path):

@@ -63,6 +63,16 @@ def test_readme_shiftrig_example_reports_the_nd_gear_skip_through_fmpy():
     assert (ROOT / "out" / "rig-fmpy" / "rig_effort_vs_lever_angle.png").exists()
 
 
+def test_the_ssp_report_example_writes_a_report_that_passes_the_shipped_spec():
+    out = run(["bash", "-c", example("shiftrig-report")],
+              env={**os.environ, "PATH": f"{ROOT / 'venv' / 'bin'}:{os.environ['PATH']}"})
+    assert "Every metric passes the spec." in out
+    rows = [line.split() for line in out.splitlines() if "->" in line and line[0] in "PRNDS" and "peak" not in line]
+    assert [(r[0], r[5], r[6]) for r in rows] == [("P->R", "R", "-"), ("R->N", "N", "-"), ("N->D", "D", "-"),
+                                                    ("D->S", "S", "-")], out
+    assert "Shift test report" in (ROOT / "out" / "rig-report" / "report.html").read_text()
+
+
 def test_readme_fmpy_example_prints_the_nd_gear_skip():
     out = run([sys.executable, "-c", example("fmpy")])
     assert out.strip() == "ND ends in S with a gear-skip", out

@@ -61,3 +61,55 @@ def test_a_failing_metric_is_marked_in_the_report(tmp_path):
     dom = render(tmp_path / "report.html", tmp_path)
     assert "Some metric FAILS the spec." in dom
     assert re.search(r'<tr class="fail"><td>PR</td><td>snap_ratio</td>', dom)
+
+
+def test_shiftrig_report_renders_the_ssp_runs_numbers_and_the_characteristic_it_recorded(tmp_path):
+    """The report of the rig's SSPs in libcosim: the sequence (ShiftRig.ssp) and the
+    characteristic (ShiftCharacteristic.ssp), recorded by scripts/shiftrig.py and written by
+    `shift-robot report`."""
+    out = subprocess.run([str(ROOT / "venv" / "bin" / "python"), str(ROOT / "scripts" / "shiftrig.py"),
+                          "--report", str(tmp_path), "--spec", SPEC, "--out", str(tmp_path)],
+                         capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    assert "Every metric passes the spec." in out
+    html = tmp_path / "report.html"
+    dom = render(html, tmp_path)
+    peaks = [line.split()[2] for line in out.splitlines() if re.match(r"^[PRNDS]->[PRNDS] ", line)]
+    assert len(peaks) == 4
+    for p in peaks:
+        assert f"<td>{p}</td>" in dom, p
+    # the recorded characteristic's metrics, as the report command gave them to shiftrig
+    made = subprocess.run([EXE, "--json", "report", str(tmp_path), "--spec", SPEC], capture_output=True, text=True,
+                          check=True).stdout
+    import json
+    for t in json.loads(made)["transitions"]:
+        assert f"<td>{t['peak_effort_Nm']:.3f}</td>" in dom and f"<td>{t['snap_ratio']:.3f}</td>" in dom
+    assert "Every metric passes the spec." in dom
+    assert dom.count("<svg") >= 3
+    source = html.read_text()
+    for external in ("src=", "href=", "url(", "<link", "<script"):
+        assert external not in source, external
+
+
+def test_report_refuses_recorded_files_it_cannot_read_naming_the_file_and_line(tmp_path):
+    subprocess.run([str(ROOT / "venv" / "bin" / "python"), str(ROOT / "scripts" / "shiftrig.py"),
+                    "--report", str(tmp_path), "--out", str(tmp_path)], capture_output=True, check=True, cwd=ROOT)
+
+    def error():
+        r = subprocess.run([EXE, "report", str(tmp_path)], capture_output=True, text=True)
+        assert r.returncode == 1
+        return r.stderr
+
+    char = tmp_path / "characteristic.csv"
+    good = char.read_text()
+    lines = good.splitlines()
+    lines[3] = "0.003,x,1.0,5"
+    char.write_text("\n".join(lines) + "\n")
+    assert f"{char}:4: phi1 `x` is not a finite number" in error()
+    char.write_text("\n".join(line for line in lines if not line.endswith(",5") and not line.endswith(",5.0")) + "\n")
+    assert "no row of stage 5" in error()
+    char.write_text(good)
+    rig = tmp_path / "rig.json"
+    rig.write_text('{"shifts": [{"from": "P"}], "summary": ""}')
+    assert f"{rig}:1:" in error() and "missing field" in error()
+    rig.unlink()
+    assert f"{rig}: " in error()

@@ -9,6 +9,7 @@ mod fit;
 mod paper;
 mod plate;
 mod plot;
+mod recorded;
 mod report;
 mod rig;
 mod simulate;
@@ -54,6 +55,9 @@ enum Command {
     /// Fit detent_k, detent_x0, mu and detent_offset to a rig's measured quasi-static push
     /// (CSV lever_angle_deg,effort_Nm,direction), and run the paper's table on the fitted model.
     Fit(fit::FitArgs),
+    /// The test report (DIR/report.html) of a run recorded in a system tool: DIR's rig.json,
+    /// rig.csv and characteristic.csv (scripts/shiftrig.py --report DIR writes them).
+    Report(recorded::RecordedArgs),
 }
 
 fn main() -> ExitCode {
@@ -68,6 +72,7 @@ fn main() -> ExitCode {
         Command::Rig(a) => rig::run(g, a),
         Command::Study(a) => study::run(g, a),
         Command::Fit(a) => fit::run(g, a),
+        Command::Report(a) => recorded::run(g, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

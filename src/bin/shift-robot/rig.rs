@@ -63,21 +63,24 @@ pub fn run(cli: &Global, a: &RigArgs) -> Result<(), String> {
     rig(cli, &cli.config()?, cli.detent()?, a)
 }
 
-/// One shift of the rig's report, for `--json`.
-#[derive(Serialize)]
-struct ShiftRow {
-    from: String,
-    to: String,
-    released_at_deg: f64,
-    release_time_s: f64,
-    peak_effort_nm: f64,
-    shift_displacement_deg: f64,
-    rest_angle_deg: f64,
-    gear_reached: String,
-    gear_skip: bool,
+/// One shift of the rig's report, for `--json` (and read back by `report`).
+#[derive(Serialize, serde::Deserialize)]
+pub struct ShiftRow {
+    pub from: String,
+    pub to: String,
+    pub released_at_deg: f64,
+    /// When the passive run began (s); a recording that lacks it (RigController.fmu's slots)
+    /// reads null.
+    #[serde(default)]
+    pub release_time_s: Option<f64>,
+    pub peak_effort_nm: f64,
+    pub shift_displacement_deg: f64,
+    pub rest_angle_deg: f64,
+    pub gear_reached: String,
+    pub gear_skip: bool,
     /// At rest before the target gear: the lever fell back or stayed.
-    fall_back: bool,
-    settle_time_s: f64,
+    pub fall_back: bool,
+    pub settle_time_s: f64,
 }
 
 /// The rig's report, for `--json`: the shifts, and how the sequence ended ("done",
@@ -178,7 +181,7 @@ pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<R
             from: GEARS[r.from].to_string(),
             to: GEARS[r.to].to_string(),
             released_at_deg: r.released_at / DEG,
-            release_time_s: r.release_time,
+            release_time_s: Some(r.release_time),
             peak_effort_nm: r.peak_effort,
             shift_displacement_deg: r.displacement / DEG,
             rest_angle_deg: r.rest_angle / DEG,
@@ -246,11 +249,7 @@ fn report_and_print(
     let pass = spec.as_ref().map(|_| checks.iter().all(|k| k.pass));
     if let Some(dir) = &a.report {
         let c = shift_robot::model::quality::characteristic(&base.robot, &detent)?;
-        let mut all = spec
-            .as_ref()
-            .map(|s| s.judge_transitions(&c.transitions))
-            .unwrap_or_default();
-        all.extend(checks.iter().cloned());
+        let all = all_checks(spec.as_ref(), &c, rows);
         let path = write_report(
             cli,
             dir,
@@ -352,7 +351,7 @@ fn write_rig_csv(
 
 /// The test report of a rig run and a characteristic (see [`crate::report`]).
 #[allow(clippy::too_many_arguments)]
-fn write_report(
+pub fn write_report(
     cli: &Global,
     dir: &std::path::Path,
     rows: &[ShiftRow],
@@ -406,12 +405,7 @@ pub fn report_with_default_rig(
 ) -> Result<PathBuf, String> {
     let base = cli.config()?;
     let run = run_sequence(&base, cli.detent()?, &default_args())?;
-    let mut checks = spec
-        .map(|s| s.judge_transitions(&c.transitions))
-        .unwrap_or_default();
-    if let Some(s) = spec {
-        checks.extend(shift_checks(s, &run.rows));
-    }
+    let checks = all_checks(spec, c, &run.rows);
     write_report(
         cli,
         dir,
@@ -422,6 +416,20 @@ pub fn report_with_default_rig(
         &checks,
         spec_path,
     )
+}
+
+/// The spec's verdicts on a characteristic's transitions and a run's shifts (none without one).
+pub fn all_checks(
+    spec: Option<&shift_robot::model::quality::Spec>,
+    c: &shift_robot::model::quality::Characteristic,
+    rows: &[ShiftRow],
+) -> Vec<shift_robot::model::quality::Check> {
+    let Some(spec) = spec else {
+        return Vec::new();
+    };
+    let mut checks = spec.judge_transitions(&c.transitions);
+    checks.extend(shift_checks(spec, rows));
+    checks
 }
 
 /// The spec's verdicts on every shift of a run.

@@ -98,6 +98,7 @@ fn stage_from(n: u64) -> Result<Stage, String> {
         Stage::Passive,
         Stage::Done,
         Stage::Fault,
+        Stage::Sweep,
     ]
     .into_iter()
     .find(|s| *s as u64 == n)
@@ -233,7 +234,7 @@ impl FmuModel for RigControllerFmu {
     }
 
     fn event_messages(before: &RigOutputs, o: &RigOutputs, push: &mut dyn FnMut(String)) {
-        let name = ["dwell", "push", "passive", "done", "fault"];
+        let name = ["dwell", "push", "passive", "done", "fault", "sweep"];
         if before.stage != o.stage {
             push(format!(
                 "t = {:.4} s: shift {}: {} -> {}",
@@ -281,6 +282,7 @@ impl FmuModel for RigControllerFmu {
         );
         optional(w, "last_phi1", c.last_phi1);
         optional(w, "still_since", c.still_since);
+        optional(w, "sweep_from", c.sweep_from);
         let recs: Vec<f64> = c.records.iter().flat_map(record_to_f64s).collect();
         w.f64s("records", &recs);
         w.f64("sensors.phi1", self.sensors.phi1);
@@ -309,7 +311,14 @@ impl FmuModel for RigControllerFmu {
                 Err(format!("state field `{name}` has a non-finite value"))
             }
         };
-        for name in ["motion", "release", "last_phi1", "still_since", "records"] {
+        for name in [
+            "motion",
+            "release",
+            "last_phi1",
+            "still_since",
+            "sweep_from",
+            "records",
+        ] {
             all_finite(name)?;
         }
         c.motion = match r.f64s("motion")? {
@@ -326,6 +335,7 @@ impl FmuModel for RigControllerFmu {
         };
         c.last_phi1 = read_optional(r, "last_phi1")?;
         c.still_since = read_optional(r, "still_since")?;
+        c.sweep_from = read_optional(r, "sweep_from")?;
         let recs = r.f64s("records")?;
         if recs.len() % RECORD_FIELDS != 0 || recs.len() / RECORD_FIELDS > MAX_SHIFTS {
             return Err("state field `records` has the wrong length".into());
@@ -334,12 +344,18 @@ impl FmuModel for RigControllerFmu {
         c.records
             .extend(recs.chunks(RECORD_FIELDS).map(record_from_f64s));
         // the stage's invariants: a running shift is one of the sequence, a push has a motion
-        let running = matches!(c.stage, Stage::Dwell | Stage::Push | Stage::Passive);
+        let running = matches!(
+            c.stage,
+            Stage::Dwell | Stage::Push | Stage::Passive | Stage::Sweep
+        );
         if running && c.current >= c.shifts().len() {
             return Err("state field `current` names no shift of the sequence".into());
         }
         if c.stage == Stage::Push && c.motion.is_none() {
             return Err("state field `motion` is empty in the push stage".into());
+        }
+        if c.stage == Stage::Sweep && c.sweep_from.is_none() {
+            return Err("state field `sweep_from` is empty in the sweep stage".into());
         }
         self.sensors = Sensors {
             phi1: r.finite("sensors.phi1")?,

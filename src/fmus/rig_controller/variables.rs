@@ -237,7 +237,7 @@ const SLOTS: [[Row; 9]; 4] = [
     ),
 ];
 
-const FIXED: [Row; 26] = [
+const FIXED: [Row; 29] = [
     Variable {
         vr: 1,
         name: "shift_order",
@@ -408,8 +408,50 @@ const FIXED: [Row; 26] = [
             "timeout",
             S,
             NONE,
-            "Longest time a phase may take before the sequence stops with a fault",
+            "Longest time a phase may take before the sequence stops with a fault (the characteristic's sweep: beyond its planned duration)",
             timeout
+        )
+    },
+    Variable {
+        vr: 15,
+        name: "characteristic",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        display_unit: None,
+        description: "Run the force-travel characteristic instead of the shifts: lead the lever from the first gear of shift_order to characteristic_end at characteristic_rate, never releasing (effort against phi1)",
+        kind: Kind::BoolSetting {
+            get: |s| s.params.characteristic,
+            set: |s, v| s.params.characteristic = v,
+        },
+        deps: Deps::None,
+        derivative_of: None,
+        initial_inputs: &[],
+        min: None,
+        max: None,
+    },
+    Variable {
+        min: Some(0.0),
+        max: None,
+        ..param!(
+            16,
+            "characteristic_rate",
+            Some("rad/s"),
+            Some("deg/s"),
+            "Lever rate of the characteristic's sweep",
+            characteristic_rate
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: Some(std::f64::consts::PI),
+        ..param!(
+            17,
+            "characteristic_end",
+            RAD,
+            DEG,
+            "Lever angle where the characteristic's sweep ends: the last gear's notch",
+            characteristic_end
         )
     },
     input!(100, "phi1", RAD, DEG, "Lever angle (lever encoder)", phi1),
@@ -469,7 +511,7 @@ const FIXED: [Row; 26] = [
         Discrete,
         NONE,
         NONE,
-        "Sequence stage: 0 dwell, 1 push, 2 passive, 3 done, 4 fault",
+        "Sequence stage: 0 dwell, 1 push, 2 passive, 3 done, 4 fault, 5 sweep (characteristic)",
         IntegerOutput,
         |o| o.stage
     ),
@@ -531,8 +573,8 @@ const FIXED: [Row; 26] = [
     },
 ];
 
-const fn table() -> [Row; 62] {
-    let mut out = [FIXED[0]; 62];
+const fn table() -> [Row; 65] {
+    let mut out = [FIXED[0]; 65];
     let mut i = 0;
     while i < FIXED.len() {
         out[i] = FIXED[i];

@@ -1,0 +1,144 @@
+//! `shift-robot report DIR`: the test report of a run recorded elsewhere, in a system tool
+//! through the rig's SSPs (`scripts/shiftrig.py --report DIR` writes the files) or by this tool
+//! itself. DIR holds:
+//! - `rig.json`: the sequence's shifts and summary, as `shift-robot --json rig` prints them;
+//! - `rig.csv`: its time series (`time,phi1,robot_torque,locked,stage,shift`, radians, N m,
+//!   1-based shift; other columns are skipped), as `shift-robot rig --csv` writes it;
+//! - `characteristic.csv`: the characteristic's sweep (`time,phi1,effort,stage`; the rows of
+//!   stage 5, the sweep, are the curve), as ShiftCharacteristic.ssp's controller gives it.
+//!
+//! The metrics of the recorded characteristic come from the same code as the quasi-static one's
+//! (between the notches of the shifter given with `--shifter`, or the shipped one's), and
+//! `--spec` judges them and the shifts as `rig --spec` does. Writes DIR/report.html.
+
+use crate::common::*;
+use crate::rig::{all_checks, write_report, ShiftRow};
+use clap::Args;
+use shift_robot::model::quality::{Characteristic, Spec};
+use shift_robot::model::Outputs;
+use shift_robot::rig::system::RigSample;
+use shift_robot::rig::{Command, Stage};
+use std::path::{Path, PathBuf};
+
+/// The test report of a recorded run.
+#[derive(Args)]
+pub struct RecordedArgs {
+    /// The directory with rig.json, rig.csv and characteristic.csv; report.html goes there.
+    pub dir: PathBuf,
+    /// Judge every metric and shift against this spec (TOML).
+    #[arg(long, value_name = "FILE")]
+    pub spec: Option<PathBuf>,
+}
+
+#[derive(serde::Deserialize)]
+struct RecordedRig {
+    shifts: Vec<ShiftRow>,
+    summary: String,
+}
+
+fn read(path: &Path) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+const STAGES: [Stage; 6] = [
+    Stage::Dwell,
+    Stage::Push,
+    Stage::Passive,
+    Stage::Done,
+    Stage::Fault,
+    Stage::Sweep,
+];
+
+fn stage(file: &str, line: usize, v: f64) -> Result<Stage, String> {
+    STAGES
+        .into_iter()
+        .find(|s| *s as u8 as f64 == v)
+        .ok_or_else(|| format!("{file}:{line}: stage `{v}` is none of 0 to 5"))
+}
+
+/// The rig's time series from `rig.csv`.
+fn samples(path: &Path) -> Result<Vec<RigSample>, String> {
+    let file = path.display().to_string();
+    let rows = shift_robot::csv_file::read(
+        &read(path)?,
+        &file,
+        &["time", "phi1", "robot_torque", "locked", "stage", "shift"],
+    )?;
+    rows.into_iter()
+        .map(|(line, r)| {
+            if r[5] < 1.0 || r[5].fract() != 0.0 {
+                return Err(format!(
+                    "{file}:{line}: shift `{}` is not a 1-based count",
+                    r[5]
+                ));
+            }
+            Ok(RigSample {
+                t: r[0],
+                robot: Outputs {
+                    time: r[0],
+                    phi1: r[1],
+                    robot_torque: r[2],
+                    ..Outputs::default()
+                },
+                command: Command {
+                    x: f64::NAN,
+                    y: 0.0,
+                    locked: r[3] != 0.0,
+                },
+                stage: stage(&file, line, r[4])?,
+                shift: r[5] as usize - 1,
+            })
+        })
+        .collect()
+}
+
+/// The recorded characteristic: the (lever angle, effort) of the sweep's rows.
+fn sweep(path: &Path) -> Result<Vec<(f64, f64)>, String> {
+    let file = path.display().to_string();
+    let rows =
+        shift_robot::csv_file::read(&read(path)?, &file, &["time", "phi1", "effort", "stage"])?;
+    let mut points = Vec::new();
+    for (line, r) in rows {
+        if stage(&file, line, r[3])? == Stage::Sweep {
+            points.push((r[1], r[2]));
+        }
+    }
+    if points.is_empty() {
+        return Err(format!(
+            "{file}: no row of stage 5: the controller never swept (is `characteristic` true?)"
+        ));
+    }
+    Ok(points)
+}
+
+pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
+    let json = a.dir.join("rig.json");
+    let rig: RecordedRig = serde_json::from_str(&read(&json)?)
+        .map_err(|e| format!("{}:{}: {e}", json.display(), e.line()))?;
+    let samples = samples(&a.dir.join("rig.csv"))?;
+    let detent = cli.detent()?;
+    let c = Characteristic::from_points(sweep(&a.dir.join("characteristic.csv"))?, &detent.gears)?;
+    let spec = a.spec.as_deref().map(Spec::load).transpose()?;
+    let checks = all_checks(spec.as_ref(), &c, &rig.shifts);
+    let path = write_report(
+        cli,
+        &a.dir,
+        &rig.shifts,
+        &rig.summary,
+        &samples,
+        &c,
+        &checks,
+        a.spec.as_deref(),
+    )?;
+    if cli.json {
+        print_json(&serde_json::json!({
+            "report": path.display().to_string(),
+            "transitions": c.transitions,
+            "checks": checks,
+            "pass": spec.as_ref().map(|_| checks.iter().all(|k| k.pass)),
+        }))?;
+    } else {
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,88 @@
+//! What every numeric CSV input of the project (a measured push, a recorded rig run or
+//! characteristic) shares: a header naming the columns, then one row of finite numbers per
+//! line; an error names the file and its line.
+
+/// The rows of `text` (the file `file`) as (1-based line, the values of `columns` in that
+/// order), for messages about a row's meaning that name its line. The header
+/// must name every column of `columns`; it may hold others, which are skipped. Blank lines are
+/// skipped; every cell of a column read must be a finite number.
+pub fn read(text: &str, file: &str, columns: &[&str]) -> Result<Vec<(usize, Vec<f64>)>, String> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let (h, header) = lines
+        .next()
+        .ok_or_else(|| format!("{file}: file is empty"))?;
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let index: Vec<usize> = columns
+        .iter()
+        .map(|c| {
+            names.iter().position(|n| n == c).ok_or_else(|| {
+                format!(
+                    "{file}:{}: header must hold the columns `{}`, found `{}`",
+                    h + 1,
+                    columns.join(","),
+                    header.trim()
+                )
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut rows = Vec::new();
+    for (i, line) in lines {
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        if cells.len() != names.len() {
+            return Err(format!(
+                "{file}:{}: expected {} cells, found {}",
+                i + 1,
+                names.len(),
+                cells.len()
+            ));
+        }
+        let row = index
+            .iter()
+            .map(|&k| {
+                let c = cells[k];
+                c.parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| {
+                        format!(
+                            "{file}:{}: {} `{c}` is not a finite number",
+                            i + 1,
+                            names[k]
+                        )
+                    })
+            })
+            .collect::<Result<Vec<f64>, String>>()?;
+        rows.push((i + 1, row));
+    }
+    Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::read;
+
+    #[test]
+    fn columns_are_read_by_name_and_bad_cells_name_the_file_and_line() {
+        let text = "b,a,c\n1,2,3\n\n4,5,6\n";
+        assert_eq!(
+            read(text, "t.csv", &["a", "c"]).unwrap(),
+            vec![(2, vec![2.0, 3.0]), (4, vec![5.0, 6.0])]
+        );
+        let e = read(text, "t.csv", &["a", "d"]).unwrap_err();
+        assert!(
+            e.starts_with("t.csv:1: header must hold the columns `a,d`"),
+            "{e}"
+        );
+        let e = read("a\n1\nnan\n", "t.csv", &["a"]).unwrap_err();
+        assert_eq!(e, "t.csv:3: a `nan` is not a finite number");
+        let e = read("a,b\n1\n", "t.csv", &["a"]).unwrap_err();
+        assert_eq!(e, "t.csv:2: expected 2 cells, found 1");
+        assert_eq!(
+            read("", "t.csv", &["a"]).unwrap_err(),
+            "t.csv: file is empty"
+        );
+    }
+}
