@@ -146,7 +146,8 @@ fn rig(c: &mut Criterion) {
 }
 
 /// Building the detent from the 801-point plate (spline, R(alpha) table, gears), against one ND
-/// process: the offset-curve sweep, the direct minimum it replaced, and a measured plate.
+/// process: the offset-curve sweep, a new ball by the offset rule, the direct minimum the sweep
+/// replaced, and a measured plate.
 fn setup(c: &mut Criterion) {
     use shift_robot::physics::detent::RadiusTable;
     use shift_robot::physics::Profile;
@@ -154,6 +155,26 @@ fn setup(c: &mut Criterion) {
     let p = DetentParams::default();
     c.bench_function("detent_setup_offset_sweep", |b| {
         b.iter(|| Detent::new(black_box(&profile), p).unwrap())
+    });
+    // a new ball on the same plate: the table from the shared one by the offset rule (its nodes
+    // computed when read), then the gears; and the same with every node computed
+    let base = Arc::new(RadiusTable::new(&profile, p.ball_radius).unwrap());
+    let ball = DetentParams {
+        ball_radius: p.ball_radius + 5e-6,
+        ..p
+    };
+    c.bench_function("detent_setup_new_ball_offset_rule", |b| {
+        b.iter(|| {
+            let t = Detent::plate_table_from(&base, black_box(&profile), &ball).unwrap();
+            Detent::from_table(t, ball, "bench").unwrap()
+        })
+    });
+    c.bench_function("radius_table_new_ball_offset_rule_every_node", |b| {
+        b.iter(|| {
+            base.for_ball(black_box(ball.ball_radius))
+                .unwrap()
+                .r_values()
+        })
     });
     let mut noisy = profile.clone();
     let mut rng = shift_robot::random::Random::new(1);

@@ -4,6 +4,7 @@
 use super::params::DetentParams;
 use super::profile::{PlateSpline, Profile};
 use nalgebra::Vector2;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
 /// Grid step of the precomputed R(alpha) table (rad). The cubic Hermite interpolant with exact
@@ -118,6 +119,10 @@ impl Iterator for Grid {
     }
 }
 
+/// R and R' at the grid's angles, and what the build learnt of the contacts with R'' at the
+/// angles (none: unknown).
+type Sweep = (Vec<f64>, Vec<f64>, Option<(Shape, Vec<f64>)>);
+
 /// The largest turn of the plate's tangent (rad) between two points of the sweep's polyline.
 const SWEEP_MAX_TURN: f64 = 0.02;
 
@@ -151,7 +156,7 @@ fn offset_point(
 /// angle, the nearest crossing; a safeguarded Newton iteration on the spline then puts the
 /// contact point on the ray to machine precision, and the tangency rule at that contact gives R
 /// and R' exactly as the direct minimum does.
-fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<(Vec<f64>, Vec<f64>), usize> {
+fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<Sweep, usize> {
     let knots = spline.knots();
     // the polyline: finer where the plate turns fast (a sharp rim's offset is a fan of radius r)
     let mut samples = Vec::with_capacity(2 * knots.len());
@@ -222,7 +227,7 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<(Vec<f64>, V
             }
         }
     }
-    let refine = |u: Vector2<f64>, j: usize| -> Option<(f64, f64)> {
+    let refine = |u: Vector2<f64>, j: usize| -> Option<((f64, f64), f64)> {
         let seg = segment(j);
         let (mut a, mut b) = (samples[j], samples[j + 1]);
         let h = b - a;
@@ -264,9 +269,18 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<(Vec<f64>, V
         }
         // R' = (u x p)(1 - d/w) magnifies an error of the contact, so move it to the final s (the
         // last step is below 1e-6 of the interval: its second-order term is below rounding)
-        touch(u, p + dp * (s - at), r)
+        let kappa = {
+            let (_, dp, ddp) = spline.eval_on(seg, s);
+            cross(dp, ddp) / dp.norm().powi(3)
+        };
+        touch(u, p + dp * (s - at), r).map(|t| (t, kappa))
     };
     let (mut r_out, mut dr_out) = (Vec::with_capacity(grid.n), Vec::with_capacity(grid.n));
+    let mut ddr_out = Vec::with_capacity(grid.n);
+    let mut shape = Shape {
+        one_point: true,
+        kappa_max: f64::NEG_INFINITY,
+    };
     for i in 0..grid.n {
         let (est, j) = best[i];
         if j == usize::MAX {
@@ -274,18 +288,38 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<(Vec<f64>, V
         }
         let mut out = refine(rays[i], j);
         let (est2, j2) = second[i];
+        // a second crossing: the offset curve loops (two-point contact somewhere near)
+        shape.one_point &= j2 == usize::MAX;
         if j2 != usize::MAX && est2 - est < SWEEP_TIE {
             if let Some(o2) = refine(rays[i], j2) {
-                if out.is_none_or(|o| o2.0 < o.0) {
+                if out.is_none_or(|o| o2.0 .0 < o.0 .0) {
                     out = Some(o2);
                 }
             }
         }
-        let (ri, dri) = out.ok_or(i)?;
+        let ((ri, dri), kappa) = out.ok_or(i)?;
+        shape.kappa_max = shape.kappa_max.max(kappa);
         r_out.push(ri);
         dr_out.push(dri);
+        // R'' from the centre curve's curvature, kappa / (1 - r kappa) (an offset keeps the
+        // centre of curvature), and the polar form kappa_c = (R^2 + 2R'^2 - R R'') / rho^3
+        let kappa_c = kappa / (1.0 - r * kappa);
+        let rho2 = ri * ri + dri * dri;
+        ddr_out.push((rho2 + dri * dri - kappa_c * rho2 * rho2.sqrt()) / ri);
     }
-    Ok((r_out, dr_out))
+    Ok((r_out, dr_out, Some((shape, ddr_out))))
+}
+
+/// What the sweep learns of the ball's contacts, which decides whether a table for another ball
+/// follows from this one by the offset rule ([`RadiusTable::for_ball`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shape {
+    /// Every ray of the table crosses the ball-centre curve once: one-point contact throughout,
+    /// every plate point the table's range reaches is touched.
+    pub one_point: bool,
+    /// The largest curvature of the plate at a contact, positive where it bends toward the ball
+    /// (1/m): a ball of radius 1/kappa_max or larger would fit that bend and touch twice.
+    pub kappa_max: f64,
 }
 
 /// An estimate of the root in [0, 1] of the cubic Hermite polynomial with values `g0`, `g1` and
@@ -351,12 +385,73 @@ pub struct Gear {
 }
 
 /// R(alpha) on a uniform grid with exact slopes, interpolated by cubic Hermite polynomials (C1).
-#[derive(Clone, Debug)]
+/// Its nodes are either built from the plate, or follow lazily from another ball's table by the
+/// offset rule ([`RadiusTable::for_ball`]).
+#[derive(Debug)]
 pub struct RadiusTable {
     alpha0: f64,
     step: f64,
-    r: Vec<f64>,
-    dr: Vec<f64>,
+    ball_radius: f64,
+    nodes: Nodes,
+    /// Polar angle and distance from A of the plate's first and last points (for the range of a
+    /// table for another ball).
+    ends: [(f64, f64); 2],
+    shape: Option<Shape>,
+}
+
+#[derive(Debug)]
+enum Nodes {
+    Built {
+        r: Vec<f64>,
+        dr: Vec<f64>,
+        /// R'' at the nodes, from the contacts' curvature (empty without the sweep): the
+        /// quintic interpolant the offset rule reads between nodes.
+        ddr: Vec<f64>,
+        /// The plate, for the nodes of an offset table whose pre-image lies past this range.
+        spline: Arc<PlateSpline>,
+    },
+    /// The nodes of the table for the ball `delta` larger than `base`'s, each computed when first
+    /// read: (R, R') bits per node, R = 0 while not computed (R > 0 for every contact). Atomics,
+    /// so that a table may be read by several threads; the values are the same whoever writes.
+    Offset {
+        base: Arc<RadiusTable>,
+        delta: f64,
+        memo: Box<[AtomicU64]>,
+        n: usize,
+    },
+}
+
+/// Nodes of an offset table computed together ([`RadiusTable::for_ball`]).
+const OFFSET_CHUNK: usize = 16;
+
+/// atan(z) for the small corrections of the offset rule: its Taylor series where it is exact to
+/// rounding (|z| < 2e-3: the first term left out is below 1e-26 of z), `atan` elsewhere.
+#[inline]
+fn atan_small(z: f64) -> f64 {
+    if z.abs() < 2e-3 {
+        let z2 = z * z;
+        z * (1.0 - z2 * (1.0 / 3.0 - z2 * (0.2 - z2 / 7.0)))
+    } else {
+        z.atan()
+    }
+}
+
+/// The offset rule (docs/model.md section 4): on the ray at angle beta the ball-centre curve of
+/// ball r has radius `r0` and slope `dr0`; its point moved by `delta` along the curve's normal
+/// toward A is the centre curve of ball r + delta (every one-point contact keeps its plate point
+/// and normal). That point lies at angle beta + theta with radius `r1` and slope `dr1`:
+/// tan(theta) = delta R' / (R (rho - delta)), r1^2 = R^2 - 2 delta R^2 / rho + delta^2, and the
+/// tangent keeps its direction, so atan(R'/R), the angle between the curve's normal and the
+/// ray, grows by theta as the ray turns by theta. Returns (theta, r1, dr1).
+#[inline]
+fn offset_rule(r0: f64, dr0: f64, delta: f64) -> (f64, f64, f64) {
+    let r2 = r0 * r0;
+    let rho = (r2 + dr0 * dr0).sqrt();
+    let inv_r = 1.0 / r0;
+    let z = delta * dr0 * inv_r / (rho - delta);
+    let r1 = (r2 - 2.0 * delta * r2 / rho + delta * delta).sqrt();
+    let tan_l = dr0 * inv_r;
+    (atan_small(z), r1, r1 * (tan_l + z) / (1.0 - tan_l * z))
 }
 
 impl RadiusTable {
@@ -367,11 +462,11 @@ impl RadiusTable {
     }
 
     /// The same table by the direct tangency rule: a minimum over the plate's contacts for each
-    /// table angle. Slower by two orders of magnitude; kept as the reference the sweep is tested
-    /// against.
+    /// table angle. Slower by two orders of magnitude; kept as the reference the sweep and the
+    /// offset rule are tested against.
     pub fn new_direct(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
         Self::build(profile, ball_radius, |spline, r, alphas| {
-            let mut out = (Vec::new(), Vec::new());
+            let mut out = (Vec::new(), Vec::new(), None);
             for (i, a) in alphas.enumerate() {
                 let (ri, dri) = radius_at(spline, r, a).ok_or(i)?;
                 out.0.push(ri);
@@ -381,16 +476,23 @@ impl RadiusTable {
         })
     }
 
+    /// The table's range for a ball of `ball_radius`: 3 ball radii from the plate's ends.
+    fn range_for(ends: [(f64, f64); 2], ball_radius: f64) -> (f64, f64) {
+        (
+            ends[0].0 + 3.0 * ball_radius / ends[0].1,
+            ends[1].0 - 3.0 * ball_radius / ends[1].1,
+        )
+    }
+
     fn build<F>(profile: &Profile, ball_radius: f64, values: F) -> Result<RadiusTable, String>
     where
-        F: FnOnce(&PlateSpline, f64, Grid) -> Result<(Vec<f64>, Vec<f64>), usize>,
+        F: FnOnce(&PlateSpline, f64, Grid) -> Result<Sweep, usize>,
     {
-        let spline = PlateSpline::new(profile);
+        let spline = Arc::new(PlateSpline::new(profile));
         let pts = spline.points();
-        let (p_first, p_last) = (pts[0], pts[pts.len() - 1]);
-        let margin = |p: Vector2<f64>| 3.0 * ball_radius / p.norm();
-        let a_lo = p_first.y.atan2(p_first.x) + margin(p_first);
-        let a_hi = p_last.y.atan2(p_last.x) - margin(p_last);
+        let polar = |p: Vector2<f64>| (p.y.atan2(p.x), p.norm());
+        let ends = [polar(pts[0]), polar(pts[pts.len() - 1])];
+        let (a_lo, a_hi) = Self::range_for(ends, ball_radius);
         if a_hi <= a_lo + 10.0 * R_TABLE_STEP {
             return Err(format!(
                 "{}: the profile spans too small an angle for ball radius {ball_radius} m",
@@ -404,7 +506,7 @@ impl RadiusTable {
             n,
             i: 0,
         };
-        let (r, dr) = values(&spline, ball_radius, grid).map_err(|i| {
+        let (r, dr, learnt) = values(&spline, ball_radius, grid).map_err(|i| {
             format!(
                 "{}: no ball contact at spring-lever angle {:.4} deg",
                 profile.source,
@@ -414,34 +516,254 @@ impl RadiusTable {
         Ok(RadiusTable {
             alpha0: a_lo,
             step: R_TABLE_STEP,
-            r,
-            dr,
+            ball_radius,
+            nodes: Nodes::Built {
+                r,
+                dr,
+                ddr: learnt.as_ref().map(|l| l.1.clone()).unwrap_or_default(),
+                spline,
+            },
+            ends,
+            shape: learnt.map(|l| l.0),
         })
+    }
+
+    /// The table of the same plate for a ball of `ball_radius`, from this one's by the offset
+    /// rule, in O(1): its nodes are computed when first read, each from this table's interpolant
+    /// at the node's pre-image, so it equals the table [`RadiusTable::new`] builds for that ball
+    /// to the interpolation error (1e-11 m; tested to 1e-10 m). `None` where the rule does not
+    /// hold, and the ball needs a table of its own: where this ball touches the plate at two
+    /// points anywhere (the new ball could reach plate this one never touches), or where the
+    /// plate bends toward the ball more sharply than the larger ball fits (it would touch twice),
+    /// or for a table that was built without the sweep. A node whose pre-image lies past this
+    /// table's range (at the ends, within a few nodes) is computed by the direct tangency rule.
+    pub fn for_ball(self: &Arc<Self>, ball_radius: f64) -> Option<RadiusTable> {
+        let (base, delta) = match &self.nodes {
+            Nodes::Built { .. } => (self.clone(), ball_radius - self.ball_radius),
+            Nodes::Offset { base, .. } => (base.clone(), ball_radius - base.ball_radius),
+        };
+        let shape = base.shape?;
+        if !shape.one_point
+            || ball_radius.is_nan()
+            || ball_radius <= 0.0
+            || shape.kappa_max * ball_radius >= 1.0 - 1e-3
+        {
+            return None;
+        }
+        // the build's grid for that ball
+        let (alpha0, a_hi) = Self::range_for(base.ends, ball_radius);
+        if a_hi <= alpha0 + 10.0 * R_TABLE_STEP {
+            return None;
+        }
+        let n = ((a_hi - alpha0) / R_TABLE_STEP).floor() as usize + 1;
+        let table = RadiusTable {
+            alpha0,
+            step: R_TABLE_STEP,
+            ball_radius,
+            nodes: Nodes::Offset {
+                base,
+                delta,
+                memo: (0..2 * n).map(|_| AtomicU64::new(0)).collect(),
+                n,
+            },
+            ends: self.ends,
+            shape: None,
+        };
+        // the end nodes (which the detent reads for the end notches' depths) exist, as the
+        // build's do
+        let ok = |i: usize| {
+            let (r, dr) = table.node(i);
+            r.is_finite() && dr.is_finite() && r > 0.0
+        };
+        (ok(0) && ok(n - 1)).then_some(table)
+    }
+
+    /// The ball this table is for (m).
+    pub fn ball_radius(&self) -> f64 {
+        self.ball_radius
+    }
+
+    /// Whether the nodes follow from another ball's table ([`RadiusTable::for_ball`]).
+    pub fn is_offset(&self) -> bool {
+        matches!(self.nodes, Nodes::Offset { .. })
+    }
+
+    fn len(&self) -> usize {
+        match &self.nodes {
+            Nodes::Built { r, .. } => r.len(),
+            Nodes::Offset { n, .. } => *n,
+        }
+    }
+
+    /// R and R' at node `i`.
+    #[inline]
+    fn node(&self, i: usize) -> (f64, f64) {
+        match &self.nodes {
+            Nodes::Built { r, dr, .. } => (r[i], dr[i]),
+            Nodes::Offset {
+                base, delta, memo, ..
+            } => {
+                let bits = memo[2 * i].load(Ordering::Acquire);
+                if bits != 0 {
+                    return (
+                        f64::from_bits(bits),
+                        f64::from_bits(memo[2 * i + 1].load(Ordering::Relaxed)),
+                    );
+                }
+                // the node's chunk at once: its nodes' iterations are independent, so the
+                // processor overlaps them (a run reads neighbouring nodes)
+                let first = i - i % OFFSET_CHUNK;
+                let count = OFFSET_CHUNK.min(self.len() - first);
+                let mut out = [(0.0, 0.0); OFFSET_CHUNK];
+                Self::offset_nodes(
+                    base,
+                    *delta,
+                    self.alpha0 + first as f64 * self.step,
+                    self.step,
+                    &mut out[..count],
+                );
+                for (k, (r, dr)) in out[..count].iter().enumerate() {
+                    memo[2 * (first + k) + 1].store(dr.to_bits(), Ordering::Relaxed);
+                    memo[2 * (first + k)].store(r.to_bits(), Ordering::Release);
+                }
+                out[i - first]
+            }
+        }
+    }
+
+    /// R and R' of the ball `delta` larger than `base`'s at the angles `alpha0 + k step` (k <
+    /// out.len()): each node's pre-image beta with beta + theta(beta) = alpha by fixed-point
+    /// iteration on the base's quintic interpolant (each step shrinks the error by |theta'|,
+    /// about delta R'' / R^2), from theta at the nearest base node. A pre-image past the base's
+    /// range (at its ends) takes the tangency rule itself.
+    fn offset_nodes(
+        base: &RadiusTable,
+        delta: f64,
+        alpha0: f64,
+        step: f64,
+        out: &mut [(f64, f64)],
+    ) {
+        let Nodes::Built { r, dr, spline, .. } = &base.nodes else {
+            unreachable!("an offset table's base is built")
+        };
+        let mut beta = [0.0; OFFSET_CHUNK];
+        let mut open = [false; OFFSET_CHUNK];
+        let alpha = |k: usize| alpha0 + k as f64 * step;
+        for k in 0..out.len() {
+            let j = ((alpha(k) - base.alpha0) / base.step)
+                .round()
+                .clamp(0.0, (r.len() - 1) as f64) as usize;
+            beta[k] = alpha(k) - offset_rule(r[j], dr[j], delta).0;
+            open[k] = true;
+        }
+        for _ in 0..40 {
+            let mut any = false;
+            for k in 0..out.len() {
+                if !open[k] {
+                    continue;
+                }
+                let Some((r0, dr0)) = base.eval_quintic(beta[k]) else {
+                    open[k] = false;
+                    out[k] = (f64::NAN, f64::NAN);
+                    continue;
+                };
+                let (theta, r1, dr1) = offset_rule(r0, dr0, delta);
+                let next = alpha(k) - theta;
+                // the step shrinks by |theta'| (below 1e-2) each time: after a step of 1e-13
+                // the pre-image is within 1e-15
+                if (next - beta[k]).abs() <= 1e-13 {
+                    open[k] = false;
+                    out[k] = (r1, dr1);
+                } else {
+                    beta[k] = next;
+                    any = true;
+                }
+            }
+            if !any {
+                break;
+            }
+        }
+        for (k, o) in out.iter_mut().enumerate() {
+            if open[k] || o.0.is_nan() {
+                // past the base's range (or, never seen, no convergence)
+                *o = radius_at(spline, base.ball_radius + delta, alpha(k))
+                    .unwrap_or((f64::NAN, f64::NAN));
+            }
+        }
+    }
+
+    /// R at every node (computing an offset table's).
+    pub fn r_values(&self) -> Vec<f64> {
+        (0..self.len()).map(|i| self.node(i).0).collect()
+    }
+
+    /// R' at every node (computing an offset table's).
+    pub fn dr_values(&self) -> Vec<f64> {
+        (0..self.len()).map(|i| self.node(i).1).collect()
+    }
+
+    /// R and R' at `alpha` by the quintic Hermite interpolant of a built table's R, R' and R''
+    /// (its R' is as accurate as the cubic's R: the offset rule needs the slope between nodes),
+    /// or `None` outside the table or without R''.
+    fn eval_quintic(&self, alpha: f64) -> Option<(f64, f64)> {
+        let Nodes::Built { r, dr, ddr, .. } = &self.nodes else {
+            return None;
+        };
+        if ddr.len() != r.len() {
+            return None;
+        }
+        let last = (r.len() - 1) as f64;
+        let x = (alpha - self.alpha0) / self.step;
+        if !(x >= -1e-9 && x <= last + 1e-9) {
+            return None;
+        }
+        let x = x.clamp(0.0, last);
+        let i = (x as usize).min(r.len() - 2);
+        let t = x - i as f64;
+        let h = self.step;
+        let (y0, y1) = (r[i], r[i + 1]);
+        let (m0, m1) = (dr[i] * h, dr[i + 1] * h);
+        let (a0, a1) = (ddr[i] * h * h, ddr[i + 1] * h * h);
+        let (t2, t3) = (t * t, t * t * t);
+        let (t4, t5) = (t3 * t, t3 * t2);
+        let v = (1.0 - 10.0 * t3 + 15.0 * t4 - 6.0 * t5) * y0
+            + (t - 6.0 * t3 + 8.0 * t4 - 3.0 * t5) * m0
+            + 0.5 * (t2 - 3.0 * t3 + 3.0 * t4 - t5) * a0
+            + 0.5 * (t3 - 2.0 * t4 + t5) * a1
+            + (-4.0 * t3 + 7.0 * t4 - 3.0 * t5) * m1
+            + (10.0 * t3 - 15.0 * t4 + 6.0 * t5) * y1;
+        let d = (-30.0 * t2 + 60.0 * t3 - 30.0 * t4) * (y0 - y1)
+            + (1.0 - 18.0 * t2 + 32.0 * t3 - 15.0 * t4) * m0
+            + 0.5 * (2.0 * t - 9.0 * t2 + 12.0 * t3 - 5.0 * t4) * a0
+            + 0.5 * (3.0 * t2 - 8.0 * t3 + 5.0 * t4) * a1
+            + (-12.0 * t2 + 28.0 * t3 - 15.0 * t4) * m1;
+        Some((v, d / h))
     }
 
     /// Range of spring-lever angles covered.
     pub fn alpha_range(&self) -> (f64, f64) {
         (
             self.alpha0,
-            self.alpha0 + (self.r.len() - 1) as f64 * self.step,
+            self.alpha0 + (self.len() - 1) as f64 * self.step,
         )
     }
 
     /// R, dR/dalpha, d2R/dalpha2 at `alpha`, or `None` outside the table.
     #[inline]
     pub fn eval(&self, alpha: f64) -> Option<(f64, f64, f64)> {
-        let last = (self.r.len() - 1) as f64;
+        let len = self.len();
+        let last = (len - 1) as f64;
         let x = (alpha - self.alpha0) / self.step;
         // the range's own ends, `alpha_range()`, may round to just outside it
         if !(x >= -1e-9 && x <= last + 1e-9) {
             return None;
         }
         let x = x.clamp(0.0, last);
-        let i = (x as usize).min(self.r.len() - 2);
+        let i = (x as usize).min(len - 2);
         let t = x - i as f64;
         let h = self.step;
-        let (y0, y1) = (self.r[i], self.r[i + 1]);
-        let (m0, m1) = (self.dr[i] * h, self.dr[i + 1] * h);
+        let ((y0, d0), (y1, d1)) = (self.node(i), self.node(i + 1));
+        let (m0, m1) = (d0 * h, d1 * h);
         let t2 = t * t;
         let t3 = t2 * t;
         let v = (2.0 * t3 - 3.0 * t2 + 1.0) * y0
@@ -460,24 +782,35 @@ impl RadiusTable {
     }
 
     /// Local extrema of R: `(alpha, is_max)`, located on the interpolant, in increasing alpha.
+    /// An offset table's are its base's inside its range: where R' = 0 the curve's normal is
+    /// the ray, so the offset rule keeps the angle (theta = 0) and moves R by -delta.
     pub fn extrema(&self) -> Vec<(f64, bool)> {
+        let (dr, base) = match &self.nodes {
+            Nodes::Built { dr, .. } => (dr, self),
+            Nodes::Offset { base, .. } => {
+                let (lo, hi) = self.alpha_range();
+                let mut out = base.extrema();
+                out.retain(|e| e.0 >= lo && e.0 <= hi);
+                return out;
+            }
+        };
         let mut out = Vec::new();
-        for i in 0..self.r.len() - 1 {
-            let (d0, d1) = (self.dr[i], self.dr[i + 1]);
-            if d0 == 0.0 || (d0 > 0.0) == (d1 > 0.0) || d1 == 0.0 && i + 1 < self.r.len() - 1 {
-                if d0 == 0.0 && i > 0 && (self.dr[i - 1] > 0.0) != (d1 > 0.0) && d1 != 0.0 {
-                    out.push((self.alpha0 + i as f64 * self.step, self.dr[i - 1] > 0.0));
+        for i in 0..dr.len() - 1 {
+            let (d0, d1) = (dr[i], dr[i + 1]);
+            if d0 == 0.0 || (d0 > 0.0) == (d1 > 0.0) || d1 == 0.0 && i + 1 < dr.len() - 1 {
+                if d0 == 0.0 && i > 0 && (dr[i - 1] > 0.0) != (d1 > 0.0) && d1 != 0.0 {
+                    out.push((base.alpha0 + i as f64 * base.step, dr[i - 1] > 0.0));
                 }
                 continue;
             }
             // bisection on the interpolant's slope inside cell i
             let (mut a, mut b) = (
-                self.alpha0 + i as f64 * self.step,
-                self.alpha0 + (i + 1) as f64 * self.step,
+                base.alpha0 + i as f64 * base.step,
+                base.alpha0 + (i + 1) as f64 * base.step,
             );
             for _ in 0..60 {
                 let m = 0.5 * (a + b);
-                let dm = self.eval(m).map(|e| e.1).unwrap_or(0.0);
+                let dm = base.eval(m).map(|e| e.1).unwrap_or(0.0);
                 if (dm > 0.0) == (d0 > 0.0) {
                     a = m;
                 } else {
@@ -597,6 +930,27 @@ impl Detent {
             RadiusTable::new(&smoothed, params.ball_radius)
         } else {
             RadiusTable::new(profile, params.ball_radius)
+        }
+    }
+
+    /// [`Detent::plate_table`] with a table of the same plate and measurement noise for another
+    /// ball at hand: the table for `params`' ball follows from it by the offset rule where that
+    /// holds ([`RadiusTable::for_ball`], O(1)), and is built otherwise.
+    pub fn plate_table_from(
+        near: &Arc<RadiusTable>,
+        profile: &Profile,
+        params: &DetentParams,
+    ) -> Result<Arc<RadiusTable>, String> {
+        if near.ball_radius() == params.ball_radius {
+            return Ok(near.clone());
+        }
+        params.validate().map_err(|e| e.to_string())?;
+        profile
+            .check_dimensions(params.ball_radius, params.r0)
+            .map_err(|e| e.to_string())?;
+        match near.for_ball(params.ball_radius) {
+            Some(t) => Ok(Arc::new(t)),
+            None => Detent::plate_table(profile, params).map(Arc::new),
         }
     }
 
@@ -780,7 +1134,7 @@ mod tests {
         }
         let table_free = Detent {
             params,
-            table: Arc::new(table.clone()),
+            table: Arc::new(table),
             gears: vec![],
             crests: vec![],
             minor: None,
@@ -839,7 +1193,10 @@ mod tests {
     fn both_tables(prof: &Profile, ball_radius: f64) -> (RadiusTable, RadiusTable) {
         let fast = RadiusTable::new(prof, ball_radius).unwrap();
         let direct = RadiusTable::new_direct(prof, ball_radius).unwrap();
-        assert_eq!((fast.alpha0, fast.r.len()), (direct.alpha0, direct.r.len()));
+        assert_eq!(
+            (fast.alpha0, fast.r_values().len()),
+            (direct.alpha0, direct.r_values().len())
+        );
         (fast, direct)
     }
 
@@ -874,16 +1231,16 @@ mod tests {
         let prof = default_profile();
         for ball in [0.0005, 0.001, 0.0015, 0.0025] {
             let (fast, direct) = both_tables(&prof, ball);
-            let dr = largest_difference(&fast.r, &direct.r);
+            let dr = largest_difference(&fast.r_values(), &direct.r_values());
             assert!(dr < 1e-10, "ball {ball}: R differs by {dr} m");
             // the slopes agree to the direct search's golden-section precision...
-            let dslope = largest_difference(&fast.dr, &direct.dr);
+            let dslope = largest_difference(&fast.dr_values(), &direct.dr_values());
             assert!(dslope < 1e-7, "ball {ball}: R' differs by {dslope} m/rad");
         }
         // ...and the sweep's slope is the derivative of R (central differences of the exact R)
         let (fast, _) = both_tables(&prof, 0.0015);
         let (a0, _) = fast.alpha_range();
-        for i in (50..fast.r.len() - 50).step_by(97) {
+        for i in (50..fast.r_values().len() - 50).step_by(97) {
             let alpha = a0 + i as f64 * R_TABLE_STEP;
             // fourth-order central differences: truncation and rounding both near 1e-12 here
             let h = 1e-5;
@@ -892,10 +1249,10 @@ mod tests {
                 - (r(alpha + 2.0 * h) - r(alpha - 2.0 * h)))
                 / (12.0 * h);
             assert!(
-                (fast.dr[i] - fd).abs() < 1e-10,
+                (fast.dr_values()[i] - fd).abs() < 1e-10,
                 "at {} deg: R' {} against {fd}",
                 alpha / DEG,
-                fast.dr[i]
+                fast.dr_values()[i]
             );
         }
     }
@@ -909,13 +1266,16 @@ mod tests {
             rounded,
         );
         let (fast, direct) = both_tables(&prof, 0.0015);
-        let dr = largest_difference(&fast.r, &direct.r);
+        let dr = largest_difference(&fast.r_values(), &direct.r_values());
         assert!(dr < 1e-10, "R differs by {dr} m");
         // the narrow notches do give two-point contact: R has a kink at their centres
         let (a0, _) = fast.alpha_range();
         let at = |deg: f64| ((deg * DEG - a0) / R_TABLE_STEP).round() as usize;
         for centre in [48.0, 55.0] {
-            let (l, r) = (fast.dr[at(centre) - 3], fast.dr[at(centre) + 3]);
+            let (l, r) = (
+                fast.dr_values()[at(centre) - 3],
+                fast.dr_values()[at(centre) + 3],
+            );
             assert!(l > 1e-3 && r < -1e-3, "kink at {centre}: {l} {r}");
         }
     }
@@ -928,8 +1288,8 @@ mod tests {
         let spline = PlateSpline::new(&prof);
         let (a0, _) = fast.alpha_range();
         let mut checked = 0;
-        for i in 0..fast.r.len() {
-            if (fast.r[i] - direct.r[i]).abs() < 1e-10 {
+        for i in 0..fast.r_values().len() {
+            if (fast.r_values()[i] - direct.r_values()[i]).abs() < 1e-10 {
                 continue;
             }
             // where the two differ, a dense scan of every contact decides: the sweep is right
@@ -941,17 +1301,17 @@ mod tests {
                 .map(|t| t.0)
                 .fold(f64::INFINITY, f64::min);
             assert!(
-                fast.r[i] <= dense + 1e-12,
+                fast.r_values()[i] <= dense + 1e-12,
                 "sweep penetrates at {}",
                 alpha / DEG
             );
             assert!(
-                dense - fast.r[i] < 1e-9,
+                dense - fast.r_values()[i] < 1e-9,
                 "sweep {} dense {dense}",
-                fast.r[i]
+                fast.r_values()[i]
             );
             assert!(
-                direct.r[i] > dense + 1e-8,
+                direct.r_values()[i] > dense + 1e-8,
                 "the knot search sits deeper than allowed"
             );
             checked += 1;

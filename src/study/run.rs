@@ -199,26 +199,32 @@ fn table_key(s: &Settings) -> (u64, u64) {
 }
 
 /// At most this many distinct tables are built ahead and shared by every thread; a study with
-/// more (an uncertain ball) builds each run's own.
+/// more (an uncertain ball) gives each run its own, from a base table of its plate and noise by
+/// the offset rule ([`RadiusTable::for_ball`]).
 const SHARED_TABLES: usize = 64;
 
-/// Run one planned run natively, with its table from `tables` when it is there.
-fn run_one(
-    study: &Study,
-    profile: &Profile,
-    run: &PlannedRun,
-    tables: &HashMap<(u64, u64), Arc<RadiusTable>>,
-) -> RunOutcome {
+/// The tables runs share: by (ball, noise), or the base for the noise.
+#[derive(Default)]
+struct Tables {
+    shared: HashMap<(u64, u64), Arc<RadiusTable>>,
+    bases: HashMap<u64, Arc<RadiusTable>>,
+}
+
+/// Run one planned run natively, with its table from `tables` (shared, or from a base).
+fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) -> RunOutcome {
     let s = settings_of(study, run);
     if let Err(e) = s.validate() {
         return RunOutcome::failed(e.to_string());
     }
-    let table = match tables.get(&table_key(&s)) {
-        Some(t) => t.clone(),
-        None => match Detent::plate_table(profile, &s.detent) {
-            Ok(t) => Arc::new(t),
-            Err(e) => return RunOutcome::failed(e),
-        },
+    let key = table_key(&s);
+    let table = match (tables.shared.get(&key), tables.bases.get(&key.1)) {
+        (Some(t), _) => Ok(t.clone()),
+        (None, Some(base)) => Detent::plate_table_from(base, profile, &s.detent),
+        (None, None) => Detent::plate_table(profile, &s.detent).map(Arc::new),
+    };
+    let table = match table {
+        Ok(t) => t,
+        Err(e) => return RunOutcome::failed(e),
     };
     let detent = match Detent::from_table(table, s.detent, &profile.source) {
         Ok(d) => Arc::new(d),
@@ -267,19 +273,28 @@ pub fn run_native(
             }
         }
     }
-    let tables: HashMap<(u64, u64), Arc<RadiusTable>> = if keys.len() <= SHARED_TABLES {
-        keys.par_iter()
-            .filter_map(|&(key, i)| {
-                let s = settings_of(study, &runs[i]);
-                s.validate().ok()?;
-                Detent::plate_table(profile, &s.detent)
-                    .ok()
-                    .map(|t| (key, Arc::new(t)))
-            })
-            .collect()
-    } else {
-        HashMap::new()
+    let build = |i: usize| {
+        let s = settings_of(study, &runs[i]);
+        s.validate().ok()?;
+        Detent::plate_table(profile, &s.detent).ok().map(Arc::new)
     };
+    let mut tables = Tables::default();
+    if keys.len() <= SHARED_TABLES {
+        tables.shared = keys
+            .par_iter()
+            .filter_map(|&(key, i)| build(i).map(|t| (key, t)))
+            .collect();
+    } else {
+        // one base per measurement noise, at the first valid run's ball
+        for (i, r) in runs.iter().enumerate() {
+            let noise = table_key(&settings_of(study, r)).1;
+            if let std::collections::hash_map::Entry::Vacant(e) = tables.bases.entry(noise) {
+                if let Some(t) = build(i) {
+                    e.insert(t);
+                }
+            }
+        }
+    }
     runs.par_iter()
         .map(|run| {
             let o = run_one(study, profile, run, &tables);

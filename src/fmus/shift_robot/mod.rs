@@ -16,10 +16,12 @@ use crate::physics::{Detent, DetentParams, Profile};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// The last plate's radius table, by profile path, ball and measurement noise (the only
-/// parameters that change it), and the last detent built on it, by its parameters.
+/// The last plate's profile, its radius table, by profile path, ball and measurement noise (the
+/// only parameters that change it), and the last detent built on it, by its parameters. A new
+/// ball on the same plate and noise takes its table from the last one by the offset rule.
 #[derive(Default)]
 pub struct DetentCache {
+    profile: Option<(PathBuf, Profile)>,
     table_key: Option<(PathBuf, u64, u64)>,
     table: Option<Arc<RadiusTable>>,
     detent: Option<(DetentParams, Arc<Detent>)>,
@@ -85,8 +87,21 @@ impl FmuModel for ShiftRobot {
         );
         let fresh = cache.table_key.as_ref() != Some(&key) || cache.table.is_none();
         if fresh {
-            let profile = Profile::load(&path).map_err(|e| e.to_string())?;
-            cache.table = Some(Arc::new(Detent::plate_table(&profile, &p)?));
+            if cache.profile.as_ref().is_none_or(|c| c.0 != path) {
+                let profile = Profile::load(&path).map_err(|e| e.to_string())?;
+                cache.profile = Some((path.clone(), profile));
+                cache.table = None;
+            }
+            let profile = &cache.profile.as_ref().expect("loaded above").1;
+            let same_plate = cache
+                .table_key
+                .as_ref()
+                .is_some_and(|k| k.0 == key.0 && k.2 == key.2);
+            let table = match cache.table.as_ref().filter(|_| same_plate) {
+                Some(near) => Detent::plate_table_from(near, profile, &p)?,
+                None => Arc::new(Detent::plate_table(profile, &p)?),
+            };
+            cache.table = Some(table);
             cache.table_key = Some(key);
             cache.detent = None;
         }
