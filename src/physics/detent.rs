@@ -421,6 +421,16 @@ enum Nodes {
     },
 }
 
+/// The grid of ball radii whose tables are built (m): any other ball's table follows from the
+/// nearest one's by the offset rule, within 10 um.
+pub const BALL_GRID: f64 = 20e-6;
+
+/// Where a plate's table comes from.
+enum Base {
+    Own(RadiusTable),
+    Grid(Arc<RadiusTable>),
+}
+
 /// Nodes of an offset table computed together ([`RadiusTable::for_ball`]).
 const OFFSET_CHUNK: usize = 16;
 
@@ -581,6 +591,14 @@ impl RadiusTable {
     /// The ball this table is for (m).
     pub fn ball_radius(&self) -> f64 {
         self.ball_radius
+    }
+
+    /// The ball of the built table this one's nodes come from (its own, if built).
+    pub fn base_ball_radius(&self) -> f64 {
+        match &self.nodes {
+            Nodes::Built { .. } => self.ball_radius,
+            Nodes::Offset { base, .. } => base.ball_radius,
+        }
     }
 
     /// Whether the nodes follow from another ball's table ([`RadiusTable::for_ball`]).
@@ -919,12 +937,51 @@ impl Detent {
     }
 
     /// The radius table of a plate for `params`' ball and measurement noise, after the checks
-    /// that need the shifter's dimensions. The other parameters do not change it.
+    /// that need the shifter's dimensions. The other parameters do not change it. A ball off the
+    /// grid of [`BALL_GRID`] takes its table from the table of the nearest ball on it by the
+    /// offset rule (within half a grid step; the table is built where the rule does not hold),
+    /// so that every path (the CLI, the FMU, the study) gets the same table for the same ball,
+    /// and a study of an uncertain ball shares the few tables on the grid.
     pub fn plate_table(profile: &Profile, params: &DetentParams) -> Result<RadiusTable, String> {
+        match Self::plate_base(profile, params)? {
+            Base::Own(t) => Ok(t),
+            Base::Grid(base) => Ok(base
+                .for_ball(params.ball_radius)
+                .map(Ok)
+                .unwrap_or_else(|| Self::build_table(profile, params))?),
+        }
+    }
+
+    /// The grid ball of `ball_radius` (m), if it is off the grid.
+    pub fn grid_ball(ball_radius: f64) -> Option<f64> {
+        let on = (ball_radius / BALL_GRID).round() * BALL_GRID;
+        (on > 0.0 && (on - ball_radius).abs() > 1e-12 * ball_radius).then_some(on)
+    }
+
+    /// The table the plate's table for `params` comes from: its own (a ball on the grid), or the
+    /// grid ball's.
+    fn plate_base(profile: &Profile, params: &DetentParams) -> Result<Base, String> {
         params.validate().map_err(|e| e.to_string())?;
         profile
             .check_dimensions(params.ball_radius, params.r0)
             .map_err(|e| e.to_string())?;
+        match Self::grid_ball(params.ball_radius) {
+            None => Self::build_table(profile, params).map(Base::Own),
+            Some(on) => {
+                let grid = DetentParams {
+                    ball_radius: on,
+                    ..*params
+                };
+                match Self::build_table(profile, &grid) {
+                    Ok(t) => Ok(Base::Grid(Arc::new(t))),
+                    // the grid ball does not fit where this one does: its own table
+                    Err(_) => Self::build_table(profile, params).map(Base::Own),
+                }
+            }
+        }
+    }
+
+    fn build_table(profile: &Profile, params: &DetentParams) -> Result<RadiusTable, String> {
         if params.profile_noise > 0.0 {
             let smoothed = super::smoothing::smooth_profile(profile, params.profile_noise);
             RadiusTable::new(&smoothed, params.ball_radius)
@@ -933,9 +990,9 @@ impl Detent {
         }
     }
 
-    /// [`Detent::plate_table`] with a table of the same plate and measurement noise for another
-    /// ball at hand: the table for `params`' ball follows from it by the offset rule where that
-    /// holds ([`RadiusTable::for_ball`], O(1)), and is built otherwise.
+    /// The table [`Detent::plate_table`] gives for `params`, taken from `near` (a table of the
+    /// same plate and measurement noise) where that is the grid ball's table it would start
+    /// from: then in O(1). Otherwise the same as `plate_table`.
     pub fn plate_table_from(
         near: &Arc<RadiusTable>,
         profile: &Profile,
@@ -944,14 +1001,16 @@ impl Detent {
         if near.ball_radius() == params.ball_radius {
             return Ok(near.clone());
         }
-        params.validate().map_err(|e| e.to_string())?;
-        profile
-            .check_dimensions(params.ball_radius, params.r0)
-            .map_err(|e| e.to_string())?;
-        match near.for_ball(params.ball_radius) {
-            Some(t) => Ok(Arc::new(t)),
-            None => Detent::plate_table(profile, params).map(Arc::new),
+        if Self::grid_ball(params.ball_radius) == Some(near.base_ball_radius()) {
+            params.validate().map_err(|e| e.to_string())?;
+            profile
+                .check_dimensions(params.ball_radius, params.r0)
+                .map_err(|e| e.to_string())?;
+            if let Some(t) = near.for_ball(params.ball_radius) {
+                return Ok(Arc::new(t));
+            }
         }
+        Detent::plate_table(profile, params).map(Arc::new)
     }
 
     /// The detent of a radius table built for `params`' plate and ball (`params.ball_radius`,

@@ -203,11 +203,21 @@ fn table_key(s: &Settings) -> (u64, u64) {
 /// the offset rule ([`RadiusTable::for_ball`]).
 const SHARED_TABLES: usize = 64;
 
-/// The tables runs share: by (ball, noise), or the base for the noise.
+/// The tables runs share: by (ball, noise), or by (grid ball, noise) the table a run's comes
+/// from ([`Detent::plate_table`]).
 #[derive(Default)]
 struct Tables {
     shared: HashMap<(u64, u64), Arc<RadiusTable>>,
-    bases: HashMap<u64, Arc<RadiusTable>>,
+    bases: HashMap<(u64, u64), Arc<RadiusTable>>,
+}
+
+/// The key of the grid ball's table a run's table comes from.
+fn base_key(s: &Settings) -> (u64, u64) {
+    let r = s.detent.ball_radius;
+    (
+        Detent::grid_ball(r).unwrap_or(r).to_bits(),
+        s.detent.profile_noise.to_bits(),
+    )
 }
 
 /// Run one planned run natively, with its table from `tables` (shared, or from a base).
@@ -217,7 +227,7 @@ fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) 
         return RunOutcome::failed(e.to_string());
     }
     let key = table_key(&s);
-    let table = match (tables.shared.get(&key), tables.bases.get(&key.1)) {
+    let table = match (tables.shared.get(&key), tables.bases.get(&base_key(&s))) {
         (Some(t), _) => Ok(t.clone()),
         (None, Some(base)) => Detent::plate_table_from(base, profile, &s.detent),
         (None, None) => Detent::plate_table(profile, &s.detent).map(Arc::new),
@@ -285,10 +295,10 @@ pub fn run_native(
             .filter_map(|&(key, i)| build(i).map(|t| (key, t)))
             .collect();
     } else {
-        // one base per measurement noise, at the first valid run's ball
+        // one table per grid ball and noise, from the first valid run there
         for (i, r) in runs.iter().enumerate() {
-            let noise = table_key(&settings_of(study, r)).1;
-            if let std::collections::hash_map::Entry::Vacant(e) = tables.bases.entry(noise) {
+            let key = base_key(&settings_of(study, r));
+            if let std::collections::hash_map::Entry::Vacant(e) = tables.bases.entry(key) {
                 if let Some(t) = build(i) {
                     e.insert(t);
                 }
