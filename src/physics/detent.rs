@@ -667,11 +667,34 @@ impl RadiusTable {
         let mut beta = [0.0; OFFSET_CHUNK];
         let mut open = [false; OFFSET_CHUNK];
         let alpha = |k: usize| alpha0 + k as f64 * step;
+        let last = r.len() - 1;
+        let theta = |j: usize| offset_rule(r[j], dr[j], delta).0;
+        // theta at the base nodes around the last pre-image: (node, theta there, at the next)
+        let mut near: Option<(usize, f64, f64)> = None;
         for k in 0..out.len() {
-            let j = ((alpha(k) - base.alpha0) / base.step)
-                .round()
-                .clamp(0.0, (r.len() - 1) as f64) as usize;
-            beta[k] = alpha(k) - offset_rule(r[j], dr[j], delta).0;
+            let a = alpha(k);
+            // first guess: the previous node's theta (or the nearest base node's), then the root
+            // of beta + theta(beta) = a with theta linear between the two base nodes around
+            // that guess (exact node values; one or two steps of the iteration below confirm it)
+            let t_guess = match near {
+                Some((_, t0, t1)) => 0.5 * (t0 + t1),
+                None => theta(
+                    ((a - base.alpha0) / base.step)
+                        .round()
+                        .clamp(0.0, last as f64) as usize,
+                ),
+            };
+            let b0 = a - t_guess;
+            let i = (((b0 - base.alpha0) / base.step).floor().max(0.0) as usize).min(last - 1);
+            let (t0, t1) = match near {
+                Some((n, t0, t1)) if n == i => (t0, t1),
+                Some((n, _, t1)) if n + 1 == i => (t1, theta(i + 1)),
+                _ => (theta(i), theta(i + 1)),
+            };
+            near = Some((i, t0, t1));
+            let s = (t1 - t0) / base.step;
+            let bi = base.alpha0 + i as f64 * base.step;
+            beta[k] = (a - t0 + s * bi) / (1.0 + s);
             open[k] = true;
         }
         for _ in 0..40 {
@@ -687,9 +710,9 @@ impl RadiusTable {
                 };
                 let (theta, r1, dr1) = offset_rule(r0, dr0, delta);
                 let next = alpha(k) - theta;
-                // the step shrinks by |theta'| (below 1e-2) each time: after a step of 1e-13
-                // the pre-image is within 1e-15
-                if (next - beta[k]).abs() <= 1e-13 {
+                // the step shrinks by |theta'| (below 1e-2) each time: after a step of 1e-11
+                // the pre-image is within 1e-13 rad, R within R' 1e-13 (below 1e-14 m)
+                if (next - beta[k]).abs() <= 1e-11 {
                     open[k] = false;
                     out[k] = (r1, dr1);
                 } else {
