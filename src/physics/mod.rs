@@ -6,6 +6,7 @@ pub mod jet;
 pub mod kinematics;
 pub mod params;
 pub mod profile;
+pub mod radius;
 pub mod smoothing;
 
 pub use detent::{Detent, DetentState, Gear};
