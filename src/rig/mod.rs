@@ -254,6 +254,23 @@ pub enum Stage {
     Sweep = 5,
 }
 
+impl Stage {
+    /// Every stage, in the order of its code (the FMU's `stage` output).
+    pub const ALL: [Stage; 6] = [
+        Stage::Dwell,
+        Stage::Push,
+        Stage::Passive,
+        Stage::Done,
+        Stage::Fault,
+        Stage::Sweep,
+    ];
+
+    /// The stage whose code is `code`, if any.
+    pub fn from_code(code: f64) -> Option<Stage> {
+        Stage::ALL.into_iter().find(|s| *s as u8 as f64 == code)
+    }
+}
+
 /// The result of one shift, as the rig measures it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShiftRecord {

@@ -40,20 +40,8 @@ fn read(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-const STAGES: [Stage; 6] = [
-    Stage::Dwell,
-    Stage::Push,
-    Stage::Passive,
-    Stage::Done,
-    Stage::Fault,
-    Stage::Sweep,
-];
-
 fn stage(file: &str, line: usize, v: f64) -> Result<Stage, String> {
-    STAGES
-        .into_iter()
-        .find(|s| *s as u8 as f64 == v)
-        .ok_or_else(|| format!("{file}:{line}: stage `{v}` is none of 0 to 5"))
+    Stage::from_code(v).ok_or_else(|| format!("{file}:{line}: stage `{v}` is none of 0 to 5"))
 }
 
 /// The rig's time series from `rig.csv`.

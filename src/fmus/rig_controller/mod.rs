@@ -92,17 +92,7 @@ pub struct RigControllerFmu {
 }
 
 fn stage_from(n: u64) -> Result<Stage, String> {
-    [
-        Stage::Dwell,
-        Stage::Push,
-        Stage::Passive,
-        Stage::Done,
-        Stage::Fault,
-        Stage::Sweep,
-    ]
-    .into_iter()
-    .find(|s| *s as u64 == n)
-    .ok_or_else(|| format!("state field `stage` has unknown value {n}"))
+    Stage::from_code(n as f64).ok_or_else(|| format!("state field `stage` has unknown value {n}"))
 }
 
 const RECORD_FIELDS: usize = 10;
