@@ -7,7 +7,8 @@ mod plates;
 use common::*;
 use shift_robot::model::scenario::{self, Process};
 use shift_robot::model::Config;
-use shift_robot::physics::{default_resources_dir, load_detent, DetentParams, DEG};
+use shift_robot::physics::kinematics::x_for_lever_angle;
+use shift_robot::physics::{default_resources_dir, load_detent, DetentParams, RobotParams, DEG};
 use std::sync::Arc;
 
 struct Run {
@@ -570,44 +571,60 @@ fn resource_location_with_percent_encoded_path_is_accepted() {
 }
 
 #[test]
-fn a_step_that_leaves_the_profile_fails_and_rollback_recovers() {
+fn a_lever_thrown_past_s_rests_against_the_end_stop_instead_of_failing() {
     let lib = Lib::load();
-    let (fmu, log) = lib.instantiate();
-    // frictionless lever alone under strong gravity from DS: thrown off the end of the plate
+    let (fmu, _log) = lib.instantiate();
+    // frictionless lever alone under strong gravity from DS: thrown past S into the housing
     assert_eq!(fmu.set_real("mu", 0.0), OK);
     assert_eq!(fmu.set_bool("robot_attached", false), OK);
     assert_eq!(fmu.set_real("g", 60.0), OK);
     assert_eq!(fmu.set_real("phi0", Process::DS.phi0()), OK);
     fmu.init();
-    let s = fmu.get_state();
     let mut t = 0.0;
-    let status = loop {
-        let r = fmu.do_step(t, 1e-2);
-        if r != OK {
-            break r;
-        }
+    while !fmu.boolean("settled") {
+        assert_eq!(fmu.do_step(t, 1e-2), OK, "at {t}");
         t += 1e-2;
-        assert!(t < 5.0, "should leave the profile");
-    };
-    assert_eq!(status, ERROR);
+        assert!(t < 5.0, "should come to rest on the stop");
+    }
+    assert!(fmu.integer("end_stop_hits") >= 2);
+    assert_eq!(fmu.real("phi1_dot"), 0.0);
+    let q = fmu.real("phi1");
+    for _ in 0..10 {
+        assert_eq!(fmu.do_step(t, 1e-2), OK);
+        t += 1e-2;
+        assert_eq!(fmu.real("phi1"), q, "it stays against the stop");
+    }
+}
+
+#[test]
+fn a_step_whose_rod_pushes_the_lever_past_the_end_stop_fails_and_rollback_recovers() {
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate();
+    let x = |deg: f64| x_for_lever_angle(&RobotParams::default(), deg * DEG);
+    assert_eq!(fmu.set_bool("locked", false), OK);
+    assert_eq!(fmu.set_real("x", x(80.0)), OK);
+    fmu.init();
+    assert_eq!(fmu.do_step(0.0, 1e-2), OK);
+    let s = fmu.get_state();
+    // the rod commanded to a lever angle of 60 deg: past the stop beyond S (63.6 deg)
+    assert_eq!(fmu.set_real("x", x(60.0)), OK);
+    assert_eq!(fmu.do_step(1e-2, 1e-2), ERROR);
     assert!(
-        last_error(&log).contains("leaves the plate profile"),
+        last_error(&log).contains("outside the lever's travel between the end stops"),
         "{}",
         last_error(&log)
     );
     let (r, t_ok) = fmu.last_successful_time();
-    assert_eq!(r, OK);
-    assert!(
-        t_ok > t && t_ok < t + 1e-2,
-        "last successful time {t_ok} inside the failed step from {t}"
-    );
+    assert_eq!((r, t_ok), (OK, 1e-2));
     assert_eq!(
-        fmu.do_step(t, 1e-2),
+        fmu.do_step(1e-2, 1e-2),
         ERROR,
         "no stepping in the error state"
     );
     assert_eq!(fmu.set_state(s), OK, "rollback from the error state");
-    assert_eq!(fmu.do_step(0.0, 1e-2), OK);
+    assert_eq!(fmu.set_real("x", x(79.0)), OK);
+    assert_eq!(fmu.do_step(1e-2, 1e-2), OK);
+    assert!((fmu.real("phi1") - 79.0 * DEG).abs() < 1e-12);
     assert_eq!(fmu.free_state(s), OK);
 }
 

@@ -2,10 +2,10 @@
 //! results, the active phase and convergence.
 
 use shift_robot::model::scenario::{self, run_passive, Process};
-use shift_robot::model::{Config, Inputs, Motion, Phase, ShiftRobot};
+use shift_robot::model::{Config, Inputs, Motion, Phase, ShiftRobot, Stop};
 use shift_robot::ode::Tolerances;
 use shift_robot::physics::detent::R_TABLE_STEP;
-use shift_robot::physics::kinematics::{self, x_for_lever_angle, Mechanism};
+use shift_robot::physics::kinematics::{self, x_for_lever_angle, BaseAccel, Mechanism};
 use shift_robot::physics::{default_resources_dir, load_detent, Detent, DetentParams, DEG};
 use std::sync::Arc;
 
@@ -29,6 +29,7 @@ fn free_lever(cfg: Config, det: Arc<Detent>, q_start: f64, q_push: f64, q_rod: f
             x: x(q_start),
             y: 0.0,
             locked: false,
+            ..Inputs::default()
         },
     )
     .unwrap();
@@ -36,6 +37,7 @@ fn free_lever(cfg: Config, det: Arc<Detent>, q_start: f64, q_push: f64, q_rod: f
         x: x(q_push),
         y: 0.0,
         locked: false,
+        ..Inputs::default()
     })
     .unwrap();
     m.advance(0.01).unwrap();
@@ -43,6 +45,7 @@ fn free_lever(cfg: Config, det: Arc<Detent>, q_start: f64, q_push: f64, q_rod: f
         x: x(q_rod),
         y: 0.0,
         locked: false,
+        ..Inputs::default()
     })
     .unwrap();
     m.advance(0.02).unwrap();
@@ -50,6 +53,7 @@ fn free_lever(cfg: Config, det: Arc<Detent>, q_start: f64, q_push: f64, q_rod: f
         x: x(q_rod),
         y: 0.0,
         locked: true,
+        ..Inputs::default()
     })
     .unwrap();
     m
@@ -139,11 +143,13 @@ fn energy_plus_dissipated_is_constant_with_friction_and_impacts() {
 /// endpoint singularity, Gauss–Legendre on each R-table cell.
 fn fall_time(cfg: &Config, det: &Detent, x_lock: f64, q0: f64, q1: f64) -> f64 {
     let mech = Mechanism::Robot { x_lock };
-    let phi = |q: f64| kinematics::inertia(&cfg.robot, mech, q).v + det.at(q).unwrap().energy;
+    let phi = |q: f64| {
+        kinematics::inertia(&cfg.robot, mech, q, Default::default()).v + det.at(q).unwrap().energy
+    };
     let e0 = phi(q0);
     let integrand = |s: f64| {
         let q = q0 - s * s;
-        let m = kinematics::inertia(&cfg.robot, mech, q).m;
+        let m = kinematics::inertia(&cfg.robot, mech, q, Default::default()).m;
         if s == 0.0 {
             let h = 1e-7;
             let dphi = (phi(q0) - phi(q0 - h)) / h;
@@ -345,6 +351,7 @@ fn pushing_from_n_across_the_crest_turns_resistance_into_driving_torque_and_lock
             x: x(n_notch),
             y: 0.0,
             locked: false,
+            ..Inputs::default()
         },
     )
     .unwrap();
@@ -356,6 +363,7 @@ fn pushing_from_n_across_the_crest_turns_resistance_into_driving_torque_and_lock
             x: x(q),
             y: 0.0,
             locked: false,
+            ..Inputs::default()
         })
         .unwrap();
         m.advance(k as f64 * 1e-3).unwrap();
@@ -386,6 +394,7 @@ fn pushing_from_n_across_the_crest_turns_resistance_into_driving_torque_and_lock
         x: x(76.3 * DEG),
         y: 0.0,
         locked: true,
+        ..Inputs::default()
     })
     .unwrap();
     let t_lock = m.time();
@@ -443,8 +452,9 @@ fn final_angle_and_settle_time_converge_between_rel_tol_1e_8_and_1e_10() {
 }
 
 #[test]
-fn leaving_the_profile_is_an_error_with_time_and_angle() {
-    // a very stiff, frictionless spring throws the lever out of the plate's range
+fn a_lever_thrown_past_s_bounces_on_the_end_stop_and_rests_against_it() {
+    // a frictionless lever alone under strong gravity from DS runs past S into the housing's
+    // stop: it rebounds with the stop's restitution, comes to rest on it, and energy balances
     let det = shifter(DetentParams {
         mu: 0.0,
         ..Default::default()
@@ -458,12 +468,115 @@ fn leaving_the_profile_is_an_error_with_time_and_angle() {
         },
         ..Default::default()
     };
-    let err = run_passive(&cfg, det, 5.0, f64::INFINITY, |_| {}).unwrap_err();
-    let msg = err.to_string();
-    assert!(
-        msg.contains("leaves the plate profile's range") && msg.contains("t = "),
-        "{msg}"
+    let (stop_s, _) = det.end_stops();
+    let mut m = ShiftRobot::new(cfg, det.clone(), Inputs::default()).unwrap();
+    let e0 = m.outputs().energy;
+    let mut speeds = Vec::new();
+    let mut hits = 0;
+    while m.time() < 5.0 && !m.state().settled {
+        m.advance_to_event(5.0).unwrap();
+        let o = m.outputs();
+        if o.end_stop_hits > hits {
+            hits = o.end_stop_hits;
+            speeds.push(o.phi1_dot);
+        }
+        let balance = o.energy + o.dissipated_energy - e0;
+        assert!(balance.abs() < 1e-7 * e0.abs(), "energy off by {balance} J");
+    }
+    let s = m.state();
+    assert!(s.settled && s.end_hits >= 2, "{s:?}");
+    assert_eq!(s.motion, Motion::Resting(Stop::EndS));
+    assert_eq!(s.q, stop_s);
+    // each rebound leaves at the stop's restitution times the speed it came in with
+    let e = det.params.end_stop_restitution;
+    // (frictionless flight between the hits returns at the speed it left with, to the dense
+    // output's accuracy)
+    for w in speeds.windows(2).filter(|w| w[1] > 0.0) {
+        assert!((w[1] / w[0] - e).abs() < 1e-5, "{speeds:?}");
+    }
+    assert_eq!(
+        m.outputs().gear,
+        4,
+        "past S's crest side it is still gear S"
     );
+}
+
+#[test]
+fn a_base_acceleration_along_minus_x_runs_nd_past_s_onto_the_end_stop() {
+    // issue 16: 1 m/s2 along -X turns ND's skip into S into a run past S
+    let det = shifter(DetentParams::default());
+    let cfg = Config {
+        phi0: Process::ND.phi0(),
+        ..Default::default()
+    };
+    let at_rest = scenario::run_passive(&cfg, det.clone(), 3.0, f64::INFINITY, |_| {}).unwrap();
+    assert_eq!(
+        (at_rest.final_gear.as_str(), at_rest.end_stop_hits),
+        ("S", 0)
+    );
+    let inputs = Inputs {
+        base: BaseAccel { ax: -1.0, ay: 0.0 },
+        ..Inputs::default()
+    };
+    let mut m = ShiftRobot::new(cfg, det.clone(), inputs).unwrap();
+    m.advance(3.0).unwrap();
+    let s = m.state();
+    assert!(s.end_hits >= 1, "{s:?}");
+    assert!(s.settled, "friction holds it near the stop");
+    let s_notch = det.gears[4].notch;
+    assert!(
+        s.q < s_notch - 3.0 * DEG && s.q >= det.end_stops().0,
+        "{s:?}"
+    );
+}
+
+#[test]
+fn a_ramped_base_acceleration_unsticks_a_held_lever_when_its_static_torque_passes_friction() {
+    // the lever alone held by friction in D; a base acceleration ramped up along +Y adds to
+    // its weight until |tau_e - V'| passes the friction limit. Independent path: V' is linear in
+    // a_y, so the break is at a_y = (ts0 + tau_f_max) / (m1 rho1 cos q) on the ramp a_y = 200 t
+    let det = shifter(DetentParams::default());
+    let robot = shift_robot::physics::RobotParams::default();
+    let weight =
+        |q: f64, ay: f64| kinematics::lever_inertia(&robot, q, BaseAccel { ax: 0.0, ay }).dv;
+    let notch = det.gears[3].notch;
+    let q0 = (-200..=200)
+        .map(|i| notch + i as f64 * 0.01 * DEG)
+        .min_by(|a, b| {
+            let r = |q: f64| (det.at(q).unwrap().tau_e - weight(q, 0.0)).abs();
+            r(*a).total_cmp(&r(*b))
+        })
+        .unwrap();
+    let d = det.at(q0).unwrap();
+    let ts0 = d.tau_e - weight(q0, 0.0);
+    assert!(ts0.abs() < 0.2 * d.tau_f_max);
+    let slope = robot.m1 * robot.rho1 * q0.cos();
+    let t_break = (ts0 + d.tau_f_max) / slope / 200.0;
+    assert!(t_break > 0.01 && t_break < 1.0, "t_break {t_break}");
+    let cfg = Config {
+        phi0: q0,
+        robot_attached: false,
+        ..Default::default()
+    };
+    for (t_end, held) in [(t_break - 1e-9, true), (t_break + 1e-9, false)] {
+        let mut m = ShiftRobot::new(cfg.clone(), det.clone(), Inputs::default()).unwrap();
+        assert_eq!(m.state().motion, Motion::Stuck, "starts held");
+        let to = BaseAccel {
+            ax: 0.0,
+            ay: 200.0 * t_end,
+        };
+        m.advance_ramped(t_end, to, f64::INFINITY, |_| {}).unwrap();
+        assert_eq!(m.state().motion == Motion::Stuck, held, "at {t_end} s");
+    }
+    // and ramped on, it slips from the break: toward S (the added weight pulls it down)
+    let mut m = ShiftRobot::new(cfg, det, Inputs::default()).unwrap();
+    let to = BaseAccel {
+        ax: 0.0,
+        ay: 200.0 * (t_break + 0.05),
+    };
+    m.advance_ramped(t_break + 0.05, to, f64::INFINITY, |_| {})
+        .unwrap();
+    assert!(m.state().q < q0);
 }
 
 #[test]
@@ -484,6 +597,7 @@ fn unlocking_while_moving_catches_the_lever_and_warns() {
         x,
         y: 0.0,
         locked: false,
+        ..Inputs::default()
     })
     .unwrap();
     assert_eq!(m.outputs().phi1_dot, 0.0);

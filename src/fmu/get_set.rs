@@ -154,6 +154,11 @@ impl<M: FmuModel> Instance<M> {
             for v in touched {
                 copy_setting(v, &self.trial, &mut self.settings);
             }
+            if inputs_changed && self.state == MachineState::ContinuousTimeMode {
+                if let Some(m) = self.model.as_mut() {
+                    m.set_continuous_inputs(&self.settings);
+                }
+            }
         } else {
             for v in touched {
                 copy_setting(v, &self.settings, &mut self.trial);

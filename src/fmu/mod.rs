@@ -136,4 +136,8 @@ pub trait FmuModel: Clone + Sized + 'static {
     fn input_event_pending(&self, _settings: &Self::Settings) -> bool {
         false
     }
+    /// Continuous inputs set in Continuous-Time Mode: those that the derivatives and event
+    /// indicators read take their new values at once (FMI: a continuous input changes
+    /// continuously between events). Called after every such set call.
+    fn set_continuous_inputs(&mut self, _settings: &Self::Settings) {}
 }

@@ -2,7 +2,7 @@
 //! quasi-static effort the model predicts, and its nonlinear least-squares fit to a measured
 //! effort curve by Levenberg–Marquardt with exact derivatives.
 
-use crate::physics::kinematics::{inertia, Mechanism};
+use crate::physics::kinematics::{inertia, BaseAccel, Mechanism};
 use crate::physics::{Detent, DetentParams, RobotParams, DEG};
 
 /// One point of a measured push: the lever angle (rad), the torque the robot applies (N m, the
@@ -49,7 +49,7 @@ pub fn parse_effort(text: &str, file: &str) -> Result<Vec<EffortPoint>, String> 
 /// `None` off the plate.
 pub fn push_effort(robot: &RobotParams, detent: &Detent, q: f64, direction: f64) -> Option<f64> {
     let d = detent.at(q)?;
-    let lever = inertia(robot, Mechanism::LeverOnly, q);
+    let lever = inertia(robot, Mechanism::LeverOnly, q, BaseAccel::REST);
     Some(lever.dv - d.tau_e + direction * d.tau_f_max)
 }
 
@@ -79,7 +79,7 @@ fn effort_and_gradient(
 ) -> Option<(f64, [f64; 4])> {
     let q = pt.lever_angle;
     let (r, dr, ddr) = detent.table.eval(q - p.offset)?;
-    let lever = inertia(robot, Mechanism::LeverOnly, q);
+    let lever = inertia(robot, Mechanism::LeverOnly, q, BaseAccel::REST);
     let rb = p.ball_radius;
     let compression = p.x0 + p.r0 - r;
     let dmu = pt.direction * p.mu;
@@ -245,7 +245,7 @@ fn locate_offset(
     use nalgebra::{Matrix4, Vector4};
     let weight_torque: Vec<f64> = data
         .iter()
-        .map(|pt| inertia(robot, Mechanism::LeverOnly, pt.lever_angle).dv)
+        .map(|pt| inertia(robot, Mechanism::LeverOnly, pt.lever_angle, BaseAccel::REST).dv)
         .collect();
     let (half, step) = OFFSET_SCAN;
     let steps = (2.0 * half / step).round() as usize;

@@ -2,7 +2,7 @@
 //! with every switching instant (stick, slip, impact, rest) located on the dense output.
 
 use crate::ode::{brent_root, Dopri5, OdeSystem, SolverError, Stats, Tolerances};
-use crate::physics::kinematics::{self, lever_inertia, Mechanism};
+use crate::physics::kinematics::{self, lever_inertia, BaseAccel, Mechanism};
 use crate::physics::{Detent, DetentState, ParamError, RobotParams, DEG};
 use std::fmt;
 use std::sync::Arc;
@@ -82,6 +82,8 @@ pub struct Inputs {
     /// Y actuator position (m).
     pub y: f64,
     pub locked: bool,
+    /// Acceleration of the base (m/s²), held over a communication step.
+    pub base: BaseAccel,
 }
 
 impl Default for Inputs {
@@ -90,15 +92,35 @@ impl Default for Inputs {
             x: 0.0,
             y: 0.0,
             locked: true,
+            base: BaseAccel::REST,
         }
     }
 }
 
-/// Which block of the passive joint.
+/// What stops the lever: a block of the passive joint, or an end stop of the housing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stop {
     SelfLock,
     Limit,
+    /// The housing's stop beyond P (the top of the lever's travel).
+    EndP,
+    /// The housing's stop beyond S (the bottom of the lever's travel).
+    EndS,
+}
+
+impl Stop {
+    /// Does the stop stand above the lever (the lever presses into it with a positive torque)?
+    fn above(self) -> bool {
+        matches!(self, Stop::SelfLock | Stop::EndP)
+    }
+}
+
+/// A base acceleration ramped linearly in time from the applied value (native drivers of a
+/// sampled acceleration: `rate` in m/s³ from time `t0`); zero for the FMU, which holds it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Ramp {
+    rate: BaseAccel,
+    t0: f64,
 }
 
 /// Motion of the lever in the passive process.
@@ -124,7 +146,8 @@ pub enum Phase {
 /// Why the model could not go on.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ModelError {
-    /// The lever angle left the range the plate profile covers.
+    /// The lever angle is outside its travel between the end stops (a start or a rod position
+    /// there; in the passive process the stops hold the lever).
     OutOfProfile { t: f64, q: f64, range: (f64, f64) },
     /// The integrator failed.
     Solver(String),
@@ -137,7 +160,7 @@ impl fmt::Display for ModelError {
         match self {
             ModelError::OutOfProfile { t, q, range } => write!(
                 f,
-                "at t = {t:.6} s the lever angle {:.4} deg leaves the plate profile's range [{:.4}, {:.4}] deg",
+                "at t = {t:.6} s the lever angle {:.4} deg is outside the lever's travel between the end stops, [{:.4}, {:.4}] deg",
                 q / DEG,
                 range.0 / DEG,
                 range.1 / DEG
@@ -169,6 +192,8 @@ pub struct State {
     pub q_lim: f64,
     pub lock_hits: u32,
     pub limit_hits: u32,
+    /// Impacts on the end stops in this process.
+    pub end_hits: u32,
     pub settled: bool,
     /// Time since the start of the passive process at which it settled (s), -1 before.
     pub settle_time: f64,
@@ -205,6 +230,7 @@ pub struct Outputs {
     pub target_gear: i32,
     pub limit_hits: i32,
     pub lock_hits: i32,
+    pub end_stop_hits: i32,
     pub settled: bool,
     /// Settled in a gear past the target (the lever ran on, toward S).
     pub gear_skip: bool,
@@ -221,15 +247,18 @@ struct PassiveSlip<'a> {
     detent: &'a Detent,
     mech: Mechanism,
     dir: f64,
+    base: BaseAccel,
+    ramp: Ramp,
 }
 
 impl OdeSystem<3> for PassiveSlip<'_> {
     type Error = f64;
     #[inline]
-    fn rhs(&self, _t: f64, y: &[f64; 3], dy: &mut [f64; 3]) -> Result<(), f64> {
+    fn rhs(&self, t: f64, y: &[f64; 3], dy: &mut [f64; 3]) -> Result<(), f64> {
         let (q, qd) = (y[0], y[1]);
         let d = self.detent.at(q).ok_or(q)?;
-        let inr = kinematics::inertia(self.robot, self.mech, q);
+        let base = self.base.ramped(self.ramp.rate, t - self.ramp.t0);
+        let inr = kinematics::inertia(self.robot, self.mech, q, base);
         let tau_f = -self.dir * d.tau_f_max;
         dy[0] = qd;
         dy[1] = (d.tau_e + tau_f - inr.half_dm * qd * qd - inr.dv) / inr.m;
@@ -243,7 +272,6 @@ impl OdeSystem<3> for PassiveSlip<'_> {
 enum Event {
     Reversal,
     Hit(Stop),
-    LeavesProfile,
 }
 
 /// The shift robot and gear shifter: configuration, shifter data, state, integrator.
@@ -255,13 +283,15 @@ pub struct ShiftRobot {
     solver: Dopri5<3>,
     /// A message for the importer's log (unlocking while moving), taken by [`Self::take_warning`].
     warning: Option<String>,
+    /// The base acceleration's ramp during [`Self::advance_ramped`], zero otherwise.
+    ramp: Ramp,
 }
 
 impl ShiftRobot {
     /// A robot in its starting state (docs/model.md section 6, "Starting state").
     pub fn new(cfg: Config, detent: Arc<Detent>, inputs: Inputs) -> Result<ShiftRobot, ModelError> {
         let solver = Dopri5::new(cfg.tol);
-        let (lo, hi) = detent.lever_range();
+        let (lo, hi) = detent.end_stops();
         let state = State {
             t: 0.0,
             q: cfg.phi0,
@@ -275,6 +305,7 @@ impl ShiftRobot {
             q_lim: lo,
             lock_hits: 0,
             limit_hits: 0,
+            end_hits: 0,
             settled: false,
             settle_time: -1.0,
             process_start: 0.0,
@@ -288,6 +319,7 @@ impl ShiftRobot {
             state,
             solver,
             warning: None,
+            ramp: Ramp::default(),
         };
         let range = (lo, hi);
         if inputs.locked {
@@ -390,14 +422,9 @@ impl ShiftRobot {
     /// One evaluation of the passive right-hand side `[q_dot, q_ddot, friction power]` while
     /// slipping in direction `dir` (for benchmarks and external checks); `Err(q)` off the profile.
     pub fn passive_rhs(&self, dir: f64, y: &[f64; 3]) -> Result<[f64; 3], f64> {
-        let sys = PassiveSlip {
-            robot: &self.cfg.robot,
-            detent: &self.detent,
-            mech: self.mechanism(),
-            dir,
-        };
+        let sys = self.slip(dir);
         let mut dy = [0.0; 3];
-        sys.rhs(0.0, y, &mut dy)?;
+        sys.rhs(self.state.t, y, &mut dy)?;
         Ok(dy)
     }
 
@@ -433,19 +460,17 @@ impl ShiftRobot {
 
     /// Event indicators: a sign change of any of them is an event (a positive constant where an
     /// indicator does not apply in the current mode). In order: velocity reversal, stick-to-slip
-    /// margin, self-lock contact, limit contact, release from a block, margin to the profile ends.
+    /// margin, self-lock contact, limit contact, release from a block or stop, end-stop contact.
     pub fn event_indicators(&self) -> [f64; EVENT_INDICATORS] {
         let s = &self.state;
         let mut z = [1.0; EVENT_INDICATORS];
-        let (lo, hi) = self.detent.lever_range();
-        z[5] = (s.q - lo).min(hi - s.q);
         if s.phase != Phase::Passive {
             return z;
         }
         let at_rest = |m: &ShiftRobot| {
             m.detent
                 .at(s.q)
-                .map(|d| (m.tau_static(s.q, &d), d.tau_f_max))
+                .map(|d| (m.tau_static(s.q, &d, m.base_at(s.t)), d.tau_f_max))
         };
         // Indicators depend on the mode and are never exactly zero at a consistent state: a slip
         // that starts from rest (q̇ = 0) accelerates in its direction, and a lever on a block
@@ -470,6 +495,18 @@ impl ShiftRobot {
                         s.q - s.q_lim
                     };
                 }
+                let (lo, hi) = self.detent.end_stops();
+                let to_p = if s.q >= hi && dir < 0.0 {
+                    1.0
+                } else {
+                    hi - s.q
+                };
+                let to_s = if s.q <= lo && dir > 0.0 {
+                    1.0
+                } else {
+                    s.q - lo
+                };
+                z[5] = to_p.min(to_s);
             }
             Motion::Stuck => {
                 if let Some((ts, fmax)) = at_rest(self) {
@@ -478,7 +515,7 @@ impl ShiftRobot {
             }
             Motion::Resting(stop) => {
                 if let Some((ts, _)) = at_rest(self) {
-                    z[4] = if stop == Stop::SelfLock { ts } else { -ts };
+                    z[4] = if stop.above() { ts } else { -ts };
                 }
             }
         }
@@ -492,7 +529,7 @@ impl ShiftRobot {
         let before = self.continuous_states();
         self.set_inputs(inputs)?;
         let mut changed = self.continuous_states() != before;
-        let (lo, hi) = self.detent.lever_range();
+        let (lo, hi) = self.detent.end_stops();
         // At most one event at a time: an impact already includes coming to rest, and a
         // reversal leaves q_dot = 0 with the stick/slip decision made. A root finder may land
         // exactly on q_dot = 0: that is a reversal when the acceleration of the current mode
@@ -501,7 +538,11 @@ impl ShiftRobot {
         if s.phase != Phase::Passive {
             return Ok(changed);
         }
-        if !(lo..=hi).contains(&s.q) {
+        // an importer locates an end stop's contact to its tolerance, or only at the end of its
+        // step: a slipping lever past a stop, still on the plate, hits it
+        let (plate_lo, plate_hi) = self.detent.lever_range();
+        let slipping = matches!(s.motion, Motion::Slip(_));
+        if !(plate_lo..=plate_hi).contains(&s.q) || (!slipping && !(lo..=hi).contains(&s.q)) {
             return Err(self.range_error(s.t, s.q));
         }
         match s.motion {
@@ -510,6 +551,10 @@ impl ShiftRobot {
                     Some(Event::Hit(Stop::SelfLock))
                 } else if self.limit_active() && s.q <= s.q_lim && s.qd < 0.0 {
                     Some(Event::Hit(Stop::Limit))
+                } else if s.q >= hi && s.qd > 0.0 {
+                    Some(Event::Hit(Stop::EndP))
+                } else if s.q <= lo && s.qd < 0.0 {
+                    Some(Event::Hit(Stop::EndS))
                 } else if dir * s.qd < 0.0 || (s.qd == 0.0 && dir * self.derivatives()?[1] <= 0.0) {
                     Some(Event::Reversal)
                 } else {
@@ -550,17 +595,71 @@ impl ShiftRobot {
         ModelError::OutOfProfile {
             t,
             q,
-            range: self.detent.lever_range(),
+            range: self.detent.end_stops(),
         }
     }
 
-    fn detent_at(&self, t: f64, q: f64) -> Result<DetentState, ModelError> {
-        self.detent.at(q).ok_or_else(|| self.range_error(t, q))
+    /// The base acceleration at time `t`: the applied one, ramped during
+    /// [`Self::advance_ramped`].
+    fn base_at(&self, t: f64) -> BaseAccel {
+        self.state
+            .applied
+            .base
+            .ramped(self.ramp.rate, t - self.ramp.t0)
     }
 
-    /// Every non-friction generalized force at rest, tau_e - V' (section 4).
-    fn tau_static(&self, q: f64, d: &DetentState) -> f64 {
-        d.tau_e - kinematics::inertia(&self.cfg.robot, self.mechanism(), q).dv
+    /// The passive right-hand side slipping in direction `dir`, in the current mechanism and
+    /// base acceleration.
+    fn slip(&self, dir: f64) -> PassiveSlip<'_> {
+        PassiveSlip {
+            robot: &self.cfg.robot,
+            detent: &self.detent,
+            mech: self.mechanism(),
+            dir,
+            base: self.state.applied.base,
+            ramp: self.ramp,
+        }
+    }
+
+    /// Every non-friction generalized force at rest, tau_e - V' (section 4), on a base
+    /// accelerating at `base`.
+    fn tau_static(&self, q: f64, d: &DetentState, base: BaseAccel) -> f64 {
+        d.tau_e - kinematics::inertia(&self.cfg.robot, self.mechanism(), q, base).dv
+    }
+
+    /// While the lever is held (stuck, or resting on a stop): how far the torques at time `t`
+    /// are from no longer holding it (negative: it moves); `None` while it slips.
+    fn hold_margin(&self, t: f64) -> Option<f64> {
+        let s = &self.state;
+        if s.phase != Phase::Passive {
+            return None;
+        }
+        let d = self.detent.at(s.q)?;
+        let ts = self.tau_static(s.q, &d, self.base_at(t));
+        match s.motion {
+            Motion::Slip(_) => None,
+            Motion::Stuck => Some(d.tau_f_max - ts.abs()),
+            Motion::Resting(stop) if stop.above() => Some(ts),
+            Motion::Resting(_) => Some(-ts),
+        }
+    }
+
+    /// The base acceleration changed while the lever is in its passive process: a held lever
+    /// is decided again, a slipping one goes on with the new right-hand side.
+    fn rebase(&mut self) {
+        if self.state.phase != Phase::Passive {
+            return;
+        }
+        if self.hold_margin(self.state.t).is_some_and(|m| m < 0.0) {
+            let on = match self.state.motion {
+                Motion::Resting(stop) => Some(stop),
+                _ => None,
+            };
+            self.set_rest(self.state.q, on);
+        }
+        let s = &self.state;
+        self.solver
+            .restart_keep_step(s.t, [s.q, s.qd, s.w_friction]);
     }
 
     /// Begin a passive process with the actuators locked at `x_lock`, lever at rest at q.
@@ -572,6 +671,7 @@ impl ShiftRobot {
         s.qd = 0.0;
         s.lock_hits = 0;
         s.limit_hits = 0;
+        s.end_hits = 0;
         s.settled = false;
         s.settle_time = -1.0;
         s.process_start = s.t;
@@ -606,13 +706,12 @@ impl ShiftRobot {
             Some(d) => d,
             None => return, // reported by the caller's range check
         };
-        let ts = self.tau_static(q, &d);
+        let ts = self.tau_static(q, &d, self.base_at(self.state.t));
         let motion = if ts.abs() <= d.tau_f_max {
             Motion::Stuck
         } else {
             match on {
-                Some(Stop::SelfLock) if ts > 0.0 => Motion::Resting(Stop::SelfLock),
-                Some(Stop::Limit) if ts < 0.0 => Motion::Resting(Stop::Limit),
+                Some(stop) if stop.above() == (ts > 0.0) => Motion::Resting(stop),
                 _ => Motion::Slip(ts.signum()),
             }
         };
@@ -631,10 +730,20 @@ impl ShiftRobot {
     /// In the active phase the lever follows the rod (quasi-static).
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
         let t = self.state.t;
+        let (ax, ay) = (inputs.base.ax, inputs.base.ay);
+        if !(ax.is_finite() && ay.is_finite()) {
+            return Err(ModelError::Parameter(format!(
+                "the base acceleration ({ax}, {ay}) m/s2 is not finite"
+            )));
+        }
+        let rebase = inputs.base != self.state.applied.base;
         if let Phase::Active { q_hold } = self.state.phase {
             let q_rod = kinematics::lever_angle_for_x(&self.cfg.robot, inputs.x);
             let q = q_hold.min(q_rod);
-            self.detent_at(t, q)?;
+            let (lo, hi) = self.detent.end_stops();
+            if !(lo..=hi).contains(&q) {
+                return Err(self.range_error(t, q));
+            }
             self.state.pushing = q_rod <= q_hold;
             self.state.q = q;
             self.state.phase = Phase::Active { q_hold: q };
@@ -655,7 +764,20 @@ impl ShiftRobot {
             return self.set_inputs(inputs);
         }
         self.state.applied = inputs;
+        if rebase {
+            self.rebase();
+        }
         Ok(())
+    }
+
+    /// Take a continuous input's new value between events (FMI Model Exchange in
+    /// Continuous-Time Mode): the base acceleration acts on the derivatives and the event
+    /// indicators at once; what it makes happen (a held lever slips) is an event the importer
+    /// finds through the indicators.
+    pub fn set_continuous_inputs(&mut self, inputs: Inputs) {
+        if inputs.base.ax.is_finite() && inputs.base.ay.is_finite() {
+            self.state.applied.base = inputs.base;
+        }
     }
 
     /// Advance to `t_end`, locating and handling every event on the way.
@@ -672,6 +794,51 @@ impl ShiftRobot {
         sample: F,
     ) -> Result<(), ModelError> {
         self.advance_inner(t_end, dt, sample, false).map(|_| ())
+    }
+
+    /// Advance to `t_end` with the base acceleration ramped linearly from the applied value now
+    /// to `to` at `t_end` (a sampled acceleration between two of its samples), calling `sample`
+    /// as [`Self::advance_sampled`] does; afterwards `to` is applied and held.
+    pub fn advance_ramped<F: FnMut(&Outputs)>(
+        &mut self,
+        t_end: f64,
+        to: BaseAccel,
+        dt: f64,
+        sample: F,
+    ) -> Result<(), ModelError> {
+        let t0 = self.state.t;
+        if !(to.ax.is_finite() && to.ay.is_finite()) {
+            return Err(ModelError::Parameter(format!(
+                "the base acceleration ({}, {}) m/s2 at t = {t_end} s is not finite",
+                to.ax, to.ay
+            )));
+        }
+        if t_end <= t0 {
+            return Ok(());
+        }
+        let from = self.state.applied.base;
+        let span = t_end - t0;
+        self.ramp = Ramp {
+            rate: BaseAccel {
+                ax: (to.ax - from.ax) / span,
+                ay: (to.ay - from.ay) / span,
+            },
+            t0,
+        };
+        if self.ramp.rate != BaseAccel::REST {
+            // the right-hand side changes from now on: no derivative carried over
+            let s = &self.state;
+            self.solver
+                .restart_keep_step(s.t, [s.q, s.qd, s.w_friction]);
+        }
+        let result = self.advance_inner(t_end, dt, sample, false);
+        self.ramp = Ramp::default();
+        let result = result.map(|_| ());
+        if result.is_ok() && to != from {
+            self.state.applied.base = to;
+            self.rebase();
+        }
+        result
     }
 
     /// Advance to `t_end` or to the first event on the way (an impact, stick or slip, rest, the
@@ -718,7 +885,24 @@ impl ShiftRobot {
             let dir = match (self.state.phase, self.state.motion) {
                 (Phase::Passive, Motion::Slip(dir)) => dir,
                 _ => {
-                    // nothing moves: the state is constant until the next input change
+                    // nothing moves: the state is constant until the next input change, or
+                    // until a ramped base acceleration no longer holds the lever
+                    if let Some(te) = self.hold_breaks(t_end) {
+                        emit(self, te, None, &mut k_next);
+                        self.state.t = te;
+                        let on = match self.state.motion {
+                            Motion::Resting(stop) => Some(stop),
+                            _ => None,
+                        };
+                        self.set_rest(self.state.q, on);
+                        let s = &self.state;
+                        self.solver
+                            .restart_keep_step(s.t, [s.q, s.qd, s.w_friction]);
+                        if stop_at_event && te < t_end {
+                            return Ok(Some(te));
+                        }
+                        continue;
+                    }
                     emit(self, t_end, None, &mut k_next);
                     self.state.t = t_end;
                     break;
@@ -729,6 +913,8 @@ impl ShiftRobot {
                 detent: &self.detent,
                 mech: self.mechanism(),
                 dir,
+                base: self.state.applied.base,
+                ramp: self.ramp,
             };
             let y0 = [self.state.q, self.state.qd, self.state.w_friction];
             if self.solver.t() != self.state.t || self.solver.y() != &y0 {
@@ -768,8 +954,27 @@ impl ShiftRobot {
         Ok(None)
     }
 
-    fn event_values(&self, dir: f64, y: &[f64; 3]) -> [(Event, f64); 4] {
-        let (lo, hi) = self.detent.lever_range();
+    /// While the lever is held and the base acceleration ramps: the time before `t_end` at
+    /// which the torques stop holding it. The static torque is linear in the acceleration, so
+    /// the margin is concave in time and a sign change between the ends is the only way out.
+    fn hold_breaks(&self, t_end: f64) -> Option<f64> {
+        if self.ramp.rate == BaseAccel::REST {
+            return None;
+        }
+        let t0 = self.state.t;
+        let (a, b) = (self.hold_margin(t0)?, self.hold_margin(t_end)?);
+        if b >= 0.0 {
+            return None;
+        }
+        if a <= 0.0 {
+            return Some(t0);
+        }
+        let g = |t: f64| self.hold_margin(t).unwrap_or(-1.0);
+        Some(brent_root(g, t0, t_end, a, b, EVENT_TIME_TOL))
+    }
+
+    fn event_values(&self, dir: f64, y: &[f64; 3]) -> [(Event, f64); 5] {
+        let (lo, hi) = self.detent.end_stops();
         let lock = if self.cfg.robot_attached {
             self.state.phi0 - y[0]
         } else {
@@ -784,7 +989,8 @@ impl ShiftRobot {
             (Event::Reversal, dir * y[1]),
             (Event::Hit(Stop::SelfLock), lock),
             (Event::Hit(Stop::Limit), limit),
-            (Event::LeavesProfile, (y[0] - lo).min(hi - y[0])),
+            (Event::Hit(Stop::EndP), hi - y[0]),
+            (Event::Hit(Stop::EndS), y[0] - lo),
         ]
     }
 
@@ -821,22 +1027,34 @@ impl ShiftRobot {
 
     fn apply_event(&mut self, ev: Event, q: f64, qd: f64) -> Result<(), ModelError> {
         match ev {
-            Event::LeavesProfile => Err(self.range_error(self.state.t, q)),
             Event::Reversal => {
                 self.set_rest(q, None);
                 Ok(())
             }
             Event::Hit(stop) => {
+                let (s_end, p_end) = self.detent.end_stops();
                 let q_stop = match stop {
                     Stop::SelfLock => self.state.phi0,
                     Stop::Limit => self.state.q_lim,
+                    Stop::EndP => p_end,
+                    Stop::EndS => s_end,
                 };
-                match stop {
-                    Stop::SelfLock => self.state.lock_hits += 1,
-                    Stop::Limit => self.state.limit_hits += 1,
-                }
-                let m = kinematics::inertia(&self.cfg.robot, self.mechanism(), q_stop).m;
-                let e = self.detent.params.restitution;
+                let e = match stop {
+                    Stop::SelfLock => {
+                        self.state.lock_hits += 1;
+                        self.detent.params.restitution
+                    }
+                    Stop::Limit => {
+                        self.state.limit_hits += 1;
+                        self.detent.params.restitution
+                    }
+                    Stop::EndP | Stop::EndS => {
+                        self.state.end_hits += 1;
+                        self.detent.params.end_stop_restitution
+                    }
+                };
+                let base = self.base_at(self.state.t);
+                let m = kinematics::inertia(&self.cfg.robot, self.mechanism(), q_stop, base).m;
                 let qd_plus = -e * qd;
                 if qd_plus.abs() < self.cfg.rest_speed {
                     self.state.w_impact += 0.5 * m * qd * qd;
@@ -872,8 +1090,9 @@ impl ShiftRobot {
             Phase::Active { .. } if self.cfg.robot_attached => Mechanism::Robot { x_lock: x_rod },
             Phase::Active { .. } => Mechanism::LeverOnly,
         };
-        let inr = kinematics::inertia(p, mech, q);
-        let lever = lever_inertia(p, q);
+        let base = self.base_at(t);
+        let inr = kinematics::inertia(p, mech, q, base);
+        let lever = lever_inertia(p, q, base);
         let mut o = Outputs {
             time: t,
             phi1: q,
@@ -886,6 +1105,7 @@ impl ShiftRobot {
             target_gear: s.target_gear as i32,
             limit_hits: s.limit_hits as i32,
             lock_hits: s.lock_hits as i32,
+            end_stop_hits: s.end_hits as i32,
             settled: s.settled,
             settle_time: s.settle_time,
             limit_block_lever_angle: s.q_lim,

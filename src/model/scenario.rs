@@ -51,8 +51,8 @@ pub struct Outcome {
     pub phi0_deg: f64,
     pub robot_attached: bool,
     pub settled: bool,
-    /// "stuck" (friction holds the lever), "held by self-lock block", "held by limit block", or
-    /// "moving" if it had not settled by the end time.
+    /// "stuck" (friction holds the lever), "held by self-lock block", "held by limit block",
+    /// "held by the end stop beyond P" (or S), or "moving" if it had not settled by the end time.
     pub rest: &'static str,
     pub final_gear: String,
     pub target_gear: String,
@@ -64,6 +64,8 @@ pub struct Outcome {
     pub settle_time: f64,
     pub lock_hits: u32,
     pub limit_hits: u32,
+    /// Impacts on the housing's end stops (beyond P, beyond S).
+    pub end_stop_hits: u32,
     pub rhs_evals: u64,
 }
 
@@ -85,6 +87,8 @@ fn outcome(m: &ShiftRobot) -> Outcome {
             _ if !s.settled => "moving",
             Motion::Resting(Stop::SelfLock) => "held by self-lock block",
             Motion::Resting(Stop::Limit) => "held by limit block",
+            Motion::Resting(Stop::EndP) => "held by the end stop beyond P",
+            Motion::Resting(Stop::EndS) => "held by the end stop beyond S",
             _ => "stuck",
         },
         final_gear: name(o.gear),
@@ -95,6 +99,7 @@ fn outcome(m: &ShiftRobot) -> Outcome {
         settle_time: o.settle_time,
         lock_hits: s.lock_hits,
         limit_hits: s.limit_hits,
+        end_stop_hits: s.end_hits,
         rhs_evals: m.stats().rhs_evals,
     }
 }
@@ -115,6 +120,7 @@ pub fn run_passive<F: FnMut(&Outputs)>(
             x: 0.0,
             y: 0.0,
             locked: true,
+            ..Inputs::default()
         },
     )?;
     if dt.is_finite() {
@@ -294,6 +300,7 @@ pub fn run_push<F: FnMut(&Outputs)>(
             x: x(q_from),
             y: 0.0,
             locked: false,
+            ..Inputs::default()
         },
     )?;
     if dt.is_finite() {
@@ -307,6 +314,7 @@ pub fn run_push<F: FnMut(&Outputs)>(
             x: x(q_rod),
             y: 0.0,
             locked: false,
+            ..Inputs::default()
         })?;
         let t = m.time() + dt_ctrl;
         m.advance_sampled(t, dt, &mut sample)?;
@@ -315,6 +323,7 @@ pub fn run_push<F: FnMut(&Outputs)>(
         x: x(q_lock),
         y: 0.0,
         locked: true,
+        ..Inputs::default()
     })?;
     while m.time() < t_max && !m.state().settled {
         let t_next = (m.time() + 0.05).min(t_max);

@@ -28,6 +28,9 @@ impl Default for Settings {
 /// Largest magnitude of the rod position input `x` (m).
 pub const MAX_ROD_POSITION: f64 = 10.0;
 
+/// Largest magnitude of a base acceleration input (m/s²): 1000 g, beyond any vehicle's shock.
+pub const MAX_BASE_ACCELERATION: f64 = 1e4;
+
 /// The default plate profile file name.
 pub const DEFAULT_PROFILE: &str = "detent_profile.csv";
 
@@ -46,6 +49,19 @@ impl Settings {
                 value: self.inputs.x,
                 requirement: "within [-10, 10] m (the carriage's travel on a rig)",
             });
+        }
+        for (name, v) in [
+            ("base_ax", self.inputs.base.ax),
+            ("base_ay", self.inputs.base.ay),
+        ] {
+            check(name, v, Rule::Finite)?;
+            if v.abs() > MAX_BASE_ACCELERATION {
+                return Err(crate::physics::ParamError {
+                    name,
+                    value: v,
+                    requirement: "within [-10000, 10000] m/s2 (1000 g)",
+                });
+            }
         }
         Ok(())
     }

@@ -274,7 +274,23 @@ impl Detent {
                 notch: n.alpha + params.offset,
                 depth: n.depth,
             })
-            .collect();
+            .collect::<Vec<Gear>>();
+        let (q_lo, q_hi) = (a_lo + params.offset, a_hi + params.offset);
+        let (stop_s, stop_p) = (q_lo + params.end_stop_margin, q_hi - params.end_stop_margin);
+        let (first, last) = (gears[0].notch, gears[gears.len() - 1].notch);
+        if stop_p <= first || stop_s >= last {
+            return Err(format!(
+                "{}: end_stop_margin = {:.4} deg puts the end stops at {:.4} and {:.4} deg, not beyond the first and last gears' notches at {:.4} and {:.4} deg (the plate's travel is {:.4} to {:.4} deg)",
+                source,
+                params.end_stop_margin.to_degrees(),
+                stop_p.to_degrees(),
+                stop_s.to_degrees(),
+                first.to_degrees(),
+                last.to_degrees(),
+                q_hi.to_degrees(),
+                q_lo.to_degrees()
+            ));
+        }
         Ok(Detent {
             params,
             table,
@@ -302,6 +318,14 @@ impl Detent {
     pub fn lever_range(&self) -> (f64, f64) {
         let (a, b) = self.table.alpha_range();
         (a + self.params.offset, b + self.params.offset)
+    }
+
+    /// The end stops' lever angles (rad), beyond the last gear and beyond the first: the housing's
+    /// travel limits, `end_stop_margin` inside the plate's travel. The lever moves between them.
+    pub fn end_stops(&self) -> (f64, f64) {
+        let (lo, hi) = self.lever_range();
+        let m = self.params.end_stop_margin;
+        (lo + m, hi - m)
     }
 
     /// Detent state at lever angle `q`, or `None` if q leaves the profile.

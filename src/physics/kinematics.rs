@@ -64,6 +64,29 @@ pub fn robot_pose(p: &RobotParams, x_lock: f64, q: f64) -> Pose {
     }
 }
 
+/// Acceleration of the base (m/s²) in the lever plane, along X and Y of docs/model.md: the
+/// base carries the pivot A and the carriage D and translates without rotating. In the base's
+/// frame every body feels -m·a besides gravity, so gravity (0, -g) becomes (0, -g) - a: the
+/// potential is V = Σ m_i (a_x x_i + (g + a_y) y_i) (docs/model.md section 3).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BaseAccel {
+    pub ax: f64,
+    pub ay: f64,
+}
+
+impl BaseAccel {
+    /// The base at rest (or moving uniformly).
+    pub const REST: BaseAccel = BaseAccel { ax: 0.0, ay: 0.0 };
+
+    /// `self + rate · dt`: a base acceleration ramped linearly (the rate in m/s³).
+    pub fn ramped(self, rate: BaseAccel, dt: f64) -> BaseAccel {
+        BaseAccel {
+            ax: self.ax + rate.ax * dt,
+            ay: self.ay + rate.ay * dt,
+        }
+    }
+}
+
 /// Mass, Coriolis factor and gravity of the passive mechanism at lever angle q.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inertia {
@@ -71,27 +94,29 @@ pub struct Inertia {
     pub m: f64,
     /// ½ M'(q).
     pub half_dm: f64,
-    /// Potential energy of gravity V(q).
+    /// Potential energy of gravity and of the base's acceleration, V(q).
     pub v: f64,
     /// V'(q).
     pub dv: f64,
 }
 
-/// Inertia of the lever alone (Eq. 11).
-pub fn lever_inertia(p: &RobotParams, q: f64) -> Inertia {
+/// Inertia of the lever alone (Eq. 11) on a base accelerating at `base`.
+pub fn lever_inertia(p: &RobotParams, q: f64, base: BaseAccel) -> Inertia {
     let (s, c) = q.sin_cos();
+    let gy = p.g + base.ay;
     Inertia {
         m: p.m1 * p.rho1 * p.rho1 + p.j1,
         half_dm: 0.0,
-        v: p.m1 * p.g * p.rho1 * s,
-        dv: p.m1 * p.g * p.rho1 * c,
+        v: p.m1 * gy * p.rho1 * s + p.m1 * base.ax * p.rho1 * c,
+        dv: p.m1 * gy * p.rho1 * c - p.m1 * base.ax * p.rho1 * s,
     }
 }
 
-/// M(q), ½M'(q), V(q), V'(q) from the definitions of docs/model.md section 3, exact via jets.
-pub fn inertia(p: &RobotParams, mech: Mechanism, q: f64) -> Inertia {
+/// M(q), ½M'(q), V(q), V'(q) from the definitions of docs/model.md section 3, exact via jets,
+/// on a base accelerating at `base` (all zero: gravity alone, bit for bit).
+pub fn inertia(p: &RobotParams, mech: Mechanism, q: f64, base: BaseAccel) -> Inertia {
     match mech {
-        Mechanism::LeverOnly => lever_inertia(p, q),
+        Mechanism::LeverOnly => lever_inertia(p, q, base),
         Mechanism::Robot { x_lock } => {
             let pose = robot_pose(p, x_lock, q);
             let masses = [p.m1, p.m2, p.m3];
@@ -100,11 +125,12 @@ pub fn inertia(p: &RobotParams, mech: Mechanism, q: f64) -> Inertia {
             let mut half_dm = jr * pose.phi2.d * pose.phi2.dd;
             let mut v = 0.0;
             let mut dv = 0.0;
+            let gy = p.g + base.ay;
             for (mi, gi) in masses.iter().zip(pose.g.iter()) {
                 m += mi * gi.speed_sq();
                 half_dm += mi * gi.speed_dot_accel();
-                v += mi * p.g * gi.y.v;
-                dv += mi * p.g * gi.y.d;
+                v += mi * gy * gi.y.v + mi * base.ax * gi.x.v;
+                dv += mi * gy * gi.y.d + mi * base.ax * gi.x.d;
             }
             Inertia { m, half_dm, v, dv }
         }
@@ -196,9 +222,10 @@ mod tests {
             let fd2 = central(|q| robot_pose(&p, x, q).phi2.d, q);
             assert!((pose.phi2.d - fd1).abs() < 1e-8, "phi2' at {q}");
             assert!((pose.phi2.dd - fd2).abs() < 1e-7, "phi2'' at {q}");
-            let inr = inertia(&p, mech, q);
-            let fd_m = central(|q| inertia(&p, mech, q).m, q);
-            let fd_v = central(|q| inertia(&p, mech, q).v, q);
+            let base = BaseAccel { ax: -2.0, ay: 3.0 };
+            let inr = inertia(&p, mech, q, base);
+            let fd_m = central(|q| inertia(&p, mech, q, base).m, q);
+            let fd_v = central(|q| inertia(&p, mech, q, base).v, q);
             assert!(
                 (2.0 * inr.half_dm - fd_m).abs() < 1e-9 * (1.0 + fd_m.abs()),
                 "M' at {q}"
@@ -220,8 +247,33 @@ mod tests {
     #[test]
     fn lever_only_inertia_is_the_point_mass_of_eq_11() {
         let p = RobotParams::default();
-        let i = inertia(&p, Mechanism::LeverOnly, 1.0);
+        let i = inertia(&p, Mechanism::LeverOnly, 1.0, BaseAccel::REST);
         assert_eq!(i.m, p.m1 * p.rho1 * p.rho1);
         assert_eq!(i.dv, p.m1 * p.g * p.rho1 * 1f64.cos());
+    }
+
+    #[test]
+    fn base_acceleration_is_gravity_minus_a_on_every_centroid() {
+        // V = sum m_i ((g + a_y) y_i + a_x x_i), evaluated from the centroids directly
+        let p = RobotParams::default();
+        let x = x_for_lever_angle(&p, 76.3 * DEG);
+        let base = BaseAccel { ax: 1.5, ay: -2.5 };
+        for q_deg in [64.0, 70.0, 76.0] {
+            let q = q_deg * DEG;
+            let pose = robot_pose(&p, x, q);
+            let want: f64 = [p.m1, p.m2, p.m3]
+                .iter()
+                .zip(pose.g.iter())
+                .map(|(m, g)| m * ((p.g + base.ay) * g.y.v + base.ax * g.x.v))
+                .sum();
+            let got = inertia(&p, Mechanism::Robot { x_lock: x }, q, base).v;
+            assert!((got - want).abs() < 1e-14, "{got} vs {want}");
+            let lever = lever_inertia(&p, q, base);
+            let (gx, gy) = (p.rho1 * q.cos(), p.rho1 * q.sin());
+            let want = p.m1 * ((p.g + base.ay) * gy + base.ax * gx);
+            assert!((lever.v - want).abs() < 1e-14);
+            let fd = central(|q| lever_inertia(&p, q, base).v, q);
+            assert!((lever.dv - fd).abs() < 1e-8);
+        }
     }
 }

@@ -10,7 +10,7 @@ pub mod radius;
 pub mod smoothing;
 
 pub use detent::{Detent, DetentState, Gear};
-pub use kinematics::{Inertia, Mechanism};
+pub use kinematics::{BaseAccel, Inertia, Mechanism};
 pub use params::{DetentParams, ParamError, RobotParams, DEG};
 pub use profile::{Profile, ProfileError};
 

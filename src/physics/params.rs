@@ -69,6 +69,10 @@ pub struct DetentParams {
     pub mu: f64,
     /// Restitution coefficient e of the passive-joint blocks.
     pub restitution: f64,
+    /// Restitution coefficient of the housing's end stops, beyond P and beyond S.
+    pub end_stop_restitution: f64,
+    /// How far inside the plate's travel the end stops stand (rad of lever angle).
+    pub end_stop_margin: f64,
     /// Standard deviation of the profile's measurement in y (m); 0 interpolates the points
     /// exactly, more fits a smoothing spline to them (docs/model.md section 4).
     pub profile_noise: f64,
@@ -81,6 +85,13 @@ pub struct DetentParams {
 /// measurement's noise of 10 um leaves in R stays far below it.
 pub const DEFAULT_MIN_DETENT_DEPTH: f64 = 1e-4;
 
+/// Default restitution of the end stops: a housing stop with a polymer buffer, softer than the
+/// blocks' steel on steel. The paper gives none; a shifter file sets its own.
+pub const DEFAULT_END_STOP_RESTITUTION: f64 = 0.3;
+
+/// Default distance of the end stops inside the plate's travel: half a degree of lever angle.
+pub const DEFAULT_END_STOP_MARGIN: f64 = 0.5 * DEG;
+
 impl Default for DetentParams {
     /// The default shifter: the values of `resources/shifter.toml` (checked against it in tests).
     fn default() -> Self {
@@ -92,6 +103,8 @@ impl Default for DetentParams {
             offset: 23.08 * DEG,
             mu: 0.15,
             restitution: 0.55,
+            end_stop_restitution: DEFAULT_END_STOP_RESTITUTION,
+            end_stop_margin: DEFAULT_END_STOP_MARGIN,
             profile_noise: 0.0,
             min_depth: DEFAULT_MIN_DETENT_DEPTH,
         }
@@ -242,6 +255,14 @@ impl DetentParams {
         check("detent_offset", self.offset, Finite)?;
         check("mu", self.mu, NonNegative)?;
         check("restitution", self.restitution, Unit)?;
+        check("end_stop_restitution", self.end_stop_restitution, Unit)?;
+        check("end_stop_margin", self.end_stop_margin, NonNegative)?;
+        at_most(
+            "end_stop_margin",
+            self.end_stop_margin,
+            0.5,
+            "at most 0.5 rad (the stops stand inside the plate's travel)",
+        )?;
         check("profile_noise", self.profile_noise, NonNegative)?;
         check("detent_min_depth", self.min_depth, Positive)?;
         at_most(

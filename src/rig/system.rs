@@ -22,6 +22,7 @@ pub fn robot_inputs(c: Command) -> Inputs {
         x: c.x,
         y: c.y,
         locked: c.locked,
+        ..Inputs::default()
     }
 }
 

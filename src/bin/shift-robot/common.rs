@@ -193,15 +193,18 @@ pub fn print_json<T: Serialize>(v: &T) -> Result<(), String> {
 fn row(o: &Result<Outcome, ModelError>) -> String {
     match o {
         Ok(o) => format!(
-            "{:>4}  {:>9.3}  {:>9.4}  {:>4} {:>5}  {:<4}",
+            "{:>4}  {:>9.3}  {:>9.4}  {:>4} {:>5}  {:<4}{}",
             o.final_gear,
             o.final_angle_deg,
             o.settle_time,
             o.lock_hits,
             o.limit_hits,
-            if o.gear_skip { "SKIP" } else { "-" }
+            if o.gear_skip { "SKIP" } else { "-" },
+            match o.end_stop_hits {
+                0 => String::new(),
+                n => format!(" end stop {n}"),
+            }
         ),
-        Err(ModelError::OutOfProfile { t, .. }) => format!("leaves the plate at t = {t:.4} s"),
         Err(e) => format!("failed: {e}"),
     }
 }

@@ -172,12 +172,13 @@ impl FmuModel for ShiftRobot {
 
     fn event_messages(before: &Outputs, o: &Outputs, push: &mut dyn FnMut(String)) {
         for (name, was, now) in [
-            ("self-lock", before.lock_hits, o.lock_hits),
-            ("limit", before.limit_hits, o.limit_hits),
+            ("self-lock block", before.lock_hits, o.lock_hits),
+            ("limit block", before.limit_hits, o.limit_hits),
+            ("end stops", before.end_stop_hits, o.end_stop_hits),
         ] {
             if now > was {
                 push(format!(
-                    "t = {:.6} s: {} impact(s) on the {name} block ({now} in this process)",
+                    "t = {:.6} s: {} impact(s) on the {name} ({now} in this process)",
                     o.time,
                     now - was
                 ));
@@ -230,6 +231,10 @@ impl FmuModel for ShiftRobot {
 
     fn update_discrete(&mut self, settings: &Settings) -> Result<bool, StepError> {
         ShiftRobot::update_discrete(self, settings.inputs).map_err(step_error)
+    }
+
+    fn set_continuous_inputs(&mut self, settings: &Settings) {
+        ShiftRobot::set_continuous_inputs(self, settings.inputs)
     }
 
     fn input_event_pending(&self, settings: &Settings) -> bool {

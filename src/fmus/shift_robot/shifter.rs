@@ -34,6 +34,8 @@ pub const KEYS: &[&str] = &[
     "detent_offset",
     "mu",
     "restitution",
+    "end_stop_restitution",
+    "end_stop_margin",
 ];
 
 /// A shifter file, read and checked.

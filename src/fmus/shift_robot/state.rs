@@ -2,6 +2,7 @@
 
 use crate::fmu::records::{RecordWriter, Records};
 use crate::model::{Inputs, Motion, Phase, State, Stop};
+use crate::physics::kinematics::BaseAccel;
 
 /// Write the model state.
 pub fn write_state(w: &mut RecordWriter, s: &State) {
@@ -25,12 +26,15 @@ pub fn write_state(w: &mut RecordWriter, s: &State) {
         Motion::Stuck => w.u64("motion", 1),
         Motion::Resting(Stop::SelfLock) => w.u64("motion", 2),
         Motion::Resting(Stop::Limit) => w.u64("motion", 3),
+        Motion::Resting(Stop::EndP) => w.u64("motion", 4),
+        Motion::Resting(Stop::EndS) => w.u64("motion", 5),
     }
     w.f64("phi0", s.phi0);
     w.f64("x_lock", s.x_lock);
     w.f64("q_lim", s.q_lim);
     w.u64("lock_hits", s.lock_hits as u64);
     w.u64("limit_hits", s.limit_hits as u64);
+    w.u64("end_hits", s.end_hits as u64);
     w.bool("settled", s.settled);
     w.f64("settle_time", s.settle_time);
     w.f64("process_start", s.process_start);
@@ -38,6 +42,8 @@ pub fn write_state(w: &mut RecordWriter, s: &State) {
     w.f64("applied.x", s.applied.x);
     w.f64("applied.y", s.applied.y);
     w.bool("applied.locked", s.applied.locked);
+    w.f64("applied.base_ax", s.applied.base.ax);
+    w.f64("applied.base_ay", s.applied.base.ay);
     w.bool("pushing", s.pushing);
 }
 
@@ -54,6 +60,8 @@ pub fn read_state(r: &Records) -> Result<State, String> {
         1 => Motion::Stuck,
         2 => Motion::Resting(Stop::SelfLock),
         3 => Motion::Resting(Stop::Limit),
+        4 => Motion::Resting(Stop::EndP),
+        5 => Motion::Resting(Stop::EndS),
         m => return Err(format!("state field `motion` has unknown value {m}")),
     };
     let count = |k: &str| -> Result<u32, String> {
@@ -72,6 +80,7 @@ pub fn read_state(r: &Records) -> Result<State, String> {
         q_lim: r.finite("q_lim")?,
         lock_hits: count("lock_hits")?,
         limit_hits: count("limit_hits")?,
+        end_hits: count("end_hits")?,
         settled: r.bool("settled")?,
         settle_time: r.finite("settle_time")?,
         process_start: r.finite("process_start")?,
@@ -80,6 +89,10 @@ pub fn read_state(r: &Records) -> Result<State, String> {
             x: r.finite("applied.x")?,
             y: r.finite("applied.y")?,
             locked: r.bool("applied.locked")?,
+            base: BaseAccel {
+                ax: r.finite("applied.base_ax")?,
+                ay: r.finite("applied.base_ay")?,
+            },
         },
         pushing: r.bool("pushing")?,
     })
@@ -111,6 +124,11 @@ mod tests {
         )
         .unwrap();
         m.advance(0.123).unwrap();
+        m.set_inputs(Inputs {
+            base: BaseAccel { ax: 1.0, ay: -2.0 },
+            ..Inputs::default()
+        })
+        .unwrap();
         let mut w = RecordWriter::default();
         write_state(&mut w, m.state());
         w.f64s("solver", &m.solver().export());

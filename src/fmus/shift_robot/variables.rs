@@ -109,15 +109,19 @@ const NONE: Option<&str> = None;
 
 /// Outputs depend on the continuous states and, in the active phase, directly on the rod
 /// position `x` (the lever follows the rod) and on `y` (the transverse angle).
-const ROD: Deps = Deps::StatesAnd(&["x", "y"]);
+/// The forces, the acceleration and the energy also depend on the base's acceleration.
+const ROD: Deps = Deps::StatesAnd(&["x", "y", "base_ax", "base_ay"]);
 
 /// In Initialization Mode everything calculated depends on the start: locked, the lever at
 /// `phi0`; unlocked, where the rod (`x`, `y`) puts it.
-const START: &[&str] = &["x", "y", "locked"];
+const START: &[&str] = &["x", "y", "locked", "base_ax", "base_ay"];
 
 /// The acceleration and the friction power depend on the lever's angle and speed, not on the
 /// friction work.
 const MECHANICAL: Deps = Deps::On(&["phi1", "phi1_dot"]);
+
+/// The acceleration also depends on the base's acceleration.
+const ACCELERATION: Deps = Deps::On(&["phi1", "phi1_dot", "base_ax", "base_ay"]);
 
 /// The variables of the FMU, in the order of the model description. Value references are
 /// pinned here and never follow the order.
@@ -465,6 +469,34 @@ pub static VARIABLES: &[Row] = &[
             detent.restitution
         )
     },
+    Variable {
+        min: Some(0.0),
+        max: Some(1.0),
+        ..real_setting!(
+            32,
+            "end_stop_restitution",
+            Parameter,
+            Fixed,
+            NONE,
+            NONE,
+            "Restitution coefficient of the housing's end stops, beyond P and beyond S",
+            detent.end_stop_restitution
+        )
+    },
+    Variable {
+        min: Some(0.0),
+        max: Some(0.5),
+        ..real_setting!(
+            33,
+            "end_stop_margin",
+            Parameter,
+            Fixed,
+            RAD,
+            DEGU,
+            "How far inside the plate's travel the end stops stand (lever angle)",
+            detent.end_stop_margin
+        )
+    },
 
     Variable {
         min: Some(0.0),
@@ -598,6 +630,34 @@ pub static VARIABLES: &[Row] = &[
         "Actuators locked: true = passive process, false = active push",
         inputs.locked
     ),
+    Variable {
+        min: Some(-1e4),
+        max: Some(1e4),
+        ..real_setting!(
+            103,
+            "base_ax",
+            Input,
+            Continuous,
+            Some("m/s2"),
+            NONE,
+            "Acceleration of the base (rig table or vehicle body at the shifter mount) along X; Co-Simulation holds it over a step",
+            inputs.base.ax
+        )
+    },
+    Variable {
+        min: Some(-1e4),
+        max: Some(1e4),
+        ..real_setting!(
+            104,
+            "base_ay",
+            Input,
+            Continuous,
+            Some("m/s2"),
+            NONE,
+            "Acceleration of the base along Y (up); gravity in the base's frame is (0, -g) minus the base's acceleration",
+            inputs.base.ay
+        )
+    },
     // ---- outputs (docs/variables.md)
     output!(200, "phi1", Real, RAD, DEGU, "Shift-lever angle", phi1),
     output!(
@@ -618,7 +678,7 @@ pub static VARIABLES: &[Row] = &[
         NONE,
         "Shift-lever angular acceleration",
         phi1_ddot,
-        Some(("phi1_dot", MECHANICAL))
+        Some(("phi1_dot", ACCELERATION))
     ),
     output!(
         202,
@@ -773,6 +833,13 @@ pub static VARIABLES: &[Row] = &[
         Integer,
         "Impacts on the self-lock block in this passive process",
         lock_hits
+    ),
+    output!(
+        224,
+        "end_stop_hits",
+        Integer,
+        "Impacts on the housing's end stops (beyond P and beyond S) in this passive process",
+        end_stop_hits
     ),
     output!(
         230,
