@@ -249,7 +249,19 @@ pub fn system_structure(
         e.push_attribute(("source", c.fmu));
         ok(w.write_event(Event::Start(e)));
         ok(w.write_event(Event::Start(BytesStart::new("ssd:Connectors"))));
-        for (n, caus, ty, unit) in &c.connectors {
+        // every output, and the inputs a connection feeds: an input that nothing feeds keeps
+        // its start value. (fmpy 0.3's SSP reader pairs such an input with the source of the
+        // connection it looked at before, so listing it would feed it a foreign signal.)
+        let fed = |n: &str| {
+            connections
+                .iter()
+                .any(|(_, _, b, bc)| *b == c.name && *bc == n)
+        };
+        for (n, caus, ty, unit) in c
+            .connectors
+            .iter()
+            .filter(|k| k.1 != Causality::Input || fed(k.0))
+        {
             let mut k = BytesStart::new("ssd:Connector");
             k.push_attribute(("name", *n));
             k.push_attribute(("kind", caus.as_str()));

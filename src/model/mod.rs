@@ -7,8 +7,9 @@ mod hybrid;
 pub mod quality;
 pub mod scenario;
 mod settings;
+pub mod vehicle;
 
 pub use hybrid::{
     Config, Inputs, ModelError, Motion, Outputs, Phase, ShiftRobot, State, Stop, EVENT_INDICATORS,
 };
-pub use settings::{Settings, DEFAULT_PROFILE};
+pub use settings::{Settings, DEFAULT_PROFILE, MAX_BASE_ACCELERATION};

@@ -104,6 +104,28 @@ fn outcome(m: &ShiftRobot) -> Outcome {
     }
 }
 
+/// Run one passive process from `cfg.phi0` on a base accelerating as `signal` says (its time 0
+/// the start), to `t_end`: the run does not end when the lever settles, since the load goes on.
+pub fn run_on_base<F: FnMut(&Outputs)>(
+    cfg: &Config,
+    detent: Arc<Detent>,
+    signal: &super::vehicle::BaseSignal,
+    t_end: f64,
+    dt: f64,
+    mut sample: F,
+) -> Result<Outcome, ModelError> {
+    let inputs = Inputs {
+        base: signal.at(0.0),
+        ..Inputs::default()
+    };
+    let mut m = ShiftRobot::new(cfg.clone(), detent, inputs)?;
+    if dt.is_finite() {
+        sample(&m.outputs());
+    }
+    super::vehicle::drive(&mut m, signal, t_end, dt, &mut sample)?;
+    Ok(outcome(&m))
+}
+
 /// Run one passive process from `cfg.phi0` at rest until it settles or `t_max` passes.
 /// `sample` receives the outputs every `dt` seconds (pass `f64::INFINITY` for none).
 pub fn run_passive<F: FnMut(&Outputs)>(

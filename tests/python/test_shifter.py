@@ -34,24 +34,18 @@ def test_a_shifter_file_gives_the_native_paper_table_the_fmus_with_the_same_star
     f = shifter_file(tmp_path / "mine.toml", STIFFER)
     rows = native("--shifter", str(f), "paper")
     assert [r["process"] for r in rows] == list(PROCESSES)
-    landed = 0
+    stopped = 0
     for r in rows:
-        def run():
-            return fmpy.simulate_fmu(str(ROOT / "target/fmu/ShiftRobot.fmu"), stop_time=1.5, output_interval=1e-3,
-                                     start_values={**STIFFER, "phi0": PROCESSES[r["process"]] * DEG},
-                                     output=["phi1", "gear"])
+        fmu = fmpy.simulate_fmu(str(ROOT / "target/fmu/ShiftRobot.fmu"), stop_time=1.5, output_interval=1e-3,
+                                start_values={**STIFFER, "phi0": PROCESSES[r["process"]] * DEG},
+                                output=["phi1", "gear", "end_stop_hits"])
         want = r["with_robot"]
-        if "error" in want:
-            # this softer shifter sends the lever past S off the plate in ND: so does the FMU
-            assert "leaves the plate" in want["error"]
-            with pytest.raises(Exception):
-                run()
-            continue
-        fmu = run()
-        landed += 1
         assert GEARS[int(fmu["gear"][-1])] == want["final_gear"], r["process"]
         assert abs(math.degrees(fmu["phi1"][-1]) - want["final_angle_deg"]) < 0.01, r["process"]
-    assert landed == 3
+        assert fmu["end_stop_hits"][-1] == want["end_stop_hits"], r["process"]
+        stopped += want["end_stop_hits"] > 0
+    # this softer shifter sends the lever past S onto the housing's end stop in ND, in both
+    assert stopped == 1
     # and the file did change the shifter: the default's table differs somewhere
     default = native("paper")
     assert rows[0]["with_robot"]["final_angle_deg"] != default[0]["with_robot"]["final_angle_deg"]

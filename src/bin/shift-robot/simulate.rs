@@ -7,7 +7,9 @@ use clap::Args;
 use shift_robot::fmu::schema::{Causality, Kind};
 use shift_robot::fmus::shift_robot::variables::VARIABLES;
 use shift_robot::model::scenario::{self, Process};
-use shift_robot::model::{Config, Outputs};
+use shift_robot::model::vehicle::BaseSignal;
+use shift_robot::model::{Config, Outputs, MAX_BASE_ACCELERATION};
+use shift_robot::physics::BaseAccel;
 use shift_robot::physics::{Detent, DEG};
 use std::io::Write;
 use std::path::PathBuf;
@@ -51,6 +53,17 @@ pub struct SimulateArgs {
     /// Write PNG figures (lever angle against time; effort against travel for a push) into DIR.
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// The base's acceleration recorded in a vehicle: CSV time_s,ax_mps2,ay_mps2 (m/s² along X
+    /// and Y), linear between samples and held before the first and after the last. The run
+    /// goes on to --t-end.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["base_ax", "base_ay", "push_from"])]
+    pub base_acceleration: Option<PathBuf>,
+    /// A constant acceleration of the base along X (m/s²); the run goes on to --t-end.
+    #[arg(long, value_parser = finite, conflicts_with = "push_from", allow_negative_numbers = true)]
+    pub base_ax: Option<f64>,
+    /// A constant acceleration of the base along Y, up (m/s²); the run goes on to --t-end.
+    #[arg(long, value_parser = finite, conflicts_with = "push_from", allow_negative_numbers = true)]
+    pub base_ay: Option<f64>,
 }
 
 pub fn run(cli: &Global, a: &SimulateArgs) -> Result<(), String> {
@@ -68,10 +81,10 @@ fn simulate(
         (None, Some(p)) => p.phi0(),
         (None, None) => Process::PR.phi0(),
     };
-    let (lo, hi) = detent.lever_range();
+    let (lo, hi) = detent.end_stops();
     if !(lo..=hi).contains(&phi0) {
         return Err(format!(
-            "phi0 = {:.3} deg is outside the profile's range [{:.3}, {:.3}] deg",
+            "phi0 = {:.3} deg is outside the lever's travel between the end stops, [{:.3}, {:.3}] deg",
             phi0 / DEG,
             lo / DEG,
             hi / DEG
@@ -122,7 +135,12 @@ fn simulate(
             }
             scenario::run_push(&cfg, detent.clone(), scenario::Push { from: from * DEG, lock: phi0, speed: a.push_speed.unwrap_or(20.0) * DEG }, a.t_end, dt, collect)
         }
-        None => scenario::run_passive(&cfg, detent.clone(), a.t_end, dt, collect),
+        None => match base_signal(a)? {
+            Some(signal) => {
+                scenario::run_on_base(&cfg, detent.clone(), &signal, a.t_end, dt, collect)
+            }
+            None => scenario::run_passive(&cfg, detent.clone(), a.t_end, dt, collect),
+        },
     }
     .map_err(|e| e.to_string())?;
     if let Some(path) = &a.csv {
@@ -138,7 +156,7 @@ fn simulate(
         print_json(&outcome)
     } else {
         println!(
-            "phi0 {:.3} deg, robot {}: {} in {} (target {}), final angle {:.4} deg, settle time {:.4} s, impacts: self-lock {}, limit {}{}",
+            "phi0 {:.3} deg, robot {}: {} in {} (target {}), final angle {:.4} deg, settle time {:.4} s, impacts: self-lock {}, limit {}, end stops {}{}",
             outcome.phi0_deg,
             if outcome.robot_attached { "attached" } else { "detached" },
             outcome.rest,
@@ -148,10 +166,33 @@ fn simulate(
             outcome.settle_time,
             outcome.lock_hits,
             outcome.limit_hits,
+            outcome.end_stop_hits,
             if outcome.gear_skip { ", GEAR-SKIP" } else { "" }
         );
         Ok(())
     }
+}
+
+/// The base acceleration the options give: a recorded one, or a constant one.
+fn base_signal(a: &SimulateArgs) -> Result<Option<BaseSignal>, String> {
+    if let Some(path) = &a.base_acceleration {
+        return BaseSignal::load_csv(path).map(Some);
+    }
+    if a.base_ax.is_none() && a.base_ay.is_none() {
+        return Ok(None);
+    }
+    let base = BaseAccel {
+        ax: a.base_ax.unwrap_or(0.0),
+        ay: a.base_ay.unwrap_or(0.0),
+    };
+    for (name, v) in [("--base-ax", base.ax), ("--base-ay", base.ay)] {
+        if v.abs() > MAX_BASE_ACCELERATION {
+            return Err(format!(
+                "{name} {v} m/s2 is beyond {MAX_BASE_ACCELERATION} m/s2 (1000 g)"
+            ));
+        }
+    }
+    Ok(Some(BaseSignal::constant(base)))
 }
 
 /// CSV with the time and every output of the variable table, in SI units.
