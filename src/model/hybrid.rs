@@ -569,11 +569,7 @@ impl ShiftRobot {
             Motion::Stuck | Motion::Resting(_) => {
                 let z = self.event_indicators();
                 if z[1] < 0.0 || z[4] < 0.0 {
-                    let on = match s.motion {
-                        Motion::Resting(stop) => Some(stop),
-                        _ => None,
-                    };
-                    self.set_rest(s.q, on);
+                    self.release();
                     changed = true;
                 }
             }
@@ -644,6 +640,44 @@ impl ShiftRobot {
         }
     }
 
+    /// The stop the lever stands at, if any: at `q` on the side the stop blocks.
+    fn stop_at(&self, q: f64) -> Option<Stop> {
+        let s = &self.state;
+        let (lo, hi) = self.detent.end_stops();
+        if self.cfg.robot_attached && q >= s.phi0 {
+            Some(Stop::SelfLock)
+        } else if self.limit_active() && q <= s.q_lim {
+            Some(Stop::Limit)
+        } else if q >= hi {
+            Some(Stop::EndP)
+        } else if q <= lo {
+            Some(Stop::EndS)
+        } else {
+            None
+        }
+    }
+
+    /// The torques no longer hold the lever (its hold margin has reached zero): a stuck lever
+    /// slips, or rests on the stop it stands at if they push it into that; one resting on a stop
+    /// sticks there or slips off. Always a change of motion, so that an event loop advances.
+    fn release(&mut self) {
+        let q = self.state.q;
+        let on = self.stop_at(q);
+        match self.state.motion {
+            Motion::Stuck => {
+                let Some(d) = self.detent.at(q) else { return };
+                let ts = self.tau_static(q, &d, self.base_at(self.state.t));
+                self.state.qd = 0.0;
+                self.state.motion = match on {
+                    Some(stop) if stop.above() == (ts > 0.0) => Motion::Resting(stop),
+                    _ => Motion::Slip(if ts > 0.0 { 1.0 } else { -1.0 }),
+                };
+            }
+            Motion::Resting(_) => self.set_rest(q, on),
+            Motion::Slip(_) => {}
+        }
+    }
+
     /// The base acceleration changed while the lever is in its passive process: a held lever
     /// is decided again, a slipping one goes on with the new right-hand side.
     fn rebase(&mut self) {
@@ -651,11 +685,7 @@ impl ShiftRobot {
             return;
         }
         if self.hold_margin(self.state.t).is_some_and(|m| m < 0.0) {
-            let on = match self.state.motion {
-                Motion::Resting(stop) => Some(stop),
-                _ => None,
-            };
-            self.set_rest(self.state.q, on);
+            self.release();
         }
         let s = &self.state;
         self.solver
@@ -890,11 +920,7 @@ impl ShiftRobot {
                     if let Some(te) = self.hold_breaks(t_end) {
                         emit(self, te, None, &mut k_next);
                         self.state.t = te;
-                        let on = match self.state.motion {
-                            Motion::Resting(stop) => Some(stop),
-                            _ => None,
-                        };
-                        self.set_rest(self.state.q, on);
+                        self.release();
                         let s = &self.state;
                         self.solver
                             .restart_keep_step(s.t, [s.q, s.qd, s.w_friction]);

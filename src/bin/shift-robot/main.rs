@@ -6,6 +6,7 @@
 mod characteristic;
 mod common;
 mod fit;
+mod loads;
 mod paper;
 mod plate;
 mod plot;
@@ -58,6 +59,13 @@ enum Command {
     /// The test report (DIR/report.html) of a run recorded in a system tool: DIR's rig.json,
     /// rig.csv and characteristic.csv (scripts/shiftrig.py --report DIR writes them).
     Report(recorded::RecordedArgs),
+    /// A half-sine shock on the base (default ISO 16750-3's 500 m/s2, 6 ms, along +-X and +-Y)
+    /// with the lever at rest in each gear, alone and with the robot: per gear, whether the
+    /// lever held it, its largest excursion from the notch and the end-stop impacts.
+    Shock(loads::ShockArgs),
+    /// Random vibration of the base from an acceleration PSD (default ISO 16750-3's vehicle
+    /// body), synthesized with a seed, with the lever at rest in each gear: the shock's outcomes.
+    Vibration(loads::VibrationArgs),
 }
 
 fn main() -> ExitCode {
@@ -73,6 +81,8 @@ fn main() -> ExitCode {
         Command::Study(a) => study::run(g, a),
         Command::Fit(a) => fit::run(g, a),
         Command::Report(a) => recorded::run(g, a),
+        Command::Shock(a) => loads::shock(g, a),
+        Command::Vibration(a) => loads::vibration(g, a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

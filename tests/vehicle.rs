@@ -1,0 +1,163 @@
+//! The shifter in a vehicle through the native model: shock and vibration load tests, and a
+//! recorded acceleration driven through a run.
+
+use shift_robot::model::scenario::{self, Process};
+use shift_robot::model::vehicle::{self, BaseSignal, Psd};
+use shift_robot::model::{Config, Inputs, ShiftRobot};
+use shift_robot::physics::{default_resources_dir, load_detent, BaseAccel, Detent, DetentParams};
+use std::sync::Arc;
+
+fn detent() -> Arc<Detent> {
+    let profile = default_resources_dir().join("detent_profile.csv");
+    Arc::new(load_detent(&profile, DetentParams::default()).unwrap())
+}
+
+fn all_gears(cfg: &Config, det: &Arc<Detent>, signal: &BaseSignal) -> Vec<vehicle::LoadOutcome> {
+    (0..det.gears.len())
+        .map(|g| vehicle::load_test(cfg, det.clone(), g, signal, 0.5).unwrap())
+        .collect()
+}
+
+#[test]
+fn a_weak_shock_leaves_every_gear_held_with_the_robot_and_without() {
+    let det = detent();
+    let pulse = BaseSignal::half_sine(5.0, 0.006, vehicle::direction("-x").unwrap(), 0.0);
+    for robot in [true, false] {
+        let cfg = Config {
+            robot_attached: robot,
+            ..Default::default()
+        };
+        for o in all_gears(&cfg, &det, &pulse) {
+            assert!(o.held && o.settled, "{o:?}");
+            assert!(o.excursion_deg < 1.5, "{o:?}");
+            assert_eq!(o.end_stop_hits, 0);
+        }
+    }
+}
+
+#[test]
+fn iso_16750_3s_body_shock_throws_the_bare_lever_out_of_d_and_the_excursion_grows_with_the_peak() {
+    let det = detent();
+    let cfg = Config {
+        robot_attached: false,
+        ..Default::default()
+    };
+    let dir = vehicle::direction("-x").unwrap();
+    let excursion = |peak: f64| {
+        let pulse = BaseSignal::half_sine(peak, 0.006, dir, 0.0);
+        vehicle::load_test(&cfg, det.clone(), 3, &pulse, 0.5).unwrap()
+    };
+    let strong = excursion(500.0);
+    assert!(!strong.held, "{strong:?}");
+    let steps: Vec<f64> = [10.0, 20.0, 40.0, 80.0]
+        .iter()
+        .map(|p| excursion(*p).excursion_deg)
+        .collect();
+    assert!(steps.windows(2).all(|w| w[1] > w[0]), "{steps:?}");
+}
+
+#[test]
+fn after_a_shock_energy_and_dissipation_balance_again() {
+    // while the base accelerates the effective field does work; once it is at rest again the
+    // mechanical energy plus what friction and the impacts took stays constant
+    let det = detent();
+    let cfg = Config {
+        phi0: Process::ND.phi0(),
+        ..Default::default()
+    };
+    let pulse = BaseSignal::half_sine(200.0, 0.01, vehicle::direction("+y").unwrap(), 0.05);
+    let mut m = ShiftRobot::new(cfg, det, Inputs::default()).unwrap();
+    let mut after = Vec::new();
+    vehicle::drive(&mut m, &pulse, 1.0, 1e-3, |o| {
+        if o.time > 0.07 {
+            after.push(o.energy + o.dissipated_energy)
+        }
+    })
+    .unwrap();
+    let e0 = after[0];
+    for e in &after {
+        assert!((e - e0).abs() < 1e-7 * e0.abs().max(1.0), "{e} vs {e0}");
+    }
+}
+
+#[test]
+fn a_constant_signal_is_the_same_run_as_the_constant_input() {
+    let det = detent();
+    let cfg = Config {
+        phi0: Process::ND.phi0(),
+        ..Default::default()
+    };
+    let base = BaseAccel { ax: -1.5, ay: 2.0 };
+    let by_signal = scenario::run_on_base(
+        &cfg,
+        det.clone(),
+        &BaseSignal::constant(base),
+        1.5,
+        1e-3,
+        |_| {},
+    )
+    .unwrap();
+    let mut m = ShiftRobot::new(
+        cfg,
+        det,
+        Inputs {
+            base,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
+    m.advance(1.5).unwrap();
+    assert_eq!(
+        by_signal.final_angle_deg,
+        m.outputs().phi1 / shift_robot::physics::DEG
+    );
+    assert_eq!(by_signal.end_stop_hits, m.state().end_hits);
+}
+
+#[test]
+fn a_recorded_ramp_is_followed_between_its_samples() {
+    // a signal in three samples and the same signal in 301: the run is the same to the
+    // integrator's tolerance (every piece is a linear ramp, exact in both)
+    let det = detent();
+    let cfg = Config {
+        phi0: Process::DS.phi0(),
+        ..Default::default()
+    };
+    let a = |t: f64| BaseAccel {
+        ax: if t < 0.3 {
+            -10.0 * t
+        } else {
+            -3.0 + 10.0 * (t - 0.3)
+        },
+        ay: 0.0,
+    };
+    let coarse = BaseSignal::new(vec![0.0, 0.3, 0.6], [0.0, 0.3, 0.6].map(a).to_vec()).unwrap();
+    let ts: Vec<f64> = (0..=300).map(|i| i as f64 * 0.002).collect();
+    let fine = BaseSignal::new(ts.clone(), ts.iter().map(|t| a(*t)).collect()).unwrap();
+    let run = |s: &BaseSignal| {
+        let mut q = Vec::new();
+        scenario::run_on_base(&cfg, det.clone(), s, 1.0, 1e-3, |o| q.push(o.phi1)).unwrap();
+        q
+    };
+    let (qc, qf) = (run(&coarse), run(&fine));
+    assert_eq!(qc.len(), qf.len());
+    let worst = qc
+        .iter()
+        .zip(&qf)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-6, "{worst}");
+}
+
+#[test]
+fn the_vibration_signal_along_a_direction_carries_the_profiles_rms() {
+    let psd = Psd::iso_16750_3_vehicle_body();
+    let x = psd.synthesize(2.0, 4096.0, 3).unwrap();
+    let s = BaseSignal::along(&x, 4096.0, vehicle::direction("90").unwrap(), 0.0);
+    let ay: Vec<f64> = s.samples().map(|(_, a)| a.ay).collect();
+    let rms = (ay.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt();
+    assert!((rms / psd.rms() - 1.0).abs() < 0.01, "{rms}");
+    assert!(s
+        .samples()
+        .all(|(_, a)| a.ax.abs() < 1e-12 * psd.rms() * 10.0));
+}
