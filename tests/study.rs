@@ -267,3 +267,79 @@ fn a_results_table_of_another_study_is_refused() {
     let e = study::read_results(&pr, &study::plan(&pr), &csv, "runs.csv").unwrap_err();
     assert!(e.contains("phi0"), "{e}");
 }
+
+const SHOCK: &str = r#"
+[study]
+samples = 30
+seed = 5
+shock = { gear = "D", peak = 120.0, duration_ms = 6.0, direction = "-x" }
+
+[fixed]
+robot_attached = false
+
+[grid]
+detent_x0 = [3.0e-3, 4.0e-3, 5.0e-3]
+
+[uncertain]
+mu = { distribution = "uniform", low = 0.13, high = 0.17 }
+"#;
+
+#[test]
+fn a_shock_study_runs_the_shock_test_and_its_jump_out_probability_falls_with_the_preload() {
+    let s = Study::parse(SHOCK, "shock.toml").unwrap();
+    let runs = study::plan(&s);
+    let outcomes = run_on(2, &s, &runs);
+    // every run is the shock command's test on that run's shifter
+    let det = Arc::new(
+        load_detent(
+            &default_resources_dir().join("detent_profile.csv"),
+            study::settings_of(&s, &runs[0]).detent,
+        )
+        .unwrap(),
+    );
+    let cfg = study::settings_of(&s, &runs[0]).config;
+    let pulse = s.shock.as_ref().unwrap().signal();
+    let direct = shift_robot::model::vehicle::load_test(&cfg, det, 3, &pulse, 0.5).unwrap();
+    assert_eq!(outcomes[0].held, direct.held);
+    assert_eq!(outcomes[0].excursion_deg, direct.excursion_deg);
+    let summary = study::summarize(&s, &runs, &outcomes);
+    let p: Vec<f64> = summary
+        .points
+        .iter()
+        .map(|pt| pt.jump_out.unwrap().p)
+        .collect();
+    assert!(
+        p[0] > 0.9 && p[2] < 0.05 && p[0] >= p[1] && p[1] >= p[2],
+        "{p:?}"
+    );
+    assert_eq!(summary.recommended, Some(2));
+    assert!(summary.process.starts_with("shock in D"));
+    // the results table carries the shock's outcomes, and another runner gets no plan
+    let csv = study::results_csv(&s, &runs, &outcomes);
+    assert!(csv.lines().next().unwrap().contains("held,excursion_deg"));
+    assert!(study::plan_csv(&s, &runs)
+        .unwrap_err()
+        .contains("runs natively"));
+}
+
+#[test]
+fn a_shock_study_refuses_what_cannot_apply_with_the_line() {
+    let refused =
+        |from: &str, to: &str| Study::parse(&SHOCK.replace(from, to), "s.toml").unwrap_err();
+    let e = refused("samples = 30", "process = \"ND\"\nsamples = 30");
+    assert!(
+        e.contains("either `process`") && e.contains("s.toml:"),
+        "{e}"
+    );
+    let e = refused("[fixed]", "outcomes = [\"gear_skip\"]\n[fixed]");
+    assert!(e.contains("not one of a shock study's"), "{e}");
+    let e = refused(
+        "detent_x0 = [3.0e-3, 4.0e-3, 5.0e-3]",
+        "limit_block_lever_angle_deg = [71.0]",
+    );
+    assert!(e.contains("a shock study has none"), "{e}");
+    let e = refused("direction = \"-x\"", "direction = \"sideways\"");
+    assert!(e.contains("direction `sideways`"), "{e}");
+    let e = refused("peak = 120.0", "peak = -1.0");
+    assert!(e.contains("peak = -1"), "{e}");
+}

@@ -386,6 +386,8 @@ pub struct LoadOutcome {
     /// The lever never left its gear's basin (no crest crossed) and ended in it.
     pub held: bool,
     pub final_gear: String,
+    /// Where it came to rest (deg).
+    pub final_angle_deg: f64,
     /// The largest distance of the lever from the gear's notch during the load (deg).
     pub excursion_deg: f64,
     /// At rest again at the end.
@@ -445,6 +447,7 @@ pub fn load_test(
         robot_attached: cfg.robot_attached,
         held: !left && final_gear == gear,
         final_gear: name(final_gear),
+        final_angle_deg: s.q / DEG,
         excursion_deg: excursion / DEG,
         settled: !matches!(s.motion, super::Motion::Slip(_)),
         end_stop_hits: s.end_hits,

@@ -41,6 +41,11 @@ pub struct RunOutcome {
     pub settled: bool,
     pub settle_time: f64,
     pub final_angle_deg: f64,
+    /// A shock study: the lever stayed in its gear (`gear`, `target_gear` are the final gear and
+    /// the gear tested).
+    pub held: bool,
+    /// A shock study: the largest distance from the gear's notch (deg); -1 in a process study.
+    pub excursion_deg: f64,
     /// Why the run has no outcome (parameters refused, the lever left the plate).
     pub error: Option<String>,
 }
@@ -57,6 +62,8 @@ impl RunOutcome {
             settled: false,
             settle_time: -1.0,
             final_angle_deg: f64::NAN,
+            held: false,
+            excursion_deg: -1.0,
             error: Some(e),
         }
     }
@@ -240,6 +247,9 @@ fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) 
         Ok(d) => Arc::new(d),
         Err(e) => return RunOutcome::failed(e),
     };
+    if let Some(shock) = &study.shock {
+        return shock_run(shock, &s, detent);
+    }
     match scenario::run_passive(
         &s.config,
         detent.clone(),
@@ -257,6 +267,43 @@ fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) 
             settled: o.settled,
             settle_time: o.settle_time,
             final_angle_deg: o.final_angle_deg,
+            held: false,
+            excursion_deg: -1.0,
+            error: None,
+        },
+        Err(e) => RunOutcome::failed(e.to_string()),
+    }
+}
+
+/// One run of a shock study: the shock test in the study's gear on this run's shifter.
+fn shock_run(shock: &super::spec::Shock, s: &Settings, detent: Arc<Detent>) -> RunOutcome {
+    let Some(gear) = detent.gears.iter().position(|g| g.name == shock.gear) else {
+        let names: Vec<&str> = detent.gears.iter().map(|g| g.name.as_str()).collect();
+        return RunOutcome::failed(format!(
+            "gear `{}` is not one of the plate's gears ({})",
+            shock.gear,
+            names.join(", ")
+        ));
+    };
+    match crate::model::vehicle::load_test(
+        &s.config,
+        detent.clone(),
+        gear,
+        &shock.signal(),
+        shock.after,
+    ) {
+        Ok(o) => RunOutcome {
+            gear: detent.gear_index(o.final_angle_deg * DEG) as i32,
+            target_gear: gear as i32,
+            gear_skip: false,
+            fall_back: false,
+            limit_hits: 0,
+            secondary_collision: false,
+            settled: o.settled,
+            settle_time: -1.0,
+            final_angle_deg: o.final_angle_deg,
+            held: o.held,
+            excursion_deg: o.excursion_deg,
             error: None,
         },
         Err(e) => RunOutcome::failed(e.to_string()),

@@ -28,6 +28,9 @@ pub const OUTCOMES: [&str; 9] = [
     "final_angle",
 ];
 
+/// The outcomes of a shock study (its `[study.shock]`), in the results table's column order.
+pub const SHOCK_OUTCOMES: [&str; 5] = ["gear", "held", "excursion", "settled", "final_angle"];
+
 /// Largest number of grid points times samples one study may ask for.
 pub const MAX_RUNS: u64 = 50_000_000;
 
@@ -47,11 +50,57 @@ struct File {
 #[serde(deny_unknown_fields)]
 struct Header {
     name: Option<String>,
-    process: Spanned<String>,
+    process: Option<Spanned<String>>,
+    shock: Option<Spanned<ShockSpec>>,
     samples: Spanned<i64>,
     seed: u64,
     outcomes: Option<Vec<Spanned<String>>>,
     t_end: Option<Spanned<f64>>,
+}
+
+/// `[study.shock]`: every run is the shock test of `shift-robot shock` in one gear.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShockSpec {
+    gear: String,
+    peak: f64,
+    duration_ms: f64,
+    direction: String,
+    after: Option<f64>,
+}
+
+/// A half-sine shock on the base with the lever at rest in `gear` (`shift-robot shock`): a
+/// study's runs when it has one instead of a process.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shock {
+    /// The gear's name on the plate.
+    pub gear: String,
+    /// Peak acceleration (m/s²) and duration (s) of the pulse.
+    pub peak: f64,
+    pub duration: f64,
+    /// The direction as written, and as a unit vector.
+    pub direction_name: String,
+    pub direction: crate::physics::BaseAccel,
+    /// Time after the pulse for the lever to come to rest (s).
+    pub after: f64,
+}
+
+impl Shock {
+    /// The pulse.
+    pub fn signal(&self) -> crate::model::vehicle::BaseSignal {
+        crate::model::vehicle::BaseSignal::half_sine(self.peak, self.duration, self.direction, 0.0)
+    }
+
+    /// How the summary names the test.
+    pub fn title(&self) -> String {
+        format!(
+            "shock in {}: half-sine {} m/s2 for {} ms along {}",
+            self.gear,
+            self.peak,
+            self.duration * 1e3,
+            self.direction_name
+        )
+    }
 }
 
 /// A fixed value: a number for a Real parameter, true/false for a Boolean one.
@@ -111,7 +160,10 @@ pub struct Axis {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Study {
     pub name: String,
-    pub process: Process,
+    /// The passive process every run is; `None` for a shock study.
+    pub process: Option<Process>,
+    /// The shock test every run is, instead of a process.
+    pub shock: Option<Shock>,
     pub samples: usize,
     pub seed: u64,
     pub outcomes: Vec<&'static str>,
@@ -196,12 +248,54 @@ impl Study {
         let parsed: File = crate::toml_file::parse(text, file)?;
         let at = |span, m| crate::toml_file::at(text, file, span, m);
         let h = parsed.study.get_ref();
-        let process = Process::parse(h.process.get_ref()).ok_or_else(|| {
-            at(
-                h.process.span(),
-                format!("process `{}` is not PR, RN, ND or DS", h.process.get_ref()),
-            )
-        })?;
+        let process = match &h.process {
+            Some(p) => Some(Process::parse(p.get_ref()).ok_or_else(|| {
+                at(
+                    p.span(),
+                    format!("process `{}` is not PR, RN, ND or DS", p.get_ref()),
+                )
+            })?),
+            None => None,
+        };
+        let shock = match &h.shock {
+            Some(sp) => {
+                let k = sp.get_ref();
+                let bad = |m: String| at(sp.span(), format!("[study.shock]: {m}"));
+                if !(k.peak.is_finite() && k.peak > 0.0 && k.peak <= 1e4) {
+                    return Err(bad(format!("peak = {} must be in (0, 10000] m/s2", k.peak)));
+                }
+                if !(k.duration_ms.is_finite() && k.duration_ms > 0.0 && k.duration_ms <= 1e4) {
+                    return Err(bad(format!(
+                        "duration_ms = {} must be in (0, 10000] ms",
+                        k.duration_ms
+                    )));
+                }
+                let after = k.after.unwrap_or(0.5);
+                if !(after.is_finite() && after > 0.0 && after <= 100.0) {
+                    return Err(bad(format!("after = {after} must be in (0, 100] s")));
+                }
+                Some(Shock {
+                    gear: k.gear.clone(),
+                    peak: k.peak,
+                    duration: k.duration_ms * 1e-3,
+                    direction_name: k.direction.clone(),
+                    direction: crate::model::vehicle::direction(&k.direction).map_err(bad)?,
+                    after,
+                })
+            }
+            None => None,
+        };
+        if process.is_some() == shock.is_some() {
+            return Err(at(
+                parsed.study.span(),
+                "[study] needs either `process` (a passive process) or `shock` (a shock test in a gear), not both or neither".into(),
+            ));
+        }
+        let kind_outcomes: &[&'static str] = if shock.is_some() {
+            &SHOCK_OUTCOMES
+        } else {
+            &OUTCOMES
+        };
         let samples = *h.samples.get_ref();
         if samples < 1 {
             return Err(at(
@@ -210,11 +304,11 @@ impl Study {
             ));
         }
         let outcomes = match &h.outcomes {
-            None => OUTCOMES.to_vec(),
+            None => kind_outcomes.to_vec(),
             Some(list) => list
                 .iter()
                 .map(|o| {
-                    OUTCOMES
+                    kind_outcomes
                         .iter()
                         .find(|k| **k == o.get_ref())
                         .copied()
@@ -222,9 +316,10 @@ impl Study {
                             at(
                                 o.span(),
                                 format!(
-                                    "unknown outcome `{}` (known: {})",
+                                    "outcome `{}` is not one of a {} study's: {}",
                                     o.get_ref(),
-                                    OUTCOMES.join(", ")
+                                    if shock.is_some() { "shock" } else { "process" },
+                                    kind_outcomes.join(", ")
                                 ),
                             )
                         })
@@ -302,6 +397,19 @@ impl Study {
         let mut points: u64 = 1;
         for (name, spec) in &parsed.grid {
             let n = name.get_ref();
+            if n == BLOCK_AXIS && shock.is_some() {
+                return Err(at(
+                    name.span(),
+                    format!("`{BLOCK_AXIS}` places the limit block in a process; a shock study has none"),
+                ));
+            }
+            if n == "phi0" && shock.is_some() {
+                return Err(at(
+                    name.span(),
+                    "a shock study starts the lever in its gear's notch: `phi0` does not apply"
+                        .into(),
+                ));
+            }
             if n != BLOCK_AXIS {
                 real_parameter(n).map_err(|m| {
                     at(
@@ -362,12 +470,19 @@ impl Study {
                 ));
             }
             let d = spec.get_ref();
+            if n == "phi0" && shock.is_some() {
+                return Err(at(
+                    name.span(),
+                    "a shock study starts the lever in its gear's notch: `phi0` does not apply"
+                        .into(),
+                ));
+            }
             if d.mean.is_none() && n != "phi0" && !fixed.iter().any(|f| f.0 == *n) {
                 nominal_means.push(n.clone());
             }
             let centre = d.mean.unwrap_or_else(|| {
-                if n == "phi0" {
-                    process.phi0()
+                if let (Some(p), "phi0") = (process, n.as_str()) {
+                    p.phi0()
                 } else {
                     fixed
                         .iter()
@@ -432,12 +547,15 @@ impl Study {
             uncertain.push((n.clone(), dist));
         }
         let mut base = Settings::default();
-        base.config.phi0 = process.phi0();
+        if let Some(p) = process {
+            base.config.phi0 = p.phi0();
+        }
         apply_text(&mut base, &fixed_text);
         Ok(Study {
             base,
             name: h.name.clone().unwrap_or_else(|| file.to_string()),
             process,
+            shock,
             samples: samples as usize,
             seed: h.seed,
             outcomes,
@@ -455,7 +573,9 @@ impl Study {
     /// an uncertain parameter without a `mean` is centred on `base`'s value. Errors name the
     /// parameter whose value leaves its truncated normal's bounds.
     pub fn on(mut self, mut base: Settings) -> Result<Study, String> {
-        base.config.phi0 = self.process.phi0();
+        if let Some(p) = self.process {
+            base.config.phi0 = p.phi0();
+        }
         for (name, _) in &self.fixed_text {
             let differs = by_name(VARIABLES, name)
                 .is_some_and(|v| !v.same_setting(&base, &Settings::default()));

@@ -87,13 +87,18 @@ pub struct PointSummary {
     /// Exactly one impact on the limit block and at rest in the target gear.
     pub single_hit_in_target: Proportion,
     pub settle_time: Option<Spread>,
+    /// A shock study: the lever left its gear.
+    pub jump_out: Option<Proportion>,
+    /// A shock study: the largest distance from the notch (deg) over the runs.
+    pub excursion_deg: Option<Spread>,
 }
 
 /// The whole summary.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
     pub study: String,
-    pub process: &'static str,
+    /// The process, or the shock test, every run is.
+    pub process: String,
     pub samples: usize,
     pub seed: u64,
     pub points: Vec<PointSummary>,
@@ -144,15 +149,33 @@ pub fn summarize(study: &Study, runs: &[PlannedRun], outcomes: &[RunOutcome]) ->
             single_hit_in_target: Proportion::of(count(&|o| o.single_hit_in_target()), n),
             settle_time: Spread::of(
                 ok.iter()
-                    .filter(|o| o.settled)
+                    .filter(|o| o.settled && o.settle_time >= 0.0)
                     .map(|o| o.settle_time)
                     .collect(),
             ),
+            jump_out: study
+                .shock
+                .as_ref()
+                .map(|_| Proportion::of(count(&|o| o.error.is_none() && !o.held), n)),
+            excursion_deg: study
+                .shock
+                .as_ref()
+                .and_then(|_| Spread::of(ok.iter().map(|o| o.excursion_deg).collect())),
         });
     }
+    // a shock study recommends the point least likely to jump out (ties: the lower upper bound)
+    let least_jump = points
+        .iter()
+        .filter_map(|p| p.jump_out.map(|j| (p.grid_point, j)))
+        .min_by(|a, b| {
+            (a.1.p, a.1.high)
+                .partial_cmp(&(b.1.p, b.1.high))
+                .expect("finite")
+        })
+        .map(|(g, _)| g);
     let recommended = points
         .iter()
-        .filter(|p| p.single_hit_in_target.p > 0.0)
+        .filter(|p| p.single_hit_in_target.p > 0.0 && study.shock.is_none())
         .fold(None::<&PointSummary>, |best, p| match best {
             Some(b)
                 if (b.single_hit_in_target.p, b.single_hit_in_target.low)
@@ -162,7 +185,8 @@ pub fn summarize(study: &Study, runs: &[PlannedRun], outcomes: &[RunOutcome]) ->
             }
             _ => Some(p),
         })
-        .map(|p| p.grid_point);
+        .map(|p| p.grid_point)
+        .or(least_jump);
     let axis = study.grid.iter().position(|a| a.name == BLOCK_AXIS);
     let lever = recommended.zip(axis).map(|(g, k)| study.grid_values(g)[k]);
     let base = &study.base.config;
@@ -172,7 +196,11 @@ pub fn summarize(study: &Study, runs: &[PlannedRun], outcomes: &[RunOutcome]) ->
                 / crate::physics::DEG
         }),
         study: study.name.clone(),
-        process: study.process.name(),
+        process: match (&study.process, &study.shock) {
+            (Some(p), _) => p.name().to_string(),
+            (None, Some(s)) => s.title(),
+            (None, None) => String::new(),
+        },
         samples: study.samples,
         seed: study.seed,
         recommended_lever_angle_deg: lever,
@@ -211,6 +239,8 @@ fn outcome_cells(study: &Study, o: &RunOutcome) -> Vec<String> {
             "secondary_collision" => (o.secondary_collision as u8).to_string(),
             "settled" => (o.settled as u8).to_string(),
             "settle_time" => format!("{:?}", o.settle_time),
+            "held" => (o.held as u8).to_string(),
+            "excursion" => format!("{:?}", o.excursion_deg),
             _ => format!("{:?}", o.final_angle_deg),
         })
         .collect()
@@ -237,8 +267,14 @@ fn check_cells(cells: &[String]) -> Result<(), String> {
     }
 }
 
+/// Why a shock study has no plan for another runner, and reads no other runner's results.
+const NATIVE_ONLY: &str = "a shock study runs natively (shift-robot study): its runs drive the base acceleration between the FMU's steps, which the plan for another runner does not carry";
+
 /// The plan as CSV (inputs only): what another runner needs to run the study.
 pub fn plan_csv(study: &Study, runs: &[PlannedRun]) -> Result<String, String> {
+    if study.shock.is_some() {
+        return Err(NATIVE_ONLY.into());
+    }
     let columns = value_columns(study, runs);
     let mut out = header(study, runs).join(",") + "\n";
     for r in runs {
@@ -254,8 +290,8 @@ pub fn plan_csv(study: &Study, runs: &[PlannedRun]) -> Result<String, String> {
 pub fn results_csv(study: &Study, runs: &[PlannedRun], outcomes: &[RunOutcome]) -> String {
     let mut h = header(study, runs);
     h.extend(study.outcomes.iter().map(|s| {
-        if *s == "final_angle" {
-            "final_angle_deg".to_string()
+        if *s == "final_angle" || *s == "excursion" {
+            format!("{s}_deg")
         } else {
             s.to_string()
         }
@@ -281,6 +317,9 @@ pub fn read_results(
     text: &str,
     file: &str,
 ) -> Result<Vec<RunOutcome>, String> {
+    if study.shock.is_some() {
+        return Err(NATIVE_ONLY.into());
+    }
     let plan_header = header(study, runs);
     let columns = value_columns(study, runs);
     let mut lines = text.lines().enumerate();
@@ -364,6 +403,8 @@ pub fn read_results(
                 Some(k) => num(k)?,
                 None => f64::NAN,
             },
+            held: false,
+            excursion_deg: -1.0,
             error,
         });
     }

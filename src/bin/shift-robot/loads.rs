@@ -18,7 +18,7 @@ use std::sync::Arc;
 pub struct LoadArgs {
     /// Directions of the load in the lever plane: +x, -x, +y, -y, or angles in degrees from +X
     /// toward +Y, comma-separated.
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub direction: Vec<String>,
     /// Time after the load for the lever to come to rest (s).
     #[arg(long, default_value_t = 0.5, value_parser = positive)]

@@ -127,6 +127,9 @@ fn study(
 }
 
 fn print_study(s: &shift_robot::study::Summary) {
+    if s.points.iter().any(|p| p.jump_out.is_some()) {
+        return print_shock_study(s);
+    }
     println!(
         "{}: {} with {} samples per grid point (seed {}); 95 % Wilson intervals",
         s.study, s.process, s.samples, s.seed
@@ -183,5 +186,45 @@ fn print_study(s: &shift_robot::study::Summary) {
         ),
         (Some(g), None) => println!("Recommended grid point: {g}"),
         _ => println!("No grid point lands a single hit in the target gear"),
+    }
+}
+
+/// A shock study's summary: the probability of jumping out and the excursion, per grid point.
+fn print_shock_study(s: &shift_robot::study::Summary) {
+    println!(
+        "{}: {} with {} samples per grid point (seed {}); 95 % Wilson intervals",
+        s.study, s.process, s.samples, s.seed
+    );
+    let axes: Vec<&str> = s
+        .points
+        .first()
+        .map(|p| p.values.iter().map(|v| v.0.as_str()).collect())
+        .unwrap_or_default();
+    println!(
+        "{:>28} | {:>21} | excursion p05/p50/p95 (deg) | failed",
+        axes.join(" "),
+        "P(jump out)"
+    );
+    for p in &s.points {
+        let values: Vec<String> = p.values.iter().map(|v| format!("{:.6}", v.1)).collect();
+        let j = p.jump_out.expect("a shock study's point");
+        let e = p
+            .excursion_deg
+            .map(|t| format!("{:.3}/{:.3}/{:.3}", t.p05, t.median, t.p95))
+            .unwrap_or_else(|| "-".into());
+        println!(
+            "{:>28} | {:5.1} % [{:5.1}, {:5.1}] | {:>27} | {}{}",
+            values.join(" "),
+            100.0 * j.p,
+            100.0 * j.low,
+            100.0 * j.high,
+            e,
+            p.failed,
+            if s.recommended == Some(p.grid_point) {
+                "  <- least likely to jump out"
+            } else {
+                ""
+            }
+        );
     }
 }
