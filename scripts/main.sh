@@ -5,14 +5,20 @@
 # rig's figures, and with the characteristic (ShiftCharacteristic.ssp) the HTML test report
 # judged against the shipped spec (out/rig/report.html); then the paper's scenarios (docs/model.md section 8, Fig. 8, 10, 11) through
 # ShiftRobot.fmu in fmpy; then the limit-block design study under part tolerances
-# (studies/limit_block.toml) natively on every core. Figures go to out/ (or $OUT).
+# (studies/limit_block.toml) natively on every core; then the shifter in a vehicle: the lever in D
+# on a car from another exporter (PythonFMU) through ShiftInVehicle.ssp in libcosim, the shock
+# test in every gear, and the jump-out study (studies/jump_out.toml). Figures go to out/ (or $OUT).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/venv.sh
 OUT="${OUT:-out}"
-cargo run --release -p fmu-build
+pythonfmu build -f scripts/vehicle/car.py -d target/vehicle >/dev/null
+cargo run --release -p fmu-build -- --vehicle target/vehicle/Car.fmu
 python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --out "$OUT/rig" \
     --report "$OUT/rig" --spec specs/default_shifter.toml
 python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --no-limit-block --out "$OUT/rig-no-limit-block"
 python scripts/paper_fmu.py --fmu target/fmu/ShiftRobot.fmu --out "$OUT"
 cargo run --release -q -- study studies/limit_block.toml --out "$OUT/study" --plot "$OUT/study"
+cargo run --release -q -- shock
+cargo run --release -q -- study studies/jump_out.toml --out "$OUT/jump-out"
+python scripts/shiftinvehicle.py --ssp target/fmu/ShiftInVehicle.ssp --csv "$OUT/vehicle.csv"

@@ -26,15 +26,17 @@ cargo clippy --workspace --all-targets -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 # The FMUs and the SSP first (the importer tests load them), with win64 binaries too when the
 # cross toolchain can be installed here; then wine64 (Debian's) runs the win64 DLL.
+# the vehicle of ShiftInVehicle.ssp, from another exporter (PythonFMU): fmu-build packs it
+pythonfmu build -f scripts/vehicle/car.py -d target/vehicle >/dev/null
 win64=no
 if rustup target add x86_64-pc-windows-gnu >/dev/null 2>&1 && \
    { command -v x86_64-w64-mingw32-gcc >/dev/null || \
      { apt-get update -qq && apt-get install -y -qq gcc-mingw-w64-x86-64 >/dev/null; }; } 2>/dev/null; then
     win64=yes
-    cargo run --release -p fmu-build -- --win64
+    cargo run --release -p fmu-build -- --win64 --vehicle target/vehicle/Car.fmu
 else
     echo "win64 cross toolchain unavailable: building the linux64 FMUs only"
-    cargo run --release -p fmu-build
+    cargo run --release -p fmu-build -- --vehicle target/vehicle/Car.fmu
 fi
 cargo test --release --workspace
 if [ "$win64" = yes ]; then

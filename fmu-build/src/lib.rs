@@ -53,6 +53,23 @@ pub struct Opts {
     /// parameters and plate, and the controller its crests.
     #[arg(long, value_name = "FILE", conflicts_with = "ssp_profile")]
     pub ssp_shifter: Option<PathBuf>,
+    /// A vehicle FMU (FMI 2.0 Co-Simulation, any exporter): also write ShiftInVehicle.ssp, the
+    /// shifter of the rig's SSP (lever alone, at rest in --vehicle-gear) on that vehicle, its
+    /// outputs --vehicle-ax and --vehicle-ay feeding the robot's base_ax and base_ay.
+    #[arg(long, value_name = "FMU")]
+    pub vehicle: Option<PathBuf>,
+    /// The vehicle's output of the acceleration along the lever plane's X (m/s²).
+    #[arg(long, default_value = "ax", requires = "vehicle")]
+    pub vehicle_ax: String,
+    /// The vehicle's output of the acceleration along Y, up (m/s²).
+    #[arg(long, default_value = "ay", requires = "vehicle")]
+    pub vehicle_ay: String,
+    /// The gear the lever rests in as the vehicle drives.
+    #[arg(long, default_value = "D", requires = "vehicle")]
+    pub vehicle_gear: String,
+    /// The vehicle SSP's stop time (s).
+    #[arg(long, default_value_t = 5.0, requires = "vehicle")]
+    pub vehicle_stop_time: f64,
 }
 
 /// Where a model's FMUs go: the rig's next to its SSP, the examples apart.
@@ -710,6 +727,17 @@ pub fn run(opts: &Opts) -> Result<(), String> {
             let p = ssp::write_rig(&dir, &opts.ssp_shift_order, &shifter, test)?;
             ssps.push(p.strip_prefix(&out_dir).unwrap_or(&p).display().to_string());
         }
+    }
+    if let Some(v) = &opts.vehicle {
+        let p = ssp::write_vehicle(
+            &out_dir,
+            v,
+            (&opts.vehicle_ax, &opts.vehicle_ay),
+            &shifter,
+            &opts.vehicle_gear,
+            opts.vehicle_stop_time,
+        )?;
+        ssps.push(p.strip_prefix(&out_dir).unwrap_or(&p).display().to_string());
     }
     let cross = write_cross_check(&root, &out_dir, &models)?;
     let header = out_dir.join("fmi2_exports.h");

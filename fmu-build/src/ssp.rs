@@ -66,18 +66,25 @@ pub struct Component {
     pub name: &'static str,
     pub fmu: &'static str,
     /// (variable name, causality, type, unit) of each connector.
-    pub connectors: Vec<(&'static str, Causality, VarType, Option<&'static str>)>,
+    pub connectors: Vec<(String, Causality, VarType, Option<String>)>,
     pub parameters: Vec<(&'static str, Value)>,
 }
 
 /// The connectors of a model: its inputs and outputs, from its table.
 fn connectors_of<S, O>(
     table: &'static [Variable<S, O>],
-) -> Vec<(&'static str, Causality, VarType, Option<&'static str>)> {
+) -> Vec<(String, Causality, VarType, Option<String>)> {
     table
         .iter()
         .filter(|v| matches!(v.causality, Causality::Input | Causality::Output))
-        .map(|v| (v.name, v.causality, v.var_type(), v.unit))
+        .map(|v| {
+            (
+                v.name.to_string(),
+                v.causality,
+                v.var_type(),
+                v.unit.map(String::from),
+            )
+        })
         .collect()
 }
 
@@ -260,15 +267,15 @@ pub fn system_structure(
         for (n, caus, ty, unit) in c
             .connectors
             .iter()
-            .filter(|k| k.1 != Causality::Input || fed(k.0))
+            .filter(|k| k.1 != Causality::Input || fed(&k.0))
         {
             let mut k = BytesStart::new("ssd:Connector");
-            k.push_attribute(("name", *n));
+            k.push_attribute(("name", n.as_str()));
             k.push_attribute(("kind", caus.as_str()));
             ok(w.write_event(Event::Start(k)));
             let mut t = BytesStart::new(format!("ssc:{}", ty.as_str()));
             if let Some(u) = unit {
-                t.push_attribute(("unit", *u));
+                t.push_attribute(("unit", u.as_str()));
             }
             ok(w.write_event(Event::Empty(t)));
             ok(w.write_event(Event::End(BytesEnd::new("ssd:Connector"))));
@@ -385,6 +392,151 @@ pub fn write_rig(
         let fmu = fmu_dir.join(c.fmu.trim_start_matches("resources/"));
         crate::add_file(&mut zip, c.fmu, &crate::read(&fmu)?)?;
     }
+    zip.finish().map_err(|e| format!("zip: {e}"))?;
+    Ok(out)
+}
+
+/// The vehicle system's name, and its SSP's.
+pub const VEHICLE_SYSTEM: &str = "ShiftInVehicle";
+
+/// The Real outputs of an FMI 2.0 Co-Simulation FMU, read from its `modelDescription.xml`.
+pub fn fmi2_real_outputs(fmu: &Path) -> Result<Vec<String>, String> {
+    use quick_xml::events::Event as E;
+    let name = fmu.display().to_string();
+    let file = std::fs::File::open(fmu).map_err(|e| format!("{name}: {e}"))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{name}: not an FMU: {e}"))?;
+    let mut xml = String::new();
+    std::io::Read::read_to_string(
+        &mut zip
+            .by_name("modelDescription.xml")
+            .map_err(|e| format!("{name}: no modelDescription.xml: {e}"))?,
+        &mut xml,
+    )
+    .map_err(|e| format!("{name}: modelDescription.xml: {e}"))?;
+    let mut reader = quick_xml::Reader::from_str(&xml);
+    let attr = |e: &BytesStart, key: &[u8]| {
+        e.attributes()
+            .flatten()
+            .find(|a| a.key.as_ref() == key)
+            .map(|a| String::from_utf8_lossy(&a.value).into_owned())
+    };
+    let (mut outputs, mut current, mut version, mut cs) = (Vec::new(), None, None, false);
+    loop {
+        match reader.read_event() {
+            Ok(E::Start(e)) | Ok(E::Empty(e)) => match e.name().as_ref() {
+                b"fmiModelDescription" => version = attr(&e, b"fmiVersion"),
+                b"CoSimulation" => cs = true,
+                b"ScalarVariable" => {
+                    current = (attr(&e, b"causality").as_deref() == Some("output"))
+                        .then(|| attr(&e, b"name"))
+                        .flatten()
+                }
+                b"Real" => {
+                    if let Some(n) = current.take() {
+                        outputs.push(n);
+                    }
+                }
+                _ => {}
+            },
+            Ok(E::End(e)) if e.name().as_ref() == b"ScalarVariable" => current = None,
+            Ok(E::Eof) => break,
+            Err(e) => return Err(format!("{name}: modelDescription.xml: {e}")),
+            _ => {}
+        }
+    }
+    if version.as_deref() != Some("2.0") || !cs {
+        return Err(format!(
+            "{name}: the vehicle must be an FMI 2.0 Co-Simulation FMU (libcosim's SSP loads those), this one is fmiVersion {}{}",
+            version.unwrap_or_else(|| "?".into()),
+            if cs { "" } else { " without Co-Simulation" }
+        ));
+    }
+    Ok(outputs)
+}
+
+/// `ShiftInVehicle.ssp` in `fmu_dir` (beside the FMI 2.0 ShiftRobot.fmu): the shifter of
+/// `shifter` (component `robot`, the lever alone at rest in the notch of `gear`, as in a car)
+/// on the vehicle FMU `vehicle` from any exporter (component `vehicle`), whose Real outputs
+/// `ax` and `ay` (m/s² at the shifter's mount, along the lever plane's X and Y) feed the
+/// robot's `base_ax` and `base_ay`. The default experiment runs to `stop_time`.
+pub fn write_vehicle(
+    fmu_dir: &Path,
+    vehicle: &Path,
+    (ax, ay): (&str, &str),
+    shifter: &Settings,
+    gear: &str,
+    stop_time: f64,
+) -> Result<PathBuf, String> {
+    let outputs = fmi2_real_outputs(vehicle)?;
+    for n in [ax, ay] {
+        if !outputs.iter().any(|o| o == n) {
+            return Err(format!(
+                "{}: the vehicle FMU has no Real output `{n}` to feed the shifter's base acceleration (its Real outputs: {})",
+                vehicle.display(),
+                outputs.join(", ")
+            ));
+        }
+    }
+    let det = load_detent(
+        &shifter.profile_path(&default_resources_dir()),
+        shifter.detent,
+    )?;
+    let g = det.gears.iter().find(|g| g.name == gear).ok_or_else(|| {
+        let names: Vec<&str> = det.gears.iter().map(|g| g.name.as_str()).collect();
+        format!(
+            "gear `{gear}` is not one of the plate's gears ({})",
+            names.join(", ")
+        )
+    })?;
+    let robot = <ShiftRobot as FmuModel>::VARIABLES;
+    let mut robot_params = vec![
+        ("phi0", Value::Real(g.notch)),
+        ("robot_attached", Value::Boolean(false)),
+        (
+            "detent_profile",
+            Value::String(shifter.detent_profile.clone()),
+        ),
+    ];
+    for name in shifter::KEYS.iter().filter(|k| **k != "profile") {
+        if let Some(Kind::RealSetting { get, .. }) =
+            robot.iter().find(|v| v.name == *name).map(|v| v.kind)
+        {
+            robot_params.push((name, Value::Real(get(shifter))));
+        }
+    }
+    let components = vec![
+        Component {
+            name: "robot",
+            fmu: "resources/ShiftRobot.fmu",
+            connectors: connectors_of(robot),
+            parameters: differing(robot, robot_params),
+        },
+        Component {
+            name: "vehicle",
+            fmu: "resources/Vehicle.fmu",
+            connectors: outputs
+                .iter()
+                .map(|n| (n.clone(), Causality::Output, VarType::Real, None))
+                .collect(),
+            parameters: Vec::new(),
+        },
+    ];
+    let connections = [
+        ("vehicle", ax, "robot", "base_ax"),
+        ("vehicle", ay, "robot", "base_ay"),
+    ];
+    let step = <ShiftRobot as FmuModel>::EXPERIMENT.step;
+    let ssd = system_structure(VEHICLE_SYSTEM, &components, &connections, stop_time, step);
+    let out = fmu_dir.join(format!("{VEHICLE_SYSTEM}.ssp"));
+    let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    crate::add_file(&mut zip, "SystemStructure.ssd", ssd.as_bytes())?;
+    crate::add_file(
+        &mut zip,
+        "resources/ShiftRobot.fmu",
+        &crate::read(&fmu_dir.join("ShiftRobot.fmu"))?,
+    )?;
+    crate::add_file(&mut zip, "resources/Vehicle.fmu", &crate::read(vehicle)?)?;
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     Ok(out)
 }

@@ -22,7 +22,8 @@ def example(name):
 
 def test_every_marked_example_of_the_docs_is_run_by_a_test():
     names = set(re.findall(r"<!-- tested: ([\w-]+) -->", README))
-    here = pathlib.Path(__file__).read_text() + (pathlib.Path(__file__).parent / "test_your_shifter.py").read_text()
+    here = "".join((pathlib.Path(__file__).parent / f).read_text()
+                   for f in ("test_readme.py", "test_your_shifter.py", "test_vehicle_ssp.py"))
     for name in names:
         assert f'"{name}"' in here, f"no test runs the example `{name}`"
 

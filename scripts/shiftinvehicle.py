@@ -1,0 +1,81 @@
+"""The shifter in a vehicle through its SSP in libcosim: target/fmu/ShiftInVehicle.ssp holds
+ShiftRobot.fmu (component `robot`, the lever alone at rest in D's notch) and a vehicle FMU
+from another exporter (component `vehicle`; the shipped one is scripts/vehicle/car.py built by
+PythonFMU: a car that crosses a bump and brakes hard) whose outputs feed the robot's
+`base_ax` and `base_ay`. Runs the SSP as shipped to its stop time and prints whether the lever
+held its gear, its largest excursion from the notch and the end-stop impacts.
+
+Usage: python scripts/shiftinvehicle.py [--ssp target/fmu/ShiftInVehicle.ssp] [--step 0.001]
+                                        [--stop 5.0] [--csv FILE]
+
+Your own vehicle model in its place (an FMI 2.0 Co-Simulation FMU with two Real outputs, the
+acceleration at the shifter's mount along the lever plane's X and Y in m/s²):
+    cargo run --release -p fmu-build -- --vehicle my_car.fmu --vehicle-ax a_long --vehicle-ay a_vert
+    python scripts/shiftinvehicle.py
+"""
+
+import argparse
+import json
+import pathlib
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+NS = 1_000_000_000
+GEARS = ["P", "R", "N", "D", "S"]
+
+
+def run(ssp, step=1e-3, stop=5.0):
+    """Run the SSP in libcosim: one row (t, phi1, gear, base_ax, base_ay, end_stop_hits) per step."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step * NS)))
+    robot = ex.slave_index_from_instance_name("robot")
+    var = {v.name.decode(): v.reference for v in ex.slave_variables(robot)}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    rows = []
+    for k in range(int(round(stop / step))):
+        assert ex.step(), f"libcosim step failed at t = {k * step:.3f} s"
+        q, ax, ay = obs.last_real_values(robot, [var["phi1"], var["base_ax"], var["base_ay"]])
+        gear, hits = obs.last_integer_values(robot, [var["gear"], var["end_stop_hits"]])
+        rows.append(((k + 1) * step, q, gear, ax, ay, hits))
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--ssp", default=str(ROOT / "target" / "fmu" / "ShiftInVehicle.ssp"))
+    ap.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
+    ap.add_argument("--stop", type=float, default=5.0, help="stop time (s)")
+    ap.add_argument("--csv", help="write the time series to this file")
+    args = ap.parse_args()
+    if not (args.step > 0 and args.stop >= args.step):
+        ap.error("--step must be > 0 and --stop at least one step")
+    rows = run(args.ssp, args.step, args.stop)
+    plate = json.loads(subprocess.run([str(ROOT / "target" / "release" / "shift-robot"), "--json", "plate"],
+                                      check=True, capture_output=True, text=True).stdout)
+    start = rows[0][2]
+    notch = plate["gears"][start]["notch_rad"]
+    left = [r for r in rows if r[2] != start]
+    excursion = max(abs(r[1] - notch) for r in rows)
+    print(f"The shifter in a vehicle through {args.ssp} in libcosim, {args.stop:g} s, step {args.step * 1e3:g} ms")
+    print(f"largest base acceleration: |ax| {max(abs(r[3]) for r in rows):.2f} m/s2, "
+          f"|ay| {max(abs(r[4]) for r in rows):.2f} m/s2")
+    verdict = "held its gear" if not left else f"jumped out of its gear at t = {left[0][0]:.3f} s"
+    print(f"the lever in {GEARS[start]} {verdict}: largest excursion from the notch "
+          f"{excursion * 57.29577951308232:.3f} deg, end-stop impacts {rows[-1][5]}, "
+          f"final gear {GEARS[rows[-1][2]]}")
+    if args.csv:
+        with open(args.csv, "w") as f:
+            f.write("time_s,phi1_rad,gear,base_ax_mps2,base_ay_mps2,end_stop_hits\n")
+            for r in rows:
+                f.write(",".join(f"{v:.9g}" for v in r) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,90 @@
+"""ShiftInVehicle.ssp (issue 16): ShiftRobot.fmu on a vehicle FMU from another exporter
+(PythonFMU's car, scripts/vehicle/car.py) in libcosim for 5 s, as shipped; the lever's answer
+is the native model's under the same recorded acceleration, and a user's own vehicle FMU takes
+the car's place as the README shows."""
+
+import math
+import pathlib
+import re
+import subprocess
+import sys
+import zipfile
+
+import numpy as np
+
+from conftest import ROOT
+
+SSP = ROOT / "target" / "fmu" / "ShiftInVehicle.ssp"
+CLI = str(ROOT / "target" / "release" / "shift-robot")
+sys.path.insert(0, str(ROOT / "scripts"))
+import shiftinvehicle  # noqa: E402
+
+
+def test_the_vehicle_comes_from_another_exporter_and_feeds_the_base_acceleration():
+    with zipfile.ZipFile(SSP) as z:
+        ssd = z.read("SystemStructure.ssd").decode()
+        with zipfile.ZipFile(z.open("resources/Vehicle.fmu")) as v:
+            tool = re.search(r'generationTool="([^"]*)"', v.read("modelDescription.xml").decode()).group(1)
+        with zipfile.ZipFile(z.open("resources/ShiftRobot.fmu")) as r:
+            ours = re.search(r'generationTool="([^"]*)"', r.read("modelDescription.xml").decode()).group(1)
+    assert "PythonFMU" in tool and tool != ours
+    ends = re.findall(r'endElement="robot" endConnector="(\w+)"', ssd)
+    assert sorted(ends) == ["base_ax", "base_ay"]
+    # the rod's inputs, which nothing feeds here, are no connectors (they keep their start)
+    assert 'Connector name="x" kind="input"' not in ssd
+
+
+def test_the_ssp_runs_in_libcosim_for_5_s_and_agrees_with_the_native_model_on_the_recorded_acceleration(tmp_path):
+    rows = np.array(shiftinvehicle.run(SSP, 1e-3, 5.0))
+    t, q, gear, ax, ay = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3], rows[:, 4]
+    assert t[-1] == 5.0 and np.max(np.abs(ax)) > 8.0 and np.max(np.abs(ay)) > 20.0
+    # the same acceleration natively: what the robot held over each 1 ms step, as samples at
+    # the steps' midpoints (linear between them), on the lever alone from D's notch
+    record = tmp_path / "recorded.csv"
+    with open(record, "w") as f:
+        f.write("time_s,ax_mps2,ay_mps2\n")
+        for tk, a, b in zip(t - 0.5e-3, ax, ay):
+            f.write(f"{tk:.6f},{float(a)!r},{float(b)!r}\n")
+    notch = 72.94849  # D's notch (deg), `shift-robot plate`
+    out = tmp_path / "native.csv"
+    subprocess.run([CLI, "simulate", "--no-robot", "--phi0", f"{notch}", "--base-acceleration", str(record),
+                    "--t-end", "5", "--csv", str(out), "--dt", "0.001"], check=True, capture_output=True)
+    native = np.genfromtxt(out, delimiter=",", names=True)
+    qn = np.interp(t, native["time"], native["phi1"])
+    # the start differs by D's notch rounded to 1e-5 deg; the response by the hold's half step
+    worst = np.max(np.abs(q - qn))
+    assert worst < 1e-3, f"libcosim and the native model differ by up to {worst} rad"
+    assert np.all(gear == 3) == np.all(np.interp(t, native["time"], native["gear"]) == 3)
+
+
+def test_the_readme_vehicle_example_prints_whether_the_lever_held_its_gear():
+    from test_readme import example, run
+    out = run(["bash", "-c", example("vehicle-ssp")],
+              env={"PATH": f"{ROOT / 'venv' / 'bin'}:/usr/bin:/bin"})
+    assert re.search(r"the lever in D (held its gear|jumped out of its gear at t = [\d.]+ s)", out), out
+
+
+def test_a_users_own_vehicle_fmu_takes_the_cars_place_as_the_readme_shows(tmp_path):
+    from test_readme import example, run
+    # a user's vehicle: another PythonFMU model whose outputs have its own names
+    src = tmp_path / "my_car.py"
+    src.write_text((ROOT / "scripts" / "vehicle" / "car.py").read_text()
+                   .replace('"ax", "ay", "v"', '"a_long", "a_vert", "v"')
+                   .replace("self.ax, self.ay, self.v =", "self.a_long, self.a_vert, self.v =")
+                   .replace("self.ax = 0.0", "self.a_long = 0.0").replace("self.ay = 0.0", "self.a_vert = 0.0")
+                   .replace("self.bump_peak = 30.0", "self.bump_peak = 200.0")
+                   .replace("class Car(", "class MyCar("))
+    subprocess.run([str(ROOT / "venv" / "bin" / "pythonfmu"), "build", "-f", str(src), "-d", str(tmp_path)],
+                   check=True, capture_output=True)
+    mine = ROOT / "my_car.fmu"
+    (tmp_path / "MyCar.fmu").replace(mine)
+    try:
+        out = run(["bash", "-c", example("vehicle-yours")],
+                  env={"PATH": f"{ROOT / 'venv' / 'bin'}:{pathlib.Path.home() / '.cargo' / 'bin'}:/usr/bin:/bin",
+                       "HOME": str(pathlib.Path.home())})
+    finally:
+        mine.unlink()
+    # the stronger bump of this vehicle throws the lever out of D
+    assert "the lever in D jumped out of its gear" in out and "|ay| 200.00" in out, out
+    ssd = zipfile.ZipFile(ROOT / "out" / "my-vehicle" / "ShiftInVehicle.ssp").read("SystemStructure.ssd").decode()
+    assert 'startConnector="a_long" endElement="robot" endConnector="base_ax"' in ssd
