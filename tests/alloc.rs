@@ -368,3 +368,26 @@ fn the_whole_step_cycle_allocates_nothing_through_either_shell_for_either_fmu() 
     assert_eq!(controller_cycles(&ctrl2), 0, "RigController, FMI 2.0");
     assert_eq!(controller_cycles(&ctrl3), 0, "RigController, FMI 3.0");
 }
+
+#[test]
+fn setting_the_base_acceleration_at_every_step_allocates_nothing() {
+    let mut inst = instance::<ShiftRobot>();
+    inst.set_real(&[14], &[76.3 * DEG]).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let (ax, ay) = (vr::<ShiftRobot>("base_ax"), vr::<ShiftRobot>("base_ay"));
+    let mut allocating = Vec::new();
+    for k in 0..1000 {
+        let t = k as f64 * 1e-3;
+        let before = allocations();
+        inst.set_real(&[ax, ay], &[-3.0 * (20.0 * t).sin(), 2.0 * (35.0 * t).cos()])
+            .unwrap();
+        inst.do_step(t, 1e-3).unwrap();
+        let n = allocations() - before;
+        if n > 0 {
+            allocating.push((k, n));
+        }
+    }
+    assert!(allocating.is_empty(), "steps that allocated: {allocating:?}");
+}

@@ -379,3 +379,31 @@ fn a_driver_that_sees_only_strict_sign_changes_finds_every_event_of_the_section_
         );
     }
 }
+
+#[test]
+fn a_base_acceleration_set_in_continuous_time_mode_acts_at_once_and_its_break_of_the_hold_is_an_event() {
+    let lib = Lib::load();
+    let (fmu, _log) = lib.instantiate_me();
+    // the lever alone, held by friction near D's notch
+    assert_eq!(fmu.set_bool("robot_attached", false), OK);
+    assert_eq!(fmu.set_real("phi0", 72.8 * DEG), OK);
+    let me = Me::start(fmu);
+    let (_, d0) = me.fmu.derivatives(NX);
+    assert_eq!(d0, vec![0.0; NX], "held: nothing moves");
+    let (_, z0) = me.fmu.indicators(NZ);
+    assert!(z0[1] > 0.0, "the stick margin holds it: {z0:?}");
+    // 3 g more along -Y: the margin turns negative at once, in Continuous-Time Mode
+    assert_eq!(me.fmu.set_real("base_ay", 30.0), OK);
+    let (_, z1) = me.fmu.indicators(NZ);
+    assert!(z1[1] < 0.0, "{z1:?}");
+    assert_eq!(me.fmu.enter_event_mode(), OK);
+    let (s, info) = me.fmu.new_discrete_states();
+    assert_eq!((s, info.new_discrete_states_needed), (OK, 0));
+    assert_eq!(me.fmu.enter_continuous_time_mode(), OK);
+    let (_, d1) = me.fmu.derivatives(NX);
+    assert!(d1[1] < 0.0, "it slips toward S under the added weight: {d1:?}");
+    // and the derivative follows a new value without an event
+    assert_eq!(me.fmu.set_real("base_ay", 60.0), OK);
+    let (_, d2) = me.fmu.derivatives(NX);
+    assert!(d2[1] < d1[1], "{d1:?} then {d2:?}");
+}

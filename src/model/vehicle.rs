@@ -252,7 +252,7 @@ impl Psd {
     pub fn parse_csv(text: &str, file: &str) -> Result<Psd, String> {
         let rows = crate::csv_file::read(text, file, &PSD_COLUMNS)?;
         for (line, v) in &rows {
-            if !(v[1] > 0.0) {
+            if v[1] <= 0.0 {
                 return Err(format!(
                     "{file}:{line}: psd_m2_s4_per_hz = {} is not positive",
                     v[1]
