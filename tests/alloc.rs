@@ -381,13 +381,19 @@ fn setting_the_base_acceleration_at_every_step_allocates_nothing() {
     for k in 0..1000 {
         let t = k as f64 * 1e-3;
         let before = allocations();
-        inst.set_real(&[ax, ay], &[-3.0 * (20.0 * t).sin(), 2.0 * (35.0 * t).cos()])
-            .unwrap();
+        inst.set_real(
+            &[ax, ay],
+            &[-3.0 * (20.0 * t).sin(), 2.0 * (35.0 * t).cos()],
+        )
+        .unwrap();
         inst.do_step(t, 1e-3).unwrap();
         let n = allocations() - before;
         if n > 0 {
             allocating.push((k, n));
         }
     }
-    assert!(allocating.is_empty(), "steps that allocated: {allocating:?}");
+    assert!(
+        allocating.is_empty(),
+        "steps that allocated: {allocating:?}"
+    );
 }

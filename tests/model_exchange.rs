@@ -381,7 +381,8 @@ fn a_driver_that_sees_only_strict_sign_changes_finds_every_event_of_the_section_
 }
 
 #[test]
-fn a_base_acceleration_set_in_continuous_time_mode_acts_at_once_and_its_break_of_the_hold_is_an_event() {
+fn a_base_acceleration_set_in_continuous_time_mode_acts_at_once_and_its_break_of_the_hold_is_an_event(
+) {
     let lib = Lib::load();
     let (fmu, _log) = lib.instantiate_me();
     // the lever alone, held by friction near D's notch
@@ -401,7 +402,10 @@ fn a_base_acceleration_set_in_continuous_time_mode_acts_at_once_and_its_break_of
     assert_eq!((s, info.new_discrete_states_needed), (OK, 0));
     assert_eq!(me.fmu.enter_continuous_time_mode(), OK);
     let (_, d1) = me.fmu.derivatives(NX);
-    assert!(d1[1] < 0.0, "it slips toward S under the added weight: {d1:?}");
+    assert!(
+        d1[1] < 0.0,
+        "it slips toward S under the added weight: {d1:?}"
+    );
     // and the derivative follows a new value without an event
     assert_eq!(me.fmu.set_real("base_ay", 60.0), OK);
     let (_, d2) = me.fmu.derivatives(NX);

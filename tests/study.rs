@@ -343,3 +343,47 @@ fn a_shock_study_refuses_what_cannot_apply_with_the_line() {
     let e = refused("peak = 120.0", "peak = -1.0");
     assert!(e.contains("peak = -1"), "{e}");
 }
+
+#[test]
+fn a_study_grids_a_constant_base_acceleration_as_simulate_runs_it() {
+    let s = Study::parse(
+        "[study]\nprocess = \"ND\"\nsamples = 1\nseed = 1\n[grid]\nbase_ax = [-1.0, 1.0]\n",
+        "braking.toml",
+    )
+    .unwrap();
+    let runs = study::plan(&s);
+    let outcomes = run_on(1, &s, &runs);
+    let det = Arc::new(
+        load_detent(
+            &default_resources_dir().join("detent_profile.csv"),
+            DetentParams::default(),
+        )
+        .unwrap(),
+    );
+    for (o, ax) in outcomes.iter().zip([-1.0, 1.0]) {
+        let signal =
+            shift_robot::model::vehicle::BaseSignal::constant(shift_robot::physics::BaseAccel {
+                ax,
+                ay: 0.0,
+            });
+        let cfg = Config {
+            phi0: Process::ND.phi0(),
+            ..Default::default()
+        };
+        let direct =
+            scenario::run_on_base(&cfg, det.clone(), &signal, 3.0, f64::INFINITY, |_| {}).unwrap();
+        // the same physics through other step boundaries (the study stops at settling, in
+        // chunks): the same to the integrator's tolerance
+        let d = (o.final_angle_deg - direct.final_angle_deg).abs();
+        assert!(d < 1e-5, "base_ax {ax}: {d} deg");
+    }
+    // along -X ND runs on into S, along +X it lands in D
+    assert_eq!((outcomes[0].gear, outcomes[1].gear), (4, 3));
+    // a shock study's acceleration is its pulse: a base input is refused there
+    let e = Study::parse(
+        &SHOCK.replace("[grid]", "[grid]\nbase_ay = [1.0]"),
+        "s.toml",
+    )
+    .unwrap_err();
+    assert!(e.contains("is its [study.shock] pulse"), "{e}");
+}

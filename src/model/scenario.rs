@@ -2,7 +2,7 @@
 //! without the robot, and the limit-block sweep in ND (Fig. 11).
 
 use super::hybrid::{Config, Inputs, ModelError, Motion, Outputs, ShiftRobot, Stop};
-use crate::physics::kinematics::{robot_pose, x_for_lever_angle};
+use crate::physics::kinematics::{robot_pose, x_for_lever_angle, BaseAccel};
 use crate::physics::{Detent, DEG};
 use serde::Serialize;
 use std::sync::Arc;
@@ -133,15 +133,25 @@ pub fn run_passive<F: FnMut(&Outputs)>(
     detent: Arc<Detent>,
     t_max: f64,
     dt: f64,
+    sample: F,
+) -> Result<Outcome, ModelError> {
+    run_passive_on(cfg, detent, BaseAccel::REST, t_max, dt, sample)
+}
+
+/// [`run_passive`] on a base accelerating at the constant `base` (the whole run).
+pub fn run_passive_on<F: FnMut(&Outputs)>(
+    cfg: &Config,
+    detent: Arc<Detent>,
+    base: BaseAccel,
+    t_max: f64,
+    dt: f64,
     mut sample: F,
 ) -> Result<Outcome, ModelError> {
     let mut m = ShiftRobot::new(
         cfg.clone(),
         detent,
         Inputs {
-            x: 0.0,
-            y: 0.0,
-            locked: true,
+            base,
             ..Inputs::default()
         },
     )?;

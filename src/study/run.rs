@@ -250,9 +250,10 @@ fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) 
     if let Some(shock) = &study.shock {
         return shock_run(shock, &s, detent);
     }
-    match scenario::run_passive(
+    match scenario::run_passive_on(
         &s.config,
         detent.clone(),
+        s.inputs.base,
         study.t_end,
         f64::INFINITY,
         |_| {},

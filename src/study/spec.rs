@@ -192,6 +192,8 @@ fn real_parameter(name: &str) -> Result<(), String> {
         {
             Ok(())
         }
+        // a constant base acceleration is a start value of these inputs, held through the run
+        Some(v) if BASE_INPUTS.contains(&v.name) => Ok(()),
         Some(_) => Err(format!("`{name}` is not a real parameter of ShiftRobot")),
         None => {
             let names: Vec<&str> = VARIABLES
@@ -209,6 +211,9 @@ fn real_parameter(name: &str) -> Result<(), String> {
         }
     }
 }
+
+/// The inputs a study may set, as constants for the whole run: the base's acceleration.
+pub const BASE_INPUTS: [&str; 2] = ["base_ax", "base_ay"];
 
 /// A Boolean parameter of the FMU by name, or why not.
 fn bool_parameter(name: &str) -> Result<(), String> {
@@ -545,6 +550,18 @@ impl Study {
                 }
             };
             uncertain.push((n.clone(), dist));
+        }
+        if shock.is_some() {
+            let set = fixed
+                .iter()
+                .map(|f| f.0.as_str())
+                .chain(grid.iter().map(|a: &Axis| a.name.as_str()))
+                .chain(uncertain.iter().map(|u| u.0.as_str()));
+            if let Some(n) = set.into_iter().find(|n| BASE_INPUTS.contains(n)) {
+                return Err(format!(
+                    "{file}: `{n}`: a shock study's base acceleration is its [study.shock] pulse"
+                ));
+            }
         }
         let mut base = Settings::default();
         if let Some(p) = process {
