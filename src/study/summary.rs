@@ -88,8 +88,10 @@ pub struct PointSummary {
     pub single_hit_in_target: Proportion,
     pub settle_time: Option<Spread>,
     /// A shock study: the lever left its gear.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub jump_out: Option<Proportion>,
     /// A shock study: the largest distance from the notch (deg) over the runs.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub excursion_deg: Option<Spread>,
 }
 

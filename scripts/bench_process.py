@@ -1,0 +1,47 @@
+"""The whole native ND process against the independent scipy reference, in one measurement
+(issue 18): `target/release/shift-robot simulate --phi0 76.3` as a process, from spawn to exit,
+best of 10, and the reference's ND run (tests/reference/shift_robot_ref.py: DOP853 at rtol 1e-10
+with its events, to the same 2 s, its symbolic set-up excluded), best of 3. Prints both and the
+ratio. A measurement, not a test: run it on a quiet machine.
+
+Usage: python scripts/bench_process.py [--runs 10]
+"""
+
+import argparse
+import math
+import pathlib
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests" / "reference"))
+
+
+def best(f, n):
+    times = []
+    for _ in range(n):
+        t = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=10, help="native runs (best of)")
+    args = ap.parse_args()
+    from shift_robot_ref import Model
+
+    cli = [str(ROOT / "target" / "release" / "shift-robot"), "simulate", "--phi0", "76.3"]
+    native = best(lambda: subprocess.run(cli, check=True, stdout=subprocess.DEVNULL), args.runs)
+    spawn = best(lambda: subprocess.run(["true"], check=True), args.runs)
+    model = Model()
+    reference = best(lambda: model.run(76.3 * math.pi / 180, True, t_end=2.0), 3)
+    print(f"native ND process (spawn to exit): {native * 1e3:.2f} ms, of which spawning `true` takes {spawn * 1e3:.2f} ms")
+    print(f"scipy reference ND run:            {reference * 1e3:.0f} ms")
+    print(f"ratio: {reference / native:.0f}x ({reference / (native - spawn):.0f}x without the spawn)")
+
+
+if __name__ == "__main__":
+    main()
