@@ -93,3 +93,18 @@ def test_model_exchange_matches_co_simulation_under_a_time_varying_base_accelera
     q_me = np.interp(grid, me["time"], me["phi1"])
     worst = np.max(np.abs(cs["phi1"] - q_me))
     assert worst < 1e-3, f"ME and CS differ by up to {worst} rad"
+
+
+@pytest.mark.parametrize("kind", ["CoSimulation", "ModelExchange"])
+@pytest.mark.parametrize("base", [(-2.0, 0.0), (0.0, 3.0)], ids=["ax-2", "ay+3"])
+def test_the_fmi3_fmu_takes_the_base_acceleration_as_the_fmi2_one_does(reference, kind, base):
+    fmu3 = str(pathlib.Path(__file__).resolve().parents[2] / "target" / "fmu" / "3.0" / "ShiftRobot.fmu")
+    phi0 = PROCESSES["ND"] * DEG
+    ref = reference.run(phi0, True, t_end=1.5, base=base)
+    extra = dict(solver="CVode", relative_tolerance=1e-8, record_events=False) if kind == "ModelExchange" else {}
+    r = fmpy.simulate_fmu(fmu3, fmi_type=kind, start_values=dict(phi0=phi0, base_ax=base[0], base_ay=base[1]),
+                          stop_time=1.5, output_interval=1e-3, output=OUT, **extra)
+    assert r[-1]["gear"] == ref.gear and r[-1]["end_stop_hits"] == ref.end_hits
+    n = min(len(r), len(ref.t))
+    worst = np.max(np.abs(r["phi1"][:n] - ref.q[:n]))
+    assert worst < 1e-4, f"lever angle differs by up to {worst} rad"
