@@ -132,6 +132,30 @@ impl RigTest {
     }
 }
 
+/// The robot's component (`robot`, ShiftRobot.fmu): its parameter set is `params` and the
+/// shifter of `shifter` (its plate and the shifter file's parameters), each only where it
+/// differs from the FMU's default.
+fn robot_component(shifter: &Settings, mut params: Vec<(&'static str, Value)>) -> Component {
+    let robot = <ShiftRobot as FmuModel>::VARIABLES;
+    params.push((
+        "detent_profile",
+        Value::String(shifter.detent_profile.clone()),
+    ));
+    for name in shifter::KEYS.iter().filter(|k| **k != "profile") {
+        if let Some(Kind::RealSetting { get, .. }) =
+            robot.iter().find(|v| v.name == *name).map(|v| v.kind)
+        {
+            params.push((name, Value::Real(get(shifter))));
+        }
+    }
+    Component {
+        name: "robot",
+        fmu: "resources/ShiftRobot.fmu",
+        connectors: connectors_of(robot),
+        parameters: differing(robot, params),
+    }
+}
+
 /// The two components of the shift rig with their parameter sets, for the test `test` over
 /// `order` (gears, each the next toward S) and the shifter of `shifter` (the robot's FMU
 /// settings: the defaults, or a shifter file's or a plate's): the robot starts at rest in the
@@ -162,14 +186,7 @@ pub fn rig_components(
     };
     let shifts = rig.shifts()?;
     let (first, last) = (shifts[0].0, shifts[shifts.len() - 1].1);
-    let robot = <ShiftRobot as FmuModel>::VARIABLES;
-    let mut robot_params = vec![
-        ("phi0", Value::Real(det.gears[first].notch)),
-        (
-            "detent_profile",
-            Value::String(shifter.detent_profile.clone()),
-        ),
-    ];
+    let mut robot_params = vec![("phi0", Value::Real(det.gears[first].notch))];
     match test {
         RigTest::Sequence => {
             let (limit_joint, _) = best_limit_block()?;
@@ -181,21 +198,8 @@ pub fn rig_components(
             ctrl_params.push(("characteristic_end", Value::Real(det.gears[last].notch)));
         }
     }
-    // the shifter's parameters (those the defaults already hold drop out below)
-    for name in shifter::KEYS.iter().filter(|k| **k != "profile") {
-        if let Some(Kind::RealSetting { get, .. }) =
-            robot.iter().find(|v| v.name == *name).map(|v| v.kind)
-        {
-            robot_params.push((name, Value::Real(get(shifter))));
-        }
-    }
     Ok(vec![
-        Component {
-            name: "robot",
-            fmu: "resources/ShiftRobot.fmu",
-            connectors: connectors_of(robot),
-            parameters: differing(robot, robot_params),
-        },
+        robot_component(shifter, robot_params),
         Component {
             name: "controller",
             fmu: "resources/RigController.fmu",
@@ -488,29 +492,14 @@ pub fn write_vehicle(
             names.join(", ")
         )
     })?;
-    let robot = <ShiftRobot as FmuModel>::VARIABLES;
-    let mut robot_params = vec![
-        ("phi0", Value::Real(g.notch)),
-        ("robot_attached", Value::Boolean(false)),
-        (
-            "detent_profile",
-            Value::String(shifter.detent_profile.clone()),
-        ),
-    ];
-    for name in shifter::KEYS.iter().filter(|k| **k != "profile") {
-        if let Some(Kind::RealSetting { get, .. }) =
-            robot.iter().find(|v| v.name == *name).map(|v| v.kind)
-        {
-            robot_params.push((name, Value::Real(get(shifter))));
-        }
-    }
     let components = vec![
-        Component {
-            name: "robot",
-            fmu: "resources/ShiftRobot.fmu",
-            connectors: connectors_of(robot),
-            parameters: differing(robot, robot_params),
-        },
+        robot_component(
+            shifter,
+            vec![
+                ("phi0", Value::Real(g.notch)),
+                ("robot_attached", Value::Boolean(false)),
+            ],
+        ),
         Component {
             name: "vehicle",
             fmu: "resources/Vehicle.fmu",
@@ -525,6 +514,11 @@ pub fn write_vehicle(
         ("vehicle", ax, "robot", "base_ax"),
         ("vehicle", ay, "robot", "base_ay"),
     ];
+    if !(stop_time.is_finite() && stop_time > 0.0) {
+        return Err(format!(
+            "--vehicle-stop-time {stop_time} must be a positive time (s)"
+        ));
+    }
     let step = <ShiftRobot as FmuModel>::EXPERIMENT.step;
     let ssd = system_structure(VEHICLE_SYSTEM, &components, &connections, stop_time, step);
     let out = fmu_dir.join(format!("{VEHICLE_SYSTEM}.ssp"));

@@ -126,19 +126,23 @@ fn study(
     }
 }
 
-fn print_study(s: &shift_robot::study::Summary) {
-    if s.points.iter().any(|p| p.jump_out.is_some()) {
-        return print_shock_study(s);
-    }
+/// The summary's title line; the grid's axis names.
+fn print_title(s: &shift_robot::study::Summary) -> Vec<&str> {
     println!(
         "{}: {} with {} samples per grid point (seed {}); 95 % Wilson intervals",
         s.study, s.process, s.samples, s.seed
     );
-    let axes: Vec<&str> = s
-        .points
+    s.points
         .first()
         .map(|p| p.values.iter().map(|v| v.0.as_str()).collect())
-        .unwrap_or_default();
+        .unwrap_or_default()
+}
+
+fn print_study(s: &shift_robot::study::Summary) {
+    if s.points.iter().any(|p| p.jump_out.is_some()) {
+        return print_shock_study(s);
+    }
+    let axes = print_title(s);
     println!(
         "{:>28} | {:>21} | {:>21} | {:>21} | {:>21} | {:>21} | settle p05/p50/p95 (s) | failed",
         axes.join(" "),
@@ -191,15 +195,7 @@ fn print_study(s: &shift_robot::study::Summary) {
 
 /// A shock study's summary: the probability of jumping out and the excursion, per grid point.
 fn print_shock_study(s: &shift_robot::study::Summary) {
-    println!(
-        "{}: {} with {} samples per grid point (seed {}); 95 % Wilson intervals",
-        s.study, s.process, s.samples, s.seed
-    );
-    let axes: Vec<&str> = s
-        .points
-        .first()
-        .map(|p| p.values.iter().map(|v| v.0.as_str()).collect())
-        .unwrap_or_default();
+    let axes = print_title(s);
     println!(
         "{:>28} | {:>21} | excursion p05/p50/p95 (deg) | failed",
         axes.join(" "),
