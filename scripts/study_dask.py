@@ -156,10 +156,12 @@ def main():
     # every start value of the plan must reach the FMU: refuse a column it does not have
     import fmpy
     md = fmpy.read_model_description(args.fmu)
-    parameters = {v.name for v in md.modelVariables if v.causality == "parameter"}
+    # parameters, and the inputs a study holds constant (the base acceleration), set before
+    # initialization as start values
+    parameters = {v.name for v in md.modelVariables if v.causality in ("parameter", "input")}
     unknown = [n for n in names if n not in PLAN_COLUMNS and n not in parameters]
     if unknown:
-        sys.exit(f"study_dask.py: the plan sets {', '.join(unknown)}, which {args.fmu} has no parameter of")
+        sys.exit(f"study_dask.py: the plan sets {', '.join(unknown)}, which {args.fmu} has no parameter or input of")
 
     if args.scheduler:
         client = Client(args.scheduler)

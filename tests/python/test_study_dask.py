@@ -225,3 +225,13 @@ def test_the_fmu_on_dask_gives_the_native_rows_for_every_study_shape(tmp_path, s
         # a run that leaves the plate (a weak spring skips past S) fails in both, with no angle
         same_angle = abs(qa - qb) < 1e-6 or (math.isnan(qa) and math.isnan(qb))
         assert ka == kb and same_angle, (shape, (ka, qa), (kb, qb))
+
+
+def test_a_gridded_base_acceleration_reaches_the_fmu_through_dask_as_the_native_runner_runs_it(tmp_path):
+    study = tmp_path / "braking.toml"
+    study.write_text('[study]\nprocess = "ND"\nsamples = 1\nseed = 1\n\n[grid]\nbase_ax = [-1.0, 1.0]\n')
+    subprocess.run([CLI, "study", str(study), "--out", str(tmp_path / "native")], capture_output=True, text=True,
+                   check=True)
+    dask(study, tmp_path / "dask", "--workers", "1")
+    a, b = outcome_rows(tmp_path / "native" / "runs.csv"), outcome_rows(tmp_path / "dask" / "runs.csv")
+    assert a == b and a[0][0][0] == "4" and a[1][0][0] == "3", (a, b)
