@@ -197,8 +197,9 @@ fn setup(c: &mut Criterion) {
 }
 
 /// Design studies: runs per second per core natively (the table shared, and a new ball in every
-/// run), the scaling from one thread to two, and one run through the FMU's instance layer (reset,
-/// parameters, initialization, 50 ms steps until the lever settles) against the native run.
+/// run), the shipped study against its grid without tolerances, the scaling from one thread to
+/// two, and one run through the FMU's instance layer (reset, parameters, initialization, 50 ms
+/// steps until the lever settles) against the native run.
 fn study(c: &mut Criterion) {
     use shift_robot::physics::Profile;
     use shift_robot::study::{self, Study};
@@ -231,6 +232,34 @@ fn study(c: &mut Criterion) {
                 b.iter(|| p.install(|| study::run_native(s, &plate, black_box(&runs), &|| {})))
             });
         }
+    }
+    // the shipped study (studies/limit_block.toml: 15 block positions, 400 samples of the part
+    // tolerances each, every run with its own ball) against the same grid without its
+    // tolerances (the file up to its [uncertain] table: one nominal run per position), in runs
+    // per second
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
+    let text = std::fs::read_to_string(file).unwrap();
+    let grid_only = &text[..text.find("[uncertain]").unwrap()];
+    for (name, s) in [
+        (
+            "shipped_study",
+            Study::parse(&text, "limit_block.toml").unwrap(),
+        ),
+        (
+            "shipped_grid_without_tolerances",
+            Study::parse(grid_only, "limit_block.toml up to [uncertain]").unwrap(),
+        ),
+    ] {
+        let runs = study::plan(&s);
+        let mut group = c.benchmark_group("runs_per_second");
+        group.sample_size(10);
+        group.throughput(criterion::Throughput::Elements(runs.len() as u64));
+        for (threads, p) in [(1, &one), (2, &two)] {
+            group.bench_function(format!("{name}_{threads}_thread"), |b| {
+                b.iter(|| p.install(|| study::run_native(&s, &plate, black_box(&runs), &|| {})))
+            });
+        }
+        group.finish();
     }
     // the same run through the FMI instance layer, as the Dask path drives the FMU
     let runs = study::plan(&shared);

@@ -1,8 +1,10 @@
 """The whole native ND process against the independent scipy reference, in one measurement
 (issue 18): `target/release/shift-robot simulate --phi0 76.3` as a process, from spawn to exit,
-best of 10, and the reference's ND run (tests/reference/shift_robot_ref.py: DOP853 at rtol 1e-10
-with its events, to the same 2 s, its symbolic set-up excluded), best of 3. Prints both and the
-ratio. A measurement, not a test: run it on a quiet machine.
+best of 10, against the reference's ND (tests/reference/shift_robot_ref.py: DOP853 at rtol 1e-10
+with its events, to the same 2 s) measured both ways, best of 3: as a process too, from spawn to
+exit (Python, its imports, the symbolic set-up and the run: what a user of it waits for), and
+its run alone inside Python (the symbolic set-up excluded). Prints the times and the ratios. A
+measurement, not a test: run it on a quiet machine.
 
 Usage: python scripts/bench_process.py [--runs 10]
 """
@@ -36,12 +38,19 @@ def main():
     cli = [str(ROOT / "target" / "release" / "shift-robot"), "simulate", "--phi0", "76.3"]
     native = best(lambda: subprocess.run(cli, check=True, stdout=subprocess.DEVNULL), args.runs)
     spawn = best(lambda: subprocess.run(["true"], check=True), args.runs)
+    script = (
+        "import math, sys; sys.path.insert(0, sys.argv[1]); from shift_robot_ref import Model; "
+        "Model().run(76.3 * math.pi / 180, True, t_end=2.0)"
+    )
+    ref_cli = [sys.executable, "-c", script, str(ROOT / "tests" / "reference")]
+    reference_process = best(lambda: subprocess.run(ref_cli, check=True), 3)
     model = Model()
     reference = best(lambda: model.run(76.3 * math.pi / 180, True, t_end=2.0), 3)
-    print(f"native ND process (spawn to exit): {native * 1e3:.2f} ms, of which spawning `true` takes {spawn * 1e3:.2f} ms")
-    print(f"scipy reference ND run:            {reference * 1e3:.0f} ms")
-    print(f"ratio: {reference / native:.0f}x ({reference / (native - spawn):.0f}x without the spawn)")
-
+    print(f"native ND process (spawn to exit):    {native * 1e3:.2f} ms, of which spawning `true` takes {spawn * 1e3:.2f} ms")
+    print(f"scipy reference ND process (spawn to exit): {reference_process * 1e3:.0f} ms")
+    print(f"scipy reference ND run alone:          {reference * 1e3:.0f} ms")
+    print(f"process against process: {reference_process / native:.0f}x")
+    print(f"process against the reference's run alone: {reference / native:.0f}x ({reference / (native - spawn):.0f}x without the spawn)")
 
 if __name__ == "__main__":
     main()

@@ -4,7 +4,7 @@
 //! where the rule cannot hold (two-point contact, a bend the larger ball fits) it is refused and
 //! the table is built.
 
-use shift_robot::physics::detent::RadiusTable;
+use shift_robot::physics::detent::{radius_exact, RadiusTable};
 use shift_robot::physics::smoothing::smooth_profile;
 use shift_robot::physics::{default_resources_dir, Detent, DetentParams, Profile, DEG};
 use std::sync::Arc;
@@ -32,20 +32,23 @@ fn largest_difference(offset: &RadiusTable, built: &RadiusTable) -> (f64, f64) {
     (dr, dslope)
 }
 
-/// The largest error of the built table's slope halfway between nodes against the exact
-/// tangency rule, halfway along every cell.
-fn slope_error_between_nodes(profile: &Profile, built: &RadiusTable, ball: f64) -> f64 {
-    use shift_robot::physics::detent::{radius_exact, R_TABLE_STEP};
-    let (lo, hi) = built.alpha_range();
+/// The largest error (m/rad) of a table's slope against the exact tangency rule, at the angles
+/// `lo + 0.37 k step` over its range, which fall at every phase of the cells of any table.
+fn slope_error(profile: &Profile, table: &RadiusTable, ball: f64) -> f64 {
+    use shift_robot::physics::detent::R_TABLE_STEP;
+    let (lo, hi) = table.alpha_range();
     let mut worst = 0.0f64;
-    let mut a = lo + 0.5 * R_TABLE_STEP;
-    while a < hi {
-        if let Some((_, exact)) = radius_exact(profile, ball, a) {
-            worst = worst.max((built.eval(a).unwrap().1 - exact).abs());
+    let mut k = 0;
+    loop {
+        let a = lo + 0.37 * k as f64 * R_TABLE_STEP;
+        if a > hi {
+            return worst;
         }
-        a += R_TABLE_STEP;
+        if let Some((_, exact)) = radius_exact(profile, ball, a) {
+            worst = worst.max((table.eval(a).unwrap().1 - exact).abs());
+        }
+        k += 1;
     }
-    worst
 }
 
 fn check_plate(profile: &Profile, base_ball: f64, deltas: &[f64], direct: bool) {
@@ -61,18 +64,24 @@ fn check_plate(profile: &Profile, base_ball: f64, deltas: &[f64], direct: bool) 
             "{}: ball {ball}: R differs by {dr} m",
             profile.source
         );
-        // R' of the offset nodes comes from the base's quintic interpolant between its nodes:
-        // within ±20 um (4 sigma of the shipped study) as accurate as the build's own slope
-        // between its nodes (within twice its error), and within 1e-6 m/rad (3e-5 of R') at
-        // ±100 um, where it is largest at the plate's sharpest bend
-        let own = slope_error_between_nodes(profile, &built, ball);
-        let bound = if d.abs() <= 20e-6 {
-            2.0 * own + 1e-9
-        } else {
-            1e-6
-        };
+        // each node is the new ball's exact R at its own angle (the rule moves the base's node
+        // along its normal, with no interpolation)
+        let nodes = offset.nodes();
+        for &(angle, r, _) in nodes.iter().step_by(97) {
+            let exact = radius_exact(profile, ball, angle).unwrap();
+            assert!(
+                (r - exact.0).abs() < 1e-12,
+                "{}: ball {ball}: the node at {} deg has R {r}, the tangency rule {}",
+                profile.source,
+                angle / DEG,
+                exact.0
+            );
+        }
+        // between nodes the two tables' slopes differ by at most the build's own error twice
+        // (against the exact rule, at every phase of its cells)
+        let own = slope_error(profile, &built, ball);
         assert!(
-            dslope <= bound,
+            dslope <= 2.0 * own,
             "{}: ball {ball}: R' differs by {dslope} m/rad, the build's own error is {own}",
             profile.source
         );

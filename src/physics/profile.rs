@@ -209,8 +209,8 @@ impl Profile {
             message,
         };
         let mut radii: Vec<f64> = self.points.iter().map(|p| p.norm()).collect();
-        radii.sort_by(f64::total_cmp);
-        let median = radii[radii.len() / 2];
+        let half = radii.len() / 2;
+        let median = *radii.select_nth_unstable_by(half, f64::total_cmp).1;
         let ratio = r0 / median;
         if !(0.5..=2.0).contains(&ratio) {
             let unit = [(1e3, "metres"), (25.4, "inches"), (10.0, "centimetres"), (1e-3, "micrometres")]

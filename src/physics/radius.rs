@@ -100,28 +100,30 @@ fn radius_at(spline: &PlateSpline, r: f64, alpha: f64) -> Option<(f64, f64)> {
     best
 }
 
-/// The table's angles `alpha0 + i step`, `i < n`.
+/// The table's angles `alpha0 + i step` for `first <= i < first + n`: `first` is negative where a
+/// built table carries nodes before its range ([`EXTENSION`]).
 #[derive(Clone, Copy, Debug)]
 pub struct Grid {
     alpha0: f64,
     step: f64,
+    first: isize,
     n: usize,
-    i: usize,
+    k: usize,
 }
 
 impl Iterator for Grid {
     type Item = f64;
     fn next(&mut self) -> Option<f64> {
-        (self.i < self.n).then(|| {
-            self.i += 1;
-            self.alpha0 + (self.i - 1) as f64 * self.step
+        (self.k < self.n).then(|| {
+            self.k += 1;
+            self.alpha0 + (self.first + self.k as isize - 1) as f64 * self.step
         })
     }
 }
 
-/// R and R' at the grid's angles, and what the build learnt of the contacts with R'' at the
-/// angles (none: unknown).
-type Sweep = (Vec<f64>, Vec<f64>, Option<(Shape, Vec<f64>)>);
+/// R and R' at the grid's angles (NaN at a node outside the range that has no contact), and what
+/// the build learnt of the contacts (none: unknown).
+type Sweep = (Vec<f64>, Vec<f64>, Option<Shape>);
 
 /// The largest turn of the plate's tangent (rad) between two points of the sweep's polyline.
 const SWEEP_MAX_TURN: f64 = 0.02;
@@ -155,8 +157,14 @@ fn offset_point(
 /// and never come first). One pass over a polyline of the offset curve finds, for each table
 /// angle, the nearest crossing; a safeguarded Newton iteration on the spline then puts the
 /// contact point on the ray to machine precision, and the tangency rule at that contact gives R
-/// and R' exactly as the direct minimum does.
-fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<Sweep, usize> {
+/// and R' exactly as the direct minimum does. A node outside `required` (the table's range, in the
+/// grid's indices) without a contact is NaN; inside, it fails the sweep with its index there.
+fn offset_sweep(
+    spline: &PlateSpline,
+    r: f64,
+    grid: Grid,
+    required: std::ops::Range<usize>,
+) -> Result<Sweep, usize> {
     let knots = spline.knots();
     // the polyline: finer where the plate turns fast (a sharp rim's offset is a fan of radius r)
     let mut samples = Vec::with_capacity(2 * knots.len());
@@ -204,8 +212,8 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<Sweep, usize
         let (c0, c1) = (offset[j].0, offset[j + 1].0);
         let (t0, t1) = (angle[j], angle[j + 1]);
         let (lo, hi) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
-        let first = ((lo - grid.alpha0) / grid.step).ceil().max(0.0);
-        let last = ((hi - grid.alpha0) / grid.step).floor();
+        let first = (((lo - grid.alpha0) / grid.step).ceil() - grid.first as f64).max(0.0);
+        let last = ((hi - grid.alpha0) / grid.step).floor() - grid.first as f64;
         if first > last || first.is_nan() || first >= grid.n as f64 {
             continue;
         }
@@ -276,17 +284,14 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<Sweep, usize
         touch(u, p + dp * (s - at), r).map(|t| (t, kappa))
     };
     let (mut r_out, mut dr_out) = (Vec::with_capacity(grid.n), Vec::with_capacity(grid.n));
-    let mut ddr_out = Vec::with_capacity(grid.n);
     let mut shape = Shape {
         one_point: true,
         kappa_max: f64::NEG_INFINITY,
+        min_polar: f64::INFINITY,
     };
     for i in 0..grid.n {
         let (est, j) = best[i];
-        if j == usize::MAX {
-            return Err(i);
-        }
-        let mut out = refine(rays[i], j);
+        let mut out = (j != usize::MAX).then(|| refine(rays[i], j)).flatten();
         let (est2, j2) = second[i];
         // a second crossing: the offset curve loops (two-point contact somewhere near)
         shape.one_point &= j2 == usize::MAX;
@@ -297,17 +302,20 @@ fn offset_sweep(spline: &PlateSpline, r: f64, grid: Grid) -> Result<Sweep, usize
                 }
             }
         }
-        let ((ri, dri), kappa) = out.ok_or(i)?;
+        let Some(((ri, dri), kappa)) = out else {
+            if required.contains(&i) {
+                return Err(i - required.start);
+            }
+            r_out.push(f64::NAN);
+            dr_out.push(f64::NAN);
+            continue;
+        };
         shape.kappa_max = shape.kappa_max.max(kappa);
+        shape.min_polar = shape.min_polar.min(ri * ri / ri.hypot(dri));
         r_out.push(ri);
         dr_out.push(dri);
-        // R'' from the centre curve's curvature, kappa / (1 - r kappa) (an offset keeps the
-        // centre of curvature), and the polar form kappa_c = (R^2 + 2R'^2 - R R'') / rho^3
-        let kappa_c = kappa / (1.0 - r * kappa);
-        let rho2 = ri * ri + dri * dri;
-        ddr_out.push((rho2 + dri * dri - kappa_c * rho2 * rho2.sqrt()) / ri);
     }
-    Ok((r_out, dr_out, Some((shape, ddr_out))))
+    Ok((r_out, dr_out, Some(shape)))
 }
 
 /// What the sweep learns of the ball's contacts, which decides whether a table for another ball
@@ -320,6 +328,9 @@ pub struct Shape {
     /// The largest curvature of the plate at a contact, positive where it bends toward the ball
     /// (1/m): a ball of radius 1/kappa_max or larger would fit that bend and touch twice.
     pub kappa_max: f64,
+    /// The least R^2 / rho over the nodes (m): moved by less than half of it along its normal,
+    /// the ball-centre curve stays a graph of the polar angle (its nodes keep their order).
+    pub min_polar: f64,
 }
 
 /// An estimate of the root in [0, 1] of the cubic Hermite polynomial with values `g0`, `g1` and
@@ -348,18 +359,26 @@ fn hermite_root(g0: f64, d0: f64, g1: f64, d1: f64) -> f64 {
 }
 
 /// The unit rays of the grid's angles, by angle addition from a coarse and a fine set of exact
-/// sines and cosines (a few rounding errors each, instead of one `sin_cos` per angle).
+/// sines and cosines (a few rounding errors each, instead of one `sin_cos` per angle). The coarse
+/// angles are `alpha0 + 64 m step`, whatever the grid's first index, so a node's ray is the same
+/// in a grid that extends past the range.
 fn rays(grid: Grid) -> Vec<Vector2<f64>> {
-    const FINE: usize = 64;
+    const FINE: isize = 64;
     let fine: Vec<(f64, f64)> = (0..FINE)
         .map(|m| (m as f64 * grid.step).sin_cos())
         .collect();
+    let (lo, hi) = (grid.first, grid.first + grid.n as isize);
     let mut out = Vec::with_capacity(grid.n);
-    for k in 0..grid.n.div_ceil(FINE) {
-        let (sb, cb) = (grid.alpha0 + (k * FINE) as f64 * grid.step).sin_cos();
-        for &(sf, cf) in fine.iter().take(grid.n - k * FINE) {
-            out.push(Vector2::new(cb * cf - sb * sf, sb * cf + cb * sf));
+    let mut block = lo.div_euclid(FINE) * FINE;
+    while block < hi {
+        let (sb, cb) = (grid.alpha0 + block as f64 * grid.step).sin_cos();
+        for (m, &(sf, cf)) in fine.iter().enumerate() {
+            let i = block + m as isize;
+            if i >= lo && i < hi {
+                out.push(Vector2::new(cb * cf - sb * sf, sb * cf + cb * sf));
+            }
         }
+        block += FINE;
     }
     out
 }
@@ -374,13 +393,15 @@ pub fn radius_exact(profile: &Profile, ball_radius: f64, alpha: f64) -> Option<(
     radius_at(&PlateSpline::new(profile), ball_radius, alpha)
 }
 
-/// R(alpha) on a uniform grid with exact slopes, interpolated by cubic Hermite polynomials (C1).
-/// Its nodes are either built from the plate, or follow lazily from another ball's table by the
-/// offset rule ([`RadiusTable::for_ball`]).
+/// R(alpha) on a grid with exact slopes, interpolated by cubic Hermite polynomials (C1). Its
+/// nodes are either built from the plate on a uniform grid, or follow lazily from another ball's
+/// table by the offset rule ([`RadiusTable::for_ball`]).
 #[derive(Debug)]
 pub struct RadiusTable {
+    /// The range: `alpha0 + i step`, `i < n`, the grid a build for this ball has.
     alpha0: f64,
     step: f64,
+    n: usize,
     ball_radius: f64,
     nodes: Nodes,
     /// Polar angle and distance from A of the plate's first and last points (for the range of a
@@ -391,25 +412,38 @@ pub struct RadiusTable {
 
 #[derive(Debug)]
 enum Nodes {
+    /// On the uniform grid, from `lead` nodes before the range to the nodes past it (the
+    /// [`EXTENSION`], for the tables of smaller balls by the offset rule); the range's node `i`
+    /// is `r[lead + i]`.
     Built {
         r: Vec<f64>,
         dr: Vec<f64>,
-        /// R'' at the nodes, from the contacts' curvature (empty without the sweep): the
-        /// quintic interpolant the offset rule reads between nodes.
-        ddr: Vec<f64>,
-        /// The plate, for the nodes of an offset table whose pre-image lies past this range.
-        spline: Arc<PlateSpline>,
+        lead: usize,
+        /// The extrema of R over the range, and over every node (located once, at the build).
+        extrema: Vec<Extremum>,
+        all_extrema: Vec<Extremum>,
     },
-    /// The nodes of the table for the ball `delta` larger than `base`'s, each computed when first
-    /// read: (R, R') bits per node, R = 0 while not computed (R > 0 for every contact). Atomics,
-    /// so that a table may be read by several threads; the values are the same whoever writes.
+    /// The nodes of the table for the ball `delta` larger than `base`'s: the base's nodes
+    /// `first..first + count`, each moved by the offset rule to its own angle (a non-uniform
+    /// grid that brackets the range), computed when first read: (alpha, R, R') bits per node, R
+    /// = 0 while not computed (R > 0 for every contact). Atomics, so that a table may be read by
+    /// several threads; the values are the same whoever writes.
     Offset {
         base: Arc<RadiusTable>,
         delta: f64,
+        first: usize,
+        count: usize,
         memo: Box<[AtomicU64]>,
-        n: usize,
     },
 }
+
+/// How much smaller a ball a built table serves by the offset rule, as a fraction of its own:
+/// its sweep carries nodes past its range on either side for the wider range of such a ball (3 of
+/// its radii from the plate's ends), plus a few nodes for the angle the rule moves a node by.
+pub const EXTENSION: f64 = 0.1;
+
+/// Nodes past the range of the smallest ball [`EXTENSION`] serves, on either side.
+const EXTENSION_NODES: usize = 8;
 
 /// The grid of ball radii whose tables are built (m): any other ball's table follows from the
 /// nearest one's by the offset rule, within 10 um.
@@ -448,18 +482,75 @@ fn offset_rule(r0: f64, dr0: f64, delta: f64) -> (f64, f64, f64) {
     (atan_small(z), r1, r1 * (tan_l + z) / (1.0 - tan_l * z))
 }
 
+/// The cubic Hermite interpolant on a cell of width `h` from (y0, d0) to (y1, d1), at `t` in
+/// [0, 1]: value, slope and second derivative.
+#[inline(always)]
+fn hermite(t: f64, h: f64, (y0, d0): (f64, f64), (y1, d1): (f64, f64)) -> (f64, f64, f64) {
+    let (m0, m1) = (d0 * h, d1 * h);
+    let t2 = t * t;
+    let t3 = t2 * t;
+    let v = (2.0 * t3 - 3.0 * t2 + 1.0) * y0
+        + (t3 - 2.0 * t2 + t) * m0
+        + (-2.0 * t3 + 3.0 * t2) * y1
+        + (t3 - t2) * m1;
+    let d = (6.0 * t2 - 6.0 * t) * y0
+        + (3.0 * t2 - 4.0 * t + 1.0) * m0
+        + (-6.0 * t2 + 6.0 * t) * y1
+        + (3.0 * t2 - 2.0 * t) * m1;
+    let dd = (12.0 * t - 6.0) * y0
+        + (6.0 * t - 4.0) * m0
+        + (-12.0 * t + 6.0) * y1
+        + (6.0 * t - 2.0) * m1;
+    (v, d / h, dd / (h * h))
+}
+
+/// A local extremum of R: its angle, and whether it is a maximum.
+type Extremum = (f64, bool);
+
+/// Local extrema of an interpolant in its cells `cells` (cell i from node i to i + 1, `dr` the
+/// slopes at the nodes, `alpha_at` a node's angle, `slope` the interpolant's slope): `(alpha,
+/// is_max)`, in increasing alpha, each located by bisection on the slope inside its cell.
+fn extrema_in(
+    dr: &[f64],
+    cells: std::ops::Range<usize>,
+    alpha_at: impl Fn(usize) -> f64,
+    slope: impl Fn(f64) -> f64,
+) -> Vec<(f64, bool)> {
+    let mut out = Vec::new();
+    for i in cells {
+        let (d0, d1) = (dr[i], dr[i + 1]);
+        if d0 == 0.0 || (d0 > 0.0) == (d1 > 0.0) || d1 == 0.0 && i + 1 < dr.len() - 1 {
+            if d0 == 0.0 && i > 0 && (dr[i - 1] > 0.0) != (d1 > 0.0) && d1 != 0.0 {
+                out.push((alpha_at(i), dr[i - 1] > 0.0));
+            }
+            continue;
+        }
+        let (mut a, mut b) = (alpha_at(i), alpha_at(i + 1));
+        for _ in 0..60 {
+            let m = 0.5 * (a + b);
+            if (slope(m) > 0.0) == (d0 > 0.0) {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        out.push((0.5 * (a + b), d0 > 0.0));
+    }
+    out
+}
+
 impl RadiusTable {
     /// Tabulate R(alpha) over the part of the plate the ball can reach, by the sweep of
-    /// `offset_sweep` (O(n) in the profile and the table).
+    /// `offset_sweep` (O(n) in the profile and the table), with the [`EXTENSION`]'s nodes.
     pub fn new(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
-        Self::build(profile, ball_radius, offset_sweep)
+        Self::build(profile, ball_radius, true, offset_sweep)
     }
 
     /// The same table by the direct tangency rule: a minimum over the plate's contacts for each
     /// table angle. Slower by two orders of magnitude; kept as the reference the sweep and the
     /// offset rule are tested against.
     pub fn new_direct(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
-        Self::build(profile, ball_radius, |spline, r, alphas| {
+        Self::build(profile, ball_radius, false, |spline, r, alphas, _| {
             let mut out = (Vec::new(), Vec::new(), None);
             for (i, a) in alphas.enumerate() {
                 let (ri, dri) = radius_at(spline, r, a).ok_or(i)?;
@@ -478,11 +569,16 @@ impl RadiusTable {
         )
     }
 
-    fn build<F>(profile: &Profile, ball_radius: f64, values: F) -> Result<RadiusTable, String>
+    fn build<F>(
+        profile: &Profile,
+        ball_radius: f64,
+        extend: bool,
+        values: F,
+    ) -> Result<RadiusTable, String>
     where
-        F: FnOnce(&PlateSpline, f64, Grid) -> Result<Sweep, usize>,
+        F: FnOnce(&PlateSpline, f64, Grid, std::ops::Range<usize>) -> Result<Sweep, usize>,
     {
-        let spline = Arc::new(PlateSpline::new(profile));
+        let spline = PlateSpline::new(profile);
         let pts = spline.points();
         let polar = |p: Vector2<f64>| (p.y.atan2(p.x), p.norm());
         let ends = [polar(pts[0]), polar(pts[pts.len() - 1])];
@@ -494,82 +590,153 @@ impl RadiusTable {
             ));
         }
         let n = ((a_hi - a_lo) / R_TABLE_STEP).floor() as usize + 1;
+        // the nodes a ball EXTENSION smaller needs past the range, on either side
+        let (lead, trail) = if extend {
+            let (e_lo, e_hi) = Self::range_for(ends, (1.0 - EXTENSION) * ball_radius);
+            let past = |angle: f64| (angle / R_TABLE_STEP).ceil() as usize + EXTENSION_NODES;
+            (past(a_lo - e_lo), past(e_hi - a_hi))
+        } else {
+            (0, 0)
+        };
         let grid = Grid {
             alpha0: a_lo,
             step: R_TABLE_STEP,
-            n,
-            i: 0,
+            first: -(lead as isize),
+            n: lead + n + trail,
+            k: 0,
         };
-        let (r, dr, learnt) = values(&spline, ball_radius, grid).map_err(|i| {
-            format!(
-                "{}: no ball contact at spring-lever angle {:.4} deg",
-                profile.source,
-                (a_lo + i as f64 * R_TABLE_STEP).to_degrees()
-            )
-        })?;
-        Ok(RadiusTable {
+        let (mut r, mut dr, shape) =
+            values(&spline, ball_radius, grid, lead..lead + n).map_err(|i| {
+                format!(
+                    "{}: no ball contact at spring-lever angle {:.4} deg",
+                    profile.source,
+                    (a_lo + i as f64 * R_TABLE_STEP).to_degrees()
+                )
+            })?;
+        // past the range, only the nodes up to the first without a contact
+        let kept_lead = r[..lead].iter().rev().take_while(|v| v.is_finite()).count();
+        let kept_trail = r[lead + n..].iter().take_while(|v| v.is_finite()).count();
+        r.truncate(lead + n + kept_trail);
+        dr.truncate(lead + n + kept_trail);
+        r.drain(..lead - kept_lead);
+        dr.drain(..lead - kept_lead);
+        let lead = kept_lead;
+        let mut table = RadiusTable {
             alpha0: a_lo,
             step: R_TABLE_STEP,
+            n,
             ball_radius,
             nodes: Nodes::Built {
                 r,
                 dr,
-                ddr: learnt.as_ref().map(|l| l.1.clone()).unwrap_or_default(),
-                spline,
+                lead,
+                extrema: Vec::new(),
+                all_extrema: Vec::new(),
             },
             ends,
-            shape: learnt.map(|l| l.0),
-        })
+            shape,
+        };
+        let (extrema, all_extrema) = table.locate_extrema();
+        if let Nodes::Built {
+            extrema: e,
+            all_extrema: a,
+            ..
+        } = &mut table.nodes
+        {
+            (*e, *a) = (extrema, all_extrema);
+        }
+        Ok(table)
+    }
+
+    /// A built table's extrema over its range, and over every node (the range's, then those of
+    /// the cells before and after it).
+    fn locate_extrema(&self) -> (Vec<Extremum>, Vec<Extremum>) {
+        let Nodes::Built { r, dr, lead, .. } = &self.nodes else {
+            unreachable!("only a built table locates its extrema")
+        };
+        let (lead, n) = (*lead, self.n);
+        let in_range = extrema_in(
+            &dr[lead..lead + n],
+            0..n - 1,
+            |i| self.alpha0 + i as f64 * self.step,
+            |a| self.eval(a).map(|e| e.1).unwrap_or(0.0),
+        );
+        let angle = |j: usize| self.alpha0 + (j as f64 - lead as f64) * self.step;
+        let slope = |a: f64| {
+            let x = ((a - self.alpha0) / self.step + lead as f64).clamp(0.0, (r.len() - 1) as f64);
+            let j = (x as usize).min(r.len() - 2);
+            let h = self.step;
+            hermite(x - j as f64, h, (r[j], dr[j]), (r[j + 1], dr[j + 1])).1
+        };
+        let mut all = extrema_in(dr, 0..lead, angle, slope);
+        all.extend_from_slice(&in_range);
+        all.extend(extrema_in(dr, lead + n - 1..r.len() - 1, angle, slope));
+        (in_range, all)
     }
 
     /// The table of the same plate for a ball of `ball_radius`, from this one's by the offset
-    /// rule, in O(1): its nodes are computed when first read, each from this table's interpolant
-    /// at the node's pre-image, so it equals the table [`RadiusTable::new`] builds for that ball
-    /// to the interpolation error (1e-11 m; tested to 1e-10 m). `None` where the rule does not
-    /// hold, and the ball needs a table of its own: where this ball touches the plate at two
-    /// points anywhere (the new ball could reach plate this one never touches), or where the
-    /// plate bends toward the ball more sharply than the larger ball fits (it would touch twice),
-    /// or for a table that was built without the sweep. A node whose pre-image lies past this
-    /// table's range (at the ends, within a few nodes) is computed by the direct tangency rule.
+    /// rule, in O(1): each of its nodes is a node of this table (or of the table this one's
+    /// come from) moved by the rule, computed when first read, so it has that ball's exact R and
+    /// R' at its own angle and equals the table [`RadiusTable::new`] builds for that ball to the
+    /// interpolation error (1e-11 m; tested to 1e-10 m). Its range is the build's for that ball.
+    /// `None` where the rule does not hold, and the ball needs a table of its own: where this
+    /// ball touches the plate at two points anywhere (the new ball could reach plate this one
+    /// never touches), or where the plate bends toward the ball more sharply than the larger
+    /// ball fits (it would touch twice), or where the moved nodes do not reach over the range (a
+    /// ball more than [`EXTENSION`] smaller), or for a table that was built without the sweep.
     pub fn for_ball(self: &Arc<Self>, ball_radius: f64) -> Option<RadiusTable> {
-        let (base, delta) = match &self.nodes {
-            Nodes::Built { .. } => (self.clone(), ball_radius - self.ball_radius),
-            Nodes::Offset { base, .. } => (base.clone(), ball_radius - base.ball_radius),
+        let base = match &self.nodes {
+            Nodes::Built { .. } => self.clone(),
+            Nodes::Offset { base, .. } => base.clone(),
         };
+        let delta = ball_radius - base.ball_radius;
         let shape = base.shape?;
         if !shape.one_point
             || ball_radius.is_nan()
             || ball_radius <= 0.0
             || shape.kappa_max * ball_radius >= 1.0 - 1e-3
+            || delta.abs() >= 0.5 * shape.min_polar
         {
             return None;
         }
-        // the build's grid for that ball
+        // the build's range for that ball
         let (alpha0, a_hi) = Self::range_for(base.ends, ball_radius);
         if a_hi <= alpha0 + 10.0 * R_TABLE_STEP {
             return None;
         }
         let n = ((a_hi - alpha0) / R_TABLE_STEP).floor() as usize + 1;
-        let table = RadiusTable {
+        let hi = alpha0 + (n - 1) as f64 * R_TABLE_STEP;
+        // the base's nodes whose images bracket it
+        let len = base.built_len();
+        let guess = |a: f64| base.built_index(a).floor().clamp(0.0, (len - 1) as f64) as usize;
+        let image = |j: usize| base.offset_node(j, delta).0;
+        let mut first = guess(alpha0);
+        while first > 0 && image(first) > alpha0 {
+            first -= 1;
+        }
+        let mut last = (guess(hi) + 1).min(len - 1);
+        while last < len - 1 && image(last) < hi {
+            last += 1;
+        }
+        if image(first) > alpha0 || image(last) < hi || last < first + 1 {
+            return None;
+        }
+        let count = last - first + 1;
+        Some(RadiusTable {
             alpha0,
             step: R_TABLE_STEP,
+            n,
             ball_radius,
             nodes: Nodes::Offset {
                 base,
                 delta,
-                memo: (0..2 * n).map(|_| AtomicU64::new(0)).collect(),
-                n,
+                first,
+                count,
+                memo: (0..3 * count).map(|_| AtomicU64::new(0)).collect(),
             },
             ends: self.ends,
             shape: None,
-        };
-        // the end nodes (which the detent reads for the end notches' depths) exist, as the
-        // build's do
-        let ok = |i: usize| {
-            let (r, dr) = table.node(i);
-            r.is_finite() && dr.is_finite() && r > 0.0
-        };
-        (ok(0) && ok(n - 1)).then_some(table)
+        })
     }
 
     /// The ball this table is for (m).
@@ -590,261 +757,166 @@ impl RadiusTable {
         matches!(self.nodes, Nodes::Offset { .. })
     }
 
-    fn len(&self) -> usize {
+    /// A built table's nodes, past its range included.
+    fn built_len(&self) -> usize {
         match &self.nodes {
             Nodes::Built { r, .. } => r.len(),
-            Nodes::Offset { n, .. } => *n,
+            Nodes::Offset { .. } => unreachable!("a built table's"),
         }
     }
 
-    /// R and R' at node `i`.
+    /// The position of `alpha` on a built table's nodes, past its range included (node j at j).
     #[inline]
-    fn node(&self, i: usize) -> (f64, f64) {
-        match &self.nodes {
-            Nodes::Built { r, dr, .. } => (r[i], dr[i]),
-            Nodes::Offset {
-                base, delta, memo, ..
-            } => {
-                let bits = memo[2 * i].load(Ordering::Acquire);
-                if bits != 0 {
-                    return (
-                        f64::from_bits(bits),
-                        f64::from_bits(memo[2 * i + 1].load(Ordering::Relaxed)),
-                    );
-                }
-                // the node's chunk at once: its nodes' iterations are independent, so the
-                // processor overlaps them (a run reads neighbouring nodes)
-                let first = i - i % OFFSET_CHUNK;
-                let count = OFFSET_CHUNK.min(self.len() - first);
-                let mut out = [(0.0, 0.0); OFFSET_CHUNK];
-                Self::offset_nodes(
-                    base,
-                    *delta,
-                    self.alpha0 + first as f64 * self.step,
-                    self.step,
-                    &mut out[..count],
-                );
-                for (k, (r, dr)) in out[..count].iter().enumerate() {
-                    memo[2 * (first + k) + 1].store(dr.to_bits(), Ordering::Relaxed);
-                    memo[2 * (first + k)].store(r.to_bits(), Ordering::Release);
-                }
-                out[i - first]
-            }
-        }
+    fn built_index(&self, alpha: f64) -> f64 {
+        let Nodes::Built { lead, .. } = &self.nodes else {
+            unreachable!("a built table's")
+        };
+        (alpha - self.alpha0) / self.step + *lead as f64
     }
 
-    /// R and R' of the ball `delta` larger than `base`'s at the angles `alpha0 + k step` (k <
-    /// out.len()): each node's pre-image beta with beta + theta(beta) = alpha by fixed-point
-    /// iteration on the base's quintic interpolant (each step shrinks the error by |theta'|,
-    /// about delta R'' / R^2), from theta at the nearest base node. A pre-image past the base's
-    /// range (at its ends) takes the tangency rule itself.
-    fn offset_nodes(
-        base: &RadiusTable,
-        delta: f64,
-        alpha0: f64,
-        step: f64,
-        out: &mut [(f64, f64)],
-    ) {
-        let Nodes::Built { r, dr, spline, .. } = &base.nodes else {
+    /// A built table's node `j` (past its range included) moved by the offset rule for a ball
+    /// `delta` larger: its angle, R and R' there.
+    #[inline]
+    fn offset_node(&self, j: usize, delta: f64) -> (f64, f64, f64) {
+        let Nodes::Built { r, dr, lead, .. } = &self.nodes else {
             unreachable!("an offset table's base is built")
         };
-        let mut beta = [0.0; OFFSET_CHUNK];
-        let mut open = [false; OFFSET_CHUNK];
-        let alpha = |k: usize| alpha0 + k as f64 * step;
-        let last = r.len() - 1;
-        let theta = |j: usize| offset_rule(r[j], dr[j], delta).0;
-        // theta at the base nodes around the last pre-image: (node, theta there, at the next)
-        let mut near: Option<(usize, f64, f64)> = None;
-        for k in 0..out.len() {
-            let a = alpha(k);
-            // first guess: the previous node's theta (or the nearest base node's), then the root
-            // of beta + theta(beta) = a with theta linear between the two base nodes around
-            // that guess (exact node values; one or two steps of the iteration below confirm it)
-            let t_guess = match near {
-                Some((_, t0, t1)) => 0.5 * (t0 + t1),
-                None => theta(
-                    ((a - base.alpha0) / base.step)
-                        .round()
-                        .clamp(0.0, last as f64) as usize,
-                ),
-            };
-            let b0 = a - t_guess;
-            let i = (((b0 - base.alpha0) / base.step).floor().max(0.0) as usize).min(last - 1);
-            let (t0, t1) = match near {
-                Some((n, t0, t1)) if n == i => (t0, t1),
-                Some((n, _, t1)) if n + 1 == i => (t1, theta(i + 1)),
-                _ => (theta(i), theta(i + 1)),
-            };
-            near = Some((i, t0, t1));
-            let s = (t1 - t0) / base.step;
-            let bi = base.alpha0 + i as f64 * base.step;
-            beta[k] = (a - t0 + s * bi) / (1.0 + s);
-            open[k] = true;
+        let (theta, r1, dr1) = offset_rule(r[j], dr[j], delta);
+        let beta = self.alpha0 + (j as f64 - *lead as f64) * self.step;
+        (beta + theta, r1, dr1)
+    }
+
+    /// The number of nodes.
+    fn len(&self) -> usize {
+        match &self.nodes {
+            Nodes::Built { .. } => self.n,
+            Nodes::Offset { count, .. } => *count,
         }
-        for _ in 0..40 {
-            let mut any = false;
-            for k in 0..out.len() {
-                if !open[k] {
-                    continue;
+    }
+
+    /// Angle, R and R' at node `i` (of the range, for a built table).
+    #[inline]
+    fn node(&self, i: usize) -> (f64, f64, f64) {
+        match &self.nodes {
+            Nodes::Built { r, dr, lead, .. } => (
+                self.alpha0 + i as f64 * self.step,
+                r[lead + i],
+                dr[lead + i],
+            ),
+            Nodes::Offset {
+                base,
+                delta,
+                first,
+                count,
+                memo,
+            } => {
+                let bits = memo[3 * i + 1].load(Ordering::Acquire);
+                if bits != 0 {
+                    return (
+                        f64::from_bits(memo[3 * i].load(Ordering::Relaxed)),
+                        f64::from_bits(bits),
+                        f64::from_bits(memo[3 * i + 2].load(Ordering::Relaxed)),
+                    );
                 }
-                let Some((r0, dr0)) = base.eval_quintic(beta[k]) else {
-                    open[k] = false;
-                    out[k] = (f64::NAN, f64::NAN);
-                    continue;
-                };
-                let (theta, r1, dr1) = offset_rule(r0, dr0, delta);
-                let next = alpha(k) - theta;
-                // the step shrinks by |theta'| (below 1e-2) each time: after a step of 1e-11
-                // the pre-image is within 1e-13 rad, R within R' 1e-13 (below 1e-14 m)
-                if (next - beta[k]).abs() <= 1e-11 {
-                    open[k] = false;
-                    out[k] = (r1, dr1);
-                } else {
-                    beta[k] = next;
-                    any = true;
+                // the node's chunk at once: a run reads neighbouring nodes
+                let start = i - i % OFFSET_CHUNK;
+                let mut out = (0.0, 0.0, 0.0);
+                for k in start..(start + OFFSET_CHUNK).min(*count) {
+                    let node = base.offset_node(first + k, *delta);
+                    memo[3 * k].store(node.0.to_bits(), Ordering::Relaxed);
+                    memo[3 * k + 2].store(node.2.to_bits(), Ordering::Relaxed);
+                    memo[3 * k + 1].store(node.1.to_bits(), Ordering::Release);
+                    if k == i {
+                        out = node;
+                    }
                 }
-            }
-            if !any {
-                break;
+                out
             }
         }
-        for (k, o) in out.iter_mut().enumerate() {
-            if open[k] || o.0.is_nan() {
-                // past the base's range (or, never seen, no convergence)
-                *o = radius_at(spline, base.ball_radius + delta, alpha(k))
-                    .unwrap_or((f64::NAN, f64::NAN));
-            }
-        }
+    }
+
+    /// Every node: its angle, R and R' (computing an offset table's).
+    pub fn nodes(&self) -> Vec<(f64, f64, f64)> {
+        (0..self.len()).map(|i| self.node(i)).collect()
     }
 
     /// R at every node (computing an offset table's).
     pub fn r_values(&self) -> Vec<f64> {
-        (0..self.len()).map(|i| self.node(i).0).collect()
+        (0..self.len()).map(|i| self.node(i).1).collect()
     }
 
     /// R' at every node (computing an offset table's).
     pub fn dr_values(&self) -> Vec<f64> {
-        (0..self.len()).map(|i| self.node(i).1).collect()
-    }
-
-    /// R and R' at `alpha` by the quintic Hermite interpolant of a built table's R, R' and R''
-    /// (its R' is as accurate as the cubic's R: the offset rule needs the slope between nodes),
-    /// or `None` outside the table or without R''.
-    fn eval_quintic(&self, alpha: f64) -> Option<(f64, f64)> {
-        let Nodes::Built { r, dr, ddr, .. } = &self.nodes else {
-            return None;
-        };
-        if ddr.len() != r.len() {
-            return None;
-        }
-        let last = (r.len() - 1) as f64;
-        let x = (alpha - self.alpha0) / self.step;
-        if !(x >= -1e-9 && x <= last + 1e-9) {
-            return None;
-        }
-        let x = x.clamp(0.0, last);
-        let i = (x as usize).min(r.len() - 2);
-        let t = x - i as f64;
-        let h = self.step;
-        let (y0, y1) = (r[i], r[i + 1]);
-        let (m0, m1) = (dr[i] * h, dr[i + 1] * h);
-        let (a0, a1) = (ddr[i] * h * h, ddr[i + 1] * h * h);
-        let (t2, t3) = (t * t, t * t * t);
-        let (t4, t5) = (t3 * t, t3 * t2);
-        let v = (1.0 - 10.0 * t3 + 15.0 * t4 - 6.0 * t5) * y0
-            + (t - 6.0 * t3 + 8.0 * t4 - 3.0 * t5) * m0
-            + 0.5 * (t2 - 3.0 * t3 + 3.0 * t4 - t5) * a0
-            + 0.5 * (t3 - 2.0 * t4 + t5) * a1
-            + (-4.0 * t3 + 7.0 * t4 - 3.0 * t5) * m1
-            + (10.0 * t3 - 15.0 * t4 + 6.0 * t5) * y1;
-        let d = (-30.0 * t2 + 60.0 * t3 - 30.0 * t4) * (y0 - y1)
-            + (1.0 - 18.0 * t2 + 32.0 * t3 - 15.0 * t4) * m0
-            + 0.5 * (2.0 * t - 9.0 * t2 + 12.0 * t3 - 5.0 * t4) * a0
-            + 0.5 * (3.0 * t2 - 8.0 * t3 + 5.0 * t4) * a1
-            + (-12.0 * t2 + 28.0 * t3 - 15.0 * t4) * m1;
-        Some((v, d / h))
+        (0..self.len()).map(|i| self.node(i).2).collect()
     }
 
     /// Range of spring-lever angles covered.
     pub fn alpha_range(&self) -> (f64, f64) {
-        (
-            self.alpha0,
-            self.alpha0 + (self.len() - 1) as f64 * self.step,
-        )
+        (self.alpha0, self.alpha0 + (self.n - 1) as f64 * self.step)
     }
 
     /// R, dR/dalpha, d2R/dalpha2 at `alpha`, or `None` outside the table.
     #[inline]
     pub fn eval(&self, alpha: f64) -> Option<(f64, f64, f64)> {
-        let len = self.len();
-        let last = (len - 1) as f64;
+        let last = (self.n - 1) as f64;
         let x = (alpha - self.alpha0) / self.step;
         // the range's own ends, `alpha_range()`, may round to just outside it
         if !(x >= -1e-9 && x <= last + 1e-9) {
             return None;
         }
         let x = x.clamp(0.0, last);
-        let i = (x as usize).min(len - 2);
-        let t = x - i as f64;
-        let h = self.step;
-        let ((y0, d0), (y1, d1)) = (self.node(i), self.node(i + 1));
-        let (m0, m1) = (d0 * h, d1 * h);
-        let t2 = t * t;
-        let t3 = t2 * t;
-        let v = (2.0 * t3 - 3.0 * t2 + 1.0) * y0
-            + (t3 - 2.0 * t2 + t) * m0
-            + (-2.0 * t3 + 3.0 * t2) * y1
-            + (t3 - t2) * m1;
-        let d = (6.0 * t2 - 6.0 * t) * y0
-            + (3.0 * t2 - 4.0 * t + 1.0) * m0
-            + (-6.0 * t2 + 6.0 * t) * y1
-            + (3.0 * t2 - 2.0 * t) * m1;
-        let dd = (12.0 * t - 6.0) * y0
-            + (6.0 * t - 4.0) * m0
-            + (-12.0 * t + 6.0) * y1
-            + (6.0 * t - 2.0) * m1;
-        Some((v, d / h, dd / (h * h)))
+        match &self.nodes {
+            Nodes::Built { r, dr, lead, .. } => {
+                let i = (x as usize).min(self.n - 2);
+                let j = lead + i;
+                Some(hermite(
+                    x - i as f64,
+                    self.step,
+                    (r[j], dr[j]),
+                    (r[j + 1], dr[j + 1]),
+                ))
+            }
+            Nodes::Offset {
+                base, first, count, ..
+            } => {
+                // the cell of the moved nodes around alpha: near the base's cell (the rule
+                // moves a node by less than a cell), then stepped to it
+                let alpha = alpha.clamp(self.alpha0, self.alpha0 + last * self.step);
+                let guess = base.built_index(alpha).floor() - *first as f64;
+                let mut i = guess.clamp(0.0, (count - 2) as f64) as usize;
+                let (mut a, mut b) = (self.node(i), self.node(i + 1));
+                while alpha < a.0 && i > 0 {
+                    i -= 1;
+                    (a, b) = (self.node(i), a);
+                }
+                while alpha > b.0 && i + 2 < *count {
+                    i += 1;
+                    (a, b) = (b, self.node(i + 1));
+                }
+                let h = b.0 - a.0;
+                Some(hermite((alpha - a.0) / h, h, (a.1, a.2), (b.1, b.2)))
+            }
+        }
     }
 
     /// Local extrema of R: `(alpha, is_max)`, located on the interpolant, in increasing alpha.
     /// An offset table's are its base's inside its range: where R' = 0 the curve's normal is
     /// the ray, so the offset rule keeps the angle (theta = 0) and moves R by -delta.
     pub fn extrema(&self) -> Vec<(f64, bool)> {
-        let (dr, base) = match &self.nodes {
-            Nodes::Built { dr, .. } => (dr, self),
+        match &self.nodes {
+            Nodes::Built { extrema, .. } => extrema.clone(),
             Nodes::Offset { base, .. } => {
+                let Nodes::Built { all_extrema, .. } = &base.nodes else {
+                    unreachable!("an offset table's base is built")
+                };
                 let (lo, hi) = self.alpha_range();
-                let mut out = base.extrema();
-                out.retain(|e| e.0 >= lo && e.0 <= hi);
-                return out;
+                all_extrema
+                    .iter()
+                    .filter(|e| e.0 >= lo && e.0 <= hi)
+                    .copied()
+                    .collect()
             }
-        };
-        let mut out = Vec::new();
-        for i in 0..dr.len() - 1 {
-            let (d0, d1) = (dr[i], dr[i + 1]);
-            if d0 == 0.0 || (d0 > 0.0) == (d1 > 0.0) || d1 == 0.0 && i + 1 < dr.len() - 1 {
-                if d0 == 0.0 && i > 0 && (dr[i - 1] > 0.0) != (d1 > 0.0) && d1 != 0.0 {
-                    out.push((base.alpha0 + i as f64 * base.step, dr[i - 1] > 0.0));
-                }
-                continue;
-            }
-            // bisection on the interpolant's slope inside cell i
-            let (mut a, mut b) = (
-                base.alpha0 + i as f64 * base.step,
-                base.alpha0 + (i + 1) as f64 * base.step,
-            );
-            for _ in 0..60 {
-                let m = 0.5 * (a + b);
-                let dm = base.eval(m).map(|e| e.1).unwrap_or(0.0);
-                if (dm > 0.0) == (d0 > 0.0) {
-                    a = m;
-                } else {
-                    b = m;
-                }
-            }
-            out.push((0.5 * (a + b), d0 > 0.0));
         }
-        out
     }
 }
 
