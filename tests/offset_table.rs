@@ -4,7 +4,7 @@
 //! where the rule cannot hold (two-point contact, a bend the larger ball fits) it is refused and
 //! the table is built.
 
-use shift_robot::physics::detent::{radius_exact, RadiusTable};
+use shift_robot::physics::detent::{radius_exact, RadiusTable, EXTENSION};
 use shift_robot::physics::smoothing::smooth_profile;
 use shift_robot::physics::{default_resources_dir, Detent, DetentParams, Profile, DEG};
 use std::sync::Arc;
@@ -186,6 +186,11 @@ fn the_rule_is_refused_where_the_ball_touches_twice_or_would_fit_a_bend() {
     let shipped = Arc::new(RadiusTable::new(&shipped(), 0.0015).unwrap());
     assert!(shipped.for_ball(0.0015 + 100e-6).is_some());
     assert!(shipped.for_ball(0.05).is_none());
+    // a smaller ball's range is wider: the built table's nodes past its own range reach over it
+    // for a ball up to EXTENSION smaller, and not for one much smaller
+    let smaller = |f: f64| shipped.for_ball(0.0015 * (1.0 - f));
+    assert!(smaller(0.95 * EXTENSION).is_some());
+    assert!(smaller(1.5 * EXTENSION).is_none());
     // a table built by the direct rule knows nothing of its contacts: no offset either
     let direct = Arc::new(RadiusTable::new_direct(&shipped_profile_small(), 0.0015).unwrap());
     assert!(direct.for_ball(0.00151).is_none());

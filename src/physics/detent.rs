@@ -4,7 +4,7 @@
 
 use super::params::DetentParams;
 use super::profile::Profile;
-pub use super::radius::{radius_exact, RadiusTable, Shape, BALL_GRID, R_TABLE_STEP};
+pub use super::radius::{radius_exact, RadiusTable, Shape, BALL_GRID, EXTENSION, R_TABLE_STEP};
 use std::sync::Arc;
 
 /// A gear notch or a crest between two gears, in lever angle.
