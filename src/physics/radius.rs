@@ -133,21 +133,22 @@ const SWEEP_MAX_TURN: f64 = 0.02;
 const SWEEP_TIE: f64 = 1e-6;
 
 /// Ball-centre curve (inner offset by `r`) of the spline at `s`: point and derivative in s, and
-/// the plate's point and derivative there.
+/// the plate's point, derivative and curvature there.
 #[inline(always)]
 fn offset_point(
     spline: &PlateSpline,
     r: f64,
     seg: usize,
     s: f64,
-) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>, Vector2<f64>) {
+) -> (Vector2<f64>, Vector2<f64>, Vector2<f64>, Vector2<f64>, f64) {
     let (p, dp, ddp) = spline.eval_on(seg, s);
     let inv_speed = 1.0 / dp.norm();
     let t = dp * inv_speed;
     let dt = (ddp - t * t.dot(&ddp)) * inv_speed;
     // the plate runs counter-clockwise about A: its left normal points toward A
     let left = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
-    (p + left(t) * r, dp + left(dt) * r, p, dp)
+    let kappa = cross(dp, ddp) * inv_speed * inv_speed * inv_speed;
+    (p + left(t) * r, dp + left(dt) * r, p, dp, kappa)
 }
 
 /// R(alpha) and R'(alpha) at every grid angle from the inner offset curve of the plate (docs/model.md
@@ -198,7 +199,7 @@ fn offset_sweep(
         .iter()
         .enumerate()
         .map(|(j, &s)| {
-            let (c, dc, _, _) = offset_point(spline, r, segment(j), s);
+            let (c, dc, _, _, _) = offset_point(spline, r, segment(j), s);
             (c, dc)
         })
         .collect();
@@ -246,11 +247,12 @@ fn offset_sweep(
         // Newton on the spline itself, kept inside the bracket
         let mut s = a + h * hermite_root(ga, cross(u, dca) * h, gb, cross(u, dcb) * h);
         let converged = 1e-6 * h;
-        // the contact point at the last evaluation and its derivative in s
-        let (mut p, mut dp, mut at) = (Vector2::zeros(), Vector2::zeros(), s);
+        // the contact point at the last evaluation, its derivative in s and the plate's
+        // curvature there
+        let (mut p, mut dp, mut at, mut kappa) = (Vector2::zeros(), Vector2::zeros(), s, 0.0);
         for _ in 0..100 {
-            let (c, dc, pp, dpp) = offset_point(spline, r, seg, s);
-            (p, dp, at) = (pp, dpp, s);
+            let (c, dc, pp, dpp, k) = offset_point(spline, r, seg, s);
+            (p, dp, at, kappa) = (pp, dpp, s, k);
             let (gs, dgs) = (cross(u, c), cross(u, dc));
             if gs == 0.0 {
                 break;
@@ -276,11 +278,9 @@ fn offset_sweep(
             }
         }
         // R' = (u x p)(1 - d/w) magnifies an error of the contact, so move it to the final s (the
-        // last step is below 1e-6 of the interval: its second-order term is below rounding)
-        let kappa = {
-            let (_, dp, ddp) = spline.eval_on(seg, s);
-            cross(dp, ddp) / dp.norm().powi(3)
-        };
+        // last step is below 1e-6 of the interval: its second-order term is below rounding);
+        // the curvature, which only bounds the balls the offset rule serves, is the last
+        // evaluation's
         touch(u, p + dp * (s - at), r).map(|t| (t, kappa))
     };
     let (mut r_out, mut dr_out) = (Vec::with_capacity(grid.n), Vec::with_capacity(grid.n));
@@ -311,7 +311,7 @@ fn offset_sweep(
             continue;
         };
         shape.kappa_max = shape.kappa_max.max(kappa);
-        shape.min_polar = shape.min_polar.min(ri * ri / ri.hypot(dri));
+        shape.min_polar = shape.min_polar.min(ri * ri / (ri * ri + dri * dri).sqrt());
         r_out.push(ri);
         dr_out.push(dri);
     }
