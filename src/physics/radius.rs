@@ -661,7 +661,7 @@ impl RadiusTable {
             |i| self.alpha0 + i as f64 * self.step,
             |a| self.eval(a).map(|e| e.1).unwrap_or(0.0),
         );
-        let angle = |j: usize| self.alpha0 + (j as f64 - lead as f64) * self.step;
+        let angle = |j: usize| self.built_angle(j);
         let slope = |a: f64| {
             let x = ((a - self.alpha0) / self.step + lead as f64).clamp(0.0, (r.len() - 1) as f64);
             let j = (x as usize).min(r.len() - 2);
@@ -778,12 +778,20 @@ impl RadiusTable {
     /// `delta` larger: its angle, R and R' there.
     #[inline]
     fn offset_node(&self, j: usize, delta: f64) -> (f64, f64, f64) {
-        let Nodes::Built { r, dr, lead, .. } = &self.nodes else {
+        let Nodes::Built { r, dr, .. } = &self.nodes else {
             unreachable!("an offset table's base is built")
         };
         let (theta, r1, dr1) = offset_rule(r[j], dr[j], delta);
-        let beta = self.alpha0 + (j as f64 - *lead as f64) * self.step;
-        (beta + theta, r1, dr1)
+        (self.built_angle(j) + theta, r1, dr1)
+    }
+
+    /// The angle of a built table's node `j` (past its range included).
+    #[inline]
+    fn built_angle(&self, j: usize) -> f64 {
+        let Nodes::Built { lead, .. } = &self.nodes else {
+            unreachable!("a built table's")
+        };
+        self.alpha0 + (j as f64 - *lead as f64) * self.step
     }
 
     /// The number of nodes.
