@@ -112,29 +112,57 @@ pub fn lever_inertia(p: &RobotParams, q: f64, base: BaseAccel) -> Inertia {
     }
 }
 
-/// M(q), ½M'(q), V(q), V'(q) from the definitions of docs/model.md section 3, exact via jets,
-/// on a base accelerating at `base` (all zero: gravity alone, bit for bit).
+/// M(q), ½M'(q), V(q), V'(q) of docs/model.md section 3 on a base accelerating at `base` (all
+/// zero: gravity alone, bit for bit). Exact, in closed form: the rod's unit direction e turns
+/// at phi2', so e' = phi2' n and e'' = phi2'' n - phi2'^2 e (n is e turned by +90 deg), and
+/// every centroid's velocity and acceleration follow from B's and the rod's two rates. This is
+/// the right-hand side's cost, so it skips the general jet products of [`robot_pose`] (and the
+/// angle phi2 itself); a test holds the two to each other.
 pub fn inertia(p: &RobotParams, mech: Mechanism, q: f64, base: BaseAccel) -> Inertia {
-    match mech {
-        Mechanism::LeverOnly => lever_inertia(p, q, base),
-        Mechanism::Robot { x_lock } => {
-            let pose = robot_pose(p, x_lock, q);
-            let masses = [p.m1, p.m2, p.m3];
-            let jr = p.j2 + p.j3;
-            let mut m = p.j1 + jr * pose.phi2.d * pose.phi2.d;
-            let mut half_dm = jr * pose.phi2.d * pose.phi2.dd;
-            let mut v = 0.0;
-            let mut dv = 0.0;
-            let gy = p.g + base.ay;
-            for (mi, gi) in masses.iter().zip(pose.g.iter()) {
-                m += mi * gi.speed_sq();
-                half_dm += mi * gi.speed_dot_accel();
-                v += mi * gy * gi.y.v + mi * base.ax * gi.x.v;
-                dv += mi * gy * gi.y.d + mi * base.ax * gi.x.d;
-            }
-            Inertia { m, half_dm, v, dv }
-        }
+    let x_lock = match mech {
+        Mechanism::LeverOnly => return lever_inertia(p, q, base),
+        Mechanism::Robot { x_lock } => x_lock,
+    };
+    let (s, c) = q.sin_cos();
+    // B = l1 (cos q, sin q), B' = l1 (-sin q, cos q), B'' = -B
+    let (bx, by) = (p.l1 * c, p.l1 * s);
+    let (dbx, dby) = (-by, bx);
+    // the rod v = D - B: v' = -B', v'' = B
+    let (vx, vy) = (x_lock - bx, p.h - by);
+    let len2 = vx * vx + vy * vy;
+    let len = len2.sqrt();
+    let (ex, ey) = (vx / len, vy / len);
+    let (nx, ny) = (-ey, ex);
+    // phi2' = (v x v') / |v|^2, phi2'' = (v x v'') / |v|^2 - 2 phi2' (v . v') / |v|^2
+    let w1 = (vy * dbx - vx * dby) / len2;
+    let w2 = ((vx * by - vy * bx) + 2.0 * w1 * (vx * dbx + vy * dby)) / len2;
+    // e' and e''
+    let (dex, dey) = (w1 * nx, w1 * ny);
+    let (ddex, ddey) = (w2 * nx - w1 * w1 * ex, w2 * ny - w1 * w1 * ey);
+    // G1 = rho1 (cos q, sin q); G2 = B + (l2 - rho2) e; G3 = D - rho3 e
+    let (a, b) = (p.l2 - p.rho2, p.rho3);
+    let g1 = [(p.rho1 * c, p.rho1 * s), (-p.rho1 * s, p.rho1 * c)];
+    let g2 = [
+        (bx + a * ex, by + a * ey),
+        (dbx + a * dex, dby + a * dey),
+        (-bx + a * ddex, -by + a * ddey),
+    ];
+    let g3 = [(x_lock - b * ex, p.h - b * ey), (-b * dex, -b * dey)];
+    let jr = p.j2 + p.j3;
+    let rotating = jr + p.m3 * b * b;
+    let m = p.j1
+        + rotating * w1 * w1
+        + p.m1 * (g1[1].0 * g1[1].0 + g1[1].1 * g1[1].1)
+        + p.m2 * (g2[1].0 * g2[1].0 + g2[1].1 * g2[1].1);
+    // G1' . G1'' = 0 (a circle at constant speed), G3' . G3'' = rho3^2 phi2' phi2''
+    let half_dm = rotating * w1 * w2 + p.m2 * (g2[1].0 * g2[2].0 + g2[1].1 * g2[2].1);
+    let gy = p.g + base.ay;
+    let (mut v, mut dv) = (0.0, 0.0);
+    for (mi, g) in [(p.m1, g1), (p.m2, [g2[0], g2[1]]), (p.m3, g3)] {
+        v += mi * gy * g[0].1 + mi * base.ax * g[0].0;
+        dv += mi * gy * g[1].1 + mi * base.ax * g[1].0;
     }
+    Inertia { m, half_dm, v, dv }
 }
 
 /// Lever angle at which the passive joint reaches `theta_lim` for a process started at `phi0`
@@ -146,25 +174,41 @@ pub fn lever_angle_for_joint_angle(
     q_min: f64,
 ) -> Option<f64> {
     let x_lock = x_for_lever_angle(p, phi0);
-    let f = |q: f64| robot_pose(p, x_lock, q).theta_j.v - theta_lim;
-    // theta_J grows monotonically as q falls from phi0 over the shifter's range; bracket and bisect.
+    let f = |q: f64| {
+        let theta = robot_pose(p, x_lock, q).theta_j;
+        (theta.v - theta_lim, theta.d)
+    };
+    // theta_J grows monotonically as q falls from phi0 over the shifter's range: bracket, then
+    // Newton on the exact slope, kept inside the bracket (bisection where it would leave it)
     let (mut hi, mut lo) = (phi0, q_min);
-    let (fhi, flo) = (f(hi), f(lo));
-    if fhi > 0.0 || flo < 0.0 {
+    if f(hi).0 > 0.0 || f(lo).0 < 0.0 {
         return None;
     }
+    let mut q = 0.5 * (hi + lo);
     for _ in 0..200 {
-        let mid = 0.5 * (hi + lo);
-        if f(mid) < 0.0 {
-            hi = mid;
-        } else {
-            lo = mid;
+        let (v, d) = f(q);
+        if v == 0.0 {
+            break;
         }
-        if (hi - lo).abs() < 1e-15 {
+        if v < 0.0 {
+            hi = q;
+        } else {
+            lo = q;
+        }
+        let newton = q - v / d;
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (hi + lo)
+        };
+        let step = (next - q).abs();
+        q = next;
+        // quadratic convergence: what is left after a step this small is below rounding
+        if step < 1e-15 || hi - lo < 1e-15 {
             break;
         }
     }
-    Some(0.5 * (hi + lo))
+    Some(q)
 }
 
 #[cfg(test)]
@@ -200,6 +244,59 @@ mod tests {
             let pose = robot_pose(&p, x, q);
             let bd = ((x - p.l1 * q.cos()).powi(2) + (p.h - p.l1 * q.sin()).powi(2)).sqrt();
             assert!((pose.l3.v + p.l2 - bd).abs() < 1e-14);
+        }
+    }
+
+    /// The inertia from the pose's jets, term by term as docs/model.md section 3 defines it:
+    /// M = j1 + (j2 + j3) phi2'^2 + sum m_i |G_i'|^2, V = sum m_i ((g + a_y) y_i + a_x x_i).
+    fn inertia_by_jets(p: &RobotParams, x_lock: f64, q: f64, base: BaseAccel) -> Inertia {
+        let pose = robot_pose(p, x_lock, q);
+        let jr = p.j2 + p.j3;
+        let mut m = p.j1 + jr * pose.phi2.d * pose.phi2.d;
+        let mut half_dm = jr * pose.phi2.d * pose.phi2.dd;
+        let (mut v, mut dv) = (0.0, 0.0);
+        let gy = p.g + base.ay;
+        for (mi, gi) in [p.m1, p.m2, p.m3].iter().zip(pose.g.iter()) {
+            m += mi * gi.speed_sq();
+            half_dm += mi * gi.speed_dot_accel();
+            v += mi * gy * gi.y.v + mi * base.ax * gi.x.v;
+            dv += mi * gy * gi.y.d + mi * base.ax * gi.x.d;
+        }
+        Inertia { m, half_dm, v, dv }
+    }
+
+    #[test]
+    fn closed_form_inertia_equals_the_pose_jets_to_rounding() {
+        let p = RobotParams {
+            j1: 1e-3,
+            j2: 2e-4,
+            j3: 3e-4,
+            ..Default::default()
+        };
+        for phi0 in [90.0, 82.0, 76.3, 70.4] {
+            let x_lock = x_for_lever_angle(&p, phi0 * DEG);
+            for base in [
+                BaseAccel::REST,
+                BaseAccel {
+                    ax: -20.0,
+                    ay: 35.0,
+                },
+            ] {
+                for i in 0..=60 {
+                    let q = (phi0 - 25.0 + i as f64 * 0.5) * DEG;
+                    let got = inertia(&p, Mechanism::Robot { x_lock }, q, base);
+                    let want = inertia_by_jets(&p, x_lock, q, base);
+                    let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-13 * scale;
+                    assert!(
+                        close(got.m, want.m, want.m),
+                        "M at {q}: {got:?} vs {want:?}"
+                    );
+                    assert!(close(got.half_dm, want.half_dm, want.m), "M' at {q}");
+                    let v_scale = want.v.abs() + want.dv.abs();
+                    assert!(close(got.v, want.v, v_scale), "V at {q}");
+                    assert!(close(got.dv, want.dv, v_scale), "V' at {q}");
+                }
+            }
         }
     }
 
@@ -242,6 +339,36 @@ mod tests {
         assert!((theta - 190.08).abs() < 0.005, "theta_J = {theta}");
         let q = lever_angle_for_joint_angle(&p, 76.3 * DEG, theta * DEG, 60.0 * DEG).unwrap();
         assert!((q / DEG - 71.5).abs() < 1e-10);
+    }
+
+    #[test]
+    fn lever_angle_for_joint_angle_puts_the_joint_at_that_angle_to_rounding() {
+        let p = RobotParams::default();
+        for phi0 in [90.0, 82.0, 76.3, 70.4] {
+            let x = x_for_lever_angle(&p, phi0 * DEG);
+            for dq in [0.01, 0.5, 3.0, 9.0] {
+                let want = robot_pose(&p, x, (phi0 - dq) * DEG).theta_j.v;
+                let q =
+                    lever_angle_for_joint_angle(&p, phi0 * DEG, want, (phi0 - 12.0) * DEG).unwrap();
+                let got = robot_pose(&p, x, q).theta_j.v;
+                assert!(
+                    (got - want).abs() < 1e-14,
+                    "phi0 {phi0}, dq {dq}: {got} vs {want}"
+                );
+                assert!(
+                    (q / DEG - (phi0 - dq)).abs() < 1e-11,
+                    "phi0 {phi0}, dq {dq}"
+                );
+            }
+        }
+        // beyond the search's range: not reached
+        let theta = robot_pose(&p, x_for_lever_angle(&p, 76.3 * DEG), 60.0 * DEG)
+            .theta_j
+            .v;
+        assert_eq!(
+            lever_angle_for_joint_angle(&p, 76.3 * DEG, theta, 65.0 * DEG),
+            None
+        );
     }
 
     #[test]
