@@ -1164,7 +1164,7 @@ impl ShiftRobot {
         o.detent_torque = d.tau_e;
         o.friction_torque = tau_f;
         o.spring_force = d.force;
-        o.transmission_angle = d.lambda;
+        o.transmission_angle = d.lambda();
         o.robot_torque = match (s.phase, self.cfg.robot_attached) {
             (Phase::Active { .. }, _) if !s.pushing => 0.0,
             (Phase::Passive, false) => 0.0,

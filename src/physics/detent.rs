@@ -49,14 +49,19 @@ pub struct DetentState {
     pub dr: f64,
     /// Spring force F (N).
     pub force: f64,
-    /// Transmission angle lambda (rad).
-    pub lambda: f64,
     /// Normal-force torque tau_e = F R' (N m).
     pub tau_e: f64,
     /// Friction torque bound mu N (r + R cos lambda) (N m).
     pub tau_f_max: f64,
     /// Spring energy U (J).
     pub energy: f64,
+}
+
+impl DetentState {
+    /// Transmission angle lambda (rad): tan(lambda) = R' / R.
+    pub fn lambda(&self) -> f64 {
+        (self.dr / self.r).atan()
+    }
 }
 
 /// Maxima of R that are too shallow to be gears: noise, a micro-notch, a dent in the flank.
@@ -335,16 +340,15 @@ impl Detent {
         let (r, dr, _) = self.table.eval(q - p.offset)?;
         let compression = p.x0 + p.r0 - r;
         let force = (p.k * compression).max(0.0);
-        let lambda = (dr / r).atan();
-        let cos_l = lambda.cos();
-        let normal = force / cos_l;
+        // 1 / cos(lambda), tan(lambda) = R' / R: N = F / cos(lambda), and mu N (r + R cos(lambda))
+        // = mu F (R + r / cos(lambda)), the lever arm of the calibration's effort
+        let sec_l = (r * r + dr * dr).sqrt() / r;
         Some(DetentState {
             r,
             dr,
             force,
-            lambda,
             tau_e: force * dr,
-            tau_f_max: p.mu * normal * (p.ball_radius + r * cos_l),
+            tau_f_max: p.mu * force * (r + p.ball_radius * sec_l),
             energy: 0.5 * p.k * compression.max(0.0).powi(2),
         })
     }
