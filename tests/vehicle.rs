@@ -4,6 +4,7 @@
 use shift_robot::model::scenario::{self, Process};
 use shift_robot::model::vehicle::{self, BaseSignal, Psd};
 use shift_robot::model::{Config, Inputs, ShiftRobot};
+use shift_robot::ode::Tolerances;
 use shift_robot::physics::{default_resources_dir, load_detent, BaseAccel, Detent, DetentParams};
 use std::sync::Arc;
 
@@ -57,27 +58,38 @@ fn iso_16750_3s_body_shock_throws_the_bare_lever_out_of_d_and_the_excursion_grow
 }
 
 #[test]
-fn after_a_shock_energy_and_dissipation_balance_again() {
+fn after_a_shock_energy_and_dissipation_balance_again_to_the_integration_accuracy() {
     // while the base accelerates the effective field does work; once it is at rest again the
-    // mechanical energy plus what friction and the impacts took stays constant
-    let det = detent();
-    let cfg = Config {
-        phi0: Process::ND.phi0(),
-        ..Default::default()
+    // mechanical energy plus what friction and the impacts took stays constant. The integrator
+    // keeps it to its own accuracy (about 10-20 rel-tol), so the imbalance must shrink with the
+    // tolerance: an inconsistent energy account would leave a floor
+    let imbalance = |rel: f64| {
+        let cfg = Config {
+            phi0: Process::ND.phi0(),
+            tol: Tolerances { rel, abs: 1e-14 },
+            ..Default::default()
+        };
+        let pulse = BaseSignal::half_sine(200.0, 0.01, vehicle::direction("+y").unwrap(), 0.05);
+        let mut m = ShiftRobot::new(cfg, detent(), Inputs::default()).unwrap();
+        let mut after = Vec::new();
+        vehicle::drive(&mut m, &pulse, 1.0, 1e-3, |o| {
+            if o.time > 0.07 {
+                after.push(o.energy + o.dissipated_energy)
+            }
+        })
+        .unwrap();
+        let e0 = after[0];
+        after.iter().map(|e| (e - e0).abs()).fold(0.0, f64::max) / e0.abs().max(1.0)
     };
-    let pulse = BaseSignal::half_sine(200.0, 0.01, vehicle::direction("+y").unwrap(), 0.05);
-    let mut m = ShiftRobot::new(cfg, det, Inputs::default()).unwrap();
-    let mut after = Vec::new();
-    vehicle::drive(&mut m, &pulse, 1.0, 1e-3, |o| {
-        if o.time > 0.07 {
-            after.push(o.energy + o.dissipated_energy)
-        }
-    })
-    .unwrap();
-    let e0 = after[0];
-    for e in &after {
-        assert!((e - e0).abs() < 1e-7 * e0.abs().max(1.0), "{e} vs {e0}");
-    }
+    let (coarse, fine) = (imbalance(1e-9), imbalance(1e-11));
+    assert!(
+        fine < 1e-8,
+        "energy + dissipation drift by {fine:e} at rel-tol 1e-11"
+    );
+    assert!(
+        fine < coarse / 5.0,
+        "the imbalance does not shrink with the tolerance: {coarse:e} at 1e-9, {fine:e} at 1e-11"
+    );
 }
 
 #[test]
