@@ -401,6 +401,8 @@ pub struct RadiusTable {
     /// The range: `alpha0 + i step`, `i < n`, the grid a build for this ball has.
     alpha0: f64,
     step: f64,
+    /// 1 / step.
+    inv_step: f64,
     n: usize,
     ball_radius: f64,
     nodes: Nodes,
@@ -482,26 +484,25 @@ fn offset_rule(r0: f64, dr0: f64, delta: f64) -> (f64, f64, f64) {
     (atan_small(z), r1, r1 * (tan_l + z) / (1.0 - tan_l * z))
 }
 
-/// The cubic Hermite interpolant on a cell of width `h` from (y0, d0) to (y1, d1), at `t` in
-/// [0, 1]: value, slope and second derivative.
+/// The cubic Hermite interpolant on a cell of width `h` (and its inverse `inv_h`) from (y0, d0)
+/// to (y1, d1), at `t` in [0, 1]: value, slope and second derivative. In powers of t about the
+/// cell's start, y0 + t (m0 + t (c2 + t c3)): y0 plus increments of the cell's size, fewer
+/// operations and less rounding than the basis-function form.
 #[inline(always)]
-fn hermite(t: f64, h: f64, (y0, d0): (f64, f64), (y1, d1): (f64, f64)) -> (f64, f64, f64) {
+fn hermite(
+    t: f64,
+    (h, inv_h): (f64, f64),
+    (y0, d0): (f64, f64),
+    (y1, d1): (f64, f64),
+) -> (f64, f64, f64) {
     let (m0, m1) = (d0 * h, d1 * h);
-    let t2 = t * t;
-    let t3 = t2 * t;
-    let v = (2.0 * t3 - 3.0 * t2 + 1.0) * y0
-        + (t3 - 2.0 * t2 + t) * m0
-        + (-2.0 * t3 + 3.0 * t2) * y1
-        + (t3 - t2) * m1;
-    let d = (6.0 * t2 - 6.0 * t) * y0
-        + (3.0 * t2 - 4.0 * t + 1.0) * m0
-        + (-6.0 * t2 + 6.0 * t) * y1
-        + (3.0 * t2 - 2.0 * t) * m1;
-    let dd = (12.0 * t - 6.0) * y0
-        + (6.0 * t - 4.0) * m0
-        + (-12.0 * t + 6.0) * y1
-        + (6.0 * t - 2.0) * m1;
-    (v, d / h, dd / (h * h))
+    let rise = y1 - y0;
+    let c2 = 3.0 * rise - 2.0 * m0 - m1;
+    let c3 = m0 + m1 - 2.0 * rise;
+    let v = y0 + t * (m0 + t * (c2 + t * c3));
+    let d = (m0 + t * (2.0 * c2 + 3.0 * t * c3)) * inv_h;
+    let dd = (2.0 * c2 + 6.0 * t * c3) * (inv_h * inv_h);
+    (v, d, dd)
 }
 
 /// A local extremum of R: its angle, and whether it is a maximum.
@@ -624,6 +625,7 @@ impl RadiusTable {
         let mut table = RadiusTable {
             alpha0: a_lo,
             step: R_TABLE_STEP,
+            inv_step: 1.0 / R_TABLE_STEP,
             n,
             ball_radius,
             nodes: Nodes::Built {
@@ -665,8 +667,8 @@ impl RadiusTable {
         let slope = |a: f64| {
             let x = ((a - self.alpha0) / self.step + lead as f64).clamp(0.0, (r.len() - 1) as f64);
             let j = (x as usize).min(r.len() - 2);
-            let h = self.step;
-            hermite(x - j as f64, h, (r[j], dr[j]), (r[j + 1], dr[j + 1])).1
+            let cell = (self.step, 1.0 / self.step);
+            hermite(x - j as f64, cell, (r[j], dr[j]), (r[j + 1], dr[j + 1])).1
         };
         let mut all = extrema_in(dr, 0..lead, angle, slope);
         all.extend_from_slice(&in_range);
@@ -725,6 +727,7 @@ impl RadiusTable {
         Some(RadiusTable {
             alpha0,
             step: R_TABLE_STEP,
+            inv_step: 1.0 / R_TABLE_STEP,
             n,
             ball_radius,
             nodes: Nodes::Offset {
@@ -771,7 +774,7 @@ impl RadiusTable {
         let Nodes::Built { lead, .. } = &self.nodes else {
             unreachable!("a built table's")
         };
-        (alpha - self.alpha0) / self.step + *lead as f64
+        (alpha - self.alpha0) * self.inv_step + *lead as f64
     }
 
     /// A built table's node `j` (past its range included) moved by the offset rule for a ball
@@ -803,7 +806,7 @@ impl RadiusTable {
     }
 
     /// Angle, R and R' at node `i` (of the range, for a built table).
-    #[inline]
+    #[inline(always)]
     fn node(&self, i: usize) -> (f64, f64, f64) {
         match &self.nodes {
             Nodes::Built { r, dr, lead, .. } => (
@@ -811,36 +814,47 @@ impl RadiusTable {
                 r[lead + i],
                 dr[lead + i],
             ),
-            Nodes::Offset {
-                base,
-                delta,
-                first,
-                count,
-                memo,
-            } => {
+            Nodes::Offset { memo, .. } => {
                 let bits = memo[3 * i + 1].load(Ordering::Acquire);
-                if bits != 0 {
-                    return (
-                        f64::from_bits(memo[3 * i].load(Ordering::Relaxed)),
-                        f64::from_bits(bits),
-                        f64::from_bits(memo[3 * i + 2].load(Ordering::Relaxed)),
-                    );
+                if bits == 0 {
+                    return self.compute_chunk(i);
                 }
-                // the node's chunk at once: a run reads neighbouring nodes
-                let start = i - i % OFFSET_CHUNK;
-                let mut out = (0.0, 0.0, 0.0);
-                for k in start..(start + OFFSET_CHUNK).min(*count) {
-                    let node = base.offset_node(first + k, *delta);
-                    memo[3 * k].store(node.0.to_bits(), Ordering::Relaxed);
-                    memo[3 * k + 2].store(node.2.to_bits(), Ordering::Relaxed);
-                    memo[3 * k + 1].store(node.1.to_bits(), Ordering::Release);
-                    if k == i {
-                        out = node;
-                    }
-                }
-                out
+                (
+                    f64::from_bits(memo[3 * i].load(Ordering::Relaxed)),
+                    f64::from_bits(bits),
+                    f64::from_bits(memo[3 * i + 2].load(Ordering::Relaxed)),
+                )
             }
         }
+    }
+
+    /// An offset table's node `i` not computed yet: its chunk at once (a run reads neighbouring
+    /// nodes), stored in the memo.
+    #[cold]
+    #[inline(never)]
+    fn compute_chunk(&self, i: usize) -> (f64, f64, f64) {
+        let Nodes::Offset {
+            base,
+            delta,
+            first,
+            count,
+            memo,
+        } = &self.nodes
+        else {
+            unreachable!("only an offset table computes its nodes")
+        };
+        let start = i - i % OFFSET_CHUNK;
+        let mut out = (0.0, 0.0, 0.0);
+        for k in start..(start + OFFSET_CHUNK).min(*count) {
+            let node = base.offset_node(first + k, *delta);
+            memo[3 * k].store(node.0.to_bits(), Ordering::Relaxed);
+            memo[3 * k + 2].store(node.2.to_bits(), Ordering::Relaxed);
+            memo[3 * k + 1].store(node.1.to_bits(), Ordering::Release);
+            if k == i {
+                out = node;
+            }
+        }
+        out
     }
 
     /// Every node: its angle, R and R' (computing an offset table's).
@@ -867,7 +881,7 @@ impl RadiusTable {
     #[inline]
     pub fn eval(&self, alpha: f64) -> Option<(f64, f64, f64)> {
         let last = (self.n - 1) as f64;
-        let x = (alpha - self.alpha0) / self.step;
+        let x = (alpha - self.alpha0) * self.inv_step;
         // the range's own ends, `alpha_range()`, may round to just outside it
         if !(x >= -1e-9 && x <= last + 1e-9) {
             return None;
@@ -879,7 +893,7 @@ impl RadiusTable {
                 let j = lead + i;
                 Some(hermite(
                     x - i as f64,
-                    self.step,
+                    (self.step, self.inv_step),
                     (r[j], dr[j]),
                     (r[j + 1], dr[j + 1]),
                 ))
@@ -890,8 +904,9 @@ impl RadiusTable {
                 // the cell of the moved nodes around alpha: near the base's cell (the rule
                 // moves a node by less than a cell), then stepped to it
                 let alpha = alpha.clamp(self.alpha0, self.alpha0 + last * self.step);
-                let guess = base.built_index(alpha).floor() - *first as f64;
-                let mut i = guess.clamp(0.0, (count - 2) as f64) as usize;
+                // (truncation is the floor where it matters: below 0 the cell is 0 either way)
+                let guess = base.built_index(alpha) as isize - *first as isize;
+                let mut i = guess.clamp(0, *count as isize - 2) as usize;
                 let (mut a, mut b) = (self.node(i), self.node(i + 1));
                 while alpha < a.0 && i > 0 {
                     i -= 1;
@@ -902,7 +917,13 @@ impl RadiusTable {
                     (a, b) = (b, self.node(i + 1));
                 }
                 let h = b.0 - a.0;
-                Some(hermite((alpha - a.0) / h, h, (a.1, a.2), (b.1, b.2)))
+                let inv_h = 1.0 / h;
+                Some(hermite(
+                    (alpha - a.0) * inv_h,
+                    (h, inv_h),
+                    (a.1, a.2),
+                    (b.1, b.2),
+                ))
             }
         }
     }
