@@ -100,15 +100,18 @@ impl Profile {
         let mut points = Vec::new();
         let mut line_of = Vec::new();
         for (i, line) in lines {
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            if cells.len() != 2 {
+            let mut split = line.split(',').map(str::trim);
+            let (Some(x), Some(y), None) = (split.next(), split.next(), split.next()) else {
                 return Err(err(
                     Some(i + 1),
-                    format!("expected 2 cells (x_mm,y_mm), found {}", cells.len()),
+                    format!(
+                        "expected 2 cells (x_mm,y_mm), found {}",
+                        line.split(',').count()
+                    ),
                 ));
-            }
+            };
             let mut xy = [0.0; 2];
-            for (k, cell) in cells.iter().enumerate() {
+            for (k, cell) in [x, y].iter().enumerate() {
                 xy[k] = cell
                     .parse::<f64>()
                     .ok()
@@ -135,7 +138,6 @@ impl Profile {
         }
         // The plate must be a curve monotone in polar angle about the lever pivot A: R(alpha)
         // is where the ray at alpha meets it, once.
-        let angle = |p: &Vector2<f64>| p.y.atan2(p.x);
         for k in 0..points.len() {
             if points[k].norm() == 0.0 {
                 return Err(err(
@@ -144,9 +146,10 @@ impl Profile {
                 ));
             }
         }
-        let increasing = angle(&points[1]) > angle(&points[0]);
+        let angles: Vec<f64> = points.iter().map(|p| p.y.atan2(p.x)).collect();
+        let increasing = angles[1] > angles[0];
         for k in 1..points.len() {
-            let (a0, a1) = (angle(&points[k - 1]), angle(&points[k]));
+            let (a0, a1) = (angles[k - 1], angles[k]);
             // the same ray, to rounding of the file's digits
             if (a1 - a0).abs() <= 1e-12 {
                 return Err(err(
