@@ -319,16 +319,22 @@ pub fn run_native(
     runs: &[PlannedRun],
     progress: &(dyn Fn() + Sync),
 ) -> Vec<RunOutcome> {
-    // the tables the runs share, built once (in parallel) when there are few
+    // one base table per grid ball and noise, built once (in parallel), from the first run
+    // there whose table builds: every other table of the study follows from one of them
+    let mut groups: Vec<((u64, u64), Vec<usize>)> = Vec::new();
+    let mut group_of: HashMap<(u64, u64), usize> = HashMap::new();
     let mut keys: Vec<((u64, u64), usize)> = Vec::new();
     for (i, r) in runs.iter().enumerate() {
         let s = settings_of(study, r);
+        let base = base_key(&s);
+        let g = *group_of.entry(base).or_insert_with(|| {
+            groups.push((base, Vec::new()));
+            groups.len() - 1
+        });
+        groups[g].1.push(i);
         let key = table_key(&s);
-        if !keys.iter().any(|k| k.0 == key) {
+        if keys.len() <= SHARED_TABLES && !keys.iter().any(|k| k.0 == key) {
             keys.push((key, i));
-            if keys.len() > SHARED_TABLES {
-                break;
-            }
         }
     }
     let build = |i: usize| {
@@ -336,22 +342,27 @@ pub fn run_native(
         s.validate().ok()?;
         Detent::plate_table(profile, &s.detent).ok().map(Arc::new)
     };
-    let mut tables = Tables::default();
+    let mut tables = Tables {
+        bases: groups
+            .par_iter()
+            .filter_map(|(key, members)| members.iter().find_map(|&i| build(i)).map(|t| (*key, t)))
+            .collect(),
+        ..Tables::default()
+    };
+    // few distinct tables: each made once, from its base, and shared by every thread
     if keys.len() <= SHARED_TABLES {
         tables.shared = keys
             .par_iter()
-            .filter_map(|&(key, i)| build(i).map(|t| (key, t)))
+            .filter_map(|&(key, i)| {
+                let s = settings_of(study, &runs[i]);
+                s.validate().ok()?;
+                let table = match tables.bases.get(&base_key(&s)) {
+                    Some(base) => Detent::plate_table_from(base, profile, &s.detent),
+                    None => Detent::plate_table(profile, &s.detent).map(Arc::new),
+                };
+                table.ok().map(|t| (key, t))
+            })
             .collect();
-    } else {
-        // one table per grid ball and noise, from the first valid run there
-        for (i, r) in runs.iter().enumerate() {
-            let key = base_key(&settings_of(study, r));
-            if let std::collections::hash_map::Entry::Vacant(e) = tables.bases.entry(key) {
-                if let Some(t) = build(i) {
-                    e.insert(t);
-                }
-            }
-        }
     }
     runs.par_iter()
         .map(|run| {
