@@ -5,7 +5,7 @@
 use super::profile::{PlateSpline, Profile};
 use nalgebra::Vector2;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// Grid step of the precomputed R(alpha) table (rad). The cubic Hermite interpolant with exact
 /// node slopes has an error far below the integrator tolerance at this spacing (tested).
@@ -121,9 +121,13 @@ impl Iterator for Grid {
     }
 }
 
-/// R and R' at the grid's angles (NaN at a node outside the range that has no contact), and what
-/// the build learnt of the contacts (none: unknown).
-type Sweep = (Vec<f64>, Vec<f64>, Option<Shape>);
+/// What the sweep gives a table: every node's R and R' (NaN at a node outside the range that has
+/// no contact) and what it learnt of the contacts (none: unknown), or, where the ball touches the
+/// plate at one point throughout, the crossings from which each node follows when first read.
+enum Sweep {
+    Computed(Vec<f64>, Vec<f64>, Option<Shape>),
+    Deferred(Box<Crossings>),
+}
 
 /// The largest turn of the plate's tangent (rad) between two points of the sweep's polyline.
 const SWEEP_MAX_TURN: f64 = 0.02;
@@ -151,96 +155,192 @@ fn offset_point(
     (p + left(t) * r, dp + left(dt) * r, p, dp, kappa)
 }
 
-/// R(alpha) and R'(alpha) at every grid angle from the inner offset curve of the plate (docs/model.md
-/// section 4): every ball-centre position of a one-point contact lies on it, and the first
-/// position along the ray at which the ball meets the plate is the nearest crossing of the ray
-/// with it (its loops, where a notch is narrower than the ball, lie behind the ball's envelope
-/// and never come first). One pass over a polyline of the offset curve finds, for each table
-/// angle, the nearest crossing; a safeguarded Newton iteration on the spline then puts the
-/// contact point on the ray to machine precision, and the tangency rule at that contact gives R
-/// and R' exactly as the direct minimum does. A node outside `required` (the table's range, in the
-/// grid's indices) without a contact is NaN; inside, it fails the sweep with its index there.
-fn offset_sweep(
-    spline: &PlateSpline,
+/// The sweep's first pass over the inner offset curve of the plate (docs/model.md section 4):
+/// every ball-centre position of a one-point contact lies on it, and the first position along
+/// the ray at which the ball meets the plate is the nearest crossing of the ray with it (its
+/// loops, where a notch is narrower than the ball, lie behind the ball's envelope and never come
+/// first). One pass over a polyline of the offset curve finds, for each grid angle, the nearest
+/// crossing and the second nearest; [`Crossings::contact`] then puts the contact point on the
+/// ray to machine precision by a safeguarded Newton iteration on the spline, and the tangency
+/// rule at that contact gives R and R' exactly as the direct minimum does.
+#[derive(Debug)]
+struct Crossings {
+    spline: PlateSpline,
+    /// The ball's radius (m).
     r: f64,
     grid: Grid,
-    required: std::ops::Range<usize>,
-) -> Result<Sweep, usize> {
-    let knots = spline.knots();
-    // the polyline: finer where the plate turns fast (a sharp rim's offset is a fan of radius r)
-    let mut samples = Vec::with_capacity(2 * knots.len());
-    let mut seg_of = Vec::with_capacity(2 * knots.len());
-    let tangent = |i: usize, s: f64| spline.eval_on(i, s).1.normalize();
-    for (i, w) in knots.windows(2).enumerate() {
-        let (t0, tm, t1) = (
-            tangent(i, w[0]),
-            tangent(i, 0.5 * (w[0] + w[1])),
-            tangent(i, w[1]),
-        );
-        // sin of each half's turn (pi when a half turns by more than a right angle)
-        let half = |a: Vector2<f64>, b: Vector2<f64>| {
-            if a.dot(&b) > 0.0 {
-                cross(a, b).abs()
-            } else {
-                std::f64::consts::PI
+    /// The polyline's parameters on the spline, the segment each lies on, and its offset points
+    /// with their derivatives in s.
+    samples: Vec<f64>,
+    seg_of: Vec<usize>,
+    offset: Vec<(Vector2<f64>, Vector2<f64>)>,
+    /// Per grid angle: the nearest crossing (radius on the polyline, sample interval; interval
+    /// `usize::MAX`: none) and the second nearest (empty where there is none anywhere).
+    best: Vec<(f64, usize)>,
+    second: Vec<(f64, usize)>,
+    /// sin and cos of `m step`, `m < RAY_BLOCK` (see [`Crossings::ray_block`]).
+    fine: Vec<(f64, f64)>,
+}
+
+/// The grid's rays are computed in blocks of this many angles ([`Crossings::ray_block`]).
+const RAY_BLOCK: isize = 64;
+
+impl Crossings {
+    fn new(spline: PlateSpline, r: f64, grid: Grid) -> Crossings {
+        let knots = spline.knots();
+        // the polyline: finer where the plate turns fast (a sharp rim's offset is a fan of
+        // radius r)
+        let mut samples = Vec::with_capacity(2 * knots.len());
+        let mut seg_of = Vec::with_capacity(2 * knots.len());
+        let tangent = |i: usize, s: f64| spline.eval_on(i, s).1.normalize();
+        for (i, w) in knots.windows(2).enumerate() {
+            let (t0, tm, t1) = (
+                tangent(i, w[0]),
+                tangent(i, 0.5 * (w[0] + w[1])),
+                tangent(i, w[1]),
+            );
+            // sin of each half's turn (pi when a half turns by more than a right angle)
+            let half = |a: Vector2<f64>, b: Vector2<f64>| {
+                if a.dot(&b) > 0.0 {
+                    cross(a, b).abs()
+                } else {
+                    std::f64::consts::PI
+                }
+            };
+            let turn = half(t0, tm) + half(tm, t1);
+            let pieces = ((turn / SWEEP_MAX_TURN).ceil() as usize).clamp(1, 1024);
+            for k in 0..pieces {
+                samples.push(w[0] + (w[1] - w[0]) * k as f64 / pieces as f64);
+                seg_of.push(i);
             }
+        }
+        samples.push(knots[knots.len() - 1]);
+        seg_of.push(knots.len() - 2);
+        let offset: Vec<(Vector2<f64>, Vector2<f64>)> = samples
+            .iter()
+            .zip(&seg_of)
+            .map(|(&s, &seg)| {
+                let (c, dc, _, _, _) = offset_point(&spline, r, seg, s);
+                (c, dc)
+            })
+            .collect();
+        let fine: Vec<(f64, f64)> = (0..RAY_BLOCK)
+            .map(|m| (m as f64 * grid.step).sin_cos())
+            .collect();
+        let mut crossings = Crossings {
+            spline,
+            r,
+            grid,
+            samples,
+            seg_of,
+            offset,
+            best: Vec::new(),
+            second: Vec::new(),
+            fine,
         };
-        let turn = half(t0, tm) + half(tm, t1);
-        let pieces = ((turn / SWEEP_MAX_TURN).ceil() as usize).clamp(1, 1024);
-        for k in 0..pieces {
-            samples.push(w[0] + (w[1] - w[0]) * k as f64 / pieces as f64);
-            seg_of.push(i);
-        }
-    }
-    samples.push(knots[knots.len() - 1]);
-    let segment = |j: usize| seg_of[j.min(seg_of.len() - 1)];
-    // offset points and their derivatives in s
-    let offset: Vec<(Vector2<f64>, Vector2<f64>)> = samples
-        .iter()
-        .enumerate()
-        .map(|(j, &s)| {
-            let (c, dc, _, _, _) = offset_point(spline, r, segment(j), s);
-            (c, dc)
-        })
-        .collect();
-    let rays = rays(grid);
-    // nearest and second-nearest crossing per angle: (radius on the polyline, sample interval)
-    let none = (f64::INFINITY, usize::MAX);
-    let mut best = vec![none; grid.n];
-    let mut second = vec![none; grid.n];
-    let angle: Vec<f64> = offset.iter().map(|(c, _)| c.y.atan2(c.x)).collect();
-    for j in 0..offset.len() - 1 {
-        let (c0, c1) = (offset[j].0, offset[j + 1].0);
-        let (t0, t1) = (angle[j], angle[j + 1]);
-        let (lo, hi) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
-        let first = (((lo - grid.alpha0) / grid.step).ceil() - grid.first as f64).max(0.0);
-        let last = ((hi - grid.alpha0) / grid.step).floor() - grid.first as f64;
-        if first > last || first.is_nan() || first >= grid.n as f64 {
-            continue;
-        }
-        let last = (last as usize).min(grid.n - 1);
-        for i in first as usize..=last {
-            let u = rays[i];
-            // where the chord c0-c1 meets the ray
-            let (g0, g1) = (cross(u, c0), cross(u, c1));
-            let f = if g0 == g1 { 0.0 } else { g0 / (g0 - g1) };
-            let radius = u.dot(&(c0 + (c1 - c0) * f));
-            if radius <= 0.0 {
+        let rays = crossings.rays(0..grid.n);
+        let none = (f64::INFINITY, usize::MAX);
+        let mut best = vec![none; grid.n];
+        let mut second = vec![none; grid.n];
+        let offset = &crossings.offset;
+        let angle: Vec<f64> = offset.iter().map(|(c, _)| c.y.atan2(c.x)).collect();
+        for j in 0..offset.len() - 1 {
+            let (c0, c1) = (offset[j].0, offset[j + 1].0);
+            let (t0, t1) = (angle[j], angle[j + 1]);
+            let (lo, hi) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+            let first = (((lo - grid.alpha0) / grid.step).ceil() - grid.first as f64).max(0.0);
+            let last = ((hi - grid.alpha0) / grid.step).floor() - grid.first as f64;
+            if first > last || first.is_nan() || first >= grid.n as f64 {
                 continue;
             }
-            if radius < best[i].0 {
-                second[i] = best[i];
-                best[i] = (radius, j);
-            } else if radius < second[i].0 {
-                second[i] = (radius, j);
+            let last = (last as usize).min(grid.n - 1);
+            for i in first as usize..=last {
+                let u = rays[i];
+                // where the chord c0-c1 meets the ray
+                let (g0, g1) = (cross(u, c0), cross(u, c1));
+                let f = if g0 == g1 { 0.0 } else { g0 / (g0 - g1) };
+                let radius = u.dot(&(c0 + (c1 - c0) * f));
+                if radius <= 0.0 {
+                    continue;
+                }
+                if radius < best[i].0 {
+                    second[i] = best[i];
+                    best[i] = (radius, j);
+                } else if radius < second[i].0 {
+                    second[i] = (radius, j);
+                }
             }
         }
+        if second.iter().all(|c| c.1 == usize::MAX) {
+            second = Vec::new();
+        }
+        (crossings.best, crossings.second) = (best, second);
+        crossings
     }
-    let refine = |u: Vector2<f64>, j: usize| -> Option<((f64, f64), f64)> {
-        let seg = segment(j);
-        let (mut a, mut b) = (samples[j], samples[j + 1]);
+
+    /// Whether a ray crosses the offset curve twice anywhere (two-point contact somewhere near).
+    fn one_point(&self) -> bool {
+        self.second.is_empty()
+    }
+
+    /// sin and cos of the angle of the grid's index `block` (a multiple of [`RAY_BLOCK`]): the
+    /// ray of index `block + m` follows by angle addition with `fine[m]` (a few rounding errors
+    /// each, instead of one `sin_cos` per angle). The blocks start at the range's first angle
+    /// whatever the grid's first index, so a node's ray is the same in a grid that extends
+    /// past the range, and whichever nodes are computed together.
+    #[inline]
+    fn ray_block(&self, block: isize) -> (f64, f64) {
+        (self.grid.alpha0 + block as f64 * self.grid.step).sin_cos()
+    }
+
+    #[inline]
+    fn ray(&self, (sb, cb): (f64, f64), m: usize) -> Vector2<f64> {
+        let (sf, cf) = self.fine[m];
+        Vector2::new(cb * cf - sb * sf, sb * cf + cb * sf)
+    }
+
+    /// The unit rays of the grid's nodes `nodes` (indices from the grid's first).
+    fn rays(&self, nodes: std::ops::Range<usize>) -> Vec<Vector2<f64>> {
+        let mut out = Vec::with_capacity(nodes.len());
+        let (lo, hi) = (
+            self.grid.first + nodes.start as isize,
+            self.grid.first + nodes.end as isize,
+        );
+        let mut block = lo.div_euclid(RAY_BLOCK) * RAY_BLOCK;
+        while block < hi {
+            let sc = self.ray_block(block);
+            let (m_lo, m_hi) = ((lo - block).max(0), (hi - block).min(RAY_BLOCK));
+            out.extend((m_lo as usize..m_hi as usize).map(|m| self.ray(sc, m)));
+            block += RAY_BLOCK;
+        }
+        out
+    }
+
+    /// The contact of grid node `k` (ray `u`): R and R', and the plate's curvature there (`None`
+    /// where the ray crosses no part of the offset curve). The nearest crossing on the polyline
+    /// is refined, and the second too where the two are closer than the polyline's error.
+    fn contact(&self, k: usize, u: Vector2<f64>) -> Option<((f64, f64), f64)> {
+        let (est, j) = self.best[k];
+        let mut out = (j != usize::MAX).then(|| self.refine(u, j)).flatten();
+        if let Some(&(est2, j2)) = self.second.get(k) {
+            if j2 != usize::MAX && est2 - est < SWEEP_TIE {
+                if let Some(o2) = self.refine(u, j2) {
+                    if out.is_none_or(|o| o2.0 .0 < o.0 .0) {
+                        out = Some(o2);
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The contact where the ray `u` crosses the offset curve in the polyline's interval `j`.
+    fn refine(&self, u: Vector2<f64>, j: usize) -> Option<((f64, f64), f64)> {
+        let (spline, r) = (&self.spline, self.r);
+        let seg = self.seg_of[j];
+        let (mut a, mut b) = (self.samples[j], self.samples[j + 1]);
         let h = b - a;
-        let ((ca, dca), (cb, dcb)) = (offset[j], offset[j + 1]);
+        let ((ca, dca), (cb, dcb)) = (self.offset[j], self.offset[j + 1]);
         let (ga, gb) = (cross(u, ca), cross(u, cb));
         let a_positive = ga > 0.0;
         // first guess: near the root of g's cubic Hermite interpolant on the interval, then
@@ -282,29 +382,91 @@ fn offset_sweep(
         // the curvature, which only bounds the balls the offset rule serves, is the last
         // evaluation's
         touch(u, p + dp * (s - at), r).map(|t| (t, kappa))
-    };
+    }
+
+    /// The sign of R' at the grid nodes whose nearest crossing lies on each segment of the
+    /// spline, where the segment decides it: R' = R (c.c') / (c x c') on the offset curve
+    /// c = p + r n, whose tangent c' = p' (1 - r kappa) keeps the direction of p' where the
+    /// contact is one point, so R' has the sign of p.p'. On a segment, p.p' is a polynomial of
+    /// degree 5 whose Bernstein coefficients bound it: where all of them are above (or all
+    /// below) 1e-9 of their scale, every contact on the segment has that sign of R', far beyond
+    /// the rounding of R'. 0 where the segment does not decide (an extremum of R may lie on it).
+    fn slope_signs(&self) -> Vec<f64> {
+        let (knots, pts) = (self.spline.knots(), self.spline.points());
+        (0..knots.len() - 1)
+            .map(|i| {
+                let h = knots[i + 1] - knots[i];
+                let (d0, d1) = (
+                    self.spline.eval_on(i, knots[i]).1,
+                    self.spline.eval_on(i, knots[i + 1]).1,
+                );
+                // p in the Bernstein basis of degree 3 on the segment, p' of degree 2
+                let cp = [
+                    pts[i],
+                    pts[i] + d0 * (h / 3.0),
+                    pts[i + 1] - d1 * (h / 3.0),
+                    pts[i + 1],
+                ];
+                let cd = [d0, (cp[2] - cp[1]) * (3.0 / h), d1];
+                const C3: [f64; 4] = [1.0, 3.0, 3.0, 1.0];
+                const C2: [f64; 3] = [1.0, 2.0, 1.0];
+                const C5: [f64; 6] = [1.0, 5.0, 10.0, 10.0, 5.0, 1.0];
+                let mut coef = [0.0; 6];
+                for (a, pa) in cp.iter().enumerate() {
+                    for (b, db) in cd.iter().enumerate() {
+                        coef[a + b] += C3[a] * C2[b] * pa.dot(db);
+                    }
+                }
+                let scale = cp.iter().map(|v| v.norm()).fold(0.0, f64::max)
+                    * cd.iter().map(|v| v.norm()).fold(0.0, f64::max);
+                let margin = 1e-9 * scale;
+                let coef = coef.iter().zip(C5).map(|(c, n)| c / n);
+                let (lo, hi) = coef.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
+                    (lo.min(c), hi.max(c))
+                });
+                if lo > margin {
+                    1.0
+                } else if hi < -margin {
+                    -1.0
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    }
+}
+
+/// The sweep of [`Crossings`] on the grid: a table whose ball touches the plate at one point
+/// throughout defers each node to its first reading; otherwise every node is computed now. A
+/// node outside `required` (the table's range, in the grid's indices) without a contact is NaN;
+/// inside, it fails the sweep with its index there.
+fn offset_sweep(
+    spline: &PlateSpline,
+    r: f64,
+    grid: Grid,
+    required: std::ops::Range<usize>,
+) -> Result<Sweep, usize> {
+    let crossings = Crossings::new(spline.clone(), r, grid);
+    if let Some(k) = required
+        .clone()
+        .find(|&k| crossings.best[k].1 == usize::MAX)
+    {
+        return Err(k - required.start);
+    }
+    if crossings.one_point() {
+        return Ok(Sweep::Deferred(Box::new(crossings)));
+    }
+    let rays = crossings.rays(0..grid.n);
     let (mut r_out, mut dr_out) = (Vec::with_capacity(grid.n), Vec::with_capacity(grid.n));
     let mut shape = Shape {
-        one_point: true,
+        one_point: false,
         kappa_max: f64::NEG_INFINITY,
         min_polar: f64::INFINITY,
     };
-    for i in 0..grid.n {
-        let (est, j) = best[i];
-        let mut out = (j != usize::MAX).then(|| refine(rays[i], j)).flatten();
-        let (est2, j2) = second[i];
-        // a second crossing: the offset curve loops (two-point contact somewhere near)
-        shape.one_point &= j2 == usize::MAX;
-        if j2 != usize::MAX && est2 - est < SWEEP_TIE {
-            if let Some(o2) = refine(rays[i], j2) {
-                if out.is_none_or(|o| o2.0 .0 < o.0 .0) {
-                    out = Some(o2);
-                }
-            }
-        }
-        let Some(((ri, dri), kappa)) = out else {
-            if required.contains(&i) {
-                return Err(i - required.start);
+    for (k, &u) in rays.iter().enumerate() {
+        let Some(((ri, dri), kappa)) = crossings.contact(k, u) else {
+            if required.contains(&k) {
+                return Err(k - required.start);
             }
             r_out.push(f64::NAN);
             dr_out.push(f64::NAN);
@@ -315,7 +477,7 @@ fn offset_sweep(
         r_out.push(ri);
         dr_out.push(dri);
     }
-    Ok((r_out, dr_out, Some(shape)))
+    Ok(Sweep::Computed(r_out, dr_out, Some(shape)))
 }
 
 /// What the sweep learns of the ball's contacts, which decides whether a table for another ball
@@ -358,31 +520,6 @@ fn hermite_root(g0: f64, d0: f64, g1: f64, d1: f64) -> f64 {
     t
 }
 
-/// The unit rays of the grid's angles, by angle addition from a coarse and a fine set of exact
-/// sines and cosines (a few rounding errors each, instead of one `sin_cos` per angle). The coarse
-/// angles are `alpha0 + 64 m step`, whatever the grid's first index, so a node's ray is the same
-/// in a grid that extends past the range.
-fn rays(grid: Grid) -> Vec<Vector2<f64>> {
-    const FINE: isize = 64;
-    let fine: Vec<(f64, f64)> = (0..FINE)
-        .map(|m| (m as f64 * grid.step).sin_cos())
-        .collect();
-    let (lo, hi) = (grid.first, grid.first + grid.n as isize);
-    let mut out = Vec::with_capacity(grid.n);
-    let mut block = lo.div_euclid(FINE) * FINE;
-    while block < hi {
-        let (sb, cb) = (grid.alpha0 + block as f64 * grid.step).sin_cos();
-        for (m, &(sf, cf)) in fine.iter().enumerate() {
-            let i = block + m as isize;
-            if i >= lo && i < hi {
-                out.push(Vector2::new(cb * cf - sb * sf, sb * cf + cb * sf));
-            }
-        }
-        block += FINE;
-    }
-    out
-}
-
 #[inline]
 fn cross(a: Vector2<f64>, b: Vector2<f64>) -> f64 {
     a.x * b.y - a.y * b.x
@@ -416,14 +553,17 @@ pub struct RadiusTable {
 enum Nodes {
     /// On the uniform grid, from `lead` nodes before the range to the nodes past it (the
     /// [`EXTENSION`], for the tables of smaller balls by the offset rule); the range's node `i`
-    /// is `r[lead + i]`.
+    /// is node `lead + i`. Per node the bits of R, R' and the plate's curvature at the contact,
+    /// R = 0 while not computed (R > 0 for every contact, NaN where a node past the range has
+    /// none). A table whose ball touches the plate at one point throughout computes each of its
+    /// nodes when first read (`deferred`); the others, at the build.
     Built {
-        r: Vec<f64>,
-        dr: Vec<f64>,
+        memo: Box<[AtomicU64]>,
         lead: usize,
         /// The extrema of R over the range, and over every node (located once, at the build).
         extrema: Vec<Extremum>,
         all_extrema: Vec<Extremum>,
+        deferred: Option<Box<Deferred>>,
     },
     /// The nodes of the table for the ball `delta` larger than `base`'s: the base's nodes
     /// `first..first + count`, each moved by the offset rule to its own angle (a non-uniform
@@ -437,6 +577,42 @@ enum Nodes {
         count: usize,
         memo: Box<[AtomicU64]>,
     },
+}
+
+/// What a built table computes its nodes from when they are first read: the sweep's crossings,
+/// whose grid index `skip` is the table's node 0, and the [`Shape`] of its contacts once asked
+/// (it needs every node).
+#[derive(Debug)]
+struct Deferred {
+    crossings: Crossings,
+    skip: usize,
+    shape: OnceLock<Shape>,
+}
+
+/// A memo of `count` nodes of three values each, none computed.
+fn empty_memo(count: usize) -> Box<[AtomicU64]> {
+    (0..3 * count).map(|_| AtomicU64::new(0)).collect()
+}
+
+/// Store node `j`'s three values in a memo, R last, so that a reader who sees R sees them all.
+#[inline]
+fn store_node(memo: &[AtomicU64], j: usize, values: (f64, f64, f64)) {
+    memo[3 * j].store(values.0.to_bits(), Ordering::Relaxed);
+    memo[3 * j + 2].store(values.2.to_bits(), Ordering::Relaxed);
+    memo[3 * j + 1].store(values.1.to_bits(), Ordering::Release);
+}
+
+/// Node `j`'s three values from a memo, `None` while not computed.
+#[inline(always)]
+fn load_node(memo: &[AtomicU64], j: usize) -> Option<(f64, f64, f64)> {
+    let bits = memo[3 * j + 1].load(Ordering::Acquire);
+    (bits != 0).then(|| {
+        (
+            f64::from_bits(memo[3 * j].load(Ordering::Relaxed)),
+            f64::from_bits(bits),
+            f64::from_bits(memo[3 * j + 2].load(Ordering::Relaxed)),
+        )
+    })
 }
 
 /// How much smaller a ball a built table serves by the offset rule, as a fraction of its own:
@@ -508,21 +684,26 @@ fn hermite(
 /// A local extremum of R: its angle, and whether it is a maximum.
 type Extremum = (f64, bool);
 
-/// Local extrema of an interpolant in its cells `cells` (cell i from node i to i + 1, `dr` the
-/// slopes at the nodes, `alpha_at` a node's angle, `slope` the interpolant's slope): `(alpha,
-/// is_max)`, in increasing alpha, each located by bisection on the slope inside its cell.
+/// Local extrema of an interpolant in its cells `cells` (cell i from node i to i + 1 of `len`
+/// nodes, `dr(i)` the slope at node i or a number of its sign, `alpha_at` a node's angle,
+/// `slope` the interpolant's slope): `(alpha, is_max)`, in increasing alpha, each located by
+/// bisection on the slope inside its cell.
 fn extrema_in(
-    dr: &[f64],
+    len: usize,
+    dr: impl Fn(usize) -> f64,
     cells: std::ops::Range<usize>,
     alpha_at: impl Fn(usize) -> f64,
     slope: impl Fn(f64) -> f64,
 ) -> Vec<(f64, bool)> {
     let mut out = Vec::new();
     for i in cells {
-        let (d0, d1) = (dr[i], dr[i + 1]);
-        if d0 == 0.0 || (d0 > 0.0) == (d1 > 0.0) || d1 == 0.0 && i + 1 < dr.len() - 1 {
-            if d0 == 0.0 && i > 0 && (dr[i - 1] > 0.0) != (d1 > 0.0) && d1 != 0.0 {
-                out.push((alpha_at(i), dr[i - 1] > 0.0));
+        let (d0, d1) = (dr(i), dr(i + 1));
+        if d0 == 0.0 || (d0 > 0.0) == (d1 > 0.0) || d1 == 0.0 && i + 1 < len - 1 {
+            if d0 == 0.0 && i > 0 && d1 != 0.0 {
+                let before = dr(i - 1);
+                if (before > 0.0) != (d1 > 0.0) {
+                    out.push((alpha_at(i), before > 0.0));
+                }
             }
             continue;
         }
@@ -542,23 +723,28 @@ fn extrema_in(
 
 impl RadiusTable {
     /// Tabulate R(alpha) over the part of the plate the ball can reach, by the sweep of
-    /// `offset_sweep` (O(n) in the profile and the table), with the [`EXTENSION`]'s nodes.
+    /// `offset_sweep` (O(n) in the profile and the table), with the [`EXTENSION`]'s nodes. Where
+    /// the ball touches the plate at one point throughout, the table holds the sweep's crossings
+    /// and computes each node when first read (64 neighbouring nodes at a time; the values do not
+    /// depend on when, or which nodes are read), so a run pays for the part of the plate it
+    /// travels. The build computes only the nodes near the extrema of R: elsewhere the sign of
+    /// R', all that locating them needs, follows from the plate (docs/model.md section 4).
     pub fn new(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
         Self::build(profile, ball_radius, true, offset_sweep)
     }
 
     /// The same table by the direct tangency rule: a minimum over the plate's contacts for each
-    /// table angle. Slower by two orders of magnitude; kept as the reference the sweep and the
-    /// offset rule are tested against.
+    /// table angle, every node at the build. Slower by two orders of magnitude; kept as the
+    /// reference the sweep and the offset rule are tested against.
     pub fn new_direct(profile: &Profile, ball_radius: f64) -> Result<RadiusTable, String> {
         Self::build(profile, ball_radius, false, |spline, r, alphas, _| {
-            let mut out = (Vec::new(), Vec::new(), None);
+            let (mut rs, mut drs) = (Vec::new(), Vec::new());
             for (i, a) in alphas.enumerate() {
                 let (ri, dri) = radius_at(spline, r, a).ok_or(i)?;
-                out.0.push(ri);
-                out.1.push(dri);
+                rs.push(ri);
+                drs.push(dri);
             }
-            Ok(out)
+            Ok(Sweep::Computed(rs, drs, None))
         })
     }
 
@@ -606,22 +792,38 @@ impl RadiusTable {
             n: lead + n + trail,
             k: 0,
         };
-        let (mut r, mut dr, shape) =
-            values(&spline, ball_radius, grid, lead..lead + n).map_err(|i| {
-                format!(
-                    "{}: no ball contact at spring-lever angle {:.4} deg",
-                    profile.source,
-                    (a_lo + i as f64 * R_TABLE_STEP).to_degrees()
-                )
-            })?;
+        let sweep = values(&spline, ball_radius, grid, lead..lead + n).map_err(|i| {
+            format!(
+                "{}: no ball contact at spring-lever angle {:.4} deg",
+                profile.source,
+                (a_lo + i as f64 * R_TABLE_STEP).to_degrees()
+            )
+        })?;
         // past the range, only the nodes up to the first without a contact
-        let kept_lead = r[..lead].iter().rev().take_while(|v| v.is_finite()).count();
-        let kept_trail = r[lead + n..].iter().take_while(|v| v.is_finite()).count();
-        r.truncate(lead + n + kept_trail);
-        dr.truncate(lead + n + kept_trail);
-        r.drain(..lead - kept_lead);
-        dr.drain(..lead - kept_lead);
-        let lead = kept_lead;
+        let kept = |has: &dyn Fn(usize) -> bool| {
+            let before = (0..lead).rev().take_while(|&k| has(k)).count();
+            let after = (lead + n..grid.n).take_while(|&k| has(k)).count();
+            (lead - before)..(lead + n + after)
+        };
+        let (memo, shape, deferred, kept) = match sweep {
+            Sweep::Computed(r, dr, shape) => {
+                let kept = kept(&|k| r[k].is_finite());
+                let memo = empty_memo(kept.len());
+                for (j, k) in kept.clone().enumerate() {
+                    store_node(&memo, j, (0.0, r[k], dr[k]));
+                }
+                (memo, shape, None, kept)
+            }
+            Sweep::Deferred(crossings) => {
+                let kept = kept(&|k| crossings.best[k].1 != usize::MAX);
+                let deferred = Deferred {
+                    crossings: *crossings,
+                    skip: kept.start,
+                    shape: OnceLock::new(),
+                };
+                (empty_memo(kept.len()), None, Some(Box::new(deferred)), kept)
+            }
+        };
         let mut table = RadiusTable {
             alpha0: a_lo,
             step: R_TABLE_STEP,
@@ -629,11 +831,11 @@ impl RadiusTable {
             n,
             ball_radius,
             nodes: Nodes::Built {
-                r,
-                dr,
-                lead,
+                memo,
+                lead: lead - kept.start,
                 extrema: Vec::new(),
                 all_extrema: Vec::new(),
+                deferred,
             },
             ends,
             shape,
@@ -651,29 +853,73 @@ impl RadiusTable {
     }
 
     /// A built table's extrema over its range, and over every node (the range's, then those of
-    /// the cells before and after it).
+    /// the cells before and after it). The slope's sign at a node not computed yet is its
+    /// segment's ([`Crossings::slope_signs`]) where that decides it: then it is the sign the node
+    /// would have, and only the nodes near an extremum are computed.
     fn locate_extrema(&self) -> (Vec<Extremum>, Vec<Extremum>) {
-        let Nodes::Built { r, dr, lead, .. } = &self.nodes else {
+        let Nodes::Built { lead, deferred, .. } = &self.nodes else {
             unreachable!("only a built table locates its extrema")
         };
+        let len = self.built_len();
+        let slopes: Vec<f64> = match deferred {
+            None => (0..len).map(|j| self.built_node(j).2).collect(),
+            Some(d) => {
+                let (c, signs) = (&d.crossings, d.crossings.slope_signs());
+                (0..len)
+                    .map(|j| match signs[c.seg_of[c.best[j + d.skip].1]] {
+                        0.0 => self.built_node(j).2,
+                        sign => sign,
+                    })
+                    .collect()
+            }
+        };
+        let dr = |j: usize| slopes[j];
         let (lead, n) = (*lead, self.n);
         let in_range = extrema_in(
-            &dr[lead..lead + n],
+            n,
+            |i| dr(lead + i),
             0..n - 1,
             |i| self.alpha0 + i as f64 * self.step,
             |a| self.eval(a).map(|e| e.1).unwrap_or(0.0),
         );
         let angle = |j: usize| self.built_angle(j);
         let slope = |a: f64| {
-            let x = ((a - self.alpha0) / self.step + lead as f64).clamp(0.0, (r.len() - 1) as f64);
-            let j = (x as usize).min(r.len() - 2);
+            let x = ((a - self.alpha0) / self.step + lead as f64).clamp(0.0, (len - 1) as f64);
+            let j = (x as usize).min(len - 2);
             let cell = (self.step, 1.0 / self.step);
-            hermite(x - j as f64, cell, (r[j], dr[j]), (r[j + 1], dr[j + 1])).1
+            let (n0, n1) = (self.built_node(j), self.built_node(j + 1));
+            hermite(x - j as f64, cell, (n0.1, n0.2), (n1.1, n1.2)).1
         };
-        let mut all = extrema_in(dr, 0..lead, angle, slope);
+        let mut all = extrema_in(len, dr, 0..lead, angle, slope);
         all.extend_from_slice(&in_range);
-        all.extend(extrema_in(dr, lead + n - 1..r.len() - 1, angle, slope));
+        all.extend(extrema_in(len, dr, lead + n - 1..len - 1, angle, slope));
         (in_range, all)
+    }
+
+    /// What the build learnt of the contacts; a table that computes its nodes when read
+    /// computes them all for it, once.
+    fn shape(&self) -> Option<Shape> {
+        let Nodes::Built {
+            deferred: Some(d), ..
+        } = &self.nodes
+        else {
+            return self.shape;
+        };
+        Some(*d.shape.get_or_init(|| {
+            let mut shape = Shape {
+                one_point: true,
+                kappa_max: f64::NEG_INFINITY,
+                min_polar: f64::INFINITY,
+            };
+            for j in 0..self.built_len() {
+                let (kappa, ri, dri) = self.built_node(j);
+                if ri.is_finite() {
+                    shape.kappa_max = shape.kappa_max.max(kappa);
+                    shape.min_polar = shape.min_polar.min(ri * ri / (ri * ri + dri * dri).sqrt());
+                }
+            }
+            shape
+        }))
     }
 
     /// The table of the same plate for a ball of `ball_radius`, from this one's by the offset
@@ -686,16 +932,19 @@ impl RadiusTable {
     /// never touches), or where the plate bends toward the ball more sharply than the larger
     /// ball fits (it would touch twice), or where the moved nodes do not reach over the range (a
     /// ball more than [`EXTENSION`] smaller), or for a table that was built without the sweep.
+    /// The first table for a ball from a base whose nodes are computed when read computes all
+    /// of the base's (the rule's conditions need every contact).
     pub fn for_ball(self: &Arc<Self>, ball_radius: f64) -> Option<RadiusTable> {
         let base = match &self.nodes {
             Nodes::Built { .. } => self.clone(),
             Nodes::Offset { base, .. } => base.clone(),
         };
         let delta = ball_radius - base.ball_radius;
-        let shape = base.shape?;
+        if ball_radius.is_nan() || ball_radius <= 0.0 {
+            return None;
+        }
+        let shape = base.shape()?;
         if !shape.one_point
-            || ball_radius.is_nan()
-            || ball_radius <= 0.0
             || shape.kappa_max * ball_radius >= 1.0 - 1e-3
             || delta.abs() >= 0.5 * shape.min_polar
         {
@@ -735,7 +984,7 @@ impl RadiusTable {
                 delta,
                 first,
                 count,
-                memo: (0..3 * count).map(|_| AtomicU64::new(0)).collect(),
+                memo: empty_memo(count),
             },
             ends: self.ends,
             shape: None,
@@ -763,7 +1012,7 @@ impl RadiusTable {
     /// A built table's nodes, past its range included.
     fn built_len(&self) -> usize {
         match &self.nodes {
-            Nodes::Built { r, .. } => r.len(),
+            Nodes::Built { memo, .. } => memo.len() / 3,
             Nodes::Offset { .. } => unreachable!("a built table's"),
         }
     }
@@ -777,14 +1026,71 @@ impl RadiusTable {
         (alpha - self.alpha0) * self.inv_step + *lead as f64
     }
 
+    /// A built table's node `j` (past its range included): the plate's curvature at the
+    /// contact, R and R' (computed if not yet).
+    #[inline(always)]
+    fn built_node(&self, j: usize) -> (f64, f64, f64) {
+        let Nodes::Built { memo, .. } = &self.nodes else {
+            unreachable!("a built table's")
+        };
+        match load_node(memo, j) {
+            Some(node) => node,
+            None => self.compute_built_chunk(j),
+        }
+    }
+
+    /// A built table's node `j` not computed yet: the nodes of its block of rays at once (a run
+    /// reads neighbouring nodes), stored in the memo. A crossing of the ray with the offset
+    /// curve is a contact; should the Newton iteration not reach one, the direct rule decides.
+    #[cold]
+    #[inline(never)]
+    fn compute_built_chunk(&self, j: usize) -> (f64, f64, f64) {
+        let Nodes::Built {
+            memo,
+            deferred: Some(d),
+            ..
+        } = &self.nodes
+        else {
+            unreachable!("a table that computes its nodes when read")
+        };
+        let c = &d.crossings;
+        let g = c.grid.first + (j + d.skip) as isize;
+        let block = g.div_euclid(RAY_BLOCK) * RAY_BLOCK;
+        let sc = c.ray_block(block);
+        let mut out = (0.0, 0.0, 0.0);
+        // the block's nodes: grid indices k, the table's jj = k - skip
+        let len = self.built_len() as isize;
+        for m in 0..RAY_BLOCK {
+            let k = block + m - c.grid.first;
+            let jj = k - d.skip as isize;
+            if jj < 0 {
+                continue;
+            }
+            if jj >= len {
+                break;
+            }
+            let (k, jj) = (k as usize, jj as usize);
+            let node = match c.contact(k, c.ray(sc, m as usize)) {
+                Some(((ri, dri), kappa)) => (kappa, ri, dri),
+                None => radius_at(&c.spline, c.r, self.built_angle(jj))
+                    .map_or((f64::NAN, f64::NAN, f64::NAN), |(ri, dri)| {
+                        (f64::NAN, ri, dri)
+                    }),
+            };
+            store_node(memo, jj, node);
+            if jj == j {
+                out = node;
+            }
+        }
+        out
+    }
+
     /// A built table's node `j` (past its range included) moved by the offset rule for a ball
     /// `delta` larger: its angle, R and R' there.
     #[inline]
     fn offset_node(&self, j: usize, delta: f64) -> (f64, f64, f64) {
-        let Nodes::Built { r, dr, .. } = &self.nodes else {
-            unreachable!("an offset table's base is built")
-        };
-        let (theta, r1, dr1) = offset_rule(r[j], dr[j], delta);
+        let (_, r0, dr0) = self.built_node(j);
+        let (theta, r1, dr1) = offset_rule(r0, dr0, delta);
         (self.built_angle(j) + theta, r1, dr1)
     }
 
@@ -809,22 +1115,14 @@ impl RadiusTable {
     #[inline(always)]
     fn node(&self, i: usize) -> (f64, f64, f64) {
         match &self.nodes {
-            Nodes::Built { r, dr, lead, .. } => (
-                self.alpha0 + i as f64 * self.step,
-                r[lead + i],
-                dr[lead + i],
-            ),
-            Nodes::Offset { memo, .. } => {
-                let bits = memo[3 * i + 1].load(Ordering::Acquire);
-                if bits == 0 {
-                    return self.compute_chunk(i);
-                }
-                (
-                    f64::from_bits(memo[3 * i].load(Ordering::Relaxed)),
-                    f64::from_bits(bits),
-                    f64::from_bits(memo[3 * i + 2].load(Ordering::Relaxed)),
-                )
+            Nodes::Built { lead, .. } => {
+                let (_, r, dr) = self.built_node(lead + i);
+                (self.alpha0 + i as f64 * self.step, r, dr)
             }
+            Nodes::Offset { memo, .. } => match load_node(memo, i) {
+                Some(node) => node,
+                None => self.compute_offset_chunk(i),
+            },
         }
     }
 
@@ -832,7 +1130,7 @@ impl RadiusTable {
     /// nodes), stored in the memo.
     #[cold]
     #[inline(never)]
-    fn compute_chunk(&self, i: usize) -> (f64, f64, f64) {
+    fn compute_offset_chunk(&self, i: usize) -> (f64, f64, f64) {
         let Nodes::Offset {
             base,
             delta,
@@ -847,9 +1145,7 @@ impl RadiusTable {
         let mut out = (0.0, 0.0, 0.0);
         for k in start..(start + OFFSET_CHUNK).min(*count) {
             let node = base.offset_node(first + k, *delta);
-            memo[3 * k].store(node.0.to_bits(), Ordering::Relaxed);
-            memo[3 * k + 2].store(node.2.to_bits(), Ordering::Relaxed);
-            memo[3 * k + 1].store(node.1.to_bits(), Ordering::Release);
+            store_node(memo, k, node);
             if k == i {
                 out = node;
             }
@@ -857,17 +1153,17 @@ impl RadiusTable {
         out
     }
 
-    /// Every node: its angle, R and R' (computing an offset table's).
+    /// Every node: its angle, R and R' (computing those not computed yet).
     pub fn nodes(&self) -> Vec<(f64, f64, f64)> {
         (0..self.len()).map(|i| self.node(i)).collect()
     }
 
-    /// R at every node (computing an offset table's).
+    /// R at every node (computing those not computed yet).
     pub fn r_values(&self) -> Vec<f64> {
         (0..self.len()).map(|i| self.node(i).1).collect()
     }
 
-    /// R' at every node (computing an offset table's).
+    /// R' at every node (computing those not computed yet).
     pub fn dr_values(&self) -> Vec<f64> {
         (0..self.len()).map(|i| self.node(i).2).collect()
     }
@@ -888,14 +1184,15 @@ impl RadiusTable {
         }
         let x = x.clamp(0.0, last);
         match &self.nodes {
-            Nodes::Built { r, dr, lead, .. } => {
+            Nodes::Built { lead, .. } => {
                 let i = (x as usize).min(self.n - 2);
                 let j = lead + i;
+                let (n0, n1) = (self.built_node(j), self.built_node(j + 1));
                 Some(hermite(
                     x - i as f64,
                     (self.step, self.inv_step),
-                    (r[j], dr[j]),
-                    (r[j + 1], dr[j + 1]),
+                    (n0.1, n0.2),
+                    (n1.1, n1.2),
                 ))
             }
             Nodes::Offset {
@@ -993,6 +1290,110 @@ mod tests {
             pts += &format!("{},{}\n", rad * (a * DEG).cos(), rad * (a * DEG).sin());
         }
         Profile::parse(&pts, "notched").unwrap()
+    }
+
+    /// The shipped plate with Gaussian noise of `sigma` (m) on y, as a measured plate, and the
+    /// same fitted by the smoothing spline.
+    fn measured_plates(sigma: f64, seed: u64) -> [Profile; 2] {
+        let mut rng = crate::random::Random::new(seed);
+        let text = std::fs::read_to_string(
+            crate::physics::default_resources_dir().join("detent_profile.csv"),
+        )
+        .unwrap();
+        let mut noisy = String::from("x_mm,y_mm\n");
+        for line in text.lines().skip(1) {
+            let (x, y) = line.split_once(',').unwrap();
+            let y: f64 = y.parse().unwrap();
+            noisy += &format!("{x},{:.6}\n", y + sigma * 1e3 * rng.normal());
+        }
+        let raw = Profile::parse(&noisy, "measured").unwrap();
+        let smoothed = crate::physics::smoothing::smooth_profile(&raw, sigma);
+        [raw, smoothed]
+    }
+
+    /// How many of a built table's nodes are computed.
+    fn computed_nodes(t: &RadiusTable) -> usize {
+        let Nodes::Built { memo, .. } = &t.nodes else {
+            unreachable!()
+        };
+        (0..t.built_len())
+            .filter(|&j| load_node(memo, j).is_some())
+            .count()
+    }
+
+    #[test]
+    fn a_table_read_when_needed_locates_the_extrema_that_every_node_gives_bit_for_bit() {
+        let shipped = default_profile();
+        let notched = notched_plate(
+            &[(48.0, 6.0, -1.2), (55.0, 2.0, -0.4), (62.0, 6.0, -1.2)],
+            |x| (1.0 - x * x).powi(2),
+        );
+        let mut plates = vec![(shipped.clone(), 0.0005), (notched, 0.0015)];
+        for ball in [0.001, 0.0015, 0.0025] {
+            plates.push((shipped.clone(), ball));
+        }
+        for (sigma, seed) in [(2e-6, 1), (5e-6, 2)] {
+            for plate in measured_plates(sigma, seed) {
+                plates.push((plate, 0.0015));
+            }
+        }
+        let mut deferred = 0;
+        for (k, (plate, ball)) in plates.iter().enumerate() {
+            let table = RadiusTable::new(plate, *ball).unwrap();
+            let Nodes::Built {
+                extrema,
+                all_extrema,
+                deferred: d,
+                ..
+            } = &table.nodes
+            else {
+                unreachable!()
+            };
+            let (extrema, all_extrema) = (extrema.clone(), all_extrema.clone());
+            if d.is_some() {
+                deferred += 1;
+                // the build computed the nodes near the extrema, few of all
+                let computed = computed_nodes(&table);
+                assert!(
+                    computed * 5 < table.built_len(),
+                    "plate {k}: the build computed {computed} of {} nodes",
+                    table.built_len()
+                );
+            }
+            // with every node computed, the same extrema, bit for bit
+            let _ = table.r_values();
+            (0..table.built_len()).for_each(|j| {
+                table.built_node(j);
+            });
+            assert_eq!(computed_nodes(&table), table.built_len());
+            let (again, all_again) = table.locate_extrema();
+            assert_eq!(extrema, again, "plate {k}");
+            assert_eq!(all_extrema, all_again, "plate {k}");
+            assert!(extrema.len() >= 9, "plate {k}: {} extrema", extrema.len());
+        }
+        assert!(deferred >= 6, "{deferred} tables read when needed");
+    }
+
+    #[test]
+    fn a_table_read_when_needed_has_the_same_nodes_whichever_are_read_first() {
+        let prof = default_profile();
+        let ascending = RadiusTable::new(&prof, 0.0015).unwrap();
+        let scattered = RadiusTable::new(&prof, 0.0015).unwrap();
+        let n = scattered.built_len();
+        // every 7th node from the top, then the rest
+        for j in (0..n).rev().step_by(7) {
+            scattered.built_node(j);
+        }
+        let nodes = |t: &RadiusTable| -> Vec<(u64, u64, u64)> {
+            (0..n)
+                .map(|j| {
+                    let v = t.built_node(j);
+                    (v.0.to_bits(), v.1.to_bits(), v.2.to_bits())
+                })
+                .collect()
+        };
+        assert_eq!(nodes(&ascending), nodes(&scattered));
+        assert_eq!(ascending.shape(), scattered.shape());
     }
 
     #[test]
