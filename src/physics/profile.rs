@@ -80,8 +80,7 @@ impl Profile {
             line,
             message,
         };
-        let mut lines = text
-            .lines()
+        let mut lines = lines_of(text)
             .enumerate()
             .filter(|(_, l)| !l.trim().is_empty());
         let (hline, header) = lines
@@ -100,8 +99,7 @@ impl Profile {
         let mut points = Vec::new();
         let mut line_of = Vec::new();
         for (i, line) in lines {
-            let mut split = line.split(',').map(str::trim);
-            let (Some(x), Some(y), None) = (split.next(), split.next(), split.next()) else {
+            let (Some(x), Some(y), None) = two_cells(line) else {
                 return Err(err(
                     Some(i + 1),
                     format!(
@@ -349,6 +347,41 @@ impl PlateSpline {
     }
 }
 
+/// The lines of `text`, as `str::lines` gives them (split at "\n", a "\r" before it dropped),
+/// by a byte scan: a profile has a few thousand short lines, for which the general searcher's
+/// set-up costs more than the search.
+fn lines_of(text: &str) -> impl Iterator<Item = &str> {
+    let mut rest = text;
+    std::iter::from_fn(move || {
+        if rest.is_empty() {
+            return None;
+        }
+        match rest.bytes().position(|b| b == b'\n') {
+            Some(end) => {
+                let line = &rest[..end];
+                rest = &rest[end + 1..];
+                Some(line.strip_suffix('\r').unwrap_or(line))
+            }
+            None => Some(std::mem::take(&mut rest)),
+        }
+    })
+}
+
+/// A line's first two comma-separated cells, trimmed, and whether it has a third, by a byte
+/// scan (see [`lines_of`]).
+fn two_cells(line: &str) -> (Option<&str>, Option<&str>, Option<()>) {
+    let Some(comma) = line.bytes().position(|b| b == b',') else {
+        return (Some(line.trim()), None, None);
+    };
+    let rest = &line[comma + 1..];
+    let more = rest.bytes().any(|b| b == b',').then_some(());
+    let y = match rest.bytes().position(|b| b == b',') {
+        Some(end) => &rest[..end],
+        None => rest,
+    };
+    (Some(line[..comma].trim()), Some(y.trim()), more)
+}
+
 /// The shape of a line that is not the header, without quoting it (a message may reach a
 /// user who must not read the file): its number of fields and their separator.
 fn describe_fields(line: &str) -> String {
@@ -373,6 +406,30 @@ fn describe_fields(line: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_byte_scan_splits_lines_and_cells_as_the_standard_library_does() {
+        let texts = [
+            "",
+            "\n",
+            "a",
+            "a\n",
+            "a\r\nb\r\n",
+            "a\rb\r",
+            "\n\nx,y\n\r\n 1 , 2 \n3,4,5\n6\n,7\n8,\n\u{e9},\u{2003}9\u{2003}",
+            "x_mm,y_mm\r\n90.5,70.25\r\n,,\r",
+        ];
+        for text in texts {
+            let ours: Vec<&str> = lines_of(text).collect();
+            let std: Vec<&str> = text.lines().collect();
+            assert_eq!(ours, std, "{text:?}");
+            for line in std {
+                let mut split = line.split(',').map(str::trim);
+                let cells = (split.next(), split.next(), split.next().map(|_| ()));
+                assert_eq!(two_cells(line), cells, "{line:?}");
+            }
+        }
+    }
 
     #[test]
     fn malformed_cell_is_reported_with_file_and_line() {
