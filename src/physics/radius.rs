@@ -241,7 +241,8 @@ impl Crossings {
         let rays = crossings.rays(0..grid.n);
         let none = (f64::INFINITY, usize::MAX);
         let mut best = vec![none; grid.n];
-        let mut second = vec![none; grid.n];
+        // allocated at the first second crossing (most plates have none)
+        let mut second = Vec::new();
         let offset = &crossings.offset;
         let angle: Vec<f64> = offset.iter().map(|(c, _)| c.y.atan2(c.x)).collect();
         for j in 0..offset.len() - 1 {
@@ -263,16 +264,22 @@ impl Crossings {
                 if radius <= 0.0 {
                     continue;
                 }
-                if radius < best[i].0 {
-                    second[i] = best[i];
+                let b = best[i];
+                if radius < b.0 {
+                    if b.1 != usize::MAX {
+                        if second.is_empty() {
+                            second = vec![none; grid.n];
+                        }
+                        second[i] = b;
+                    }
                     best[i] = (radius, j);
-                } else if radius < second[i].0 {
+                } else if radius < second.get(i).map_or(f64::INFINITY, |s| s.0) {
+                    if second.is_empty() {
+                        second = vec![none; grid.n];
+                    }
                     second[i] = (radius, j);
                 }
             }
-        }
-        if second.iter().all(|c| c.1 == usize::MAX) {
-            second = Vec::new();
         }
         (crossings.best, crossings.second) = (best, second);
         crossings
@@ -589,9 +596,10 @@ struct Deferred {
     shape: OnceLock<Shape>,
 }
 
-/// A memo of `count` nodes of three values each, none computed.
+/// A memo of `count` nodes of three values each, none computed: zeroed by the allocator, so
+/// that fresh memory is not written (the pages a run never reads are never touched).
 fn empty_memo(count: usize) -> Box<[AtomicU64]> {
-    (0..3 * count).map(|_| AtomicU64::new(0)).collect()
+    bytemuck::zeroed_slice_box(3 * count)
 }
 
 /// Store node `j`'s three values in a memo, R last, so that a reader who sees R sees them all.
