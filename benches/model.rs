@@ -153,8 +153,16 @@ fn setup(c: &mut Criterion) {
     use shift_robot::physics::Profile;
     let profile = Profile::load(&default_resources_dir().join("detent_profile.csv")).unwrap();
     let p = DetentParams::default();
+    // the set-up computes the nodes near the extrema of R; a run computes those it reads
     c.bench_function("detent_setup_offset_sweep", |b| {
         b.iter(|| Detent::new(black_box(&profile), p).unwrap())
+    });
+    c.bench_function("radius_table_offset_sweep_every_node", |b| {
+        b.iter(|| {
+            RadiusTable::new(black_box(&profile), p.ball_radius)
+                .unwrap()
+                .r_values()
+        })
     });
     // a new ball on the same plate: the table from the shared one by the offset rule (its nodes
     // computed when read), then the gears; and the same with every node computed
