@@ -374,10 +374,9 @@ fn two_cells(line: &str) -> (Option<&str>, Option<&str>, Option<()>) {
         return (Some(line.trim()), None, None);
     };
     let rest = &line[comma + 1..];
-    let more = rest.bytes().any(|b| b == b',').then_some(());
-    let y = match rest.bytes().position(|b| b == b',') {
-        Some(end) => &rest[..end],
-        None => rest,
+    let (y, more) = match rest.bytes().position(|b| b == b',') {
+        Some(end) => (&rest[..end], Some(())),
+        None => (rest, None),
     };
     (Some(line[..comma].trim()), Some(y.trim()), more)
 }

@@ -448,12 +448,12 @@ impl Crossings {
 /// node outside `required` (the table's range, in the grid's indices) without a contact is NaN;
 /// inside, it fails the sweep with its index there.
 fn offset_sweep(
-    spline: &PlateSpline,
+    spline: PlateSpline,
     r: f64,
     grid: Grid,
     required: std::ops::Range<usize>,
 ) -> Result<Sweep, usize> {
-    let crossings = Crossings::new(spline.clone(), r, grid);
+    let crossings = Crossings::new(spline, r, grid);
     if let Some(k) = required
         .clone()
         .find(|&k| crossings.best[k].1 == usize::MAX)
@@ -748,7 +748,7 @@ impl RadiusTable {
         Self::build(profile, ball_radius, false, |spline, r, alphas, _| {
             let (mut rs, mut drs) = (Vec::new(), Vec::new());
             for (i, a) in alphas.enumerate() {
-                let (ri, dri) = radius_at(spline, r, a).ok_or(i)?;
+                let (ri, dri) = radius_at(&spline, r, a).ok_or(i)?;
                 rs.push(ri);
                 drs.push(dri);
             }
@@ -771,7 +771,7 @@ impl RadiusTable {
         values: F,
     ) -> Result<RadiusTable, String>
     where
-        F: FnOnce(&PlateSpline, f64, Grid, std::ops::Range<usize>) -> Result<Sweep, usize>,
+        F: FnOnce(PlateSpline, f64, Grid, std::ops::Range<usize>) -> Result<Sweep, usize>,
     {
         let spline = PlateSpline::new(profile);
         let pts = spline.points();
@@ -800,7 +800,7 @@ impl RadiusTable {
             n: lead + n + trail,
             k: 0,
         };
-        let sweep = values(&spline, ball_radius, grid, lead..lead + n).map_err(|i| {
+        let sweep = values(spline, ball_radius, grid, lead..lead + n).map_err(|i| {
             format!(
                 "{}: no ball contact at spring-lever angle {:.4} deg",
                 profile.source,
@@ -1369,7 +1369,6 @@ mod tests {
                 );
             }
             // with every node computed, the same extrema, bit for bit
-            let _ = table.r_values();
             (0..table.built_len()).for_each(|j| {
                 table.built_node(j);
             });
