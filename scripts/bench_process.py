@@ -1,7 +1,8 @@
 """The whole native ND process against the independent scipy reference, in one measurement
 (issue 18): `target/release/shift-robot simulate --phi0 76.3` as a process, from spawn to exit,
-best of 10, against the reference's ND (tests/reference/shift_robot_ref.py: DOP853 at rtol 1e-10
-with its events, to the same 2 s) measured both ways, best of 3: as a process too, from spawn to
+best of 10 (the tool as scripts/build_cli.sh builds it for the main job: statically linked),
+against the reference's ND (tests/reference/shift_robot_ref.py: DOP853 at rtol 1e-10 with its
+events, to the same 2 s) measured both ways, best of 3: as a process too, from spawn to
 exit (Python, its imports, the symbolic set-up and the run: what a user of it waits for), and
 its run alone inside Python (the symbolic set-up excluded). Prints the times and the ratios. A
 measurement, not a test: run it on a quiet machine.
@@ -36,6 +37,8 @@ def main():
     from shift_robot_ref import Model
 
     cli = [str(ROOT / "target" / "release" / "shift-robot"), "simulate", "--phi0", "76.3"]
+    headers = subprocess.run(["readelf", "-lW", cli[0]], check=True, capture_output=True, text=True).stdout
+    linked = "dynamically" if "INTERP" in headers else "statically"
     native = best(lambda: subprocess.run(cli, check=True, stdout=subprocess.DEVNULL), args.runs)
     spawn = best(lambda: subprocess.run(["true"], check=True), args.runs)
     script = (
@@ -47,6 +50,7 @@ def main():
     model = Model()
     reference = best(lambda: model.run(76.3 * math.pi / 180, True, t_end=2.0), 3)
     print(f"native ND process (spawn to exit):    {native * 1e3:.2f} ms, of which spawning `true` takes {spawn * 1e3:.2f} ms")
+    print(f"  (the tool is {linked} linked; scripts/build_cli.sh, as the main job, links it statically)")
     print(f"scipy reference ND process (spawn to exit): {reference_process * 1e3:.0f} ms")
     print(f"scipy reference ND run alone:          {reference * 1e3:.0f} ms")
     print(f"process against process: {reference_process / native:.0f}x")

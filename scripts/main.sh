@@ -14,11 +14,12 @@ source scripts/venv.sh
 OUT="${OUT:-out}"
 pythonfmu build -f scripts/vehicle/car.py -d target/vehicle >/dev/null
 cargo run --release -p fmu-build -- --vehicle target/vehicle/Car.fmu
+bash scripts/build_cli.sh
 python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --out "$OUT/rig" \
     --report "$OUT/rig" --spec specs/default_shifter.toml
 python scripts/shiftrig.py --ssp target/fmu/ShiftRig.ssp --tool libcosim --no-limit-block --out "$OUT/rig-no-limit-block"
 python scripts/paper_fmu.py --fmu target/fmu/ShiftRobot.fmu --out "$OUT"
-cargo run --release -q -- study studies/limit_block.toml --out "$OUT/study" --plot "$OUT/study"
-cargo run --release -q -- shock
-cargo run --release -q -- study studies/jump_out.toml --out "$OUT/jump-out"
+target/release/shift-robot study studies/limit_block.toml --out "$OUT/study" --plot "$OUT/study"
+target/release/shift-robot shock
+target/release/shift-robot study studies/jump_out.toml --out "$OUT/jump-out"
 python scripts/shiftinvehicle.py --ssp target/fmu/ShiftInVehicle.ssp --csv "$OUT/vehicle.csv"

@@ -55,4 +55,6 @@ if rustup toolchain install nightly --profile minimal >/dev/null 2>&1 && \
 else
     echo "nightly toolchain unavailable: the cargo fuzz targets are not run"
 fi
+# the Python half runs the command-line tool as the main job builds it: statically linked
+bash scripts/build_cli.sh
 python -m pytest

@@ -82,7 +82,7 @@ impl Profile {
         };
         let mut lines = lines_of(text)
             .enumerate()
-            .filter(|(_, l)| !l.trim().is_empty());
+            .filter(|(_, l)| !trim(l).is_empty());
         let (hline, header) = lines
             .next()
             .ok_or_else(|| err(None, "file is empty".into()))?;
@@ -110,9 +110,7 @@ impl Profile {
             };
             let mut xy = [0.0; 2];
             for (k, cell) in [x, y].iter().enumerate() {
-                xy[k] = cell
-                    .parse::<f64>()
-                    .ok()
+                xy[k] = number(cell)
                     .filter(|v| v.is_finite())
                     .ok_or_else(|| {
                         let column = ["x_mm", "y_mm"][k];
@@ -371,14 +369,66 @@ fn lines_of(text: &str) -> impl Iterator<Item = &str> {
 /// scan (see [`lines_of`]).
 fn two_cells(line: &str) -> (Option<&str>, Option<&str>, Option<()>) {
     let Some(comma) = line.bytes().position(|b| b == b',') else {
-        return (Some(line.trim()), None, None);
+        return (Some(trim(line)), None, None);
     };
     let rest = &line[comma + 1..];
     let (y, more) = match rest.bytes().position(|b| b == b',') {
         Some(end) => (&rest[..end], Some(())),
         None => (rest, None),
     };
-    (Some(line[..comma].trim()), Some(y.trim()), more)
+    (Some(trim(&line[..comma])), Some(trim(y)), more)
+}
+
+/// `str::trim`, with the ASCII white space (the usual case) stripped by a byte scan: the
+/// general one decodes every character it looks at. Where a non-ASCII character is left at an
+/// end, the rest goes to `str::trim`, so the result is always the same.
+fn trim(cell: &str) -> &str {
+    // the ASCII characters of Unicode's White_Space, which `str::trim` strips
+    let space = |b: &u8| matches!(b, b' ' | b'\t' | b'\n' | 0x0b | 0x0c | b'\r');
+    let bytes = cell.as_bytes();
+    let start = bytes.iter().position(|b| !space(b)).unwrap_or(bytes.len());
+    let end = bytes.iter().rposition(|b| !space(b)).map_or(start, |e| e + 1);
+    // both ends are at ASCII bytes or at the text's ends, so they are character boundaries
+    let inner = &cell[start..end];
+    match (inner.as_bytes().first(), inner.as_bytes().last()) {
+        (Some(a), Some(b)) if !a.is_ascii() || !b.is_ascii() => inner.trim(),
+        _ => inner,
+    }
+}
+
+/// A trimmed cell's number, as `str::parse::<f64>` gives it. Plain decimals of at most 15
+/// digits (`-90.667931`: every profile we have seen) are read by a byte scan: their digits
+/// make an integer below 2^53 and their scale a power of ten up to 1e15, both exact in f64,
+/// so the one correctly rounded division is the correctly rounded value of the decimal, which
+/// is what the standard library returns (it takes the same path for them, after a general
+/// scan that costs more than the digits). Anything else goes to `str::parse`.
+fn number(cell: &str) -> Option<f64> {
+    const SCALE: [f64; 16] = [
+        1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+    ];
+    let bytes = cell.as_bytes();
+    let (negative, body) = match bytes.first() {
+        Some(b'-') => (true, &bytes[1..]),
+        Some(b'+') => (false, &bytes[1..]),
+        _ => (false, bytes),
+    };
+    let (mut mantissa, mut digits, mut point) = (0u64, 0usize, None);
+    for (i, &b) in body.iter().enumerate() {
+        match b {
+            b'0'..=b'9' if digits < 15 => {
+                mantissa = mantissa * 10 + u64::from(b - b'0');
+                digits += 1;
+            }
+            b'.' if point.is_none() => point = Some(i),
+            _ => return cell.parse().ok(),
+        }
+    }
+    if digits == 0 {
+        return cell.parse().ok();
+    }
+    let decimals = point.map_or(0, |p| body.len() - 1 - p);
+    let value = mantissa as f64 / SCALE[decimals];
+    Some(if negative { -value } else { value })
 }
 
 /// The shape of a line that is not the header, without quoting it (a message may reach a
@@ -417,6 +467,7 @@ mod tests {
             "a\rb\r",
             "\n\nx,y\n\r\n 1 , 2 \n3,4,5\n6\n,7\n8,\n\u{e9},\u{2003}9\u{2003}",
             "x_mm,y_mm\r\n90.5,70.25\r\n,,\r",
+            "\u{b}1\u{c},\t\u{a0}2\u{a0} \n \u{3000}\u{85}, \u{2028}x\u{b}\n\u{a0}\n\t \u{b}\n",
         ];
         for text in texts {
             let ours: Vec<&str> = lines_of(text).collect();
@@ -427,6 +478,48 @@ mod tests {
                 let cells = (split.next(), split.next(), split.next().map(|_| ()));
                 assert_eq!(two_cells(line), cells, "{line:?}");
             }
+        }
+    }
+
+    #[test]
+    fn a_cell_is_read_as_the_standard_library_reads_it() {
+        let mut cells: Vec<String> = [
+            "", ".", "-", "+", "-.", "0", "-0", "+0.0", "-0.000", "1.", ".5", "-.5", "00012.3400",
+            "1e3", "1E-3", "2.5e+2", "inf", "-inf", "NaN", "1..2", "1.2.3", "--1", "+-1", "1-",
+            "0x10", "1_000", " 1", "1 ", "\u{e9}", "123456789012345", "1234567890123456",
+            "0.123456789012345", "0.1234567890123456", "99999999999999.9", "9007199254740993",
+            "90.667931", "-70.216090", "1e400", "1e-400",
+        ]
+        .map(String::from)
+        .to_vec();
+        // decimals of every length to 20 digits, every position of the point, both signs, from
+        // a fixed linear congruential sequence of digits
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        for len in 1..=20 {
+            for point in 0..=len {
+                for sign in ["", "-", "+"] {
+                    let mut cell = String::from(sign);
+                    for i in 0..len {
+                        if i == point {
+                            cell.push('.');
+                        }
+                        state = state.wrapping_mul(6364136223846793005).wrapping_add(1);
+                        cell.push(char::from(b'0' + (state >> 60) as u8 % 10));
+                    }
+                    if point == len {
+                        cell.push('.');
+                    }
+                    cells.push(cell);
+                }
+            }
+        }
+        for cell in &cells {
+            let (ours, std) = (number(cell), cell.parse::<f64>().ok());
+            assert_eq!(
+                ours.map(f64::to_bits),
+                std.map(f64::to_bits),
+                "{cell:?}: {ours:?} against {std:?}"
+            );
         }
     }
 

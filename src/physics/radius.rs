@@ -174,9 +174,12 @@ struct Crossings {
     samples: Vec<f64>,
     seg_of: Vec<usize>,
     offset: Vec<(Vector2<f64>, Vector2<f64>)>,
-    /// Per grid angle: the nearest crossing (radius on the polyline, sample interval; interval
-    /// `usize::MAX`: none) and the second nearest (empty where there is none anywhere).
-    best: Vec<(f64, usize)>,
+    /// Per grid angle: the sample interval of the nearest crossing (`NO_CROSSING`: none), its
+    /// radius on the polyline, and the second nearest crossing (radius, interval). Where no ray
+    /// crosses twice (`second` empty) the radii are not kept: only the tie with a second
+    /// crossing reads them.
+    best: Vec<u32>,
+    best_radius: Vec<f64>,
     second: Vec<(f64, usize)>,
     /// sin and cos of `m step`, `m < RAY_BLOCK` (see [`Crossings::ray_block`]).
     fine: Vec<(f64, f64)>,
@@ -184,6 +187,9 @@ struct Crossings {
 
 /// The grid's rays are computed in blocks of this many angles ([`Crossings::ray_block`]).
 const RAY_BLOCK: isize = 64;
+
+/// [`Crossings`]'s mark of a grid angle whose ray crosses no part of the offset curve.
+const NO_CROSSING: u32 = u32::MAX;
 
 impl Crossings {
     fn new(spline: PlateSpline, r: f64, grid: Grid) -> Crossings {
@@ -235,16 +241,20 @@ impl Crossings {
             seg_of,
             offset,
             best: Vec::new(),
+            best_radius: Vec::new(),
             second: Vec::new(),
             fine,
         };
-        let rays = crossings.rays(0..grid.n);
+        let mut ray = crossings.ray_cursor();
         let none = (f64::INFINITY, usize::MAX);
-        let mut best = vec![none; grid.n];
+        let (mut best, mut best_radius) = (vec![NO_CROSSING; grid.n], vec![f64::INFINITY; grid.n]);
         // allocated at the first second crossing (most plates have none)
         let mut second = Vec::new();
         let offset = &crossings.offset;
         let angle: Vec<f64> = offset.iter().map(|(c, _)| c.y.atan2(c.x)).collect();
+        // the intervals are numbered in u32: a profile within MAX_PROFILE_BYTES has at most a
+        // million points, each cut in at most 1024 pieces
+        debug_assert!(offset.len() < NO_CROSSING as usize);
         for j in 0..offset.len() - 1 {
             let (c0, c1) = (offset[j].0, offset[j + 1].0);
             let (t0, t1) = (angle[j], angle[j + 1]);
@@ -256,7 +266,7 @@ impl Crossings {
             }
             let last = (last as usize).min(grid.n - 1);
             for i in first as usize..=last {
-                let u = rays[i];
+                let u = ray(i);
                 // where the chord c0-c1 meets the ray
                 let (g0, g1) = (cross(u, c0), cross(u, c1));
                 let f = if g0 == g1 { 0.0 } else { g0 / (g0 - g1) };
@@ -264,15 +274,15 @@ impl Crossings {
                 if radius <= 0.0 {
                     continue;
                 }
-                let b = best[i];
+                let b = (best_radius[i], best[i]);
                 if radius < b.0 {
-                    if b.1 != usize::MAX {
+                    if b.1 != NO_CROSSING {
                         if second.is_empty() {
                             second = vec![none; grid.n];
                         }
-                        second[i] = b;
+                        second[i] = (b.0, b.1 as usize);
                     }
-                    best[i] = (radius, j);
+                    (best_radius[i], best[i]) = (radius, j as u32);
                 } else if radius < second.get(i).map_or(f64::INFINITY, |s| s.0) {
                     if second.is_empty() {
                         second = vec![none; grid.n];
@@ -281,7 +291,11 @@ impl Crossings {
                 }
             }
         }
-        (crossings.best, crossings.second) = (best, second);
+        drop(ray);
+        if second.is_empty() {
+            best_radius = Vec::new();
+        }
+        (crossings.best, crossings.best_radius, crossings.second) = (best, best_radius, second);
         crossings
     }
 
@@ -306,6 +320,26 @@ impl Crossings {
         Vector2::new(cb * cf - sb * sf, sb * cf + cb * sf)
     }
 
+    /// The unit ray of a grid node (index from the grid's first), the same as [`Crossings::rays`]
+    /// gives, without a vector of them: the block's angle is kept from the last call, so nodes
+    /// read in order cost one `sin_cos` a block.
+    fn ray_cursor(&self) -> impl FnMut(usize) -> Vector2<f64> + '_ {
+        let mut at: Option<(isize, (f64, f64))> = None;
+        move |k| {
+            let g = self.grid.first + k as isize;
+            let block = g.div_euclid(RAY_BLOCK) * RAY_BLOCK;
+            let sc = match at {
+                Some((b, sc)) if b == block => sc,
+                _ => {
+                    let sc = self.ray_block(block);
+                    at = Some((block, sc));
+                    sc
+                }
+            };
+            self.ray(sc, (g - block) as usize)
+        }
+    }
+
     /// The unit rays of the grid's nodes `nodes` (indices from the grid's first).
     fn rays(&self, nodes: std::ops::Range<usize>) -> Vec<Vector2<f64>> {
         let mut out = Vec::with_capacity(nodes.len());
@@ -327,9 +361,12 @@ impl Crossings {
     /// where the ray crosses no part of the offset curve). The nearest crossing on the polyline
     /// is refined, and the second too where the two are closer than the polyline's error.
     fn contact(&self, k: usize, u: Vector2<f64>) -> Option<((f64, f64), f64)> {
-        let (est, j) = self.best[k];
-        let mut out = (j != usize::MAX).then(|| self.refine(u, j)).flatten();
+        let j = self.best[k];
+        let mut out = (j != NO_CROSSING)
+            .then(|| self.refine(u, j as usize))
+            .flatten();
         if let Some(&(est2, j2)) = self.second.get(k) {
+            let est = self.best_radius[k];
             if j2 != usize::MAX && est2 - est < SWEEP_TIE {
                 if let Some(o2) = self.refine(u, j2) {
                     if out.is_none_or(|o| o2.0 .0 < o.0 .0) {
@@ -456,7 +493,7 @@ fn offset_sweep(
     let crossings = Crossings::new(spline, r, grid);
     if let Some(k) = required
         .clone()
-        .find(|&k| crossings.best[k].1 == usize::MAX)
+        .find(|&k| crossings.best[k] == NO_CROSSING)
     {
         return Err(k - required.start);
     }
@@ -823,7 +860,7 @@ impl RadiusTable {
                 (memo, shape, None, kept)
             }
             Sweep::Deferred(crossings) => {
-                let kept = kept(&|k| crossings.best[k].1 != usize::MAX);
+                let kept = kept(&|k| crossings.best[k] != NO_CROSSING);
                 let deferred = Deferred {
                     crossings: *crossings,
                     skip: kept.start,
@@ -869,19 +906,20 @@ impl RadiusTable {
             unreachable!("only a built table locates its extrema")
         };
         let len = self.built_len();
-        let slopes: Vec<f64> = match deferred {
-            None => (0..len).map(|j| self.built_node(j).2).collect(),
-            Some(d) => {
-                let (c, signs) = (&d.crossings, d.crossings.slope_signs());
-                (0..len)
-                    .map(|j| match signs[c.seg_of[c.best[j + d.skip].1]] {
-                        0.0 => self.built_node(j).2,
-                        sign => sign,
-                    })
-                    .collect()
+        // R' at node j, or its sign where the plate's segment decides it (every node is read,
+        // so a table read when needed computes the nodes whose sign is open, as one with every
+        // node would have them)
+        let signs = deferred.as_ref().map(|d| d.crossings.slope_signs());
+        let dr = |j: usize| match (deferred, &signs) {
+            (Some(d), Some(signs)) => {
+                let c = &d.crossings;
+                match signs[c.seg_of[c.best[j + d.skip] as usize]] {
+                    0.0 => self.built_node(j).2,
+                    sign => sign,
+                }
             }
+            _ => self.built_node(j).2,
         };
-        let dr = |j: usize| slopes[j];
         let (lead, n) = (*lead, self.n);
         let in_range = extrema_in(
             n,

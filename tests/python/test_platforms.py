@@ -95,3 +95,15 @@ def test_the_aarch64_binary_runs_nd_under_qemu_to_the_x86_64_binarys_lever_angle
     # docs/model.md section 8: with the robot, ND slides past D into S
     assert x86[:2] == arm[:2] == (4, True)
     assert abs(arm[2] - x86[2]) < 1e-8
+
+
+def test_the_command_line_tool_the_main_job_builds_maps_no_shared_library():
+    """scripts/build_cli.sh (the main job's and this suite's build of target/release/shift-robot)
+    links the tool statically: no program interpreter, no needed library, and it runs."""
+    exe = ROOT / "target" / "release" / "shift-robot"
+    headers = subprocess.run(["readelf", "-lW", str(exe)], check=True, capture_output=True, text=True).stdout
+    assert "INTERP" not in headers, headers
+    dynamic = subprocess.run(["readelf", "-dW", str(exe)], check=True, capture_output=True, text=True).stdout
+    assert "(NEEDED)" not in dynamic, dynamic
+    out = subprocess.run([str(exe), "--version"], check=True, capture_output=True, text=True).stdout
+    assert out.startswith("shift-robot "), out
