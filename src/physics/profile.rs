@@ -110,18 +110,16 @@ impl Profile {
             };
             let mut xy = [0.0; 2];
             for (k, cell) in [x, y].iter().enumerate() {
-                xy[k] = number(cell)
-                    .filter(|v| v.is_finite())
-                    .ok_or_else(|| {
-                        let column = ["x_mm", "y_mm"][k];
-                        err(
-                            Some(i + 1),
-                            format!(
-                                "the {column} cell ({} characters) is not a finite number",
-                                cell.chars().count()
-                            ),
-                        )
-                    })?;
+                xy[k] = number(cell).filter(|v| v.is_finite()).ok_or_else(|| {
+                    let column = ["x_mm", "y_mm"][k];
+                    err(
+                        Some(i + 1),
+                        format!(
+                            "the {column} cell ({} characters) is not a finite number",
+                            cell.chars().count()
+                        ),
+                    )
+                })?;
             }
             points.push(Vector2::new(xy[0] * 1e-3, xy[1] * 1e-3));
             line_of.push(i + 1);
@@ -387,7 +385,10 @@ fn trim(cell: &str) -> &str {
     let space = |b: &u8| matches!(b, b' ' | b'\t' | b'\n' | 0x0b | 0x0c | b'\r');
     let bytes = cell.as_bytes();
     let start = bytes.iter().position(|b| !space(b)).unwrap_or(bytes.len());
-    let end = bytes.iter().rposition(|b| !space(b)).map_or(start, |e| e + 1);
+    let end = bytes
+        .iter()
+        .rposition(|b| !space(b))
+        .map_or(start, |e| e + 1);
     // both ends are at ASCII bytes or at the text's ends, so they are character boundaries
     let inner = &cell[start..end];
     match (inner.as_bytes().first(), inner.as_bytes().last()) {
@@ -484,11 +485,45 @@ mod tests {
     #[test]
     fn a_cell_is_read_as_the_standard_library_reads_it() {
         let mut cells: Vec<String> = [
-            "", ".", "-", "+", "-.", "0", "-0", "+0.0", "-0.000", "1.", ".5", "-.5", "00012.3400",
-            "1e3", "1E-3", "2.5e+2", "inf", "-inf", "NaN", "1..2", "1.2.3", "--1", "+-1", "1-",
-            "0x10", "1_000", " 1", "1 ", "\u{e9}", "123456789012345", "1234567890123456",
-            "0.123456789012345", "0.1234567890123456", "99999999999999.9", "9007199254740993",
-            "90.667931", "-70.216090", "1e400", "1e-400",
+            "",
+            ".",
+            "-",
+            "+",
+            "-.",
+            "0",
+            "-0",
+            "+0.0",
+            "-0.000",
+            "1.",
+            ".5",
+            "-.5",
+            "00012.3400",
+            "1e3",
+            "1E-3",
+            "2.5e+2",
+            "inf",
+            "-inf",
+            "NaN",
+            "1..2",
+            "1.2.3",
+            "--1",
+            "+-1",
+            "1-",
+            "0x10",
+            "1_000",
+            " 1",
+            "1 ",
+            "\u{e9}",
+            "123456789012345",
+            "1234567890123456",
+            "0.123456789012345",
+            "0.1234567890123456",
+            "99999999999999.9",
+            "9007199254740993",
+            "90.667931",
+            "-70.216090",
+            "1e400",
+            "1e-400",
         ]
         .map(String::from)
         .to_vec();

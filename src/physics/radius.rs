@@ -174,11 +174,10 @@ struct Crossings {
     samples: Vec<f64>,
     seg_of: Vec<usize>,
     offset: Vec<(Vector2<f64>, Vector2<f64>)>,
-    /// Per grid angle: the sample interval of the nearest crossing (`NO_CROSSING`: none), its
-    /// radius on the polyline, and the second nearest crossing (radius, interval). Where no ray
-    /// crosses twice (`second` empty) the radii are not kept: only the tie with a second
-    /// crossing reads them.
-    best: Vec<u32>,
+    /// Per grid angle: the sample interval of the nearest crossing, its radius on the polyline,
+    /// and the second nearest crossing (radius, interval). Where no ray crosses twice (`second`
+    /// empty) the radii are not kept: only the tie with a second crossing reads them.
+    best: Nearest,
     best_radius: Vec<f64>,
     second: Vec<(f64, usize)>,
     /// sin and cos of `m step`, `m < RAY_BLOCK` (see [`Crossings::ray_block`]).
@@ -188,8 +187,91 @@ struct Crossings {
 /// The grid's rays are computed in blocks of this many angles ([`Crossings::ray_block`]).
 const RAY_BLOCK: isize = 64;
 
-/// [`Crossings`]'s mark of a grid angle whose ray crosses no part of the offset curve.
+/// [`Nearest::PerNode`]'s mark of a grid angle whose ray crosses no part of the offset curve.
 const NO_CROSSING: u32 = u32::MAX;
+
+/// For each grid angle, the interval of the sweep's polyline that its ray crosses nearest.
+#[derive(Debug)]
+enum Nearest {
+    /// From the pass over every interval ([`Crossings::new`]): per grid node, `NO_CROSSING` for
+    /// none.
+    PerNode(Vec<u32>),
+    /// Where the polyline's polar angle increases along it, within a sixth of a turn, and no
+    /// sample but the two ends lies on a grid ray: interval `j` is the one interval the rays
+    /// `starts[j]..starts[j + 1]` cross (grid indices from the grid's first), at a positive
+    /// radius, and no ray crosses two. This is what the pass finds, from the same index
+    /// arithmetic on the same angles, without visiting the nodes.
+    Monotone(Vec<i64>),
+}
+
+impl Nearest {
+    /// The nearest crossing's interval for grid node `k`, if its ray crosses the polyline.
+    #[cfg(test)]
+    fn of(&self, k: usize) -> Option<usize> {
+        self.cursor()(k)
+    }
+
+    /// Whether grid node `k`'s ray crosses the polyline.
+    fn has(&self, k: usize) -> bool {
+        match self {
+            Nearest::PerNode(best) => best[k] != NO_CROSSING,
+            // the runs are consecutive: the rays from the first run's start to the last's end
+            Nearest::Monotone(starts) => {
+                (starts[0]..starts[starts.len() - 1]).contains(&(k as i64))
+            }
+        }
+    }
+
+    /// [`Nearest::of`] for nodes read mostly in increasing order (a block's, the table's): the
+    /// run found last is kept, and the next found by stepping on from it (by a binary search
+    /// the first time, and where a node comes before the last).
+    fn cursor(&self) -> impl FnMut(usize) -> Option<usize> + '_ {
+        let mut at = usize::MAX;
+        move |k| match self {
+            Nearest::PerNode(best) => (best[k] != NO_CROSSING).then_some(best[k] as usize),
+            Nearest::Monotone(starts) => {
+                let k = k as i64;
+                if !(starts[0]..starts[starts.len() - 1]).contains(&k) {
+                    return None;
+                }
+                if at == usize::MAX || starts[at] > k {
+                    at = starts.partition_point(|&s| s <= k) - 1;
+                }
+                while starts[at + 1] <= k {
+                    at += 1;
+                }
+                Some(at)
+            }
+        }
+    }
+
+    /// [`Nearest::Monotone`] for the polyline whose samples have the polar angles `angle`, if
+    /// it applies. The pass gives interval `j` the nodes from ceil(x_j) to floor(x_(j+1))
+    /// (x: an angle in grid steps), so where the angles increase and no inner x is a whole
+    /// number, the nodes fall into consecutive runs, one interval each; where an inner x is
+    /// whole, the two intervals meeting there both claim that node (the pass keeps both).
+    /// Within a sixth of a turn every chord's point on a ray between its ends is at more than
+    /// half its ends' distance from A, so no crossing is dropped for a radius at or below 0.
+    fn monotone(angle: &[f64], grid: &Grid) -> Option<Nearest> {
+        let x = |t: f64| (t - grid.alpha0) / grid.step;
+        let (first, last) = (angle[0], angle[angle.len() - 1]);
+        let increasing = angle.windows(2).all(|w| w[1] > w[0]);
+        if !increasing || !(last - first <= std::f64::consts::FRAC_PI_3) {
+            return None;
+        }
+        let inner = &angle[1..angle.len() - 1];
+        if inner.iter().any(|&t| x(t).fract() == 0.0) {
+            return None;
+        }
+        let offset = grid.first as f64;
+        let mut starts: Vec<i64> = angle[..angle.len() - 1]
+            .iter()
+            .map(|&t| (x(t).ceil() - offset) as i64)
+            .collect();
+        starts.push((x(last).floor() - offset) as i64 + 1);
+        Some(Nearest::Monotone(starts))
+    }
+}
 
 impl Crossings {
     fn new(spline: PlateSpline, r: f64, grid: Grid) -> Crossings {
@@ -240,18 +322,40 @@ impl Crossings {
             samples,
             seg_of,
             offset,
-            best: Vec::new(),
+            best: Nearest::PerNode(Vec::new()),
             best_radius: Vec::new(),
             second: Vec::new(),
             fine,
         };
-        let mut ray = crossings.ray_cursor();
+        let angle: Vec<f64> = crossings
+            .offset
+            .iter()
+            .map(|(c, _)| c.y.atan2(c.x))
+            .collect();
+        match Nearest::monotone(&angle, &grid) {
+            Some(starts) => crossings.best = starts,
+            None => {
+                let (best, best_radius, second) = crossings.pass(&angle);
+                (crossings.best, crossings.best_radius, crossings.second) =
+                    (Nearest::PerNode(best), best_radius, second);
+            }
+        }
+        crossings
+    }
+
+    /// The pass over every interval of the polyline (whose samples have the polar angles
+    /// `angle`): per grid node, the nearest crossing's interval (`NO_CROSSING`: none) and
+    /// radius, and the second nearest crossing (empty where no ray crosses twice; then the
+    /// radii are empty too).
+    #[allow(clippy::type_complexity)]
+    fn pass(&self, angle: &[f64]) -> (Vec<u32>, Vec<f64>, Vec<(f64, usize)>) {
+        let grid = self.grid;
+        let mut ray = self.ray_cursor();
         let none = (f64::INFINITY, usize::MAX);
         let (mut best, mut best_radius) = (vec![NO_CROSSING; grid.n], vec![f64::INFINITY; grid.n]);
         // allocated at the first second crossing (most plates have none)
         let mut second = Vec::new();
-        let offset = &crossings.offset;
-        let angle: Vec<f64> = offset.iter().map(|(c, _)| c.y.atan2(c.x)).collect();
+        let offset = &self.offset;
         // the intervals are numbered in u32: a profile within MAX_PROFILE_BYTES has at most a
         // million points, each cut in at most 1024 pieces
         debug_assert!(offset.len() < NO_CROSSING as usize);
@@ -291,12 +395,10 @@ impl Crossings {
                 }
             }
         }
-        drop(ray);
         if second.is_empty() {
             best_radius = Vec::new();
         }
-        (crossings.best, crossings.best_radius, crossings.second) = (best, best_radius, second);
-        crossings
+        (best, best_radius, second)
     }
 
     /// Whether a ray crosses the offset curve twice anywhere (two-point contact somewhere near).
@@ -360,11 +462,14 @@ impl Crossings {
     /// The contact of grid node `k` (ray `u`): R and R', and the plate's curvature there (`None`
     /// where the ray crosses no part of the offset curve). The nearest crossing on the polyline
     /// is refined, and the second too where the two are closer than the polyline's error.
-    fn contact(&self, k: usize, u: Vector2<f64>) -> Option<((f64, f64), f64)> {
-        let j = self.best[k];
-        let mut out = (j != NO_CROSSING)
-            .then(|| self.refine(u, j as usize))
-            .flatten();
+    /// `nearest` is the nearest crossing's interval ([`Nearest`]).
+    fn contact(
+        &self,
+        k: usize,
+        nearest: Option<usize>,
+        u: Vector2<f64>,
+    ) -> Option<((f64, f64), f64)> {
+        let mut out = nearest.and_then(|j| self.refine(u, j));
         if let Some(&(est2, j2)) = self.second.get(k) {
             let est = self.best_radius[k];
             if j2 != usize::MAX && est2 - est < SWEEP_TIE {
@@ -435,7 +540,7 @@ impl Crossings {
     /// degree 5 whose Bernstein coefficients bound it: where all of them are above (or all
     /// below) 1e-9 of their scale, every contact on the segment has that sign of R', far beyond
     /// the rounding of R'. 0 where the segment does not decide (an extremum of R may lie on it).
-    fn slope_signs(&self) -> Vec<f64> {
+    fn slope_signs(&self) -> Vec<i8> {
         let (knots, pts) = (self.spline.knots(), self.spline.points());
         (0..knots.len() - 1)
             .map(|i| {
@@ -469,11 +574,11 @@ impl Crossings {
                     (lo.min(c), hi.max(c))
                 });
                 if lo > margin {
-                    1.0
+                    1
                 } else if hi < -margin {
-                    -1.0
+                    -1
                 } else {
-                    0.0
+                    0
                 }
             })
             .collect()
@@ -491,10 +596,7 @@ fn offset_sweep(
     required: std::ops::Range<usize>,
 ) -> Result<Sweep, usize> {
     let crossings = Crossings::new(spline, r, grid);
-    if let Some(k) = required
-        .clone()
-        .find(|&k| crossings.best[k] == NO_CROSSING)
-    {
+    if let Some(k) = required.clone().find(|&k| !crossings.best.has(k)) {
         return Err(k - required.start);
     }
     if crossings.one_point() {
@@ -507,8 +609,9 @@ fn offset_sweep(
         kappa_max: f64::NEG_INFINITY,
         min_polar: f64::INFINITY,
     };
+    let mut nearest = crossings.best.cursor();
     for (k, &u) in rays.iter().enumerate() {
-        let Some(((ri, dri), kappa)) = crossings.contact(k, u) else {
+        let Some(((ri, dri), kappa)) = crossings.contact(k, nearest(k), u) else {
             if required.contains(&k) {
                 return Err(k - required.start);
             }
@@ -860,7 +963,7 @@ impl RadiusTable {
                 (memo, shape, None, kept)
             }
             Sweep::Deferred(crossings) => {
-                let kept = kept(&|k| crossings.best[k] != NO_CROSSING);
+                let kept = kept(&|k| crossings.best.has(k));
                 let deferred = Deferred {
                     crossings: *crossings,
                     skip: kept.start,
@@ -909,16 +1012,19 @@ impl RadiusTable {
         // R' at node j, or its sign where the plate's segment decides it (every node is read,
         // so a table read when needed computes the nodes whose sign is open, as one with every
         // node would have them)
-        let signs = deferred.as_ref().map(|d| d.crossings.slope_signs());
-        let dr = |j: usize| match (deferred, &signs) {
-            (Some(d), Some(signs)) => {
-                let c = &d.crossings;
-                match signs[c.seg_of[c.best[j + d.skip] as usize]] {
-                    0.0 => self.built_node(j).2,
-                    sign => sign,
-                }
+        let signs: Vec<i8> = match deferred {
+            None => Vec::new(),
+            Some(d) => {
+                let (c, segment) = (&d.crossings, d.crossings.slope_signs());
+                let mut nearest = c.best.cursor();
+                (0..len)
+                    .map(|j| nearest(j + d.skip).map_or(0, |i| segment[c.seg_of[i]]))
+                    .collect()
             }
-            _ => self.built_node(j).2,
+        };
+        let dr = |j: usize| match signs.get(j) {
+            None | Some(0) => self.built_node(j).2,
+            Some(&sign) => f64::from(sign),
         };
         let (lead, n) = (*lead, self.n);
         let in_range = extrema_in(
@@ -1106,6 +1212,7 @@ impl RadiusTable {
         let mut out = (0.0, 0.0, 0.0);
         // the block's nodes: grid indices k, the table's jj = k - skip
         let len = self.built_len() as isize;
+        let mut nearest = c.best.cursor();
         for m in 0..RAY_BLOCK {
             let k = block + m - c.grid.first;
             let jj = k - d.skip as isize;
@@ -1116,7 +1223,7 @@ impl RadiusTable {
                 break;
             }
             let (k, jj) = (k as usize, jj as usize);
-            let node = match c.contact(k, c.ray(sc, m as usize)) {
+            let node = match c.contact(k, nearest(k), c.ray(sc, m as usize)) {
                 Some(((ri, dri), kappa)) => (kappa, ri, dri),
                 None => radius_at(&c.spline, c.r, self.built_angle(jj))
                     .map_or((f64::NAN, f64::NAN, f64::NAN), |(ri, dri)| {
@@ -1417,6 +1524,50 @@ mod tests {
             assert!(extrema.len() >= 9, "plate {k}: {} extrema", extrema.len());
         }
         assert!(deferred >= 6, "{deferred} tables read when needed");
+    }
+
+    #[test]
+    fn the_nearest_crossings_found_without_the_pass_are_the_passs_on_every_plate() {
+        let shipped = default_profile();
+        let notched = notched_plate(
+            &[(48.0, 6.0, -1.2), (55.0, 2.0, -0.4), (62.0, 6.0, -1.2)],
+            |x| (1.0 - x * x).powi(2),
+        );
+        let mut plates = vec![
+            (notched, 0.0015),
+            (notched_plate(&[(55.0, 2.0, -0.4)], |x| 1.0 - x * x), 0.003),
+        ];
+        for ball in [0.0005, 0.001, 0.0015, 0.0025] {
+            plates.push((shipped.clone(), ball));
+        }
+        for (sigma, seed) in [(2e-6, 1), (5e-6, 2)] {
+            for plate in measured_plates(sigma, seed) {
+                plates.push((plate, 0.0015));
+            }
+        }
+        let mut monotone = 0;
+        for (k, (plate, ball)) in plates.iter().enumerate() {
+            let table = RadiusTable::new(plate, *ball).unwrap();
+            let Nodes::Built {
+                deferred: Some(d), ..
+            } = &table.nodes
+            else {
+                continue;
+            };
+            let c = &d.crossings;
+            let angle: Vec<f64> = c.offset.iter().map(|(p, _)| p.y.atan2(p.x)).collect();
+            let (best, _, second) = c.pass(&angle);
+            assert!(second.is_empty(), "plate {k}");
+            if matches!(c.best, Nearest::Monotone(_)) {
+                monotone += 1;
+            }
+            for (i, &j) in best.iter().enumerate() {
+                let pass = (j != NO_CROSSING).then_some(j as usize);
+                assert_eq!(c.best.of(i), pass, "plate {k}, node {i}");
+            }
+        }
+        // the shipped plate for every ball, and the measured plates
+        assert!(monotone >= 6, "{monotone} plates without the pass");
     }
 
     #[test]
