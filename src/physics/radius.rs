@@ -256,7 +256,8 @@ impl Nearest {
         let x = |t: f64| (t - grid.alpha0) / grid.step;
         let (first, last) = (angle[0], angle[angle.len() - 1]);
         let increasing = angle.windows(2).all(|w| w[1] > w[0]);
-        if !increasing || !(last - first <= std::f64::consts::FRAC_PI_3) {
+        // (a NaN angle fails `increasing`)
+        if !increasing || last - first > std::f64::consts::FRAC_PI_3 {
             return None;
         }
         let inner = &angle[1..angle.len() - 1];
