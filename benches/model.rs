@@ -171,9 +171,11 @@ fn setup(c: &mut Criterion) {
         ball_radius: p.ball_radius + 5e-6,
         ..p
     };
+    // the plate's dimensions are found once for a study's runs, and once for an FMU's plate
+    let dims = profile.dimensions();
     c.bench_function("detent_setup_new_ball_offset_rule", |b| {
         b.iter(|| {
-            let t = Detent::plate_table_from(&base, black_box(&profile), &ball).unwrap();
+            let t = Detent::plate_table_from(&base, black_box(&profile), &dims, &ball).unwrap();
             Detent::from_table(t, ball, "bench").unwrap()
         })
     });

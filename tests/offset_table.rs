@@ -174,6 +174,7 @@ fn the_rule_is_refused_where_the_ball_touches_twice_or_would_fit_a_bend() {
     let built = Detent::plate_table_from(
         &table,
         &plate,
+        &plate.dimensions(),
         &DetentParams {
             ball_radius: 0.00151,
             ..DetentParams::default()

@@ -3,7 +3,7 @@
 //! sections 4 and 7).
 
 use super::params::DetentParams;
-use super::profile::Profile;
+use super::profile::{Dimensions, Profile};
 pub use super::radius::{radius_exact, RadiusTable, Shape, BALL_GRID, EXTENSION, R_TABLE_STEP};
 use std::sync::Arc;
 
@@ -179,10 +179,12 @@ impl Detent {
 
     /// The table [`Detent::plate_table`] gives for `params`, taken from `near` (a table of the
     /// same plate and measurement noise) where that is the grid ball's table it would start
-    /// from: then in O(1). Otherwise the same as `plate_table`.
+    /// from: then in O(1). Otherwise the same as `plate_table`. `dims` is the plate's
+    /// [`Profile::dimensions`] (found once for the many shifters of a study).
     pub fn plate_table_from(
         near: &Arc<RadiusTable>,
         profile: &Profile,
+        dims: &Dimensions,
         params: &DetentParams,
     ) -> Result<Arc<RadiusTable>, String> {
         if near.ball_radius() == params.ball_radius {
@@ -191,7 +193,7 @@ impl Detent {
         if Self::grid_ball(params.ball_radius) == Some(near.base_ball_radius()) {
             params.validate().map_err(|e| e.to_string())?;
             profile
-                .check_dimensions(params.ball_radius, params.r0)
+                .check_dimensions_with(dims, params.ball_radius, params.r0)
                 .map_err(|e| e.to_string())?;
             if let Some(t) = near.for_ball(params.ball_radius) {
                 return Ok(Arc::new(t));

@@ -12,7 +12,7 @@ pub mod smoothing;
 pub use detent::{Detent, DetentState, Gear};
 pub use kinematics::{BaseAccel, Inertia, Mechanism};
 pub use params::{DetentParams, ParamError, RobotParams, DEG};
-pub use profile::{Profile, ProfileError};
+pub use profile::{Dimensions, Profile, ProfileError};
 
 /// Directory of the default shifter data shipped with the crate (`resources/`).
 pub fn default_resources_dir() -> std::path::PathBuf {

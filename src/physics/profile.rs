@@ -35,6 +35,16 @@ pub struct Profile {
     pub source: String,
 }
 
+/// What [`Profile::check_dimensions`] reads of a plate whatever the shifter
+/// ([`Profile::dimensions`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dimensions {
+    /// The median distance of the points from the lever pivot (m).
+    pub median_radius: f64,
+    /// The widest gap between neighbouring points (m).
+    pub widest_gap: f64,
+}
+
 /// The largest profile file read (16 MiB: a million points at 16 bytes each).
 pub const MAX_PROFILE_BYTES: u64 = 16 << 20;
 
@@ -200,14 +210,41 @@ impl Profile {
     /// 25.4 or ten times off), and every gap between neighbouring points against the ball's
     /// diameter (across a wider gap the ball would drop where the plate was not measured).
     pub fn check_dimensions(&self, ball_radius: f64, r0: f64) -> Result<(), ProfileError> {
+        self.check_dimensions_with(&self.dimensions(), ball_radius, r0)
+    }
+
+    /// What [`Profile::check_dimensions`] reads of the plate whatever the shifter, found once.
+    pub fn dimensions(&self) -> Dimensions {
+        let mut radii: Vec<f64> = self.points.iter().map(|p| p.norm()).collect();
+        let half = radii.len() / 2;
+        let median_radius = *radii.select_nth_unstable_by(half, f64::total_cmp).1;
+        let widest_gap = self
+            .points
+            .windows(2)
+            .map(|w| (w[1] - w[0]).norm())
+            .fold(0.0, f64::max);
+        Dimensions {
+            median_radius,
+            widest_gap,
+        }
+    }
+
+    /// [`Profile::check_dimensions`] with the plate's [`Profile::dimensions`] found before, so
+    /// that checking many shifters on one plate (a study's runs) reads the points only where a
+    /// gap is too wide, to name it: the same outcome and message, bit for bit. `dims` must be
+    /// this profile's.
+    pub fn check_dimensions_with(
+        &self,
+        dims: &Dimensions,
+        ball_radius: f64,
+        r0: f64,
+    ) -> Result<(), ProfileError> {
         let err = |line: Option<usize>, message: String| ProfileError {
             file: self.source.clone(),
             line,
             message,
         };
-        let mut radii: Vec<f64> = self.points.iter().map(|p| p.norm()).collect();
-        let half = radii.len() / 2;
-        let median = *radii.select_nth_unstable_by(half, f64::total_cmp).1;
+        let median = dims.median_radius;
         let ratio = r0 / median;
         if !(0.5..=2.0).contains(&ratio) {
             let unit = [(1e3, "metres"), (25.4, "inches"), (10.0, "centimetres"), (1e-3, "micrometres")]
@@ -223,6 +260,10 @@ impl Profile {
                     r0 * 1e3
                 ),
             ));
+        }
+        // the widest gap is one of the gaps, so a gap is wider than the ball only if it is
+        if dims.widest_gap <= 2.0 * ball_radius {
+            return Ok(());
         }
         for (k, w) in self.points.windows(2).enumerate() {
             let gap = (w[1] - w[0]).norm();
@@ -556,6 +597,34 @@ mod tests {
                 "{cell:?}: {ours:?} against {std:?}"
             );
         }
+    }
+
+    #[test]
+    fn a_plates_dimensions_found_once_refuse_the_balls_a_scan_of_every_gap_refuses() {
+        // an arc of radius 115 mm, 0.5 degrees (1.0 mm) a step, with three wider gaps
+        let mut angle = 30.0f64;
+        let mut text = String::from("x_mm,y_mm\n");
+        for step in [0.5; 20].iter().chain(&[1.3, 0.5, 0.5, 1.55, 0.5, 1.05, 0.5, 0.5]) {
+            angle += step;
+            let a = angle.to_radians();
+            text += &format!("{},{}\n", 115.0 * a.cos(), 115.0 * a.sin());
+        }
+        let plate = Profile::parse(&text, "gaps.csv").unwrap();
+        let dims = plate.dimensions();
+        for ball in [0.0005, 0.00101, 0.0011, 0.0013, 0.00151, 0.0016] {
+            // the first gap wider than the ball's diameter, by a scan of every gap
+            let first = plate
+                .points
+                .windows(2)
+                .position(|w| (w[1] - w[0]).norm() > 2.0 * ball)
+                .map(|k| plate.lines[k + 1]);
+            let found = plate.check_dimensions_with(&dims, ball, 0.115);
+            assert_eq!(found.as_ref().err().and_then(|e| e.line), first, "ball {ball}");
+            assert_eq!(found, plate.check_dimensions(ball, 0.115), "ball {ball}");
+        }
+        // a plate in metres is refused for its scale whatever the ball
+        let e = plate.check_dimensions_with(&dims, 0.0015, 115.0).unwrap_err();
+        assert!(e.message.contains("look like metres"), "{e}");
     }
 
     #[test]

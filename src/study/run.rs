@@ -8,7 +8,7 @@ use crate::fmus::shift_robot::variables::VARIABLES;
 use crate::model::scenario::{self, joint_angle_for_lever};
 use crate::model::Settings;
 use crate::physics::detent::RadiusTable;
-use crate::physics::{Detent, Profile, DEG};
+use crate::physics::{Detent, Dimensions, Profile, DEG};
 use crate::random::Random;
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -212,10 +212,11 @@ const SHARED_TABLES: usize = 64;
 
 /// The tables runs share: by (ball, noise), or by (grid ball, noise) the table a run's comes
 /// from ([`Detent::plate_table`]).
-#[derive(Default)]
 struct Tables {
     shared: HashMap<(u64, u64), Arc<RadiusTable>>,
     bases: HashMap<(u64, u64), Arc<RadiusTable>>,
+    /// The study's plate's dimensions, which every run's ball is checked against.
+    dims: Dimensions,
 }
 
 /// The key of the grid ball's table a run's table comes from.
@@ -236,7 +237,7 @@ fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) 
     let key = table_key(&s);
     let table = match (tables.shared.get(&key), tables.bases.get(&base_key(&s))) {
         (Some(t), _) => Ok(t.clone()),
-        (None, Some(base)) => Detent::plate_table_from(base, profile, &s.detent),
+        (None, Some(base)) => Detent::plate_table_from(base, profile, &tables.dims, &s.detent),
         (None, None) => Detent::plate_table(profile, &s.detent).map(Arc::new),
     };
     let table = match table {
@@ -347,7 +348,8 @@ pub fn run_native(
             .par_iter()
             .filter_map(|(key, members)| members.iter().find_map(|&i| build(i)).map(|t| (*key, t)))
             .collect(),
-        ..Tables::default()
+        shared: HashMap::new(),
+        dims: profile.dimensions(),
     };
     // few distinct tables: each made once, from its base, and shared by every thread
     if keys.len() <= SHARED_TABLES {
@@ -357,7 +359,7 @@ pub fn run_native(
                 let s = settings_of(study, &runs[i]);
                 s.validate().ok()?;
                 let table = match tables.bases.get(&base_key(&s)) {
-                    Some(base) => Detent::plate_table_from(base, profile, &s.detent),
+                    Some(base) => Detent::plate_table_from(base, profile, &tables.dims, &s.detent),
                     None => Detent::plate_table(profile, &s.detent).map(Arc::new),
                 };
                 table.ok().map(|t| (key, t))

@@ -12,7 +12,7 @@ use crate::fmu::{Experiment, FmuModel, StepError};
 use crate::model::{ModelError, Outputs, Phase, Settings, ShiftRobot};
 use crate::ode::Dopri5;
 use crate::physics::detent::RadiusTable;
-use crate::physics::{Detent, DetentParams, Profile};
+use crate::physics::{Detent, DetentParams, Dimensions, Profile};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -21,7 +21,7 @@ use std::sync::Arc;
 /// ball on the same plate and noise takes its table from the last one by the offset rule.
 #[derive(Default)]
 pub struct DetentCache {
-    profile: Option<(PathBuf, Profile)>,
+    profile: Option<(PathBuf, Profile, Dimensions)>,
     table_key: Option<(PathBuf, u64, u64)>,
     table: Option<Arc<RadiusTable>>,
     detent: Option<(DetentParams, Arc<Detent>)>,
@@ -89,16 +89,17 @@ impl FmuModel for ShiftRobot {
         if fresh {
             if cache.profile.as_ref().is_none_or(|c| c.0 != path) {
                 let profile = Profile::load(&path).map_err(|e| e.to_string())?;
-                cache.profile = Some((path.clone(), profile));
+                let dims = profile.dimensions();
+                cache.profile = Some((path.clone(), profile, dims));
                 cache.table = None;
             }
-            let profile = &cache.profile.as_ref().expect("loaded above").1;
+            let (_, profile, dims) = cache.profile.as_ref().expect("loaded above");
             let same_plate = cache
                 .table_key
                 .as_ref()
                 .is_some_and(|k| k.0 == key.0 && k.2 == key.2);
             let table = match cache.table.as_ref().filter(|_| same_plate) {
-                Some(near) => Detent::plate_table_from(near, profile, &p)?,
+                Some(near) => Detent::plate_table_from(near, profile, dims, &p)?,
                 None => Arc::new(Detent::plate_table(profile, &p)?),
             };
             cache.table = Some(table);
