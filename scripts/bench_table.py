@@ -24,7 +24,7 @@ ROWS = [
     ("radius_table_offset_sweep_every_node", "its radius table with every node computed", None, 1),
     ("detent_setup_measured_plate_5um", "the same with a measured plate's smoothing spline (σ = 5 µm)", None, 1),
     ("slow/radius_table_direct_minimum", "the direct minimum over contacts the sweep replaced (table only)", None, 1),
-    ("detent_setup_new_ball_offset_rule", "detent set-up for a new ball from the grid ball's table by the offset rule (nodes computed when read, gears)", None, 1),
+    ("detent_setup_new_ball_offset_rule", "detent set-up for a new ball from the grid ball's table by the offset rule (nodes computed when read, gears; the plate's dimensions found once, as a study and the FMU do)", None, 1),
     ("radius_table_new_ball_offset_rule_every_node", "the same table with every node computed", None, 1),
     ("study_100_nd_runs_shared_table_1_thread", "100 study runs of ND, plate and ball shared, 1 thread", 100, 1),
     ("study_100_nd_runs_shared_table_2_thread", "the same on 2 threads", 100, 1),

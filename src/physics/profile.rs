@@ -604,7 +604,10 @@ mod tests {
         // an arc of radius 115 mm, 0.5 degrees (1.0 mm) a step, with three wider gaps
         let mut angle = 30.0f64;
         let mut text = String::from("x_mm,y_mm\n");
-        for step in [0.5; 20].iter().chain(&[1.3, 0.5, 0.5, 1.55, 0.5, 1.05, 0.5, 0.5]) {
+        for step in [0.5; 20]
+            .iter()
+            .chain(&[1.3, 0.5, 0.5, 1.55, 0.5, 1.05, 0.5, 0.5])
+        {
             angle += step;
             let a = angle.to_radians();
             text += &format!("{},{}\n", 115.0 * a.cos(), 115.0 * a.sin());
@@ -619,11 +622,17 @@ mod tests {
                 .position(|w| (w[1] - w[0]).norm() > 2.0 * ball)
                 .map(|k| plate.lines[k + 1]);
             let found = plate.check_dimensions_with(&dims, ball, 0.115);
-            assert_eq!(found.as_ref().err().and_then(|e| e.line), first, "ball {ball}");
+            assert_eq!(
+                found.as_ref().err().and_then(|e| e.line),
+                first,
+                "ball {ball}"
+            );
             assert_eq!(found, plate.check_dimensions(ball, 0.115), "ball {ball}");
         }
         // a plate in metres is refused for its scale whatever the ball
-        let e = plate.check_dimensions_with(&dims, 0.0015, 115.0).unwrap_err();
+        let e = plate
+            .check_dimensions_with(&dims, 0.0015, 115.0)
+            .unwrap_err();
         assert!(e.message.contains("look like metres"), "{e}");
     }
 
