@@ -328,11 +328,7 @@ impl Crossings {
             second: Vec::new(),
             fine,
         };
-        let angle: Vec<f64> = crossings
-            .offset
-            .iter()
-            .map(|(c, _)| c.y.atan2(c.x))
-            .collect();
+        let angle = crossings.angles();
         match Nearest::monotone(&angle, &grid) {
             Some(starts) => crossings.best = starts,
             None => {
@@ -344,8 +340,13 @@ impl Crossings {
         crossings
     }
 
+    /// The polar angles of the polyline's samples.
+    fn angles(&self) -> Vec<f64> {
+        self.offset.iter().map(|(c, _)| c.y.atan2(c.x)).collect()
+    }
+
     /// The pass over every interval of the polyline (whose samples have the polar angles
-    /// `angle`): per grid node, the nearest crossing's interval (`NO_CROSSING`: none) and
+    /// `angle`, [`Crossings::angles`]): per grid node, the nearest crossing's interval (`NO_CROSSING`: none) and
     /// radius, and the second nearest crossing (empty where no ray crosses twice; then the
     /// radii are empty too).
     #[allow(clippy::type_complexity)]
@@ -423,9 +424,10 @@ impl Crossings {
         Vector2::new(cb * cf - sb * sf, sb * cf + cb * sf)
     }
 
-    /// The unit ray of a grid node (index from the grid's first), the same as [`Crossings::rays`]
-    /// gives, without a vector of them: the block's angle is kept from the last call, so nodes
-    /// read in order cost one `sin_cos` a block.
+    /// The unit ray of a grid node (index from the grid's first), by angle addition within its
+    /// block ([`Crossings::ray_block`]), as [`RadiusTable`]'s deferred nodes get theirs: the
+    /// block's angle is kept from the last call, so nodes read in order cost one `sin_cos` a
+    /// block.
     fn ray_cursor(&self) -> impl FnMut(usize) -> Vector2<f64> + '_ {
         let mut at: Option<(isize, (f64, f64))> = None;
         move |k| {
@@ -441,23 +443,6 @@ impl Crossings {
             };
             self.ray(sc, (g - block) as usize)
         }
-    }
-
-    /// The unit rays of the grid's nodes `nodes` (indices from the grid's first).
-    fn rays(&self, nodes: std::ops::Range<usize>) -> Vec<Vector2<f64>> {
-        let mut out = Vec::with_capacity(nodes.len());
-        let (lo, hi) = (
-            self.grid.first + nodes.start as isize,
-            self.grid.first + nodes.end as isize,
-        );
-        let mut block = lo.div_euclid(RAY_BLOCK) * RAY_BLOCK;
-        while block < hi {
-            let sc = self.ray_block(block);
-            let (m_lo, m_hi) = ((lo - block).max(0), (hi - block).min(RAY_BLOCK));
-            out.extend((m_lo as usize..m_hi as usize).map(|m| self.ray(sc, m)));
-            block += RAY_BLOCK;
-        }
-        out
     }
 
     /// The contact of grid node `k` (ray `u`): R and R', and the plate's curvature there (`None`
@@ -603,7 +588,7 @@ fn offset_sweep(
     if crossings.one_point() {
         return Ok(Sweep::Deferred(Box::new(crossings)));
     }
-    let rays = crossings.rays(0..grid.n);
+    let mut ray = crossings.ray_cursor();
     let (mut r_out, mut dr_out) = (Vec::with_capacity(grid.n), Vec::with_capacity(grid.n));
     let mut shape = Shape {
         one_point: false,
@@ -611,8 +596,8 @@ fn offset_sweep(
         min_polar: f64::INFINITY,
     };
     let mut nearest = crossings.best.cursor();
-    for (k, &u) in rays.iter().enumerate() {
-        let Some(((ri, dri), kappa)) = crossings.contact(k, nearest(k), u) else {
+    for k in 0..grid.n {
+        let Some(((ri, dri), kappa)) = crossings.contact(k, nearest(k), ray(k)) else {
             if required.contains(&k) {
                 return Err(k - required.start);
             }
@@ -1475,15 +1460,16 @@ mod tests {
             .count()
     }
 
-    #[test]
-    fn a_table_read_when_needed_locates_the_extrema_that_every_node_gives_bit_for_bit() {
+    /// Plates and balls with one-point contact throughout: the shipped plate for four balls, a
+    /// notched plate, and measured plates raw and smoothed.
+    fn one_point_plates() -> Vec<(Profile, f64)> {
         let shipped = default_profile();
         let notched = notched_plate(
             &[(48.0, 6.0, -1.2), (55.0, 2.0, -0.4), (62.0, 6.0, -1.2)],
             |x| (1.0 - x * x).powi(2),
         );
-        let mut plates = vec![(shipped.clone(), 0.0005), (notched, 0.0015)];
-        for ball in [0.001, 0.0015, 0.0025] {
+        let mut plates = vec![(notched, 0.0015)];
+        for ball in [0.0005, 0.001, 0.0015, 0.0025] {
             plates.push((shipped.clone(), ball));
         }
         for (sigma, seed) in [(2e-6, 1), (5e-6, 2)] {
@@ -1491,6 +1477,12 @@ mod tests {
                 plates.push((plate, 0.0015));
             }
         }
+        plates
+    }
+
+    #[test]
+    fn a_table_read_when_needed_locates_the_extrema_that_every_node_gives_bit_for_bit() {
+        let plates = one_point_plates();
         let mut deferred = 0;
         for (k, (plate, ball)) in plates.iter().enumerate() {
             let table = RadiusTable::new(plate, *ball).unwrap();
@@ -1529,23 +1521,8 @@ mod tests {
 
     #[test]
     fn the_nearest_crossings_found_without_the_pass_are_the_passs_on_every_plate() {
-        let shipped = default_profile();
-        let notched = notched_plate(
-            &[(48.0, 6.0, -1.2), (55.0, 2.0, -0.4), (62.0, 6.0, -1.2)],
-            |x| (1.0 - x * x).powi(2),
-        );
-        let mut plates = vec![
-            (notched, 0.0015),
-            (notched_plate(&[(55.0, 2.0, -0.4)], |x| 1.0 - x * x), 0.003),
-        ];
-        for ball in [0.0005, 0.001, 0.0015, 0.0025] {
-            plates.push((shipped.clone(), ball));
-        }
-        for (sigma, seed) in [(2e-6, 1), (5e-6, 2)] {
-            for plate in measured_plates(sigma, seed) {
-                plates.push((plate, 0.0015));
-            }
-        }
+        let mut plates = one_point_plates();
+        plates.push((notched_plate(&[(55.0, 2.0, -0.4)], |x| 1.0 - x * x), 0.003));
         let mut monotone = 0;
         for (k, (plate, ball)) in plates.iter().enumerate() {
             let table = RadiusTable::new(plate, *ball).unwrap();
@@ -1556,8 +1533,7 @@ mod tests {
                 continue;
             };
             let c = &d.crossings;
-            let angle: Vec<f64> = c.offset.iter().map(|(p, _)| p.y.atan2(p.x)).collect();
-            let (best, _, second) = c.pass(&angle);
+            let (best, _, second) = c.pass(&c.angles());
             assert!(second.is_empty(), "plate {k}");
             if matches!(c.best, Nearest::Monotone(_)) {
                 monotone += 1;
