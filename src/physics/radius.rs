@@ -700,9 +700,10 @@ enum Nodes {
     },
     /// The nodes of the table for the ball `delta` larger than `base`'s: the base's nodes
     /// `first..first + count`, each moved by the offset rule to its own angle (a non-uniform
-    /// grid that brackets the range), computed when first read: (alpha, R, R') bits per node, R
-    /// = 0 while not computed (R > 0 for every contact). Atomics, so that a table may be read by
-    /// several threads; the values are the same whoever writes.
+    /// grid that brackets the range), computed when first read: (alpha, R, R', 1 / h) bits per
+    /// node, h the width of the cell from it to the next, R = 0 while not computed (R > 0 for
+    /// every contact). Atomics, so that a table may be read by several threads; the values are
+    /// the same whoever writes.
     Offset {
         base: Arc<RadiusTable>,
         delta: f64,
@@ -722,30 +723,31 @@ struct Deferred {
     shape: OnceLock<Shape>,
 }
 
-/// A memo of `count` nodes of three values each, none computed: zeroed by the allocator, so
-/// that fresh memory is not written (the pages a run never reads are never touched).
-fn empty_memo(count: usize) -> Box<[AtomicU64]> {
-    bytemuck::zeroed_slice_box(3 * count)
+/// A memo of `count` nodes of `W` values each, none computed: zeroed by the allocator, so that
+/// fresh memory is not written (the pages a run never reads are never touched).
+fn empty_memo<const W: usize>(count: usize) -> Box<[AtomicU64]> {
+    bytemuck::zeroed_slice_box(W * count)
 }
 
-/// Store node `j`'s three values in a memo, R last, so that a reader who sees R sees them all.
+/// Store node `j`'s `W` values in a memo, the second (R) last, so that a reader who sees R sees
+/// them all.
 #[inline]
-fn store_node(memo: &[AtomicU64], j: usize, values: (f64, f64, f64)) {
-    memo[3 * j].store(values.0.to_bits(), Ordering::Relaxed);
-    memo[3 * j + 2].store(values.2.to_bits(), Ordering::Relaxed);
-    memo[3 * j + 1].store(values.1.to_bits(), Ordering::Release);
+fn store_node<const W: usize>(memo: &[AtomicU64], j: usize, values: [f64; W]) {
+    for (w, v) in values.iter().enumerate().filter(|&(w, _)| w != 1) {
+        memo[W * j + w].store(v.to_bits(), Ordering::Relaxed);
+    }
+    memo[W * j + 1].store(values[1].to_bits(), Ordering::Release);
 }
 
-/// Node `j`'s three values from a memo, `None` while not computed.
+/// Node `j`'s `W` values from a memo, `None` while not computed.
 #[inline(always)]
-fn load_node(memo: &[AtomicU64], j: usize) -> Option<(f64, f64, f64)> {
-    let bits = memo[3 * j + 1].load(Ordering::Acquire);
+fn load_node<const W: usize>(memo: &[AtomicU64], j: usize) -> Option<[f64; W]> {
+    let bits = memo[W * j + 1].load(Ordering::Acquire);
     (bits != 0).then(|| {
-        (
-            f64::from_bits(memo[3 * j].load(Ordering::Relaxed)),
-            f64::from_bits(bits),
-            f64::from_bits(memo[3 * j + 2].load(Ordering::Relaxed)),
-        )
+        std::array::from_fn(|w| match w {
+            1 => f64::from_bits(bits),
+            _ => f64::from_bits(memo[W * j + w].load(Ordering::Relaxed)),
+        })
     })
 }
 
@@ -764,17 +766,9 @@ pub const BALL_GRID: f64 = 20e-6;
 /// Nodes of an offset table computed together ([`RadiusTable::for_ball`]).
 const OFFSET_CHUNK: usize = 16;
 
-/// atan(z) for the small corrections of the offset rule: its Taylor series where it is exact to
-/// rounding (|z| < 2e-3: the first term left out is below 1e-26 of z), `atan` elsewhere.
-#[inline]
-fn atan_small(z: f64) -> f64 {
-    if z.abs() < 2e-3 {
-        let z2 = z * z;
-        z * (1.0 - z2 * (1.0 / 3.0 - z2 * (0.2 - z2 / 7.0)))
-    } else {
-        z.atan()
-    }
-}
+/// Below this |z|, atan(z) for the small corrections of the offset rule is its Taylor series,
+/// exact to rounding (the first term left out is below 1e-26 of z).
+const ATAN_SERIES: f64 = 2e-3;
 
 /// The offset rule (docs/model.md section 4): on the ray at angle beta the ball-centre curve of
 /// ball r has radius `r0` and slope `dr0`; its point moved by `delta` along the curve's normal
@@ -782,16 +776,36 @@ fn atan_small(z: f64) -> f64 {
 /// and normal). That point lies at angle beta + theta with radius `r1` and slope `dr1`:
 /// tan(theta) = delta R' / (R (rho - delta)), r1^2 = R^2 - 2 delta R^2 / rho + delta^2, and the
 /// tangent keeps its direction, so atan(R'/R), the angle between the curve's normal and the
-/// ray, grows by theta as the ray turns by theta. Returns (theta, r1, dr1).
-#[inline]
-fn offset_rule(r0: f64, dr0: f64, delta: f64) -> (f64, f64, f64) {
-    let r2 = r0 * r0;
-    let rho = (r2 + dr0 * dr0).sqrt();
-    let inv_r = 1.0 / r0;
-    let z = delta * dr0 * inv_r / (rho - delta);
-    let r1 = (r2 - 2.0 * delta * r2 / rho + delta * delta).sqrt();
-    let tan_l = dr0 * inv_r;
-    (atan_small(z), r1, r1 * (tan_l + z) / (1.0 - tan_l * z))
+/// ray, grows by theta as the ray turns by theta. For `N` nodes at once, (theta, r1, dr1) each:
+/// one loop without branches over the nodes, which the compiler runs two nodes to an
+/// instruction (the same operations on each, so the same numbers as one node at a time), then
+/// `atan` where the series does not serve.
+#[inline(always)]
+fn offset_rule<const N: usize>(
+    r0: &[f64; N],
+    dr0: &[f64; N],
+    delta: f64,
+) -> ([f64; N], [f64; N], [f64; N]) {
+    let (mut z, mut theta, mut r1, mut dr1) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+    for l in 0..N {
+        let (r0, dr0) = (r0[l], dr0[l]);
+        let r2 = r0 * r0;
+        let rho = (r2 + dr0 * dr0).sqrt();
+        let inv_r = 1.0 / r0;
+        let zl = delta * dr0 * inv_r / (rho - delta);
+        let z2 = zl * zl;
+        z[l] = zl;
+        theta[l] = zl * (1.0 - z2 * (1.0 / 3.0 - z2 * (0.2 - z2 * (1.0 / 7.0))));
+        r1[l] = (r2 - 2.0 * delta * r2 / rho + delta * delta).sqrt();
+        let tan_l = dr0 * inv_r;
+        dr1[l] = r1[l] * (tan_l + zl) / (1.0 - tan_l * zl);
+    }
+    for l in 0..N {
+        if z[l].abs() >= ATAN_SERIES {
+            theta[l] = z[l].atan();
+        }
+    }
+    (theta, r1, dr1)
 }
 
 /// The cubic Hermite interpolant on a cell of width `h` (and its inverse `inv_h`) from (y0, d0)
@@ -942,9 +956,9 @@ impl RadiusTable {
         let (memo, shape, deferred, kept) = match sweep {
             Sweep::Computed(r, dr, shape) => {
                 let kept = kept(&|k| r[k].is_finite());
-                let memo = empty_memo(kept.len());
+                let memo = empty_memo::<3>(kept.len());
                 for (j, k) in kept.clone().enumerate() {
-                    store_node(&memo, j, (0.0, r[k], dr[k]));
+                    store_node(&memo, j, [0.0, r[k], dr[k]]);
                 }
                 (memo, shape, None, kept)
             }
@@ -955,7 +969,12 @@ impl RadiusTable {
                     skip: kept.start,
                     shape: OnceLock::new(),
                 };
-                (empty_memo(kept.len()), None, Some(Box::new(deferred)), kept)
+                (
+                    empty_memo::<3>(kept.len()),
+                    None,
+                    Some(Box::new(deferred)),
+                    kept,
+                )
             }
         };
         let mut table = RadiusTable {
@@ -1122,7 +1141,7 @@ impl RadiusTable {
                 delta,
                 first,
                 count,
-                memo: empty_memo(count),
+                memo: empty_memo::<4>(count),
             },
             ends: self.ends,
             shape: None,
@@ -1171,8 +1190,8 @@ impl RadiusTable {
         let Nodes::Built { memo, .. } = &self.nodes else {
             unreachable!("a built table's")
         };
-        match load_node(memo, j) {
-            Some(node) => node,
+        match load_node::<3>(memo, j) {
+            Some([kappa, r, dr]) => (kappa, r, dr),
             None => self.compute_built_chunk(j),
         }
     }
@@ -1216,7 +1235,7 @@ impl RadiusTable {
                         (f64::NAN, ri, dri)
                     }),
             };
-            store_node(memo, jj, node);
+            store_node(memo, jj, [node.0, node.1, node.2]);
             if jj == j {
                 out = node;
             }
@@ -1229,7 +1248,7 @@ impl RadiusTable {
     #[inline]
     fn offset_node(&self, j: usize, delta: f64) -> (f64, f64, f64) {
         let (_, r0, dr0) = self.built_node(j);
-        let (theta, r1, dr1) = offset_rule(r0, dr0, delta);
+        let ([theta], [r1], [dr1]) = offset_rule(&[r0], &[dr0], delta);
         (self.built_angle(j) + theta, r1, dr1)
     }
 
@@ -1258,18 +1277,32 @@ impl RadiusTable {
                 let (_, r, dr) = self.built_node(lead + i);
                 (self.alpha0 + i as f64 * self.step, r, dr)
             }
-            Nodes::Offset { memo, .. } => match load_node(memo, i) {
-                Some(node) => node,
-                None => self.compute_offset_chunk(i),
-            },
+            Nodes::Offset { .. } => {
+                let [alpha, r, dr, _] = self.offset_table_node(i);
+                (alpha, r, dr)
+            }
+        }
+    }
+
+    /// An offset table's node `i`: its angle, R, R' and the inverse width of the cell from it
+    /// to the next (computed if not yet).
+    #[inline(always)]
+    fn offset_table_node(&self, i: usize) -> [f64; 4] {
+        let Nodes::Offset { memo, .. } = &self.nodes else {
+            unreachable!("an offset table's")
+        };
+        match load_node::<4>(memo, i) {
+            Some(node) => node,
+            None => self.compute_offset_chunk(i),
         }
     }
 
     /// An offset table's node `i` not computed yet: its chunk at once (a run reads neighbouring
-    /// nodes), stored in the memo.
+    /// nodes), stored in the memo. The base's nodes of the chunk and the one after it (for the
+    /// width of the chunk's last cell) are moved together by the rule.
     #[cold]
     #[inline(never)]
-    fn compute_offset_chunk(&self, i: usize) -> (f64, f64, f64) {
+    fn compute_offset_chunk(&self, i: usize) -> [f64; 4] {
         let Nodes::Offset {
             base,
             delta,
@@ -1281,11 +1314,27 @@ impl RadiusTable {
             unreachable!("only an offset table computes its nodes")
         };
         let start = i - i % OFFSET_CHUNK;
-        let mut out = (0.0, 0.0, 0.0);
-        for k in start..(start + OFFSET_CHUNK).min(*count) {
-            let node = base.offset_node(first + k, *delta);
-            store_node(memo, k, node);
-            if k == i {
+        let end = (start + OFFSET_CHUNK).min(*count);
+        let moved = (end + 1).min(*count) - start;
+        // lanes past the table's end keep a harmless R = 1, R' = 0
+        let (mut r0, mut dr0) = ([1.0; OFFSET_CHUNK + 1], [0.0; OFFSET_CHUNK + 1]);
+        for l in 0..moved {
+            (_, r0[l], dr0[l]) = base.built_node(first + start + l);
+        }
+        let (theta, r1, dr1) = offset_rule(&r0, &dr0, *delta);
+        let alpha: [f64; OFFSET_CHUNK + 1] =
+            std::array::from_fn(|l| base.built_angle(first + start + l) + theta[l]);
+        let mut out = [0.0; 4];
+        for l in 0..end - start {
+            // the table's last node starts no cell
+            let inv_h = if l + 1 < moved {
+                1.0 / (alpha[l + 1] - alpha[l])
+            } else {
+                f64::NAN
+            };
+            let node = [alpha[l], r1[l], dr1[l], inv_h];
+            store_node(memo, start + l, node);
+            if start + l == i {
                 out = node;
             }
         }
@@ -1343,22 +1392,22 @@ impl RadiusTable {
                 // (truncation is the floor where it matters: below 0 the cell is 0 either way)
                 let guess = base.built_index(alpha) as isize - *first as isize;
                 let mut i = guess.clamp(0, *count as isize - 2) as usize;
-                let (mut a, mut b) = (self.node(i), self.node(i + 1));
-                while alpha < a.0 && i > 0 {
+                let node = |i| self.offset_table_node(i);
+                let (mut a, mut b) = (node(i), node(i + 1));
+                while alpha < a[0] && i > 0 {
                     i -= 1;
-                    (a, b) = (self.node(i), a);
+                    (a, b) = (node(i), a);
                 }
-                while alpha > b.0 && i + 2 < *count {
+                while alpha > b[0] && i + 2 < *count {
                     i += 1;
-                    (a, b) = (b, self.node(i + 1));
+                    (a, b) = (b, node(i + 1));
                 }
-                let h = b.0 - a.0;
-                let inv_h = 1.0 / h;
+                let [a0, r0, dr0, inv_h] = a;
                 Some(hermite(
-                    (alpha - a.0) * inv_h,
-                    (h, inv_h),
-                    (a.1, a.2),
-                    (b.1, b.2),
+                    (alpha - a0) * inv_h,
+                    (b[0] - a0, inv_h),
+                    (r0, dr0),
+                    (b[1], b[2]),
                 ))
             }
         }
@@ -1456,7 +1505,7 @@ mod tests {
             unreachable!()
         };
         (0..t.built_len())
-            .filter(|&j| load_node(memo, j).is_some())
+            .filter(|&j| load_node::<3>(memo, j).is_some())
             .count()
     }
 
@@ -1567,6 +1616,73 @@ mod tests {
         };
         assert_eq!(nodes(&ascending), nodes(&scattered));
         assert_eq!(ascending.shape(), scattered.shape());
+    }
+
+    #[test]
+    fn an_offset_tables_nodes_moved_a_chunk_at_a_time_are_the_rule_on_each_node_bit_for_bit() {
+        let prof = default_profile();
+        let base = Arc::new(RadiusTable::new(&prof, 0.0015).unwrap());
+        for ball in [0.0015 - 9e-6, 0.0015 + 7e-6] {
+            let table = base.for_ball(ball).unwrap();
+            let Nodes::Offset {
+                first,
+                count,
+                delta,
+                ..
+            } = table.nodes
+            else {
+                unreachable!()
+            };
+            // chunks computed out of order: every 5th node from the top first
+            for i in (0..count).rev().step_by(5) {
+                table.offset_table_node(i);
+            }
+            for i in 0..count {
+                let [alpha, r, dr, inv_h] = table.offset_table_node(i);
+                let alone = base.offset_node(first + i, delta);
+                let bits = |v: (f64, f64, f64)| (v.0.to_bits(), v.1.to_bits(), v.2.to_bits());
+                assert_eq!(bits((alpha, r, dr)), bits(alone), "node {i} of ball {ball}");
+                if i + 1 < count {
+                    let next = base.offset_node(first + i + 1, delta).0;
+                    assert_eq!(inv_h.to_bits(), (1.0 / (next - alpha)).to_bits());
+                } else {
+                    assert!(inv_h.is_nan(), "the last node starts no cell");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_offset_rule_takes_the_arc_tangent_where_its_series_is_not_exact() {
+        // (R, R', delta): small corrections, a plate steep enough for the series to stop
+        // serving, and a flat ray (theta = 0)
+        let cases = [
+            (0.03, 0.004, 7e-6),
+            (0.01, 0.01, 1e-3),
+            (0.01, -0.02, 5e-4),
+            (0.03, 0.0, 9e-6),
+        ];
+        let r0 = cases.map(|c| c.0);
+        let dr0 = cases.map(|c| c.1);
+        for (l, &(r, dr, delta)) in cases.iter().enumerate() {
+            let (theta, r1, dr1) = offset_rule(&r0, &dr0, delta);
+            let ([theta1], [r11], [dr11]) = offset_rule(&[r], &[dr], delta);
+            assert_eq!(
+                (theta[l].to_bits(), r1[l].to_bits(), dr1[l].to_bits()),
+                (theta1.to_bits(), r11.to_bits(), dr11.to_bits()),
+                "a node among others is moved as alone"
+            );
+            // tan(theta) = delta R' / (R (rho - delta)), r1^2 = R^2 - 2 delta R^2 / rho + delta^2
+            let rho = (r * r + dr * dr).sqrt();
+            let z = delta * dr / (r * (rho - delta));
+            assert!(
+                (theta1 - z.atan()).abs() <= 2e-16 * z.abs(),
+                "theta {theta1} against atan {}",
+                z.atan()
+            );
+            let r1_sq = r * r - 2.0 * delta * r * r / rho + delta * delta;
+            assert!((r11 * r11 - r1_sq).abs() <= 1e-15 * r1_sq);
+        }
     }
 
     #[test]
