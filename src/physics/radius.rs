@@ -1324,15 +1324,14 @@ impl RadiusTable {
         let (theta, r1, dr1) = offset_rule(&r0, &dr0, *delta);
         let alpha: [f64; OFFSET_CHUNK + 1] =
             std::array::from_fn(|l| base.built_angle(first + start + l) + theta[l]);
+        // every cell's inverse width in one loop without branches (two to an instruction); the
+        // table's last node starts no cell
+        let mut inv_h: [f64; OFFSET_CHUNK] =
+            std::array::from_fn(|l| 1.0 / (alpha[l + 1] - alpha[l]));
+        inv_h[moved - 1..].fill(f64::NAN);
         let mut out = [0.0; 4];
         for l in 0..end - start {
-            // the table's last node starts no cell
-            let inv_h = if l + 1 < moved {
-                1.0 / (alpha[l + 1] - alpha[l])
-            } else {
-                f64::NAN
-            };
-            let node = [alpha[l], r1[l], dr1[l], inv_h];
+            let node = [alpha[l], r1[l], dr1[l], inv_h[l]];
             store_node(memo, start + l, node);
             if start + l == i {
                 out = node;
