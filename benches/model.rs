@@ -9,7 +9,7 @@ use shift_robot::model::scenario::{self, Process};
 use shift_robot::model::{Config, Inputs, ShiftRobot};
 use shift_robot::physics::{default_resources_dir, load_detent, Detent, DetentParams, DEG};
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 fn shifter() -> Arc<Detent> {
     Arc::new(
@@ -175,8 +175,20 @@ fn setup(c: &mut Criterion) {
     let dims = profile.dimensions();
     c.bench_function("detent_setup_new_ball_offset_rule", |b| {
         b.iter(|| {
-            let t = Detent::plate_table_from(&base, black_box(&profile), &dims, &ball).unwrap();
+            let t =
+                Detent::plate_table_from(&base, black_box(&profile), &dims, &ball, None).unwrap();
             Detent::from_table(t, ball, "bench").unwrap()
+        })
+    });
+    // as a study's runs on one thread: each table in the memory of the one before
+    let mut spare = None;
+    c.bench_function("detent_setup_new_ball_offset_rule_previous_memory", |b| {
+        b.iter(|| {
+            let t =
+                Detent::plate_table_from(&base, black_box(&profile), &dims, &ball, spare.take())
+                    .unwrap();
+            let detent = Arc::new(Detent::from_table(t, ball, "bench").unwrap());
+            spare = detent.into_memory();
         })
     });
     c.bench_function("radius_table_new_ball_offset_rule_every_node", |b| {
@@ -250,7 +262,7 @@ fn study(c: &mut Criterion) {
     let file = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
     let text = std::fs::read_to_string(file).unwrap();
     let grid_only = &text[..text.find("[uncertain]").unwrap()];
-    for (name, s) in [
+    let shipped = [
         (
             "shipped_study",
             Study::parse(&text, "limit_block.toml").unwrap(),
@@ -259,17 +271,74 @@ fn study(c: &mut Criterion) {
             "shipped_grid_without_tolerances",
             Study::parse(grid_only, "limit_block.toml up to [uncertain]").unwrap(),
         ),
-    ] {
-        let runs = study::plan(&s);
+    ];
+    for (name, s) in &shipped {
+        let runs = study::plan(s);
         let mut group = c.benchmark_group("runs_per_second");
         group.sample_size(10);
         group.throughput(criterion::Throughput::Elements(runs.len() as u64));
         for (threads, p) in [(1, &one), (2, &two)] {
             group.bench_function(format!("{name}_{threads}_thread"), |b| {
-                b.iter(|| p.install(|| study::run_native(&s, &plate, black_box(&runs), &|| {})))
+                b.iter(|| p.install(|| study::run_native(s, &plate, black_box(&runs), &|| {})))
             });
         }
         group.finish();
+    }
+    // the two one after the other, in alternating order, so that the machine's drift over a
+    // benchmark's samples (here up to a third between the two benchmarks above) falls on both
+    // alike: the per-run ratio of each pair (the two plan as many runs), written for
+    // scripts/bench_table.py
+    let [(_, tolerances), (_, grid)] = &shipped;
+    let plans = [study::plan(tolerances), study::plan(grid)];
+    assert_eq!(plans[0].len(), plans[1].len());
+    let ratios = std::cell::RefCell::new(Vec::new());
+    let mut group = c.benchmark_group("paired");
+    group.sample_size(10);
+    group.bench_function("shipped_study_then_its_grid_1_thread", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for k in 0..iters {
+                let mut time = |i: usize| {
+                    let s = [tolerances, grid][i];
+                    let t = Instant::now();
+                    one.install(|| study::run_native(s, &plate, black_box(&plans[i]), &|| {}));
+                    let elapsed = t.elapsed();
+                    total += elapsed;
+                    elapsed.as_secs_f64()
+                };
+                let (t, g) = if k % 2 == 0 {
+                    let t = time(0);
+                    (t, time(1))
+                } else {
+                    let g = time(1);
+                    (time(0), g)
+                };
+                ratios.borrow_mut().push(t / g);
+            }
+            total
+        })
+    });
+    group.finish();
+    let mut ratios = ratios.into_inner();
+    if !ratios.is_empty() {
+        ratios.sort_by(f64::total_cmp);
+        let median = ratios[ratios.len() / 2];
+        println!(
+            "shipped study over its grid without tolerances, per run, 1 thread: {median:.3} \
+             (median of {} pairs, {:.3} to {:.3})",
+            ratios.len(),
+            ratios[0],
+            ratios[ratios.len() - 1]
+        );
+        let dir = std::path::Path::new("target/criterion/paired");
+        std::fs::create_dir_all(dir).unwrap();
+        let json = format!(
+            "{{\"median\": {median}, \"pairs\": {}, \"min\": {}, \"max\": {}}}\n",
+            ratios.len(),
+            ratios[0],
+            ratios[ratios.len() - 1]
+        );
+        std::fs::write(dir.join("shipped_study_over_grid.json"), json).unwrap();
     }
     // the same run through the FMI instance layer, as the Dask path drives the FMU
     let runs = study::plan(&shared);

@@ -1,7 +1,9 @@
 """The performance table of docs/validation.md from one `cargo bench` run: each benchmark's median
 (criterion's estimate in target/criterion), as a ratio to the integration alone (one ND passive
 process at rel_tol 1e-8, `nd_process_rel_tol_1e-8`; for a study, its time per run), and in runs
-per second where a benchmark runs a study. Prints the Markdown table; run it after `cargo bench --bench model`.
+per second where a benchmark runs a study, and the paired ratio of the shipped study to its grid
+without tolerances (target/criterion/paired, written by the bench). Prints the Markdown table; run
+it after `cargo bench --bench model`.
 
 Usage: python scripts/bench_table.py [--criterion target/criterion]
 """
@@ -25,6 +27,7 @@ ROWS = [
     ("detent_setup_measured_plate_5um", "the same with a measured plate's smoothing spline (σ = 5 µm)", None, 1),
     ("slow/radius_table_direct_minimum", "the direct minimum over contacts the sweep replaced (table only)", None, 1),
     ("detent_setup_new_ball_offset_rule", "detent set-up for a new ball from the grid ball's table by the offset rule (nodes computed when read, gears; the plate's dimensions found once, as a study and the FMU do)", None, 1),
+    ("detent_setup_new_ball_offset_rule_previous_memory", "the same in the memory of the table before, its computed nodes cleared (as a study's runs on one thread)", None, 1),
     ("radius_table_new_ball_offset_rule_every_node", "the same table with every node computed", None, 1),
     ("study_100_nd_runs_shared_table_1_thread", "100 study runs of ND, plate and ball shared, 1 thread", 100, 1),
     ("study_100_nd_runs_shared_table_2_thread", "the same on 2 threads", 100, 1),
@@ -68,6 +71,16 @@ def main():
         ns = median_ns(args.criterion, ident) / per
         rate = f"{runs / (ns * 1e-9):,.0f}".replace(",", " ") if runs else ""
         print(f"| {what} | {time(ns)} | {rate} | {ratio(ns / (runs or 1) / integration)} |")
+    paired = args.criterion / "paired" / "shipped_study_over_grid.json"
+    if paired.exists():
+        p = json.loads(paired.read_text())
+        print()
+        print(
+            f"The shipped study against its grid without tolerances, one after the other in "
+            f"alternating order on 1 thread (`paired/shipped_study_then_its_grid_1_thread`): "
+            f"{p['median']:.3g} times the per-run time by the median of {p['pairs']} pairs "
+            f"({p['min']:.3g} to {p['max']:.3g})."
+        )
 
 
 if __name__ == "__main__":

@@ -179,6 +179,7 @@ fn the_rule_is_refused_where_the_ball_touches_twice_or_would_fit_a_bend() {
             ball_radius: 0.00151,
             ..DetentParams::default()
         },
+        None,
     )
     .unwrap();
     assert!(!built.is_offset(), "the table is built instead");

@@ -4,7 +4,9 @@
 
 use super::params::DetentParams;
 use super::profile::{Dimensions, Profile};
-pub use super::radius::{radius_exact, RadiusTable, Shape, BALL_GRID, EXTENSION, R_TABLE_STEP};
+pub use super::radius::{
+    radius_exact, NodeMemory, RadiusTable, Shape, BALL_GRID, EXTENSION, R_TABLE_STEP,
+};
 use std::sync::Arc;
 
 /// A gear notch or a crest between two gears, in lever angle.
@@ -180,12 +182,14 @@ impl Detent {
     /// The table [`Detent::plate_table`] gives for `params`, taken from `near` (a table of the
     /// same plate and measurement noise) where that is the grid ball's table it would start
     /// from: then in O(1). Otherwise the same as `plate_table`. `dims` is the plate's
-    /// [`Profile::dimensions`] (found once for the many shifters of a study).
+    /// [`Profile::dimensions`] (found once for the many shifters of a study); a table that
+    /// follows from `near` keeps its nodes in `spare` where given ([`Detent::into_memory`]).
     pub fn plate_table_from(
         near: &Arc<RadiusTable>,
         profile: &Profile,
         dims: &Dimensions,
         params: &DetentParams,
+        spare: Option<NodeMemory>,
     ) -> Result<Arc<RadiusTable>, String> {
         if near.ball_radius() == params.ball_radius {
             return Ok(near.clone());
@@ -195,11 +199,19 @@ impl Detent {
             profile
                 .check_dimensions_with(dims, params.ball_radius, params.r0)
                 .map_err(|e| e.to_string())?;
-            if let Some(t) = near.for_ball(params.ball_radius) {
+            if let Some(t) = near.for_ball_with(params.ball_radius, spare) {
                 return Ok(Arc::new(t));
             }
         }
         Detent::plate_table(profile, params).map(Arc::new)
+    }
+
+    /// The memory of this detent's table's nodes for the next table
+    /// ([`Detent::plate_table_from`]), where nothing else holds the detent or its table and the
+    /// table follows from another's ([`RadiusTable::into_memory`]).
+    pub fn into_memory(self: Arc<Self>) -> Option<NodeMemory> {
+        let table = Arc::try_unwrap(self).ok()?.table;
+        Arc::try_unwrap(table).ok()?.into_memory()
     }
 
     /// The detent of a radius table built for `params`' plate and ball (`params.ball_radius`,

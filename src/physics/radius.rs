@@ -709,7 +709,7 @@ enum Nodes {
         delta: f64,
         first: usize,
         count: usize,
-        memo: Box<[AtomicU64]>,
+        memo: NodeMemory,
     },
 }
 
@@ -758,6 +758,54 @@ pub const EXTENSION: f64 = 0.1;
 
 /// Nodes past the range of the smallest ball [`EXTENSION`] serves, on either side.
 const EXTENSION_NODES: usize = 8;
+
+/// An offset table's memory: its nodes' values (four words a node, R = 0 while not computed)
+/// and a bit a chunk for the chunks computed. A table done with gives it back
+/// ([`RadiusTable::into_memory`]) for the next ([`RadiusTable::for_ball_with`]): a study's runs
+/// on one thread then clear the few chunks a run computed, where a new table's memo is about
+/// 290 kB to clear.
+#[derive(Debug)]
+pub struct NodeMemory {
+    nodes: Box<[AtomicU64]>,
+    computed: Box<[AtomicU64]>,
+}
+
+impl NodeMemory {
+    /// The memory of `count` nodes, none computed.
+    fn new(count: usize) -> NodeMemory {
+        NodeMemory {
+            nodes: empty_memo::<4>(count),
+            computed: bytemuck::zeroed_slice_box(count.div_ceil(OFFSET_CHUNK).div_ceil(64)),
+        }
+    }
+
+    /// Whether it holds `count` nodes.
+    fn holds(&self, count: usize) -> bool {
+        self.nodes.len() >= 4 * count && 64 * self.computed.len() >= count.div_ceil(OFFSET_CHUNK)
+    }
+
+    /// Chunk `c`'s nodes are stored.
+    fn mark(&self, c: usize) {
+        self.computed[c / 64].fetch_or(1 << (c % 64), Ordering::Relaxed);
+    }
+
+    /// No node computed: R = 0 in each node of the chunks marked (a node's other words are
+    /// read only after its R, and written before it).
+    fn clear(&mut self) {
+        for (w, word) in self.computed.iter_mut().enumerate() {
+            let mut bits = std::mem::take(word.get_mut());
+            while bits != 0 {
+                let c = 64 * w + bits.trailing_zeros() as usize;
+                let first = c * OFFSET_CHUNK;
+                let last = (first + OFFSET_CHUNK).min(self.nodes.len() / 4);
+                for j in first..last {
+                    *self.nodes[4 * j + 1].get_mut() = 0;
+                }
+                bits &= bits - 1;
+            }
+        }
+    }
+}
 
 /// The grid of ball radii whose tables are built (m): any other ball's table follows from the
 /// nearest one's by the offset rule, within 10 um.
@@ -1092,6 +1140,16 @@ impl RadiusTable {
     /// The first table for a ball from a base whose nodes are computed when read computes all
     /// of the base's (the rule's conditions need every contact).
     pub fn for_ball(self: &Arc<Self>, ball_radius: f64) -> Option<RadiusTable> {
+        self.for_ball_with(ball_radius, None)
+    }
+
+    /// [`RadiusTable::for_ball`], its nodes kept in `spare` where that is large enough (the
+    /// same table: only where its memory comes from differs).
+    pub fn for_ball_with(
+        self: &Arc<Self>,
+        ball_radius: f64,
+        spare: Option<NodeMemory>,
+    ) -> Option<RadiusTable> {
         let base = match &self.nodes {
             Nodes::Built { .. } => self.clone(),
             Nodes::Offset { base, .. } => base.clone(),
@@ -1141,11 +1199,24 @@ impl RadiusTable {
                 delta,
                 first,
                 count,
-                memo: empty_memo::<4>(count),
+                memo: match spare {
+                    Some(memory) if memory.holds(count) => memory,
+                    _ => NodeMemory::new(count),
+                },
             },
             ends: self.ends,
             shape: None,
         })
+    }
+
+    /// An offset table's memory, no node computed, for the next table
+    /// ([`RadiusTable::for_ball_with`]); `None` for a built table.
+    pub fn into_memory(self) -> Option<NodeMemory> {
+        let Nodes::Offset { mut memo, .. } = self.nodes else {
+            return None;
+        };
+        memo.clear();
+        Some(memo)
     }
 
     /// The ball this table is for (m).
@@ -1291,7 +1362,7 @@ impl RadiusTable {
         let Nodes::Offset { memo, .. } = &self.nodes else {
             unreachable!("an offset table's")
         };
-        match load_node::<4>(memo, i) {
+        match load_node::<4>(&memo.nodes, i) {
             Some(node) => node,
             None => self.compute_offset_chunk(i),
         }
@@ -1332,11 +1403,12 @@ impl RadiusTable {
         let mut out = [0.0; 4];
         for l in 0..end - start {
             let node = [alpha[l], r1[l], dr1[l], inv_h[l]];
-            store_node(memo, start + l, node);
+            store_node(&memo.nodes, start + l, node);
             if start + l == i {
                 out = node;
             }
         }
+        memo.mark(start / OFFSET_CHUNK);
         out
     }
 
@@ -1649,6 +1721,53 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn an_offset_table_in_the_memory_of_the_one_before_is_the_fresh_table_bit_for_bit() {
+        let prof = default_profile();
+        let base = Arc::new(RadiusTable::new(&prof, 0.0015).unwrap());
+        let nodes = |t: &RadiusTable| -> Vec<[u64; 4]> {
+            let Nodes::Offset { count, .. } = t.nodes else {
+                unreachable!()
+            };
+            (0..count)
+                .map(|i| t.offset_table_node(i).map(f64::to_bits))
+                .collect()
+        };
+        let computed = |t: &RadiusTable| {
+            let Nodes::Offset { memo, count, .. } = &t.nodes else {
+                unreachable!()
+            };
+            (0..*count)
+                .filter(|&j| load_node::<4>(&memo.nodes, j).is_some())
+                .count()
+        };
+        // a table that read part of its range, as a run does, then gives its memory on
+        let before = base.for_ball(0.0015 + 6e-6).unwrap();
+        let (lo, hi) = before.alpha_range();
+        for k in 0..=200 {
+            before.eval(lo + (hi - lo) * (0.3 + 0.2 * k as f64 / 200.0));
+        }
+        assert!(computed(&before) > 0);
+        let mut spare = before.into_memory();
+        for ball in [0.0015 - 8e-6, 0.0015 + 3e-6, 0.0015 - 1e-6] {
+            let table = base.for_ball_with(ball, spare.take()).unwrap();
+            assert_eq!(
+                computed(&table),
+                0,
+                "no node of ball {ball} computed before read"
+            );
+            let fresh = base.for_ball(ball).unwrap();
+            assert_eq!(nodes(&table), nodes(&fresh), "ball {ball}");
+            spare = table.into_memory();
+        }
+        // memory too small for the table: a fresh memo of its own
+        let small = base.for_ball_with(0.0015 + 2e-6, Some(NodeMemory::new(3)));
+        let Some(Nodes::Offset { memo, count, .. }) = small.map(|t| t.nodes) else {
+            unreachable!()
+        };
+        assert_eq!(memo.nodes.len(), 4 * count);
     }
 
     #[test]

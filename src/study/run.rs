@@ -7,7 +7,7 @@ use crate::fmu::schema::{by_name, Kind};
 use crate::fmus::shift_robot::variables::VARIABLES;
 use crate::model::scenario::{self, joint_angle_for_lever};
 use crate::model::Settings;
-use crate::physics::detent::RadiusTable;
+use crate::physics::detent::{NodeMemory, RadiusTable};
 use crate::physics::{Detent, Dimensions, Profile, DEG};
 use crate::random::Random;
 use rayon::prelude::*;
@@ -228,8 +228,16 @@ fn base_key(s: &Settings) -> (u64, u64) {
     )
 }
 
-/// Run one planned run natively, with its table from `tables` (shared, or from a base).
-fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) -> RunOutcome {
+/// Run one planned run natively, with its table from `tables` (shared, or from a base). A
+/// table of its own keeps its nodes in `spare`, the memory of the thread's previous run's own
+/// table, and leaves its own there for the next.
+fn run_one(
+    study: &Study,
+    profile: &Profile,
+    run: &PlannedRun,
+    tables: &Tables,
+    spare: &mut Option<NodeMemory>,
+) -> RunOutcome {
     let s = settings_of(study, run);
     if let Err(e) = s.validate() {
         return RunOutcome::failed(e.to_string());
@@ -237,7 +245,9 @@ fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) 
     let key = table_key(&s);
     let table = match (tables.shared.get(&key), tables.bases.get(&base_key(&s))) {
         (Some(t), _) => Ok(t.clone()),
-        (None, Some(base)) => Detent::plate_table_from(base, profile, &tables.dims, &s.detent),
+        (None, Some(base)) => {
+            Detent::plate_table_from(base, profile, &tables.dims, &s.detent, spare.take())
+        }
         (None, None) => Detent::plate_table(profile, &s.detent).map(Arc::new),
     };
     let table = match table {
@@ -248,9 +258,18 @@ fn run_one(study: &Study, profile: &Profile, run: &PlannedRun, tables: &Tables) 
         Ok(d) => Arc::new(d),
         Err(e) => return RunOutcome::failed(e),
     };
-    if let Some(shock) = &study.shock {
-        return shock_run(shock, &s, detent);
+    let outcome = match &study.shock {
+        Some(shock) => shock_run(shock, &s, detent.clone()),
+        None => passive_run(study, &s, detent.clone()),
+    };
+    if let Some(memory) = detent.into_memory() {
+        *spare = Some(memory);
     }
+    outcome
+}
+
+/// One run of a passive study: the passive process from the run's lever angle.
+fn passive_run(study: &Study, s: &Settings, detent: Arc<Detent>) -> RunOutcome {
     match scenario::run_passive_on(
         &s.config,
         detent.clone(),
@@ -359,7 +378,9 @@ pub fn run_native(
                 let s = settings_of(study, &runs[i]);
                 s.validate().ok()?;
                 let table = match tables.bases.get(&base_key(&s)) {
-                    Some(base) => Detent::plate_table_from(base, profile, &tables.dims, &s.detent),
+                    Some(base) => {
+                        Detent::plate_table_from(base, profile, &tables.dims, &s.detent, None)
+                    }
                     None => Detent::plate_table(profile, &s.detent).map(Arc::new),
                 };
                 table.ok().map(|t| (key, t))
@@ -367,10 +388,13 @@ pub fn run_native(
             .collect();
     }
     runs.par_iter()
-        .map(|run| {
-            let o = run_one(study, profile, run, &tables);
-            progress();
-            o
-        })
+        .map_init(
+            || None,
+            |spare, run| {
+                let o = run_one(study, profile, run, &tables, spare);
+                progress();
+                o
+            },
+        )
         .collect()
 }

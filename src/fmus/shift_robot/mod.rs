@@ -99,7 +99,7 @@ impl FmuModel for ShiftRobot {
                 .as_ref()
                 .is_some_and(|k| k.0 == key.0 && k.2 == key.2);
             let table = match cache.table.as_ref().filter(|_| same_plate) {
-                Some(near) => Detent::plate_table_from(near, profile, dims, &p)?,
+                Some(near) => Detent::plate_table_from(near, profile, dims, &p, None)?,
                 None => Arc::new(Detent::plate_table(profile, &p)?),
             };
             cache.table = Some(table);
