@@ -330,8 +330,18 @@ fn study(c: &mut Criterion) {
             ratios[0],
             ratios[ratios.len() - 1]
         );
-        let dir = std::path::Path::new("target/criterion/paired");
-        std::fs::create_dir_all(dir).unwrap();
+        // where criterion writes its estimates (CRITERION_HOME, else the cargo target
+        // directory's criterion/), for bench_table.py to find beside them
+        let criterion_dir = std::env::var_os("CRITERION_HOME")
+            .map(std::path::PathBuf::from)
+            .unwrap_or_else(|| {
+                std::env::var_os("CARGO_TARGET_DIR")
+                    .map(std::path::PathBuf::from)
+                    .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/target").into())
+                    .join("criterion")
+            });
+        let dir = criterion_dir.join("paired");
+        std::fs::create_dir_all(&dir).unwrap();
         let json = format!(
             "{{\"median\": {median}, \"pairs\": {}, \"min\": {}, \"max\": {}}}\n",
             ratios.len(),

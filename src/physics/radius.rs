@@ -779,9 +779,9 @@ impl NodeMemory {
         }
     }
 
-    /// Whether it holds `count` nodes.
+    /// Whether it holds `count` nodes (its bits then cover their chunks: made for as many).
     fn holds(&self, count: usize) -> bool {
-        self.nodes.len() >= 4 * count && 64 * self.computed.len() >= count.div_ceil(OFFSET_CHUNK)
+        self.nodes.len() >= 4 * count
     }
 
     /// Chunk `c`'s nodes are stored.
