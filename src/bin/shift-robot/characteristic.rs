@@ -11,7 +11,7 @@ use shift_robot::model::quality::{characteristic, Check, Spec, Transition};
 use shift_robot::physics::DEG;
 use std::path::PathBuf;
 
-/// The force–travel characteristic and its metrics per transition.
+// The force–travel characteristic and its metrics per transition.
 #[derive(Args)]
 pub struct CharacteristicArgs {
     /// Judge every metric against this spec (TOML: [transition.<PR|RN|ND|DS|all>] limits).

@@ -11,8 +11,8 @@ use shift_robot::physics::{load_detent, Detent, DEG};
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// Fit detent_k, detent_x0, mu and detent_offset to a rig's measured quasi-static push
-/// (CSV lever_angle_deg,effort_Nm,direction), and run the paper's table on the fitted model.
+// Fit detent_k, detent_x0, mu and detent_offset to a rig's measured quasi-static push
+// (CSV lever_angle_deg,effort_Nm,direction), and run the paper's table on the fitted model.
 #[derive(Args)]
 pub struct FitArgs {
     /// The measured push: lever angle (deg), the torque the robot applies (N m, the sign of

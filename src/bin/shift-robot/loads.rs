@@ -13,7 +13,7 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// Where and for how long the load acts.
+// Where and for how long the load acts.
 #[derive(Args)]
 pub struct LoadArgs {
     /// Directions of the load in the lever plane: +x, -x, +y, -y, or angles in degrees from +X
@@ -25,7 +25,7 @@ pub struct LoadArgs {
     pub after: f64,
 }
 
-/// A half-sine shock pulse on the base.
+// A half-sine shock pulse on the base.
 #[derive(Args)]
 pub struct ShockArgs {
     /// Peak acceleration of the pulse (m/s²): ISO 16750-3's shock for devices on the body is
@@ -39,7 +39,7 @@ pub struct ShockArgs {
     pub load: LoadArgs,
 }
 
-/// Random vibration of the base from an acceleration PSD.
+// Random vibration of the base from an acceleration PSD.
 #[derive(Args)]
 pub struct VibrationArgs {
     /// The PSD: CSV frequency_hz,psd_m2_s4_per_hz, log-log between its points. Default: ISO

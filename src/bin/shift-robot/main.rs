@@ -33,7 +33,12 @@ struct Cli {
     command: Command,
 }
 
+// `defer`: only the command invoked builds its arguments (the others only their names and
+// descriptions, for the help), which was most of the tool's start-up. Each command's description
+// is its variant's doc comment below; the commands' argument structs carry plain comments, since
+// a deferred struct's doc comment would replace its variant's in the command's help.
 #[derive(Subcommand)]
+#[command(defer = true)]
 enum Command {
     /// The plate's gears (notch, depth), crests, travel and RigController's crest parameters for
     /// the shifter's ball.

@@ -10,7 +10,7 @@ use shift_robot::physics::{Detent, DEG};
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// The table of docs/model.md section 8: PR, RN, ND, DS with and without the robot.
+// The table of docs/model.md section 8: PR, RN, ND, DS with and without the robot.
 #[derive(Args)]
 pub struct PaperArgs {
     /// Write the lever-angle figures (the paper's Fig. 8 and 10) as PNG into DIR.

@@ -10,7 +10,7 @@ use shift_robot::physics::{Detent, DEG};
 use shift_robot::rig::CREST_NAMES;
 use std::path::PathBuf;
 
-/// The plate's gears and crests for the ball (and the rest of the shifter).
+// The plate's gears and crests for the ball (and the rest of the shifter).
 #[derive(Args)]
 pub struct PlateArgs {
     /// Write R against the lever angle, with the gears and crests marked (PNG), into DIR.

@@ -20,7 +20,7 @@ use shift_robot::rig::system::RigSample;
 use shift_robot::rig::{Command, Stage};
 use std::path::{Path, PathBuf};
 
-/// The test report of a recorded run.
+// The test report of a recorded run.
 #[derive(Args)]
 pub struct RecordedArgs {
     /// The directory with rig.json, rig.csv and characteristic.csv; report.html goes there.

@@ -13,8 +13,8 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// The rig's test sequence (P to S) with the rig controller coupled in-process: one row per
-/// shift (released at, peak effort, shift displacement, gear reached, gear-skip, settle time).
+// The rig's test sequence (P to S) with the rig controller coupled in-process: one row per
+// shift (released at, peak effort, shift displacement, gear reached, gear-skip, settle time).
 #[derive(Args)]
 pub struct RigArgs {
     /// Limit block at this lever angle (deg) in the process of --limit-process (ND by default),

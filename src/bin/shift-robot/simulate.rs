@@ -15,8 +15,8 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// One passive process, or an active push followed by the passive process. Options that cannot
-/// apply are refused: a push speed without a push, an output interval without a series to write.
+// One passive process, or an active push followed by the passive process. Options that cannot
+// apply are refused: a push speed without a push, an output interval without a series to write.
 #[derive(Args)]
 #[command(group(clap::ArgGroup::new("series").args(["csv", "plot"]).multiple(true)))]
 pub struct SimulateArgs {

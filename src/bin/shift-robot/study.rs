@@ -7,8 +7,8 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 
-/// A design study (TOML): a grid of block positions or parameters under sampled tolerances,
-/// run on every core; writes the results table and the summary.
+// A design study (TOML): a grid of block positions or parameters under sampled tolerances,
+// run on every core; writes the results table and the summary.
 #[derive(Args)]
 pub struct StudyArgs {
     /// The study file.

@@ -12,8 +12,8 @@ use shift_robot::physics::{Detent, DEG};
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// A passive process (ND by default) with the limit block at a range or list of lever angles
-/// (the paper's Fig. 11).
+// A passive process (ND by default) with the limit block at a range or list of lever angles
+// (the paper's Fig. 11).
 #[derive(Args)]
 pub struct SweepArgs {
     /// The process to sweep: PR, RN, ND or DS.
