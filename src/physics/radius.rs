@@ -222,6 +222,26 @@ impl Nearest {
         }
     }
 
+    /// `f` of each node's nearest crossing's interval, for the `len` nodes from grid node `skip`
+    /// (0 for a node whose ray crosses the polyline nowhere): [`Nearest::cursor`]'s for every
+    /// node, by runs where the runs are known.
+    fn per_node(&self, len: usize, skip: usize, f: impl Fn(usize) -> i8) -> Vec<i8> {
+        match self {
+            Nearest::PerNode(_) => {
+                let mut nearest = self.cursor();
+                (0..len).map(|j| nearest(j + skip).map_or(0, &f)).collect()
+            }
+            Nearest::Monotone(starts) => {
+                let mut out = vec![0; len];
+                let node = |k: i64| (k - skip as i64).clamp(0, len as i64) as usize;
+                for (i, run) in starts.windows(2).enumerate() {
+                    out[node(run[0])..node(run[1])].fill(f(i));
+                }
+                out
+            }
+        }
+    }
+
     /// [`Nearest::of`] for nodes read mostly in increasing order (a block's, the table's): the
     /// run found last is kept, and the next found by stepping on from it (by a binary search
     /// the first time, and where a node comes before the last).
@@ -880,14 +900,15 @@ fn hermite(
 /// A local extremum of R: its angle, and whether it is a maximum.
 type Extremum = (f64, bool);
 
-/// Local extrema of an interpolant in its cells `cells` (cell i from node i to i + 1 of `len`
-/// nodes, `dr(i)` the slope at node i or a number of its sign, `alpha_at` a node's angle,
+/// Local extrema of an interpolant in its cells `cells`, in increasing order (cell i from node
+/// i to i + 1 of `len` nodes; a cell whose ends' slopes have one sign, not 0, may be left out:
+/// it has none), `dr(i)` the slope at node i or a number of its sign, `alpha_at` a node's angle,
 /// `slope` the interpolant's slope): `(alpha, is_max)`, in increasing alpha, each located by
 /// bisection on the slope inside its cell.
 fn extrema_in(
     len: usize,
     dr: impl Fn(usize) -> f64,
-    cells: std::ops::Range<usize>,
+    cells: impl Iterator<Item = usize>,
     alpha_at: impl Fn(usize) -> f64,
     slope: impl Fn(f64) -> f64,
 ) -> Vec<(f64, bool)> {
@@ -1058,6 +1079,12 @@ impl RadiusTable {
     /// segment's ([`Crossings::slope_signs`]) where that decides it: then it is the sign the node
     /// would have, and only the nodes near an extremum are computed.
     fn locate_extrema(&self) -> (Vec<Extremum>, Vec<Extremum>) {
+        self.locate_extrema_by(true)
+    }
+
+    /// [`RadiusTable::locate_extrema`], with the slopes' signs from the plate where `by_plate`
+    /// (else every node read, every cell looked at: the reference the tests compare with).
+    fn locate_extrema_by(&self, by_plate: bool) -> (Vec<Extremum>, Vec<Extremum>) {
         let Nodes::Built { lead, deferred, .. } = &self.nodes else {
             unreachable!("only a built table locates its extrema")
         };
@@ -1066,38 +1093,46 @@ impl RadiusTable {
         // so a table read when needed computes the nodes whose sign is open, as one with every
         // node would have them)
         let signs: Vec<i8> = match deferred {
-            None => Vec::new(),
-            Some(d) => {
+            Some(d) if by_plate => {
                 let (c, segment) = (&d.crossings, d.crossings.slope_signs());
-                let mut nearest = c.best.cursor();
-                (0..len)
-                    .map(|j| nearest(j + d.skip).map_or(0, |i| segment[c.seg_of[i]]))
-                    .collect()
+                c.best.per_node(len, d.skip, |i| segment[c.seg_of[i]])
             }
+            _ => Vec::new(),
         };
+        // the nodes are read one at a time: the few near each extremum, not their chunks
+        let node = |j: usize| self.built_node_alone(j);
         let dr = |j: usize| match signs.get(j) {
-            None | Some(0) => self.built_node(j).2,
+            None | Some(0) => node(j).2,
             Some(&sign) => f64::from(sign),
+        };
+        // only a cell whose ends' signs differ or are open can hold an extremum: the others
+        // are passed over without reading their nodes, as extrema_in would
+        let open = |j: usize| {
+            signs.is_empty() || {
+                let (a, b) = (signs[j], signs[j + 1]);
+                a == 0 || b == 0 || a != b
+            }
         };
         let (lead, n) = (*lead, self.n);
         let in_range = extrema_in(
             n,
             |i| dr(lead + i),
-            0..n - 1,
+            (0..n - 1).filter(|&i| open(lead + i)),
             |i| self.alpha0 + i as f64 * self.step,
-            |a| self.eval(a).map(|e| e.1).unwrap_or(0.0),
+            |a| self.eval_built(a, node).map(|e| e.1).unwrap_or(0.0),
         );
         let angle = |j: usize| self.built_angle(j);
         let slope = |a: f64| {
             let x = ((a - self.alpha0) / self.step + lead as f64).clamp(0.0, (len - 1) as f64);
             let j = (x as usize).min(len - 2);
             let cell = (self.step, 1.0 / self.step);
-            let (n0, n1) = (self.built_node(j), self.built_node(j + 1));
+            let (n0, n1) = (node(j), node(j + 1));
             hermite(x - j as f64, cell, (n0.1, n0.2), (n1.1, n1.2)).1
         };
-        let mut all = extrema_in(len, dr, 0..lead, angle, slope);
+        let mut all = extrema_in(len, dr, (0..lead).filter(|&j| open(j)), angle, slope);
         all.extend_from_slice(&in_range);
-        all.extend(extrema_in(len, dr, lead + n - 1..len - 1, angle, slope));
+        let after = (lead + n - 1..len - 1).filter(|&j| open(j));
+        all.extend(extrema_in(len, dr, after, angle, slope));
         (in_range, all)
     }
 
@@ -1268,8 +1303,7 @@ impl RadiusTable {
     }
 
     /// A built table's node `j` not computed yet: the nodes of its block of rays at once (a run
-    /// reads neighbouring nodes), stored in the memo. A crossing of the ray with the offset
-    /// curve is a contact; should the Newton iteration not reach one, the direct rule decides.
+    /// reads neighbouring nodes), each by [`RadiusTable::deferred_node`], stored in the memo.
     #[cold]
     #[inline(never)]
     fn compute_built_chunk(&self, j: usize) -> (f64, f64, f64) {
@@ -1299,19 +1333,58 @@ impl RadiusTable {
                 break;
             }
             let (k, jj) = (k as usize, jj as usize);
-            let node = match c.contact(k, nearest(k), c.ray(sc, m as usize)) {
-                Some(((ri, dri), kappa)) => (kappa, ri, dri),
-                None => radius_at(&c.spline, c.r, self.built_angle(jj))
-                    .map_or((f64::NAN, f64::NAN, f64::NAN), |(ri, dri)| {
-                        (f64::NAN, ri, dri)
-                    }),
-            };
+            let node = self.deferred_node(c, k, nearest(k), c.ray(sc, m as usize), jj);
             store_node(memo, jj, [node.0, node.1, node.2]);
             if jj == j {
                 out = node;
             }
         }
         out
+    }
+
+    /// A built table's node `j` (past its range included), computed alone if not yet: for
+    /// reads that skip about the table (the build's search for extrema), where computing each
+    /// node's chunk would compute many nodes never read. The same node as
+    /// [`RadiusTable::built_node`]'s: the same ray from its block's angle, the same contact.
+    fn built_node_alone(&self, j: usize) -> (f64, f64, f64) {
+        let Nodes::Built { memo, deferred, .. } = &self.nodes else {
+            unreachable!("a built table's")
+        };
+        if let Some([kappa, r, dr]) = load_node::<3>(memo, j) {
+            return (kappa, r, dr);
+        }
+        let Some(d) = deferred else {
+            unreachable!("a table that computes its nodes when read")
+        };
+        let c = &d.crossings;
+        let k = j + d.skip;
+        let g = c.grid.first + k as isize;
+        let block = g.div_euclid(RAY_BLOCK) * RAY_BLOCK;
+        let u = c.ray(c.ray_block(block), (g - block) as usize);
+        let node = self.deferred_node(c, k, c.best.cursor()(k), u, j);
+        store_node(memo, j, [node.0, node.1, node.2]);
+        node
+    }
+
+    /// A deferred node: grid node `k` (ray `u`, nearest crossing `nearest`) as the table's node
+    /// `j`. A crossing of the ray with the offset curve is a contact; should the Newton
+    /// iteration not reach one, the direct rule decides.
+    #[inline]
+    fn deferred_node(
+        &self,
+        c: &Crossings,
+        k: usize,
+        nearest: Option<usize>,
+        u: Vector2<f64>,
+        j: usize,
+    ) -> (f64, f64, f64) {
+        match c.contact(k, nearest, u) {
+            Some(((ri, dri), kappa)) => (kappa, ri, dri),
+            None => radius_at(&c.spline, c.r, self.built_angle(j))
+                .map_or((f64::NAN, f64::NAN, f64::NAN), |(ri, dri)| {
+                    (f64::NAN, ri, dri)
+                }),
+        }
     }
 
     /// A built table's node `j` (past its range included) moved by the offset rule for a ball
@@ -1443,17 +1516,7 @@ impl RadiusTable {
         }
         let x = x.clamp(0.0, last);
         match &self.nodes {
-            Nodes::Built { lead, .. } => {
-                let i = (x as usize).min(self.n - 2);
-                let j = lead + i;
-                let (n0, n1) = (self.built_node(j), self.built_node(j + 1));
-                Some(hermite(
-                    x - i as f64,
-                    (self.step, self.inv_step),
-                    (n0.1, n0.2),
-                    (n1.1, n1.2),
-                ))
-            }
+            Nodes::Built { lead, .. } => Some(self.hermite_built(*lead, x, |j| self.built_node(j))),
             Nodes::Offset {
                 base, first, count, ..
             } => {
@@ -1482,6 +1545,43 @@ impl RadiusTable {
                 ))
             }
         }
+    }
+
+    /// A built table's interpolant at `x` (its position on the range's nodes, within them), from
+    /// the nodes `node` reads (`lead`: the nodes before the range).
+    #[inline(always)]
+    fn hermite_built(
+        &self,
+        lead: usize,
+        x: f64,
+        node: impl Fn(usize) -> (f64, f64, f64),
+    ) -> (f64, f64, f64) {
+        let i = (x as usize).min(self.n - 2);
+        let j = lead + i;
+        let (n0, n1) = (node(j), node(j + 1));
+        hermite(
+            x - i as f64,
+            (self.step, self.inv_step),
+            (n0.1, n0.2),
+            (n1.1, n1.2),
+        )
+    }
+
+    /// [`RadiusTable::eval`] of a built table with its nodes read by `node`.
+    fn eval_built(
+        &self,
+        alpha: f64,
+        node: impl Fn(usize) -> (f64, f64, f64),
+    ) -> Option<(f64, f64, f64)> {
+        let Nodes::Built { lead, .. } = &self.nodes else {
+            unreachable!("a built table's")
+        };
+        let last = (self.n - 1) as f64;
+        let x = (alpha - self.alpha0) * self.inv_step;
+        if !(x >= -1e-9 && x <= last + 1e-9) {
+            return None;
+        }
+        Some(self.hermite_built(*lead, x.clamp(0.0, last), node))
     }
 
     /// Local extrema of R: `(alpha, is_max)`, located on the interpolant, in increasing alpha.
@@ -1634,6 +1734,11 @@ mod tests {
             let (again, all_again) = table.locate_extrema();
             assert_eq!(extrema, again, "plate {k}");
             assert_eq!(all_extrema, all_again, "plate {k}");
+            // and the same as every cell looked at with every node's own slope (no sign from
+            // the plate, no cell passed over)
+            let (by_nodes, all_by_nodes) = table.locate_extrema_by(false);
+            assert_eq!(extrema, by_nodes, "plate {k}");
+            assert_eq!(all_extrema, all_by_nodes, "plate {k}");
             assert!(extrema.len() >= 9, "plate {k}: {} extrema", extrema.len());
         }
         assert!(deferred >= 6, "{deferred} tables read when needed");
