@@ -18,6 +18,46 @@ fn cli(args: &[&str]) -> (bool, String, String) {
 }
 
 #[test]
+fn each_commands_help_opens_with_its_description_in_the_command_list() {
+    // the commands' arguments are built only for the command invoked (clap's defer): its
+    // help must still say what the top-level list says of it, and list its own options
+    let (ok, top, _) = cli(&["--help"]);
+    assert!(ok);
+    let list = top
+        .split("Commands:")
+        .nth(1)
+        .unwrap()
+        .split("\n\n")
+        .next()
+        .unwrap();
+    let commands: Vec<(&str, &str)> = list
+        .lines()
+        .filter_map(|l| l.trim().split_once(' '))
+        .map(|(name, about)| (name, about.trim()))
+        .filter(|(name, _)| *name != "help")
+        .collect();
+    assert_eq!(commands.len(), 11, "{list}");
+    for (name, about) in commands {
+        let (ok, help, err) = cli(&[name, "--help"]);
+        assert!(ok, "{name}: {err}");
+        assert_eq!(help.lines().next(), Some(about), "{name}");
+        assert!(
+            help.contains(&format!("Usage: shift-robot {name} [OPTIONS]")),
+            "{name}: {help}"
+        );
+        assert!(
+            help.contains("--json"),
+            "{name}: the global options are listed: {help}"
+        );
+    }
+    let (ok, help, _) = cli(&["simulate", "--help"]);
+    assert!(
+        ok && help.contains("--phi0") && help.contains("--push-speed"),
+        "{help}"
+    );
+}
+
+#[test]
 fn paper_prints_the_section_8_table_with_the_nd_gear_skip() {
     let (ok, out, _) = cli(&["paper"]);
     assert!(ok);
