@@ -71,7 +71,8 @@ impl Profile {
                 meta.len()
             )));
         }
-        let mut text = String::new();
+        // room for the whole file, read in one call (and the call that finds its end)
+        let mut text = String::with_capacity(meta.len() as usize + 1);
         std::fs::File::open(path)
             .and_then(|f| f.take(MAX_PROFILE_BYTES + 1).read_to_string(&mut text))
             .map_err(|e| fail(format!("cannot read profile: {e}")))?;
