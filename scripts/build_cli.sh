@@ -5,7 +5,10 @@
 # (docs/validation.md, performance). `cargo build --release` builds the same tool dynamically
 # linked, with the same results; only this build is static, because rustc drops cdylib outputs
 # (the FMUs' binaries) from a crt-static build, so the flag cannot go in RUSTFLAGS or
-# .cargo/config.toml. The main job and the tests' Python half use this build.
+# .cargo/config.toml. The main job and the tests' Python half use this build. It is also
+# linked at a fixed address (`-C relocation-model=static`, not position-independent): a PIE
+# relocates itself at start, writing about 20 pages of its data that a fixed-address tool
+# maps as they are (0.04 ms here).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo rustc --release --bin shift-robot -- -C target-feature=+crt-static
+cargo rustc --release --bin shift-robot -- -C target-feature=+crt-static -C relocation-model=static
