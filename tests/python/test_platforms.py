@@ -99,10 +99,14 @@ def test_the_aarch64_binary_runs_nd_under_qemu_to_the_x86_64_binarys_lever_angle
 
 def test_the_command_line_tool_the_main_job_builds_maps_no_shared_library():
     """scripts/build_cli.sh (the main job's and this suite's build of target/release/shift-robot)
-    links the tool statically: no program interpreter, no needed library, and it runs."""
+    links the tool statically at a fixed address: no program interpreter, no needed library, not
+    position-independent, and it runs."""
     exe = ROOT / "target" / "release" / "shift-robot"
     headers = subprocess.run(["readelf", "-lW", str(exe)], check=True, capture_output=True, text=True).stdout
     assert "INTERP" not in headers, headers
+    # linked at a fixed address: no relocation of itself at start
+    elf = subprocess.run(["readelf", "-hW", str(exe)], check=True, capture_output=True, text=True).stdout
+    assert "EXEC (Executable file)" in elf, elf
     dynamic = subprocess.run(["readelf", "-dW", str(exe)], check=True, capture_output=True, text=True).stdout
     assert "(NEEDED)" not in dynamic, dynamic
     out = subprocess.run([str(exe), "--version"], check=True, capture_output=True, text=True).stdout
