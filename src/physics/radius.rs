@@ -1089,9 +1089,9 @@ impl RadiusTable {
             unreachable!("only a built table locates its extrema")
         };
         let len = self.built_len();
-        // R' at node j, or its sign where the plate's segment decides it (every node is read,
-        // so a table read when needed computes the nodes whose sign is open, as one with every
-        // node would have them)
+        // R' at node j, or its sign where the plate's segment decides it (a node whose sign is
+        // open is read wherever it could end a cell with an extremum, so a table read when
+        // needed computes it, as one with every node would have it)
         let signs: Vec<i8> = match deferred {
             Some(d) if by_plate => {
                 let (c, segment) = (&d.crossings, d.crossings.slope_signs());
