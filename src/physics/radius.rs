@@ -1795,6 +1795,45 @@ mod tests {
     }
 
     #[test]
+    fn a_node_computed_alone_is_the_node_its_chunk_computes_bit_for_bit() {
+        let prof = default_profile();
+        let bits = |v: (f64, f64, f64)| (v.0.to_bits(), v.1.to_bits(), v.2.to_bits());
+        for ball in [0.0015, 0.00124] {
+            let (alone, chunks) = (
+                RadiusTable::new(&prof, ball).unwrap(),
+                RadiusTable::new(&prof, ball).unwrap(),
+            );
+            let n = chunks.built_len();
+            let Nodes::Built {
+                deferred: Some(d), ..
+            } = &chunks.nodes
+            else {
+                panic!("ball {ball}: the shipped plate's table computes its nodes when read")
+            };
+            // every chunk computed whole, over the nodes the build computed alone
+            let block =
+                |j: usize| (d.crossings.grid.first + (j + d.skip) as isize).div_euclid(RAY_BLOCK);
+            for j in 0..n {
+                if j == 0 || block(j) != block(j - 1) {
+                    chunks.compute_built_chunk(j);
+                }
+            }
+            // every node alone, from the top down
+            for j in (0..n).rev() {
+                alone.built_node_alone(j);
+            }
+            assert_eq!(computed_nodes(&alone), n);
+            for j in 0..n {
+                assert_eq!(
+                    bits(alone.built_node(j)),
+                    bits(chunks.built_node(j)),
+                    "ball {ball}, node {j}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn an_offset_tables_nodes_moved_a_chunk_at_a_time_are_the_rule_on_each_node_bit_for_bit() {
         let prof = default_profile();
         let base = Arc::new(RadiusTable::new(&prof, 0.0015).unwrap());
