@@ -1356,12 +1356,8 @@ impl RadiusTable {
         let Some(d) = deferred else {
             unreachable!("a table that computes its nodes when read")
         };
-        let c = &d.crossings;
-        let k = j + d.skip;
-        let g = c.grid.first + k as isize;
-        let block = g.div_euclid(RAY_BLOCK) * RAY_BLOCK;
-        let u = c.ray(c.ray_block(block), (g - block) as usize);
-        let node = self.deferred_node(c, k, c.best.cursor()(k), u, j);
+        let (c, k) = (&d.crossings, j + d.skip);
+        let node = self.deferred_node(c, k, c.best.cursor()(k), c.ray_cursor()(k), j);
         store_node(memo, j, [node.0, node.1, node.2]);
         node
     }
@@ -1508,13 +1504,8 @@ impl RadiusTable {
     /// R, dR/dalpha, d2R/dalpha2 at `alpha`, or `None` outside the table.
     #[inline]
     pub fn eval(&self, alpha: f64) -> Option<(f64, f64, f64)> {
+        let x = self.position(alpha)?;
         let last = (self.n - 1) as f64;
-        let x = (alpha - self.alpha0) * self.inv_step;
-        // the range's own ends, `alpha_range()`, may round to just outside it
-        if !(x >= -1e-9 && x <= last + 1e-9) {
-            return None;
-        }
-        let x = x.clamp(0.0, last);
         match &self.nodes {
             Nodes::Built { lead, .. } => Some(self.hermite_built(*lead, x, |j| self.built_node(j))),
             Nodes::Offset {
@@ -1567,6 +1558,16 @@ impl RadiusTable {
         )
     }
 
+    /// `alpha`'s position on the range's nodes (node i at i), within them, or `None` outside
+    /// the table.
+    #[inline(always)]
+    fn position(&self, alpha: f64) -> Option<f64> {
+        let last = (self.n - 1) as f64;
+        let x = (alpha - self.alpha0) * self.inv_step;
+        // the range's own ends, `alpha_range()`, may round to just outside it
+        (x >= -1e-9 && x <= last + 1e-9).then(|| x.clamp(0.0, last))
+    }
+
     /// [`RadiusTable::eval`] of a built table with its nodes read by `node`.
     fn eval_built(
         &self,
@@ -1576,12 +1577,7 @@ impl RadiusTable {
         let Nodes::Built { lead, .. } = &self.nodes else {
             unreachable!("a built table's")
         };
-        let last = (self.n - 1) as f64;
-        let x = (alpha - self.alpha0) * self.inv_step;
-        if !(x >= -1e-9 && x <= last + 1e-9) {
-            return None;
-        }
-        Some(self.hermite_built(*lead, x.clamp(0.0, last), node))
+        Some(self.hermite_built(*lead, self.position(alpha)?, node))
     }
 
     /// Local extrema of R: `(alpha, is_max)`, located on the interpolant, in increasing alpha.
