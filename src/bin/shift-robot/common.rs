@@ -103,8 +103,8 @@ impl Global {
             eprintln!("shift-robot: warning: {}: {w}", profile.display());
         }
         // Never dropped: the exit gives its table's pages back at once, where dropping it (the
-        // memo's munmap and the allocator's frees) costs 0.05 to 0.1 ms here, a twentieth of an
-        // ND shift as a process (docs/validation.md, the whole process).
+        // memo's munmap and the allocator's frees) costs 0.05 to 0.2 ms here, a tenth of an ND
+        // shift as a process (docs/validation.md, the whole process).
         std::mem::forget(Arc::clone(&detent));
         Ok(detent)
     }
