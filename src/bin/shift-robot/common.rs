@@ -95,7 +95,8 @@ impl Global {
     }
 
     /// The detent of the plate, built with the shifter's and the plate options' parameters
-    /// (its warnings said on stderr). It lives until the tool exits (each command builds one).
+    /// (its warnings said on stderr). It lives until the tool exits (a command builds one;
+    /// `characteristic --report` two).
     pub fn detent(&self) -> Result<Arc<Detent>, String> {
         let profile = self.profile_path()?;
         let detent = Arc::new(load_detent(&profile, self.settings()?.detent)?);
@@ -103,8 +104,8 @@ impl Global {
             eprintln!("shift-robot: warning: {}: {w}", profile.display());
         }
         // Never dropped: the exit gives its table's pages back at once, where dropping it (the
-        // memo's munmap and the allocator's frees) costs 0.05 to 0.2 ms here, a tenth of an ND
-        // shift as a process (docs/validation.md, the whole process).
+        // memo's munmap and the allocator's frees) costs 0.05 to 0.2 ms here, up to a tenth of
+        // an ND shift as a process (docs/validation.md, the whole process).
         std::mem::forget(Arc::clone(&detent));
         Ok(detent)
     }
