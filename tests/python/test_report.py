@@ -113,3 +113,26 @@ def test_report_refuses_recorded_files_it_cannot_read_naming_the_file_and_line(t
     assert f"{rig}:1:" in error() and "missing field" in error()
     rig.unlink()
     assert f"{rig}: " in error()
+
+
+def test_characteristic_report_builds_the_plate_once_and_warns_of_a_shallow_notch_once(tmp_path):
+    """The report's rig run uses the detent the characteristic was found on: a plate warning (a
+    notch too shallow to be a gear) is said once, not once for each."""
+    import math
+    rows = (ROOT / "resources" / "detent_profile.csv").read_text().split()
+    centre = math.radians(82.7 - 23.08)  # the crest between R and N, as a polar angle of the plate
+    out = [rows[0]]
+    for row in rows[1:]:
+        x, y = (float(v) for v in row.split(","))
+        rho, theta = math.hypot(x, y), math.atan2(y, x)
+        s = (theta - centre) * rho / 0.6  # a dent 1.2 mm wide and 0.05 mm deep
+        if abs(s) < 1.0:
+            rho += 0.05 * (0.5 + 0.5 * math.cos(math.pi * s))
+        out.append(f"{rho * math.cos(theta)!r},{rho * math.sin(theta)!r}")
+    plate = tmp_path / "dented.csv"
+    plate.write_text("\n".join(out) + "\n")
+    r = subprocess.run([EXE, "--profile", str(plate), "characteristic", "--report", str(tmp_path)],
+                       capture_output=True, text=True, check=True)
+    warnings = [line for line in r.stderr.splitlines() if "shallower than detent_min_depth" in line]
+    assert len(warnings) == 1, r.stderr
+    assert (tmp_path / "report.html").stat().st_size > 10_000

@@ -83,8 +83,14 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
         print_checks(&checks, pass);
     }
     if let Some(dir) = &a.report {
-        let path =
-            crate::rig::report_with_default_rig(cli, dir, &c, spec.as_ref(), a.spec.as_deref())?;
+        let path = crate::rig::report_with_default_rig(
+            cli,
+            detent,
+            dir,
+            &c,
+            spec.as_ref(),
+            a.spec.as_deref(),
+        )?;
         eprintln!("wrote {}", path.display());
     }
     if let Some(dir) = &a.plot {

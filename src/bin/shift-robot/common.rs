@@ -95,8 +95,7 @@ impl Global {
     }
 
     /// The detent of the plate, built with the shifter's and the plate options' parameters
-    /// (its warnings said on stderr). It lives until the tool exits (a command builds one;
-    /// `characteristic --report` two).
+    /// (its warnings said on stderr). A command builds it once; it lives until the tool exits.
     pub fn detent(&self) -> Result<Arc<Detent>, String> {
         let profile = self.profile_path()?;
         let detent = Arc::new(load_detent(&profile, self.settings()?.detent)?);

@@ -395,16 +395,18 @@ pub fn write_report(
     )
 }
 
-/// The report for `characteristic --report`: a rig run with the rig's defaults beside it.
+/// The report for `characteristic --report`: a rig run with the rig's defaults beside it, on
+/// the detent the characteristic was found on.
 pub fn report_with_default_rig(
     cli: &Global,
+    detent: Arc<Detent>,
     dir: &std::path::Path,
     c: &shift_robot::model::quality::Characteristic,
     spec: Option<&shift_robot::model::quality::Spec>,
     spec_path: Option<&std::path::Path>,
 ) -> Result<PathBuf, String> {
     let base = cli.config()?;
-    let run = run_sequence(&base, cli.detent()?, &default_args())?;
+    let run = run_sequence(&base, detent, &default_args())?;
     let checks = all_checks(spec, c, &run.rows);
     write_report(
         cli,
