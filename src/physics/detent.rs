@@ -323,11 +323,11 @@ impl Detent {
     pub fn minor_notches_warning(&self) -> Option<String> {
         self.minor.map(|m| {
             format!(
-                "the plate has {} notch{} shallower than detent_min_depth = {:.3} mm that {} not gears (the deepest is {:.4} mm)",
+                "the plate has {} notch{} shallower than detent_min_depth = {:.3} mm that {} (the deepest is {:.4} mm)",
                 m.count,
                 if m.count == 1 { "" } else { "es" },
                 self.params.min_depth * 1e3,
-                if m.count == 1 { "is" } else { "are" },
+                if m.count == 1 { "is not a gear" } else { "are not gears" },
                 m.largest_depth * 1e3
             )
         })

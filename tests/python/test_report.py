@@ -135,4 +135,5 @@ def test_characteristic_report_builds_the_plate_once_and_warns_of_a_shallow_notc
                        capture_output=True, text=True, check=True)
     warnings = [line for line in r.stderr.splitlines() if "shallower than detent_min_depth" in line]
     assert len(warnings) == 1, r.stderr
+    assert "the plate has 1 notch shallower" in warnings[0] and "that is not a gear (" in warnings[0]
     assert (tmp_path / "report.html").stat().st_size > 10_000
