@@ -162,6 +162,13 @@ fn bad_values_are_rejected_with_a_message() {
 
 #[test]
 fn options_that_cannot_apply_are_refused_not_ignored() {
+    let dir = std::env::temp_dir().join(format!("shift_robot_cli_apply_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
+    let plan = dir.join("plan.csv");
+    let plan = plan.to_str().unwrap();
+    let runs = dir.join("runs.csv");
+    let runs = runs.to_str().unwrap();
     for (args, names) in [
         (vec!["simulate", "--push-speed", "5"], "--push-from"),
         (vec!["simulate", "--dt", "0.01"], "--csv"),
@@ -173,6 +180,28 @@ fn options_that_cannot_apply_are_refused_not_ignored() {
             vec!["sweep-limit", "--angles", "71", "--step", "0.5"],
             "--step",
         ),
+        // the integrator's tolerances, to a command that integrates nothing
+        (vec!["--rel-tol", "1e-6", "plate"], "--rel-tol"),
+        (vec!["--abs-tol", "1e-12", "characteristic"], "--abs-tol"),
+        (vec!["--rel-tol", "1e-6", "report", runs], "--rel-tol"),
+        // a study's native run's options, to its plan or to another runner's results
+        (
+            vec!["study", study, "--threads", "2", "--plan", plan],
+            "--threads",
+        ),
+        (
+            vec!["study", study, "--plot", runs, "--plan", plan],
+            "--plot",
+        ),
+        (vec!["--json", "study", study, "--plan", plan], "--json"),
+        (
+            vec!["study", study, "--threads", "2", "--summarize", runs],
+            "--threads",
+        ),
+        (
+            vec!["study", study, "--out", runs, "--summarize", runs],
+            "--out",
+        ),
     ] {
         let (ok, _, err) = cli(&args);
         assert!(!ok, "{args:?} must fail");
@@ -181,6 +210,11 @@ fn options_that_cannot_apply_are_refused_not_ignored() {
             "{args:?}: the message names {names}: {err}"
         );
     }
+    assert!(
+        !std::path::Path::new(plan).exists(),
+        "a refused --plan writes nothing"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
     // with what they apply to, they are taken
     let (ok, _, err) = cli(&[
         "simulate",
@@ -192,6 +226,42 @@ fn options_that_cannot_apply_are_refused_not_ignored() {
         "40",
     ]);
     assert!(ok, "{err}");
+}
+
+#[test]
+fn a_negative_value_meets_the_options_own_rule_not_taken_for_an_option() {
+    for (args, says) in [
+        (
+            vec!["simulate", "--t-end", "-1"],
+            "'--t-end <T_END>': `-1` must be > 0",
+        ),
+        (
+            vec!["--profile-noise", "-1e-6", "plate"],
+            "'--profile-noise <PROFILE_NOISE>': `-1e-6` must be >= 0",
+        ),
+        (
+            vec!["--rel-tol", "-1", "paper"],
+            "'--rel-tol <REL_TOL>': `-1` must be > 0",
+        ),
+        (
+            vec!["vibration", "--seed", "-1"],
+            "'-1' for '--seed <SEED>'",
+        ),
+        (
+            vec!["simulate", "--phi0", "-5"],
+            "phi0 = -5.000 deg is outside the lever's travel",
+        ),
+    ] {
+        let (ok, _, err) = cli(&args);
+        assert!(!ok, "{args:?} must fail");
+        assert!(err.contains(says), "{args:?}: says {says:?}: {err}");
+    }
+    let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
+    let (ok, _, err) = cli(&["study", study, "--threads", "0"]);
+    assert!(
+        !ok && err.contains("'0' for '--threads <THREADS>'"),
+        "{err}"
+    );
 }
 
 #[test]

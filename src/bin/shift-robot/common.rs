@@ -36,21 +36,23 @@ pub struct Global {
 pub struct PlateArgs {
     /// Standard deviation (m) of the profile's measurement in y: 0 (the default) interpolates
     /// the points, more fits a smoothing spline whose residual matches it (a measured plate).
-    #[arg(long, global = true, value_parser = non_negative)]
+    #[arg(long, global = true, value_parser = non_negative, allow_hyphen_values = true)]
     pub profile_noise: Option<f64>,
     /// Least depth (m of ball-centre travel) of a notch that is a gear [default: 0.0001].
-    #[arg(long, global = true, value_parser = positive)]
+    #[arg(long, global = true, value_parser = positive, allow_hyphen_values = true)]
     pub min_detent_depth: Option<f64>,
 }
 
+/// The integrator's tolerances; unset, the model's defaults. Only a command that integrates
+/// takes them ([`Global::refuse_tolerances`]).
 #[derive(Args)]
 pub struct TolArgs {
-    /// Relative tolerance of the integrator.
-    #[arg(long, global = true, default_value = "1e-8", value_parser = positive)]
-    pub rel_tol: f64,
-    /// Absolute tolerance of the integrator.
-    #[arg(long, global = true, default_value = "1e-10", value_parser = positive)]
-    pub abs_tol: f64,
+    /// Relative tolerance of the integrator [default: 1e-8].
+    #[arg(long, global = true, value_parser = positive, allow_hyphen_values = true)]
+    pub rel_tol: Option<f64>,
+    /// Absolute tolerance of the integrator [default: 1e-10].
+    #[arg(long, global = true, value_parser = positive, allow_hyphen_values = true)]
+    pub abs_tol: Option<f64>,
 }
 
 impl Global {
@@ -109,14 +111,34 @@ impl Global {
         Ok(detent)
     }
 
+    /// For a command that integrates nothing (`instead` says what it does): an error naming
+    /// the tolerance given, which would be ignored.
+    pub fn refuse_tolerances(&self, command: &str, instead: &str) -> Result<(), String> {
+        for (flag, given) in [
+            ("--rel-tol", self.tol.rel_tol.is_some()),
+            ("--abs-tol", self.tol.abs_tol.is_some()),
+        ] {
+            if given {
+                return Err(format!(
+                    "{flag} cannot apply to `{command}`, which integrates nothing: {instead}"
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// The FMU settings these options stand for: the shifter file's parameters, the plate (an
     /// absolute path when `--profile` names one), its measurement noise, the gears' least depth
     /// and the tolerances. Every command's model and a study's runs start from them, natively
     /// and in the plan for another runner.
     pub fn settings(&self) -> Result<shift_robot::model::Settings, String> {
         let mut base = Config::default();
-        base.tol.rel = self.tol.rel_tol;
-        base.tol.abs = self.tol.abs_tol;
+        if let Some(rel) = self.tol.rel_tol {
+            base.tol.rel = rel;
+        }
+        if let Some(abs) = self.tol.abs_tol {
+            base.tol.abs = abs;
+        }
         base.validate().map_err(|e| e.to_string())?;
         let mut s = shift_robot::model::Settings {
             config: base,

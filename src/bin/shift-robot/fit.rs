@@ -24,7 +24,7 @@ pub struct FitArgs {
     pub plot: Option<PathBuf>,
     /// The measurement's noise (N m, one standard deviation): a fit whose rms residual is more
     /// than 3 times it is refused.
-    #[arg(long, value_name = "SIGMA", value_parser = positive)]
+    #[arg(long, value_name = "SIGMA", value_parser = positive, allow_hyphen_values = true)]
     pub noise: Option<f64>,
     /// Write the fitted shifter as a shifter file (for --shifter on every command).
     #[arg(long, value_name = "FILE")]

@@ -21,7 +21,7 @@ pub struct LoadArgs {
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub direction: Vec<String>,
     /// Time after the load for the lever to come to rest (s).
-    #[arg(long, default_value_t = 0.5, value_parser = positive)]
+    #[arg(long, default_value_t = 0.5, value_parser = positive, allow_hyphen_values = true)]
     pub after: f64,
 }
 
@@ -30,10 +30,10 @@ pub struct LoadArgs {
 pub struct ShockArgs {
     /// Peak acceleration of the pulse (m/s²): ISO 16750-3's shock for devices on the body is
     /// 500 m/s² for 6 ms.
-    #[arg(long, default_value_t = 500.0, value_parser = positive)]
+    #[arg(long, default_value_t = 500.0, value_parser = positive, allow_hyphen_values = true)]
     pub peak: f64,
     /// Duration of the pulse (ms).
-    #[arg(long, default_value_t = 6.0, value_parser = positive)]
+    #[arg(long, default_value_t = 6.0, value_parser = positive, allow_hyphen_values = true)]
     pub duration_ms: f64,
     #[command(flatten)]
     pub load: LoadArgs,
@@ -47,13 +47,13 @@ pub struct VibrationArgs {
     #[arg(long, value_name = "FILE")]
     pub psd: Option<PathBuf>,
     /// Length of the vibration (s).
-    #[arg(long, default_value_t = 5.0, value_parser = positive)]
+    #[arg(long, default_value_t = 5.0, value_parser = positive, allow_hyphen_values = true)]
     pub duration: f64,
     /// Sample rate of the synthesized signal (Hz); linear between samples.
-    #[arg(long, default_value_t = 8192.0, value_parser = positive)]
+    #[arg(long, default_value_t = 8192.0, value_parser = positive, allow_hyphen_values = true)]
     pub sample_rate: f64,
     /// Seed of the random phases: the same seed, the same signal.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     pub seed: u64,
     /// Write the synthesized signal along the first direction as a base-acceleration CSV
     /// (time_s,ax_mps2,ay_mps2, what `simulate --base-acceleration` reads).

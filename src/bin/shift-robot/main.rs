@@ -73,10 +73,30 @@ enum Command {
     Vibration(loads::VibrationArgs),
 }
 
+impl Command {
+    /// For a command that integrates nothing, its name and what it does instead: the
+    /// integrator's tolerances cannot apply to it.
+    fn integrates_nothing(&self) -> Option<(&'static str, &'static str)> {
+        match self {
+            Command::Plate(_) => Some(("plate", "it reads the plate's geometry")),
+            Command::Characteristic(a) if a.report.is_none() => Some((
+                "characteristic",
+                "its push is quasi-static (with --report, the rig's run takes them)",
+            )),
+            Command::Report(_) => Some(("report", "it reports a run recorded in another tool")),
+            _ => None,
+        }
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let g = &cli.global;
-    let result = match &cli.command {
+    let result = match cli.command.integrates_nothing() {
+        Some((command, instead)) => g.refuse_tolerances(command, instead),
+        None => Ok(()),
+    }
+    .and_then(|()| match &cli.command {
         Command::Plate(a) => plate::run(g, a),
         Command::Characteristic(a) => characteristic::run(g, a),
         Command::Paper(a) => paper::run(g, a),
@@ -88,7 +108,7 @@ fn main() -> ExitCode {
         Command::Report(a) => recorded::run(g, a),
         Command::Shock(a) => loads::shock(g, a),
         Command::Vibration(a) => loads::vibration(g, a),
-    };
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -19,31 +19,31 @@ use std::sync::Arc;
 pub struct RigArgs {
     /// Limit block at this lever angle (deg) in the process of --limit-process (ND by default),
     /// as in sweep-limit.
-    #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle")]
+    #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle", allow_hyphen_values = true)]
     pub limit_lever_angle: Option<f64>,
     /// The process whose start --limit-lever-angle is for: PR, RN, ND or DS.
     #[arg(long, value_parser = parse_process, requires = "limit_lever_angle", conflicts_with = "limit_phi0")]
     pub limit_process: Option<Process>,
     /// The start angle (deg) --limit-lever-angle is for, instead of --limit-process.
-    #[arg(long, value_parser = finite, requires = "limit_lever_angle")]
+    #[arg(long, value_parser = finite, requires = "limit_lever_angle", allow_hyphen_values = true)]
     pub limit_phi0: Option<f64>,
     /// Limit block at this passive-joint angle (deg).
-    #[arg(long, value_parser = finite)]
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
     pub limit_joint_angle: Option<f64>,
     /// Gears in the order they are shifted, each the next toward S.
     #[arg(long, default_value = "PRNDS")]
     pub shift_order: String,
     /// Communication step between controller and robot (s).
-    #[arg(long, default_value_t = 1e-3, value_parser = positive)]
+    #[arg(long, default_value_t = 1e-3, value_parser = positive, allow_hyphen_values = true)]
     pub step: f64,
     /// X slider speed limit (mm/s).
-    #[arg(long, default_value_t = 40.0, value_parser = positive)]
+    #[arg(long, default_value_t = 40.0, value_parser = positive, allow_hyphen_values = true)]
     pub slider_speed: f64,
     /// Release when robot_torque rises above this (N m) after the rod met resistance.
-    #[arg(long, default_value_t = 0.1, value_parser = finite)]
+    #[arg(long, default_value_t = 0.1, value_parser = finite, allow_hyphen_values = true)]
     pub release_torque: f64,
     /// Longest simulated time (s).
-    #[arg(long, default_value_t = 30.0, value_parser = positive)]
+    #[arg(long, default_value_t = 30.0, value_parser = positive, allow_hyphen_values = true)]
     pub t_max: f64,
     /// Write the time series of robot and controller at every communication point (CSV).
     #[arg(long, value_name = "FILE")]

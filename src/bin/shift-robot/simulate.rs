@@ -24,31 +24,31 @@ pub struct SimulateArgs {
     #[arg(long, value_parser = parse_process)]
     pub process: Option<Process>,
     /// Start angle (deg), instead of --process.
-    #[arg(long, value_parser = finite, conflicts_with = "process")]
+    #[arg(long, value_parser = finite, conflicts_with = "process", allow_hyphen_values = true)]
     pub phi0: Option<f64>,
     /// The lever alone (Eq. 11), without the robot.
     #[arg(long)]
     pub no_robot: bool,
     /// Limit block at this lever angle (deg) for the process's phi0.
-    #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle")]
+    #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle", allow_hyphen_values = true)]
     pub limit_lever_angle: Option<f64>,
     /// Limit block at this passive-joint angle (deg).
-    #[arg(long, value_parser = finite)]
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
     pub limit_joint_angle: Option<f64>,
     /// Active push: start unlocked with the lever at this angle (deg), push to phi0, then lock.
-    #[arg(long, value_parser = finite)]
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
     pub push_from: Option<f64>,
     /// Push speed (deg/s) of --push-from [default: 20].
-    #[arg(long, value_parser = positive, requires = "push_from")]
+    #[arg(long, value_parser = positive, requires = "push_from", allow_hyphen_values = true)]
     pub push_speed: Option<f64>,
     /// End time (s); the run also ends when the lever settles.
-    #[arg(long, default_value_t = 2.0, value_parser = positive)]
+    #[arg(long, default_value_t = 2.0, value_parser = positive, allow_hyphen_values = true)]
     pub t_end: f64,
     /// Write the time series of every output to FILE (CSV).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Output interval of the CSV and the figures (s) [default: 0.001].
-    #[arg(long, value_parser = positive, requires = "series")]
+    #[arg(long, value_parser = positive, requires = "series", allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Write PNG figures (lever angle against time; effort against travel for a push) into DIR.
     #[arg(long, value_name = "DIR")]
@@ -59,10 +59,10 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "FILE", conflicts_with_all = ["base_ax", "base_ay", "push_from"])]
     pub base_acceleration: Option<PathBuf>,
     /// A constant acceleration of the base along X (m/s²); the run goes on to --t-end.
-    #[arg(long, value_parser = finite, conflicts_with = "push_from", allow_negative_numbers = true)]
+    #[arg(long, value_parser = finite, conflicts_with = "push_from", allow_hyphen_values = true)]
     pub base_ax: Option<f64>,
     /// A constant acceleration of the base along Y, up (m/s²); the run goes on to --t-end.
-    #[arg(long, value_parser = finite, conflicts_with = "push_from", allow_negative_numbers = true)]
+    #[arg(long, value_parser = finite, conflicts_with = "push_from", allow_hyphen_values = true)]
     pub base_ay: Option<f64>,
 }
 

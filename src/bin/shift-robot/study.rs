@@ -5,6 +5,7 @@ use crate::common::*;
 use crate::plot;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use std::num::NonZeroUsize;
 use std::path::PathBuf;
 
 // A design study (TOML): a grid of block positions or parameters under sampled tolerances,
@@ -13,12 +14,12 @@ use std::path::PathBuf;
 pub struct StudyArgs {
     /// The study file.
     pub file: PathBuf,
-    /// Directory for runs.csv (one row per run) and summary.json.
-    #[arg(long, value_name = "DIR", default_value = "out/study")]
+    /// Directory for runs.csv (one row per run) and summary.json of a native run.
+    #[arg(long, value_name = "DIR", default_value = "out/study", conflicts_with_all = ["plan", "summarize"])]
     pub out: PathBuf,
-    /// Threads (default: every core).
-    #[arg(long)]
-    pub threads: Option<usize>,
+    /// Threads of a native run (default: every core).
+    #[arg(long, conflicts_with_all = ["plan", "summarize"], allow_hyphen_values = true)]
+    pub threads: Option<NonZeroUsize>,
     /// Write the plan (every run's FMU parameter values) to FILE and run nothing: the input
     /// of another runner, such as scripts/study_dask.py through the FMU.
     #[arg(long, value_name = "FILE", conflicts_with = "summarize")]
@@ -27,18 +28,23 @@ pub struct StudyArgs {
     #[arg(long, value_name = "RUNS_CSV")]
     pub summarize: Option<PathBuf>,
     /// Write the probabilities and the settle-time spread against the grid (PNG) into DIR.
-    #[arg(long, value_name = "DIR")]
+    #[arg(long, value_name = "DIR", conflicts_with = "plan")]
     pub plot: Option<PathBuf>,
 }
 
 /// Only a native run reads the plate.
 pub fn run(cli: &Global, a: &StudyArgs) -> Result<(), String> {
+    if cli.json && a.plan.is_some() {
+        return Err(
+            "--json cannot apply to --plan, which writes the plan and prints no summary".into(),
+        );
+    }
     study(
         cli,
         &cli.profile_path()?,
         &a.file,
         &a.out,
-        a.threads,
+        a.threads.map(NonZeroUsize::get),
         a.plan.as_ref(),
         a.summarize.as_ref(),
         a.plot.as_ref(),

@@ -20,16 +20,16 @@ pub struct SweepArgs {
     #[arg(long, default_value = "ND", value_parser = parse_process, conflicts_with = "phi0")]
     pub process: Process,
     /// The process's start angle (deg) instead of --process.
-    #[arg(long, value_parser = finite)]
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
     pub phi0: Option<f64>,
     /// Lever angles (deg), comma separated, instead of --from/--to/--step.
-    #[arg(long, value_delimiter = ',', value_parser = finite, conflicts_with_all = ["from", "to", "step"])]
+    #[arg(long, value_delimiter = ',', value_parser = finite, conflicts_with_all = ["from", "to", "step"], allow_hyphen_values = true)]
     pub angles: Option<Vec<f64>>,
-    #[arg(long, default_value_t = 71.0, value_parser = finite)]
+    #[arg(long, default_value_t = 71.0, value_parser = finite, allow_hyphen_values = true)]
     pub from: f64,
-    #[arg(long, default_value_t = 72.5, value_parser = finite)]
+    #[arg(long, default_value_t = 72.5, value_parser = finite, allow_hyphen_values = true)]
     pub to: f64,
-    #[arg(long, default_value_t = 0.25, value_parser = positive)]
+    #[arg(long, default_value_t = 0.25, value_parser = positive, allow_hyphen_values = true)]
     pub step: f64,
     /// Write the sweep figure (Fig. 11) as PNG into DIR.
     #[arg(long, value_name = "DIR")]
