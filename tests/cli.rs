@@ -18,7 +18,7 @@ fn cli(args: &[&str]) -> (bool, String, String) {
 }
 
 #[test]
-fn each_commands_help_opens_with_its_description_in_the_command_list() {
+fn each_commands_help_opens_with_its_description_and_lists_the_global_options_apart() {
     // the commands' arguments are built only for the command invoked (clap's defer): its
     // help must still say what the top-level list says of it, and list its own options
     let (ok, top, _) = cli(&["--help"]);
@@ -45,10 +45,23 @@ fn each_commands_help_opens_with_its_description_in_the_command_list() {
             help.contains(&format!("Usage: shift-robot {name} [OPTIONS]")),
             "{name}: {help}"
         );
-        assert!(
-            help.contains("--json"),
-            "{name}: the global options are listed: {help}"
-        );
+        // the global options under their own heading, after the command's own
+        let (own, global) = help
+            .split_once("\nGlobal options:\n")
+            .unwrap_or_else(|| panic!("{name}: a heading for the global options: {help}"));
+        for flag in [
+            "--json",
+            "--shifter",
+            "--profile ",
+            "--profile-noise",
+            "--min-detent-depth",
+            "--rel-tol",
+            "--abs-tol",
+        ] {
+            let listed = |part: &str| part.lines().any(|l| l.trim_start().starts_with(flag));
+            assert!(listed(global), "{name}: {flag} is global: {help}");
+            assert!(!listed(own), "{name}: {flag} among its own: {help}");
+        }
     }
     let (ok, help, _) = cli(&["simulate", "--help"]);
     assert!(

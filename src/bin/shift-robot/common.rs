@@ -12,8 +12,9 @@ use shift_robot::physics::{default_resources_dir, load_detent, Detent, DEG};
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// The options every command takes.
+/// The options every command takes (under their own heading in every command's help).
 #[derive(Args)]
+#[command(next_help_heading = "Global options")]
 pub struct Global {
     /// Machine-readable JSON on stdout instead of a table.
     #[arg(long, global = true)]
@@ -33,6 +34,7 @@ pub struct Global {
 }
 
 #[derive(Args)]
+#[command(next_help_heading = "Global options")]
 pub struct PlateArgs {
     /// Standard deviation (m) of the profile's measurement in y: 0 (the default) interpolates
     /// the points, more fits a smoothing spline whose residual matches it (a measured plate).
@@ -46,6 +48,7 @@ pub struct PlateArgs {
 /// The integrator's tolerances; unset, the model's defaults. Only a command that integrates
 /// takes them ([`Global::refuse_tolerances`]).
 #[derive(Args)]
+#[command(next_help_heading = "Global options")]
 pub struct TolArgs {
     /// Relative tolerance of the integrator [default: 1e-8].
     #[arg(long, global = true, value_parser = positive, allow_hyphen_values = true)]
