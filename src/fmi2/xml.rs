@@ -2,11 +2,11 @@
 //! a hash of the interface (the XML with an empty GUID), so it changes exactly when the
 //! interface does.
 
-use crate::fmu::schema::{by_name, format_real, states, Causality, Variability, Variable};
-use crate::fmu::xml as parts;
+use crate::fmu::schema::{by_name, format_real, states, Causality, Variable};
+use crate::fmu::xml::{self as parts, ok};
 use crate::fmu::FmuModel;
 pub use parts::{log_categories, STATUS_LOG_CATEGORIES};
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::events::{BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
 /// 1-based index of each variable in `<ModelVariables>`.
@@ -49,23 +49,12 @@ type UnknownRow<M> = (
 
 fn render<M: FmuModel>(guid: &str) -> String {
     let table = M::VARIABLES;
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    let ok = |r: std::io::Result<()>| r.expect("writing XML to memory cannot fail");
-    ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
-    let mut root = BytesStart::new("fmiModelDescription");
-    root.push_attribute(("fmiVersion", "2.0"));
-    root.push_attribute(("modelName", M::MODEL_NAME));
-    root.push_attribute(("guid", guid));
-    root.push_attribute(("description", M::DESCRIPTION));
-    root.push_attribute(("version", env!("CARGO_PKG_VERSION")));
-    root.push_attribute((
-        "generationTool",
-        concat!("shift_robot ", env!("CARGO_PKG_VERSION")),
-    ));
-    root.push_attribute(("variableNamingConvention", "flat"));
     let nz = M::EVENT_INDICATORS.to_string();
-    root.push_attribute(("numberOfEventIndicators", nz.as_str()));
-    ok(w.write_event(Event::Start(root)));
+    let mut w = parts::begin::<M>(
+        "2.0",
+        ("guid", guid),
+        &[("numberOfEventIndicators", nz.as_str())],
+    );
 
     let mut me = BytesStart::new("ModelExchange");
     for (k, v) in [
@@ -120,11 +109,8 @@ fn render<M: FmuModel>(guid: &str) -> String {
         sv.push_attribute(("description", v.description));
         sv.push_attribute(("causality", v.causality.as_str()));
         sv.push_attribute(("variability", v.variability.as_str()));
-        match v.causality {
-            _ if v.variability == Variability::Constant => sv.push_attribute(("initial", "exact")),
-            Causality::Parameter => sv.push_attribute(("initial", "exact")),
-            Causality::Output | Causality::Local => sv.push_attribute(("initial", "calculated")),
-            Causality::Input => {}
+        if let Some(i) = parts::initial(v) {
+            sv.push_attribute(("initial", i));
         }
         ok(w.write_event(Event::Start(sv)));
         let mut t = BytesStart::new(v.var_type().as_str());
@@ -193,10 +179,7 @@ fn render<M: FmuModel>(guid: &str) -> String {
         .collect();
     section(&mut w, "InitialUnknowns", &initial);
     ok(w.write_event(Event::End(BytesEnd::new("ModelStructure"))));
-    ok(w.write_event(Event::End(BytesEnd::new("fmiModelDescription"))));
-    let mut s = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
-    s.push('\n');
-    s
+    parts::finish(w)
 }
 
 #[cfg(test)]

@@ -3,10 +3,10 @@
 //! Model Exchange's event indicators are variables in FMI 3.0: they are declared here as locals
 //! at [`EVENT_INDICATOR_VR`] + k, and the FMI 3.0 getters serve them.
 
-use crate::fmu::schema::{by_name, format_real, states, Causality, VarType, Variability, Variable};
-use crate::fmu::xml as parts;
+use crate::fmu::schema::{by_name, format_real, states, Causality, VarType, Variable};
+use crate::fmu::xml::{self as parts, ok};
 use crate::fmu::FmuModel;
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::events::{BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
 /// Value reference of the first event indicator variable (`event_indicator_1`).
@@ -33,10 +33,6 @@ pub fn instantiation_token<M: FmuModel>() -> String {
 /// The complete FMI 3.0 model description of model `M`.
 pub fn model_description<M: FmuModel>() -> String {
     render::<M>(&instantiation_token::<M>())
-}
-
-fn ok(r: std::io::Result<()>) {
-    r.expect("writing XML to memory cannot fail")
 }
 
 /// The `dependencies` and `dependenciesKind` of an unknown on `known` variables: their value
@@ -75,20 +71,7 @@ fn float_types<S, O>(
 
 fn render<M: FmuModel>(token: &str) -> String {
     let table = M::VARIABLES;
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
-    let mut root = BytesStart::new("fmiModelDescription");
-    root.push_attribute(("fmiVersion", "3.0"));
-    root.push_attribute(("modelName", M::MODEL_NAME));
-    root.push_attribute(("instantiationToken", token));
-    root.push_attribute(("description", M::DESCRIPTION));
-    root.push_attribute(("version", env!("CARGO_PKG_VERSION")));
-    root.push_attribute((
-        "generationTool",
-        concat!("shift_robot ", env!("CARGO_PKG_VERSION")),
-    ));
-    root.push_attribute(("variableNamingConvention", "flat"));
-    ok(w.write_event(Event::Start(root)));
+    let mut w = parts::begin::<M>("3.0", ("instantiationToken", token), &[]);
 
     if M::MODEL_EXCHANGE {
         let mut me = BytesStart::new("ModelExchange");
@@ -168,11 +151,8 @@ fn render<M: FmuModel>(token: &str) -> String {
         e.push_attribute(("description", v.description));
         e.push_attribute(("causality", v.causality.as_str()));
         e.push_attribute(("variability", v.variability.as_str()));
-        match v.causality {
-            _ if v.variability == Variability::Constant => e.push_attribute(("initial", "exact")),
-            Causality::Parameter => e.push_attribute(("initial", "exact")),
-            Causality::Output | Causality::Local => e.push_attribute(("initial", "calculated")),
-            Causality::Input => {}
+        if let Some(i) = parts::initial(v) {
+            e.push_attribute(("initial", i));
         }
         if let Some((state, _)) = v.derivative_of {
             let st = by_name(table, state).expect("state in table");
@@ -267,8 +247,5 @@ fn render<M: FmuModel>(token: &str) -> String {
         }
     }
     ok(w.write_event(Event::End(BytesEnd::new("ModelStructure"))));
-    ok(w.write_event(Event::End(BytesEnd::new("fmiModelDescription"))));
-    let mut s = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
-    s.push('\n');
-    s
+    parts::finish(w)
 }

@@ -1,12 +1,12 @@
-//! The parts of a model description that FMI 2.0 and 3.0 write alike: the unit definitions, the
-//! log categories, the default experiment, and the interface hash that becomes the GUID (2.0) or
-//! the instantiation token (3.0).
+//! The parts of a model description that FMI 2.0 and 3.0 write alike: the root element, the unit
+//! definitions, the log categories, the default experiment, the variables' `initial`, and the
+//! interface hash that becomes the GUID (2.0) or the instantiation token (3.0).
 
 use super::schema::{
     by_name, format_real, states, units_of, Causality, Deps, Variability, Variable,
 };
 use super::FmuModel;
-use quick_xml::events::{BytesEnd, BytesStart, Event};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
@@ -24,8 +24,56 @@ pub fn log_categories<M: FmuModel>() -> impl Iterator<Item = &'static (&'static 
     M::LOG_CATEGORIES.iter().chain(STATUS_LOG_CATEGORIES)
 }
 
-fn ok(r: std::io::Result<()>) {
+/// A write into the in-memory document, which cannot fail.
+pub fn ok(r: std::io::Result<()>) {
     r.expect("writing XML to memory cannot fail")
+}
+
+/// A model description begun: the XML declaration and the opening `fmiModelDescription` of
+/// model `M` with the attributes both versions give it, `id` (FMI 2.0's `guid`, 3.0's
+/// `instantiationToken`) after the name, and the version's own `extra` last.
+pub fn begin<M: FmuModel>(
+    fmi_version: &str,
+    id: (&str, &str),
+    extra: &[(&str, &str)],
+) -> Writer<Vec<u8>> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    ok(w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))));
+    let mut root = BytesStart::new("fmiModelDescription");
+    root.push_attribute(("fmiVersion", fmi_version));
+    root.push_attribute(("modelName", M::MODEL_NAME));
+    root.push_attribute(id);
+    root.push_attribute(("description", M::DESCRIPTION));
+    root.push_attribute(("version", env!("CARGO_PKG_VERSION")));
+    root.push_attribute((
+        "generationTool",
+        concat!("shift_robot ", env!("CARGO_PKG_VERSION")),
+    ));
+    root.push_attribute(("variableNamingConvention", "flat"));
+    for a in extra {
+        root.push_attribute(*a);
+    }
+    ok(w.write_event(Event::Start(root)));
+    w
+}
+
+/// The model description [`begin`] opened, closed: its text, ending in a newline.
+pub fn finish(mut w: Writer<Vec<u8>>) -> String {
+    ok(w.write_event(Event::End(BytesEnd::new("fmiModelDescription"))));
+    let mut s = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
+    s.push('\n');
+    s
+}
+
+/// A variable's `initial` attribute: `exact` for a constant or a parameter, `calculated` for
+/// an output or a local, none for an input.
+pub fn initial<S, O>(v: &Variable<S, O>) -> Option<&'static str> {
+    match v.causality {
+        _ if v.variability == Variability::Constant => Some("exact"),
+        Causality::Parameter => Some("exact"),
+        Causality::Output | Causality::Local => Some("calculated"),
+        Causality::Input => None,
+    }
 }
 
 /// A GUID-shaped hash of a model description rendered with an empty GUID or token: it changes
