@@ -47,7 +47,12 @@ pub struct Opts {
     #[arg(long, value_name = "FILE")]
     pub ssp_profile: Option<PathBuf>,
     /// The measurement noise (m) of `--ssp-profile`, as the CLI's `--profile-noise`.
-    #[arg(long, default_value_t = 0.0, requires = "ssp_profile")]
+    #[arg(
+        long,
+        default_value_t = 0.0,
+        requires = "ssp_profile",
+        allow_hyphen_values = true
+    )]
     pub ssp_profile_noise: f64,
     /// A shifter file for the rig's SSP (as the CLI's `--shifter`): the robot gets its
     /// parameters and plate, and the controller its crests.
@@ -68,7 +73,12 @@ pub struct Opts {
     #[arg(long, default_value = "D", requires = "vehicle")]
     pub vehicle_gear: String,
     /// The vehicle SSP's stop time (s).
-    #[arg(long, default_value_t = 5.0, requires = "vehicle")]
+    #[arg(
+        long,
+        default_value_t = 5.0,
+        requires = "vehicle",
+        allow_hyphen_values = true
+    )]
     pub vehicle_stop_time: f64,
 }
 
@@ -649,8 +659,48 @@ pub fn fmu_path(out_dir: &Path, model: &dyn Exported, fmi: Fmi) -> PathBuf {
 
 /// Build everything as `opts` says: every registered model's binaries and FMUs, the checked-in
 /// generated files, the rig's SSP and the C header.
+/// The SSPs the options ask for in `out_dir`, planned: the rig's sequence and characteristic
+/// for the FMI 2.0 and the FMI 3.0 pair, and with `--vehicle` the shifter on that vehicle; the
+/// robot's shifter a shifter file's, a plate's, or the default.
+fn plan_ssps(opts: &Opts, out_dir: &Path) -> Result<Vec<ssp::Ssp>, String> {
+    let mut shifter = shift_robot::model::Settings::default();
+    if let Some(f) = &opts.ssp_shifter {
+        shift_robot::fmus::shift_robot::shifter::Shifter::load(f)?.apply(&mut shifter)?;
+    }
+    if let Some(p) = &opts.ssp_profile {
+        let abs = std::fs::canonicalize(p).map_err(|e| format!("{}: {e}", p.display()))?;
+        shifter.detent_profile = abs.display().to_string();
+        shifter.detent.profile_noise = opts.ssp_profile_noise;
+    }
+    let mut planned = Vec::new();
+    for dir in [out_dir.to_path_buf(), out_dir.join("3.0")] {
+        for test in [ssp::RigTest::Sequence, ssp::RigTest::Characteristic] {
+            planned.push(ssp::rig(&dir, &opts.ssp_shift_order, &shifter, test)?);
+        }
+    }
+    if let Some(v) = &opts.vehicle {
+        planned.push(ssp::vehicle(
+            out_dir,
+            v,
+            (&opts.vehicle_ax, &opts.vehicle_ay),
+            &shifter,
+            &opts.vehicle_gear,
+            opts.vehicle_stop_time,
+        )?);
+    }
+    Ok(planned)
+}
+
 pub fn run(opts: &Opts) -> Result<(), String> {
     let root = workspace_root();
+    let out_dir = if opts.out_dir.is_absolute() {
+        opts.out_dir.clone()
+    } else {
+        root.join(&opts.out_dir)
+    };
+    // every SSP planned from the options before anything is built: a bad option is refused
+    // with nothing built or written
+    let planned = plan_ssps(opts, &out_dir)?;
     if opts.win64 {
         win64_available()?;
     }
@@ -693,11 +743,6 @@ pub fn run(opts: &Opts) -> Result<(), String> {
         }
     }
     keep_generated(&root, "docs/variables.md", &variables_markdown(), update)?;
-    let out_dir = if opts.out_dir.is_absolute() {
-        opts.out_dir.clone()
-    } else {
-        root.join(&opts.out_dir)
-    };
     let mut written = Vec::new();
     for m in &models {
         if !opts.no_build {
@@ -711,33 +756,10 @@ pub fn run(opts: &Opts) -> Result<(), String> {
             written.push(package(&root, m.as_ref(), dir, platforms, fmi)?);
         }
     }
-    // the robot's shifter in the SSP: a shifter file's, a plate's, or the default
-    let mut shifter = shift_robot::model::Settings::default();
-    if let Some(f) = &opts.ssp_shifter {
-        shift_robot::fmus::shift_robot::shifter::Shifter::load(f)?.apply(&mut shifter)?;
-    }
-    if let Some(p) = &opts.ssp_profile {
-        let abs = std::fs::canonicalize(p).map_err(|e| format!("{}: {e}", p.display()))?;
-        shifter.detent_profile = abs.display().to_string();
-        shifter.detent.profile_noise = opts.ssp_profile_noise;
-    }
     let mut ssps = Vec::new();
-    for dir in [out_dir.clone(), out_dir.join("3.0")] {
-        for test in [ssp::RigTest::Sequence, ssp::RigTest::Characteristic] {
-            let p = ssp::write_rig(&dir, &opts.ssp_shift_order, &shifter, test)?;
-            ssps.push(p.strip_prefix(&out_dir).unwrap_or(&p).display().to_string());
-        }
-    }
-    if let Some(v) = &opts.vehicle {
-        let p = ssp::write_vehicle(
-            &out_dir,
-            v,
-            (&opts.vehicle_ax, &opts.vehicle_ay),
-            &shifter,
-            &opts.vehicle_gear,
-            opts.vehicle_stop_time,
-        )?;
-        ssps.push(p.strip_prefix(&out_dir).unwrap_or(&p).display().to_string());
+    for planned in &planned {
+        let p = planned.write()?;
+        ssps.push(p.strip_prefix(&out_dir).unwrap_or(p).display().to_string());
     }
     let cross = write_cross_check(&root, &out_dir, &models)?;
     let header = out_dir.join("fmi2_exports.h");

@@ -353,16 +353,37 @@ pub fn system_structure(
     s
 }
 
-/// Write `<fmu_dir>/ShiftRig.ssp` or `ShiftCharacteristic.ssp` for the test `test` over `order`
-/// and the robot's shifter `shifter` (see [`rig_components`]), holding the FMUs already written
-/// to `fmu_dir` (the FMI 2.0 or the FMI 3.0 pair). The characteristic's stop time covers its
-/// sweep (the dwell, the sweep at the default rate, a second to spare).
-pub fn write_rig(
-    fmu_dir: &Path,
-    order: &str,
-    shifter: &Settings,
-    test: RigTest,
-) -> Result<PathBuf, String> {
+/// An SSP made from the options, before the FMUs it holds are built: where it goes, its
+/// `SystemStructure.ssd`, and its FMUs (the name in the archive, the file). Planning every SSP
+/// first refuses a bad option before anything is built or written.
+#[derive(Clone, Debug)]
+pub struct Ssp {
+    /// The `.ssp` file it is written to.
+    pub path: PathBuf,
+    ssd: String,
+    fmus: Vec<(&'static str, PathBuf)>,
+}
+
+impl Ssp {
+    /// Write the package, reading its FMUs, which must exist by now.
+    pub fn write(&self) -> Result<&Path, String> {
+        let out = &self.path;
+        let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
+        let mut zip = zip::ZipWriter::new(file);
+        crate::add_file(&mut zip, "SystemStructure.ssd", self.ssd.as_bytes())?;
+        for (name, fmu) in &self.fmus {
+            crate::add_file(&mut zip, name, &crate::read(fmu)?)?;
+        }
+        zip.finish().map_err(|e| format!("zip: {e}"))?;
+        Ok(out)
+    }
+}
+
+/// `<fmu_dir>/ShiftRig.ssp` or `ShiftCharacteristic.ssp` for the test `test` over `order` and
+/// the robot's shifter `shifter` (see [`rig_components`]), to hold the FMUs in `fmu_dir` (the
+/// FMI 2.0 or the FMI 3.0 pair). The characteristic's stop time covers its sweep (the dwell,
+/// the sweep at the default rate, a second to spare).
+pub fn rig(fmu_dir: &Path, order: &str, shifter: &Settings, test: RigTest) -> Result<Ssp, String> {
     let components = rig_components(order, shifter, test)?;
     let experiment = <RigControllerFmu as FmuModel>::EXPERIMENT;
     let stop_time = match test {
@@ -388,16 +409,14 @@ pub fn write_rig(
         stop_time,
         experiment.step,
     );
-    let out = fmu_dir.join(format!("{}.ssp", test.name()));
-    let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    crate::add_file(&mut zip, "SystemStructure.ssd", ssd.as_bytes())?;
-    for c in &components {
-        let fmu = fmu_dir.join(c.fmu.trim_start_matches("resources/"));
-        crate::add_file(&mut zip, c.fmu, &crate::read(&fmu)?)?;
-    }
-    zip.finish().map_err(|e| format!("zip: {e}"))?;
-    Ok(out)
+    Ok(Ssp {
+        path: fmu_dir.join(format!("{}.ssp", test.name())),
+        ssd,
+        fmus: components
+            .iter()
+            .map(|c| (c.fmu, fmu_dir.join(c.fmu.trim_start_matches("resources/"))))
+            .collect(),
+    })
 }
 
 /// The vehicle system's name, and its SSP's.
@@ -458,19 +477,24 @@ pub fn fmi2_real_outputs(fmu: &Path) -> Result<Vec<String>, String> {
     Ok(outputs)
 }
 
-/// `ShiftInVehicle.ssp` in `fmu_dir` (beside the FMI 2.0 ShiftRobot.fmu): the shifter of
+/// `ShiftInVehicle.ssp` for `fmu_dir` (beside the FMI 2.0 ShiftRobot.fmu): the shifter of
 /// `shifter` (component `robot`, the lever alone at rest in the notch of `gear`, as in a car)
 /// on the vehicle FMU `vehicle` from any exporter (component `vehicle`), whose Real outputs
 /// `ax` and `ay` (m/s² at the shifter's mount, along the lever plane's X and Y) feed the
 /// robot's `base_ax` and `base_ay`. The default experiment runs to `stop_time`.
-pub fn write_vehicle(
+pub fn vehicle(
     fmu_dir: &Path,
     vehicle: &Path,
     (ax, ay): (&str, &str),
     shifter: &Settings,
     gear: &str,
     stop_time: f64,
-) -> Result<PathBuf, String> {
+) -> Result<Ssp, String> {
+    if !(stop_time.is_finite() && stop_time > 0.0) {
+        return Err(format!(
+            "--vehicle-stop-time {stop_time} must be a positive time (s)"
+        ));
+    }
     let outputs = fmi2_real_outputs(vehicle)?;
     for n in [ax, ay] {
         if !outputs.iter().any(|o| o == n) {
@@ -514,23 +538,14 @@ pub fn write_vehicle(
         ("vehicle", ax, "robot", "base_ax"),
         ("vehicle", ay, "robot", "base_ay"),
     ];
-    if !(stop_time.is_finite() && stop_time > 0.0) {
-        return Err(format!(
-            "--vehicle-stop-time {stop_time} must be a positive time (s)"
-        ));
-    }
     let step = <ShiftRobot as FmuModel>::EXPERIMENT.step;
     let ssd = system_structure(VEHICLE_SYSTEM, &components, &connections, stop_time, step);
-    let out = fmu_dir.join(format!("{VEHICLE_SYSTEM}.ssp"));
-    let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    crate::add_file(&mut zip, "SystemStructure.ssd", ssd.as_bytes())?;
-    crate::add_file(
-        &mut zip,
-        "resources/ShiftRobot.fmu",
-        &crate::read(&fmu_dir.join("ShiftRobot.fmu"))?,
-    )?;
-    crate::add_file(&mut zip, "resources/Vehicle.fmu", &crate::read(vehicle)?)?;
-    zip.finish().map_err(|e| format!("zip: {e}"))?;
-    Ok(out)
+    Ok(Ssp {
+        path: fmu_dir.join(format!("{VEHICLE_SYSTEM}.ssp")),
+        ssd,
+        fmus: vec![
+            ("resources/ShiftRobot.fmu", fmu_dir.join("ShiftRobot.fmu")),
+            ("resources/Vehicle.fmu", vehicle.to_path_buf()),
+        ],
+    })
 }
