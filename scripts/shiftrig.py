@@ -369,11 +369,19 @@ def figures(result, out):
     return files
 
 
+def communication_step(text):
+    """argparse type of --step: seconds, finite, and at least the engines' 1 ns resolution."""
+    step = float(text)
+    if not (math.isfinite(step) and step >= 1e-9):
+        raise argparse.ArgumentTypeError(f"{text} s is not a communication step (a finite time of 1 ns or more)")
+    return step
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ssp", default="target/fmu/ShiftRig.ssp")
     ap.add_argument("--tool", choices=["libcosim", "ecos", "fmpy"], help="the engine (default libcosim)")
-    ap.add_argument("--step", type=float, default=1e-3)
+    ap.add_argument("--step", type=communication_step, default=1e-3, help="communication step (s)")
     ap.add_argument("--no-limit-block", action="store_true", help="run without the SSP's limit block")
     ap.add_argument("--out", default="out")
     ap.add_argument("--fmi3", metavar="DIR", help="the FMI 3.0 FMUs of DIR in the SSP's places (fmpy)")

@@ -12,13 +12,15 @@ Usage:
       [--workers N] [--batch N] [--step H] [--json]
       [--shifter FILE] [--profile FILE] [--profile-noise SIGMA] [--min-detent-depth D] [--rel-tol R] [--abs-tol A]
 
-Without --scheduler a LocalCluster with one single-threaded worker process per core runs it.
+Without --scheduler a LocalCluster with one single-threaded worker process per core (or
+--workers N) runs it; --workers cannot apply to --scheduler's cluster.
 """
 
 import argparse
 from ctypes import byref
 import contextlib
 import csv
+import math
 import os
 import pathlib
 import subprocess
@@ -118,14 +120,25 @@ def run_batch(fmu_bytes, names, rows, t_end, step):
     return out
 
 
+def at_least(kind, least):
+    """An argparse type: a `kind` (int or float) that is finite and at least `least`."""
+    def parse(text):
+        value = kind(text)
+        if not (math.isfinite(value) and value >= least):
+            raise argparse.ArgumentTypeError(f"{text} is not a finite number of at least {least:g}")
+        return value
+    return parse
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study")
     ap.add_argument("--scheduler", help="address of a running Dask scheduler (default: a LocalCluster)")
     ap.add_argument("--out", default="out/study-dask")
-    ap.add_argument("--workers", type=int, default=os.cpu_count(), help="LocalCluster worker processes")
-    ap.add_argument("--batch", type=int, default=100, help="runs per Dask task")
-    ap.add_argument("--step", type=float, default=0.05,
+    ap.add_argument("--workers", type=at_least(int, 1),
+                    help="LocalCluster worker processes (default: one per core); not with --scheduler")
+    ap.add_argument("--batch", type=at_least(int, 1), default=100, help="runs per Dask task")
+    ap.add_argument("--step", type=at_least(float, 1e-9), default=0.05,
                     help="communication step (s); events are located inside steps, and at 0.05 s the"
                          " solver stops where the native runner's does (its 50 ms chunks): bit for bit")
     ap.add_argument("--fmu", default=str(ROOT / "target/fmu/ShiftRobot.fmu"))
@@ -134,6 +147,8 @@ def main():
     for opt in CLI_OPTIONS:
         ap.add_argument(opt, help=f"the CLI's {opt}, for the plan and the summary")
     args = ap.parse_args()
+    if args.scheduler and args.workers is not None:
+        ap.error("--workers sizes the LocalCluster: it cannot apply to the cluster of --scheduler")
     cli_options = []
     for opt in CLI_OPTIONS:
         value = getattr(args, opt.lstrip("-").replace("-", "_"))
@@ -166,7 +181,7 @@ def main():
     if args.scheduler:
         client = Client(args.scheduler)
     else:
-        cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+        cluster = LocalCluster(n_workers=args.workers or os.cpu_count(), threads_per_worker=1, processes=True,
                                dashboard_address=None)
         client = Client(cluster)
     fmu_bytes = pathlib.Path(args.fmu).read_bytes()

@@ -109,6 +109,23 @@ def test_ecos_refuses_overrides_it_cannot_apply():
         shiftrig.run_ecos(SSP, 1e-3, [("robot", "limit_block_enabled", False)])
 
 
+@pytest.mark.parametrize("args, says", [
+    (["--step", "0"], "argument --step: 0 s is not a communication step"),
+    (["--step", "nan"], "argument --step: nan s is not a communication step"),
+    (["--spec", "specs/default_shifter.toml"], "--spec judges the report"),
+    (["--tool", "ecos", "--shifter", "resources/shifter.toml"], "--shifter cannot apply in Ecos"),
+    (["--tool", "ecos", "--no-limit-block"], "--no-limit-block cannot apply in Ecos"),
+    (["--tool", "libcosim", "--fmi3", "target/fmu/3.0"], "--fmi3 runs the FMI 3.0 FMUs through fmpy"),
+])
+def test_shiftrig_refuses_a_bad_or_inapplicable_option_before_it_runs(tmp_path, args, says):
+    import subprocess
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--out", str(out), *args],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 2 and says in res.stderr, res.stderr
+    assert not out.exists(), "nothing run or written"
+
+
 def test_rig_controller_fmu_passes_fmpys_validation():
     assert validate_fmu(str(CONTROLLER)) == []
 

@@ -235,3 +235,17 @@ def test_a_gridded_base_acceleration_reaches_the_fmu_through_dask_as_the_native_
     dask(study, tmp_path / "dask", "--workers", "1")
     a, b = outcome_rows(tmp_path / "native" / "runs.csv"), outcome_rows(tmp_path / "dask" / "runs.csv")
     assert a == b and a[0][0][0] == "4" and a[1][0][0] == "3", (a, b)
+
+
+@pytest.mark.parametrize("args, says", [
+    (["--workers", "0"], "argument --workers: 0 is not a finite number of at least 1"),
+    (["--batch", "-5"], "argument --batch: -5 is not a finite number of at least 1"),
+    (["--step", "nan"], "argument --step: nan is not a finite number of at least 1e-09"),
+    (["--scheduler", "tcp://127.0.0.1:9", "--workers", "2"], "--workers sizes the LocalCluster"),
+])
+def test_study_dask_refuses_a_bad_or_inapplicable_option_before_it_plans(tmp_path, args, says):
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "study_dask.py"), str(ROOT / "studies" / "limit_block.toml"),
+                          "--out", str(out), *args], capture_output=True, text=True)
+    assert res.returncode == 2 and says in res.stderr, res.stderr
+    assert not out.exists(), "nothing planned or written"
