@@ -62,6 +62,16 @@ fn each_commands_help_opens_with_its_description_and_lists_the_global_options_ap
             assert!(listed(global), "{name}: {flag} is global: {help}");
             assert!(!listed(own), "{name}: {flag} among its own: {help}");
         }
+        // the defaults the help states are the model's (unset, the model's own apply)
+        let tol = shift_robot::model::Config::default().tol;
+        let depth = shift_robot::physics::DetentParams::default().min_depth;
+        for default in [
+            format!("integrator [default: {:e}]", tol.rel),
+            format!("integrator [default: {:e}]", tol.abs),
+            format!("is a gear [default: {depth}]"),
+        ] {
+            assert!(global.contains(&default), "{name}: {default}: {help}");
+        }
     }
     let (ok, help, _) = cli(&["simulate", "--help"]);
     assert!(
