@@ -206,7 +206,6 @@ fn options_that_cannot_apply_are_refused_not_ignored() {
         // the integrator's tolerances, to a command that integrates nothing
         (vec!["--rel-tol", "1e-6", "plate"], "--rel-tol"),
         (vec!["--abs-tol", "1e-12", "characteristic"], "--abs-tol"),
-        (vec!["--rel-tol", "1e-6", "report", runs], "--rel-tol"),
         // a study's native run's options, to its plan or to another runner's results
         (
             vec!["study", study, "--threads", "2", "--plan", plan],
@@ -236,6 +235,13 @@ fn options_that_cannot_apply_are_refused_not_ignored() {
     assert!(
         !std::path::Path::new(plan).exists(),
         "a refused --plan writes nothing"
+    );
+    // `report` takes the tolerances (the recorded run's, for its parameter table): it gets as
+    // far as the recording it is given
+    let (ok, _, err) = cli(&["--rel-tol", "1e-6", "report", runs]);
+    assert!(
+        !ok && err.contains("rig.json") && !err.contains("--rel-tol"),
+        "{err}"
     );
     let _ = std::fs::remove_dir_all(&dir);
     // with what they apply to, they are taken

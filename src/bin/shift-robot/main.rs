@@ -75,7 +75,8 @@ enum Command {
 
 impl Command {
     /// For a command that integrates nothing, its name and what it does instead: the
-    /// integrator's tolerances cannot apply to it.
+    /// integrator's tolerances cannot apply to it. (`report` takes them: they are the recorded
+    /// run's, for its report's parameter table.)
     fn integrates_nothing(&self) -> Option<(&'static str, &'static str)> {
         match self {
             Command::Plate(_) => Some(("plate", "it reads the plate's geometry")),
@@ -83,7 +84,6 @@ impl Command {
                 "characteristic",
                 "its push is quasi-static (with --report, the rig's run takes them)",
             )),
-            Command::Report(_) => Some(("report", "it reports a run recorded in another tool")),
             _ => None,
         }
     }
