@@ -672,12 +672,14 @@ fn plan_ssps(opts: &Opts, out_dir: &Path) -> Result<Vec<ssp::Ssp>, String> {
         shifter.detent_profile = abs.display().to_string();
         shifter.detent.profile_noise = opts.ssp_profile_noise;
     }
-    let mut planned = Vec::new();
-    for dir in [out_dir.to_path_buf(), out_dir.join("3.0")] {
-        for test in [ssp::RigTest::Sequence, ssp::RigTest::Characteristic] {
-            planned.push(ssp::rig(&dir, &opts.ssp_shift_order, &shifter, test)?);
-        }
-    }
+    // each rig system planned once, for the FMI 2.0 pair, and placed beside the FMI 3.0 one
+    let mut planned = [ssp::RigTest::Sequence, ssp::RigTest::Characteristic]
+        .into_iter()
+        .map(|test| ssp::rig(out_dir, &opts.ssp_shift_order, &shifter, test))
+        .collect::<Result<Vec<_>, _>>()?;
+    let fmi3 = out_dir.join("3.0");
+    let in_fmi3: Vec<ssp::Ssp> = planned.iter().map(|s| s.in_dir(&fmi3)).collect();
+    planned.extend(in_fmi3);
     if let Some(v) = &opts.vehicle {
         planned.push(ssp::vehicle(
             out_dir,

@@ -377,6 +377,22 @@ impl Ssp {
         zip.finish().map_err(|e| format!("zip: {e}"))?;
         Ok(out)
     }
+
+    /// The same system beside the FMUs of `dir` (the FMI 3.0 pair's directory: the rig's
+    /// systems are the same for both pairs): the package and the FMUs it holds from its own
+    /// directory move there.
+    pub fn in_dir(&self, dir: &Path) -> Ssp {
+        let from = self.path.parent().expect("an SSP file has a directory");
+        let moved = |p: &Path| {
+            p.strip_prefix(from)
+                .map_or_else(|_| p.to_path_buf(), |rel| dir.join(rel))
+        };
+        Ssp {
+            path: moved(&self.path),
+            ssd: self.ssd.clone(),
+            fmus: self.fmus.iter().map(|(n, p)| (*n, moved(p))).collect(),
+        }
+    }
 }
 
 /// `<fmu_dir>/ShiftRig.ssp` or `ShiftCharacteristic.ssp` for the test `test` over `order` and
