@@ -119,6 +119,85 @@ pub struct Variable<S: 'static, O: 'static> {
     pub max: Option<f64>,
 }
 
+/// A model's table is written with these: [`Variable::new`] gives a row what every variable
+/// has, and each builder adds one thing more, so a table states only what sets a variable apart.
+/// Call them through the model's row type (`Row::new(…)`), which names `S` and `O`.
+impl<S, O> Variable<S, O> {
+    /// A row without unit, dependencies, derivative, initial inputs or range.
+    pub const fn new(
+        vr: u32,
+        name: &'static str,
+        causality: Causality,
+        variability: Variability,
+        description: &'static str,
+        kind: Kind<S, O>,
+    ) -> Self {
+        Variable {
+            vr,
+            name,
+            causality,
+            variability,
+            unit: None,
+            display_unit: None,
+            description,
+            kind,
+            deps: Deps::None,
+            derivative_of: None,
+            initial_inputs: &[],
+            min: None,
+            max: None,
+        }
+    }
+
+    /// The unit and the unit a tool should show it in (`None`: the unit itself).
+    pub const fn units(
+        mut self,
+        unit: Option<&'static str>,
+        display: Option<&'static str>,
+    ) -> Self {
+        self.unit = unit;
+        self.display_unit = display;
+        self
+    }
+
+    /// What the variable depends on (the field `deps`).
+    pub const fn deps(mut self, deps: Deps) -> Self {
+        self.deps = deps;
+        self
+    }
+
+    /// The continuous state this is the derivative of, and what the derivative depends on.
+    pub const fn derivative_of(mut self, state: &'static str, deps: Deps) -> Self {
+        self.derivative_of = Some((state, deps));
+        self
+    }
+
+    /// The inputs it depends on in Initialization Mode (the field `initial_inputs`).
+    pub const fn initial_inputs(mut self, inputs: &'static [&'static str]) -> Self {
+        self.initial_inputs = inputs;
+        self
+    }
+
+    /// The inclusive range the model can run.
+    pub const fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    /// A lower bound and no upper one.
+    pub const fn at_least(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+
+    /// An upper bound and no lower one.
+    pub const fn at_most(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+}
+
 impl<S, O> Clone for Variable<S, O> {
     fn clone(&self) -> Self {
         *self
@@ -408,4 +487,70 @@ pub fn table_problems<S: Default, O>(table: &'static [Variable<S, O>]) -> Vec<St
         }
     }
     problems
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type Row = Variable<f64, f64>;
+
+    const PLAIN: Row = Row::new(
+        1,
+        "a",
+        Causality::Parameter,
+        Variability::Fixed,
+        "A parameter",
+        Kind::RealSetting {
+            get: |s| *s,
+            set: |s, v| *s = v,
+        },
+    );
+
+    fn extras(v: &Row) -> String {
+        format!(
+            "{:?} {:?} {:?} {:?} {:?} {:?} {:?}",
+            v.unit, v.display_unit, v.deps, v.derivative_of, v.initial_inputs, v.min, v.max
+        )
+    }
+
+    #[test]
+    fn a_new_row_has_no_unit_dependency_derivative_initial_input_or_range() {
+        assert_eq!(extras(&PLAIN), "None None None None [] None None");
+        assert_eq!(
+            (PLAIN.vr, PLAIN.name, PLAIN.description),
+            (1, "a", "A parameter")
+        );
+    }
+
+    #[test]
+    fn each_builder_sets_its_own_fields_and_no_other() {
+        let cases: [(Row, &str); 7] = [
+            (
+                PLAIN.units(Some("m"), Some("mm")),
+                r#"Some("m") Some("mm") None None [] None None"#,
+            ),
+            (
+                PLAIN.deps(Deps::States),
+                "None None States None [] None None",
+            ),
+            (
+                PLAIN.derivative_of("h", Deps::On(&["v"])),
+                r#"None None None Some(("h", On(["v"]))) [] None None"#,
+            ),
+            (
+                PLAIN.initial_inputs(&["x"]),
+                r#"None None None None ["x"] None None"#,
+            ),
+            (
+                PLAIN.range(-1.0, 2.0),
+                "None None None None [] Some(-1.0) Some(2.0)",
+            ),
+            (PLAIN.at_least(0.5), "None None None None [] Some(0.5) None"),
+            (PLAIN.at_most(0.0), "None None None None [] None Some(0.0)"),
+        ];
+        for (row, want) in &cases {
+            assert_eq!(extras(row), *want);
+        }
+    }
 }

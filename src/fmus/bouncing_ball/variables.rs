@@ -7,125 +7,97 @@ use crate::fmu::schema::{Causality, Deps, Kind, Variability, Variable};
 /// A row of this table.
 pub type Row = Variable<BallSettings, BallOutputs>;
 
-const fn row(
+/// A continuous value the model calculates: it depends on the ball's state only (there are no
+/// inputs; the start is h0 and v0).
+const fn calculated(
     vr: u32,
     name: &'static str,
     causality: Causality,
-    variability: Variability,
-    unit: Option<&'static str>,
+    unit: &'static str,
     description: &'static str,
-    kind: Kind<BallSettings, BallOutputs>,
+    get: fn(&BallOutputs) -> f64,
 ) -> Row {
-    Variable {
+    Row::new(
         vr,
         name,
         causality,
-        variability,
-        unit,
-        display_unit: None,
+        Variability::Continuous,
         description,
-        kind,
-        deps: Deps::States,
-        derivative_of: None,
-        // no inputs: the start is h0 and v0
-        initial_inputs: &[],
-        min: None,
-        max: None,
-    }
+        Kind::RealOutput(get),
+    )
+    .units(Some(unit), None)
+    .deps(Deps::States)
 }
 
 pub static VARIABLES: &[Row] = &[
-    row(
+    calculated(
         1,
         "h",
         Causality::Output,
-        Variability::Continuous,
-        Some("m"),
+        "m",
         "Position of the ball (height above the ground)",
-        Kind::RealOutput(|o| o.h),
+        |o| o.h,
     ),
-    Variable {
-        derivative_of: Some(("h", Deps::On(&["v"]))),
-        min: None,
-        max: None,
-        ..row(
-            2,
-            "der_h",
-            Causality::Local,
-            Variability::Continuous,
-            Some("m/s"),
-            "Derivative of h",
-            Kind::RealOutput(|o| o.der_h),
-        )
-    },
-    row(
+    calculated(
+        2,
+        "der_h",
+        Causality::Local,
+        "m/s",
+        "Derivative of h",
+        |o| o.der_h,
+    )
+    .derivative_of("h", Deps::On(&["v"])),
+    calculated(
         3,
         "v",
         Causality::Output,
-        Variability::Continuous,
-        Some("m/s"),
+        "m/s",
         "Velocity of the ball (upward positive)",
-        Kind::RealOutput(|o| o.v),
+        |o| o.v,
     ),
-    Variable {
-        derivative_of: Some(("v", Deps::None)),
-        min: None,
-        max: None,
-        ..row(
-            4,
-            "der_v",
-            Causality::Local,
-            Variability::Continuous,
-            Some("m/s2"),
-            "Derivative of v",
-            Kind::RealOutput(|o| o.der_v),
-        )
-    },
-    Variable {
-        deps: Deps::None,
-        max: Some(0.0),
-        ..row(
-            5,
-            "g",
-            Causality::Parameter,
-            Variability::Fixed,
-            Some("m/s2"),
-            "Gravity acting on the ball (negative: downward)",
-            Kind::RealSetting {
-                get: |s| s.g,
-                set: |s, v| s.g = v,
-            },
-        )
-    },
-    Variable {
-        deps: Deps::None,
-        min: Some(0.0),
-        max: Some(1.0),
-        ..row(
-            6,
-            "e",
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            "Coefficient of restitution",
-            Kind::RealSetting {
-                get: |s| s.e,
-                set: |s, v| s.e = v,
-            },
-        )
-    },
-    Variable {
-        deps: Deps::None,
-        ..row(
-            7,
-            "v_min",
-            Causality::Local,
-            Variability::Constant,
-            Some("m/s"),
-            "Velocity below which the ball stops bouncing",
-            Kind::RealConstant(V_MIN),
-        )
-    },
+    calculated(
+        4,
+        "der_v",
+        Causality::Local,
+        "m/s2",
+        "Derivative of v",
+        |o| o.der_v,
+    )
+    .derivative_of("v", Deps::None),
+    Row::new(
+        5,
+        "g",
+        Causality::Parameter,
+        Variability::Fixed,
+        "Gravity acting on the ball (negative: downward)",
+        Kind::RealSetting {
+            get: |s| s.g,
+            set: |s, v| s.g = v,
+        },
+    )
+    .units(Some("m/s2"), None)
+    .at_most(0.0),
+    Row::new(
+        6,
+        "e",
+        Causality::Parameter,
+        Variability::Fixed,
+        "Coefficient of restitution",
+        Kind::RealSetting {
+            get: |s| s.e,
+            set: |s, v| s.e = v,
+        },
+    )
+    .range(0.0, 1.0),
+    Row::new(
+        7,
+        "v_min",
+        Causality::Local,
+        Variability::Constant,
+        "Velocity below which the ball stops bouncing",
+        Kind::RealConstant(V_MIN),
+    )
+    .units(Some("m/s"), None),
 ];
 
 #[cfg(test)]

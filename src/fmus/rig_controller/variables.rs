@@ -3,72 +3,51 @@
 //! most four shifts, P to S).
 
 use super::{RigOutputs, RigSettings, SlotOutputs};
-use crate::fmu::schema::{Causality, Deps, Kind, Variability, Variable};
+use crate::fmu::schema::{Causality, Kind, Variability, Variable};
 
 /// A row of this table.
 pub type Row = Variable<RigSettings, RigOutputs>;
 
 macro_rules! param {
     ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $($path:tt)+) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            unit: $unit,
-            display_unit: $disp,
-            description: $desc,
-            kind: Kind::RealSetting { get: |s| s.params.$($path)+, set: |s, v| s.params.$($path)+ = v },
-            deps: Deps::None,
-            derivative_of: None,
-            initial_inputs: &[],
-            min: None,
-            max: None,
-        }
+        Row::new($vr, $name, Causality::Parameter, Variability::Fixed, $desc, Kind::RealSetting {
+            get: |s| s.params.$($path)+,
+            set: |s, v| s.params.$($path)+ = v,
+        })
+        .units($unit, $disp)
     };
 }
 
 macro_rules! input {
     ($vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            unit: $unit,
-            display_unit: $disp,
-            description: $desc,
-            kind: Kind::RealSetting {
+        Row::new(
+            $vr,
+            $name,
+            Causality::Input,
+            Variability::Continuous,
+            $desc,
+            Kind::RealSetting {
                 get: |s| s.sensors.$field,
                 set: |s, v| s.sensors.$field = v,
             },
-            deps: Deps::None,
-            derivative_of: None,
-            initial_inputs: &[],
-            min: None,
-            max: None,
-        }
+        )
+        .units($unit, $disp)
     };
 }
 
+/// Outputs at the end of a step come from the inputs at its start: no feedthrough (the
+/// default `Deps::None`).
 macro_rules! output {
     ($vr:expr, $name:expr, $var:ident, $unit:expr, $disp:expr, $desc:expr, $kind:ident, $get:expr) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::Output,
-            variability: Variability::$var,
-            unit: $unit,
-            display_unit: $disp,
-            description: $desc,
-            kind: Kind::$kind($get),
-            // outputs at the end of a step come from the inputs at its start: no feedthrough
-            deps: Deps::None,
-            derivative_of: None,
-            initial_inputs: &[],
-            min: None,
-            max: None,
-        }
+        Row::new(
+            $vr,
+            $name,
+            Causality::Output,
+            Variability::$var,
+            $desc,
+            Kind::$kind($get),
+        )
+        .units($unit, $disp)
     };
 }
 
@@ -238,222 +217,148 @@ const SLOTS: [[Row; 9]; 4] = [
 ];
 
 const FIXED: [Row; 29] = [
-    Variable {
-        vr: 1,
-        name: "shift_order",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        description: "Gears in the order they are shifted, each the next toward S (PRNDS)",
-        kind: Kind::StringSetting {
+    Row::new(
+        1,
+        "shift_order",
+        Causality::Parameter,
+        Variability::Fixed,
+        "Gears in the order they are shifted, each the next toward S (PRNDS)",
+        Kind::StringSetting {
             get: |s| &s.params.shift_order,
             set: |s, v| s.params.shift_order = v.to_string(),
         },
-        deps: Deps::None,
-        derivative_of: None,
-        initial_inputs: &[],
-        min: None,
-        max: None,
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            2,
-            "H",
-            M,
-            MM,
-            "Height of the actuator carriage above the lever pivot: x = H / tan(phi1)",
-            h
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(std::f64::consts::PI),
-        ..param!(
-            3,
-            "crest_PR",
-            RAD,
-            DEG,
-            "Lever angle of the crest between P and R",
-            crests[0]
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(std::f64::consts::PI),
-        ..param!(
-            4,
-            "crest_RN",
-            RAD,
-            DEG,
-            "Lever angle of the crest between R and N",
-            crests[1]
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(std::f64::consts::PI),
-        ..param!(
-            5,
-            "crest_ND",
-            RAD,
-            DEG,
-            "Lever angle of the crest between N and D",
-            crests[2]
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(std::f64::consts::PI),
-        ..param!(
-            6,
-            "crest_DS",
-            RAD,
-            DEG,
-            "Lever angle of the crest between D and S",
-            crests[3]
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            7,
-            "slider_speed",
-            Some("m/s"),
-            NONE,
-            "Speed limit of the X slider's trapezoidal profile",
-            slider_speed
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            8,
-            "slider_accel",
-            Some("m/s2"),
-            NONE,
-            "Acceleration limit of the X slider's trapezoidal profile",
-            slider_accel
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(std::f64::consts::PI),
-        ..param!(
-            9,
-            "overtravel",
-            RAD,
-            DEG,
-            "The push ends this far past the crest if the release rule has not fired",
-            overtravel
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            10,
-            "release_torque",
-            NM,
-            NONE,
-            "Release when robot_torque rises above this after the rod met resistance",
-            release_torque
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            11,
-            "rest_speed",
-            Some("rad/s"),
-            Some("deg/s"),
-            "The lever is at rest below this measured speed ...",
-            rest_speed
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            12,
-            "hold_time",
-            S,
-            NONE,
-            "... held for this long",
-            hold_time
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            13,
-            "dwell",
-            S,
-            NONE,
-            "Pause with the actuators locked before each push",
-            dwell
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            14,
-            "timeout",
-            S,
-            NONE,
-            "Longest time a phase may take before the sequence stops with a fault (the characteristic's sweep: beyond its planned duration)",
-            timeout
-        )
-    },
-    Variable {
-        vr: 15,
-        name: "characteristic",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        description: "Run the force-travel characteristic instead of the shifts: lead the lever from the first gear of shift_order to characteristic_end at characteristic_rate, never releasing (effort against phi1)",
-        kind: Kind::BoolSetting {
+    ),
+    param!(
+        2,
+        "H",
+        M,
+        MM,
+        "Height of the actuator carriage above the lever pivot: x = H / tan(phi1)",
+        h
+    ).at_least(0.0),
+    param!(
+        3,
+        "crest_PR",
+        RAD,
+        DEG,
+        "Lever angle of the crest between P and R",
+        crests[0]
+    ).range(0.0, std::f64::consts::PI),
+    param!(
+        4,
+        "crest_RN",
+        RAD,
+        DEG,
+        "Lever angle of the crest between R and N",
+        crests[1]
+    ).range(0.0, std::f64::consts::PI),
+    param!(
+        5,
+        "crest_ND",
+        RAD,
+        DEG,
+        "Lever angle of the crest between N and D",
+        crests[2]
+    ).range(0.0, std::f64::consts::PI),
+    param!(
+        6,
+        "crest_DS",
+        RAD,
+        DEG,
+        "Lever angle of the crest between D and S",
+        crests[3]
+    ).range(0.0, std::f64::consts::PI),
+    param!(
+        7,
+        "slider_speed",
+        Some("m/s"),
+        NONE,
+        "Speed limit of the X slider's trapezoidal profile",
+        slider_speed
+    ).at_least(0.0),
+    param!(
+        8,
+        "slider_accel",
+        Some("m/s2"),
+        NONE,
+        "Acceleration limit of the X slider's trapezoidal profile",
+        slider_accel
+    ).at_least(0.0),
+    param!(
+        9,
+        "overtravel",
+        RAD,
+        DEG,
+        "The push ends this far past the crest if the release rule has not fired",
+        overtravel
+    ).range(0.0, std::f64::consts::PI),
+    param!(
+        10,
+        "release_torque",
+        NM,
+        NONE,
+        "Release when robot_torque rises above this after the rod met resistance",
+        release_torque
+    ).at_least(0.0),
+    param!(
+        11,
+        "rest_speed",
+        Some("rad/s"),
+        Some("deg/s"),
+        "The lever is at rest below this measured speed ...",
+        rest_speed
+    ).at_least(0.0),
+    param!(
+        12,
+        "hold_time",
+        S,
+        NONE,
+        "... held for this long",
+        hold_time
+    ).at_least(0.0),
+    param!(
+        13,
+        "dwell",
+        S,
+        NONE,
+        "Pause with the actuators locked before each push",
+        dwell
+    ).at_least(0.0),
+    param!(
+        14,
+        "timeout",
+        S,
+        NONE,
+        "Longest time a phase may take before the sequence stops with a fault (the characteristic's sweep: beyond its planned duration)",
+        timeout
+    ).at_least(0.0),
+    Row::new(
+        15,
+        "characteristic",
+        Causality::Parameter,
+        Variability::Fixed,
+        "Run the force-travel characteristic instead of the shifts: lead the lever from the first gear of shift_order to characteristic_end at characteristic_rate, never releasing (effort against phi1)",
+        Kind::BoolSetting {
             get: |s| s.params.characteristic,
             set: |s, v| s.params.characteristic = v,
         },
-        deps: Deps::None,
-        derivative_of: None,
-        initial_inputs: &[],
-        min: None,
-        max: None,
-    },
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..param!(
-            16,
-            "characteristic_rate",
-            Some("rad/s"),
-            Some("deg/s"),
-            "Lever rate of the characteristic's sweep",
-            characteristic_rate
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(std::f64::consts::PI),
-        ..param!(
-            17,
-            "characteristic_end",
-            RAD,
-            DEG,
-            "Lever angle where the characteristic's sweep ends: the last gear's notch",
-            characteristic_end
-        )
-    },
+    ),
+    param!(
+        16,
+        "characteristic_rate",
+        Some("rad/s"),
+        Some("deg/s"),
+        "Lever rate of the characteristic's sweep",
+        characteristic_rate
+    ).at_least(0.0),
+    param!(
+        17,
+        "characteristic_end",
+        RAD,
+        DEG,
+        "Lever angle where the characteristic's sweep ends: the last gear's notch",
+        characteristic_end
+    ).range(0.0, std::f64::consts::PI),
     input!(100, "phi1", RAD, DEG, "Lever angle (lever encoder)", phi1),
     input!(
         101,
@@ -471,20 +376,17 @@ const FIXED: [Row; 29] = [
         "Torque the robot applies to the lever (negative while resisting)",
         robot_torque
     ),
-    Variable {
-        // in Initialization Mode: the rod starts where the measured lever is
-        initial_inputs: &["phi1"],
-        ..output!(
-            200,
-            "x",
-            Continuous,
-            M,
-            MM,
-            "X actuator position command",
-            RealOutput,
-            |o| o.x
-        )
-    },
+    // in Initialization Mode: the rod starts where the measured lever is
+    output!(
+        200,
+        "x",
+        Continuous,
+        M,
+        MM,
+        "X actuator position command",
+        RealOutput,
+        |o| o.x
+    ).initial_inputs(&["phi1"]),
     output!(
         201,
         "y",
@@ -545,32 +447,26 @@ const FIXED: [Row; 29] = [
         BoolOutput,
         |o| o.done
     ),
-    Variable {
-        initial_inputs: &["phi1"],
-        ..output!(
-            214,
-            "gear",
-            Discrete,
-            NONE,
-            NONE,
-            "Gear the measured lever angle lies in",
-            IntegerOutput,
-            |o| o.gear
-        )
-    },
-    Variable {
-        initial_inputs: &["robot_torque"],
-        ..output!(
-            215,
-            "effort",
-            Continuous,
-            NM,
-            NONE,
-            "Measured shift effort (-robot_torque)",
-            RealOutput,
-            |o| o.effort
-        )
-    },
+    output!(
+        214,
+        "gear",
+        Discrete,
+        NONE,
+        NONE,
+        "Gear the measured lever angle lies in",
+        IntegerOutput,
+        |o| o.gear
+    ).initial_inputs(&["phi1"]),
+    output!(
+        215,
+        "effort",
+        Continuous,
+        NM,
+        NONE,
+        "Measured shift effort (-robot_torque)",
+        RealOutput,
+        |o| o.effort
+    ).initial_inputs(&["robot_torque"]),
 ];
 
 const fn table() -> [Row; 65] {

@@ -11,81 +11,37 @@ pub type Row = Variable<Settings, Outputs>;
 
 macro_rules! real_setting {
     ($vr:expr, $name:expr, $caus:ident, $var:ident, $unit:expr, $disp:expr, $desc:expr, $($path:ident).+) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::$caus,
-            variability: Variability::$var,
-            unit: $unit,
-            display_unit: $disp,
-            description: $desc,
-            kind: Kind::RealSetting { get: |s| s.$($path).+, set: |s, v| s.$($path).+ = v },
-            deps: Deps::None,
-            derivative_of: None,
-            initial_inputs: &[],
-            min: None,
-            max: None,
-        }
+        Row::new($vr, $name, Causality::$caus, Variability::$var, $desc, Kind::RealSetting {
+            get: |s| s.$($path).+,
+            set: |s, v| s.$($path).+ = v,
+        })
+        .units($unit, $disp)
     };
 }
 
 macro_rules! bool_setting {
     ($vr:expr, $name:expr, $caus:ident, $var:ident, $desc:expr, $($path:ident).+) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::$caus,
-            variability: Variability::$var,
-            unit: None,
-            display_unit: None,
-            description: $desc,
-            kind: Kind::BoolSetting { get: |s| s.$($path).+, set: |s, v| s.$($path).+ = v },
-            deps: Deps::None,
-            derivative_of: None,
-            initial_inputs: &[],
-            min: None,
-            max: None,
-        }
+        Row::new($vr, $name, Causality::$caus, Variability::$var, $desc, Kind::BoolSetting {
+            get: |s| s.$($path).+,
+            set: |s, v| s.$($path).+ = v,
+        })
     };
 }
 
 macro_rules! output {
     (@discrete $vr:expr, $name:expr, $desc:expr, $kind:ident, $field:ident) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            unit: None,
-            display_unit: None,
-            description: $desc,
-            kind: Kind::$kind(|o| o.$field),
-            deps: ROD,
-            derivative_of: None,
-            initial_inputs: START,
-            min: None,
-            max: None,
-        }
+        Row::new($vr, $name, Causality::Output, Variability::Discrete, $desc, Kind::$kind(|o| o.$field))
+            .deps(ROD)
+            .initial_inputs(START)
     };
     ($vr:expr, $name:expr, Real, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
-        output!($vr, $name, Output, $unit, $disp, $desc, $field, None)
+        output!($vr, $name, Output, $unit, $disp, $desc, $field)
     };
-    ($vr:expr, $name:expr, $caus:ident, $unit:expr, $disp:expr, $desc:expr, $field:ident, $der:expr) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            causality: Causality::$caus,
-            variability: Variability::Continuous,
-            unit: $unit,
-            display_unit: $disp,
-            description: $desc,
-            kind: Kind::RealOutput(|o| o.$field),
-            deps: ROD,
-            derivative_of: $der,
-            initial_inputs: START,
-            min: None,
-            max: None,
-        }
+    ($vr:expr, $name:expr, $caus:ident, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
+        Row::new($vr, $name, Causality::$caus, Variability::Continuous, $desc, Kind::RealOutput(|o| o.$field))
+            .units($unit, $disp)
+            .deps(ROD)
+            .initial_inputs(START)
     };
     ($vr:expr, $name:expr, Integer, $desc:expr, $field:ident) => {
         output!(@discrete $vr, $name, $desc, IntegerOutput, $field)
@@ -127,200 +83,148 @@ const ACCELERATION: Deps = Deps::On(&["phi1", "phi1_dot", "base_ax", "base_ay"])
 /// pinned here and never follow the order.
 pub static VARIABLES: &[Row] = &[
     // ---- robot geometry and inertia (docs/model.md section 1)
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            1,
-            "l1",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Length of Link 1 (shift lever), A to B",
-            config.robot.l1
-        )
-    },
+    real_setting!(
+        1,
+        "l1",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Length of Link 1 (shift lever), A to B",
+        config.robot.l1
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            2,
-            "rho1",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "A to centroid of Link 1",
-            config.robot.rho1
-        )
-    },
+    real_setting!(
+        2,
+        "rho1",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "A to centroid of Link 1",
+        config.robot.rho1
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(1000.0),
-        ..real_setting!(
-            3,
-            "m1",
-            Parameter,
-            Fixed,
-            KG,
-            NONE,
-            "Mass of Link 1",
-            config.robot.m1
-        )
-    },
+    real_setting!(
+        3,
+        "m1",
+        Parameter,
+        Fixed,
+        KG,
+        NONE,
+        "Mass of Link 1",
+        config.robot.m1
+    ).range(0.0, 1000.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(100.0),
-        ..real_setting!(
-            4,
-            "J1",
-            Parameter,
-            Fixed,
-            KGM2,
-            NONE,
-            "Inertia of Link 1 about its centroid",
-            config.robot.j1
-        )
-    },
+    real_setting!(
+        4,
+        "J1",
+        Parameter,
+        Fixed,
+        KGM2,
+        NONE,
+        "Inertia of Link 1 about its centroid",
+        config.robot.j1
+    ).range(0.0, 100.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            5,
-            "l2",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Length of Link 2, B to C",
-            config.robot.l2
-        )
-    },
+    real_setting!(
+        5,
+        "l2",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Length of Link 2, B to C",
+        config.robot.l2
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            6,
-            "rho2",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Centroid of Link 2 measured from C",
-            config.robot.rho2
-        )
-    },
+    real_setting!(
+        6,
+        "rho2",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Centroid of Link 2 measured from C",
+        config.robot.rho2
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(1000.0),
-        ..real_setting!(
-            7,
-            "m2",
-            Parameter,
-            Fixed,
-            KG,
-            NONE,
-            "Mass of Link 2",
-            config.robot.m2
-        )
-    },
+    real_setting!(
+        7,
+        "m2",
+        Parameter,
+        Fixed,
+        KG,
+        NONE,
+        "Mass of Link 2",
+        config.robot.m2
+    ).range(0.0, 1000.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(100.0),
-        ..real_setting!(
-            8,
-            "J2",
-            Parameter,
-            Fixed,
-            KGM2,
-            NONE,
-            "Inertia of Link 2 about its centroid",
-            config.robot.j2
-        )
-    },
+    real_setting!(
+        8,
+        "J2",
+        Parameter,
+        Fixed,
+        KGM2,
+        NONE,
+        "Inertia of Link 2 about its centroid",
+        config.robot.j2
+    ).range(0.0, 100.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            9,
-            "rho3",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "D to centroid of Link 3",
-            config.robot.rho3
-        )
-    },
+    real_setting!(
+        9,
+        "rho3",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "D to centroid of Link 3",
+        config.robot.rho3
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(1000.0),
-        ..real_setting!(
-            10,
-            "m3",
-            Parameter,
-            Fixed,
-            KG,
-            NONE,
-            "Mass of Link 3",
-            config.robot.m3
-        )
-    },
+    real_setting!(
+        10,
+        "m3",
+        Parameter,
+        Fixed,
+        KG,
+        NONE,
+        "Mass of Link 3",
+        config.robot.m3
+    ).range(0.0, 1000.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(100.0),
-        ..real_setting!(
-            11,
-            "J3",
-            Parameter,
-            Fixed,
-            KGM2,
-            NONE,
-            "Inertia of Link 3 about its centroid",
-            config.robot.j3
-        )
-    },
+    real_setting!(
+        11,
+        "J3",
+        Parameter,
+        Fixed,
+        KGM2,
+        NONE,
+        "Inertia of Link 3 about its centroid",
+        config.robot.j3
+    ).range(0.0, 100.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            12,
-            "H",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Height of D (actuator carriage) above the lever pivot A",
-            config.robot.h
-        )
-    },
+    real_setting!(
+        12,
+        "H",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Height of D (actuator carriage) above the lever pivot A",
+        config.robot.h
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(100.0),
-        ..real_setting!(
-            13,
-            "g",
-            Parameter,
-            Fixed,
-            Some("m/s2"),
-            NONE,
-            "Gravity",
-            config.robot.g
-        )
-    },
+    real_setting!(
+        13,
+        "g",
+        Parameter,
+        Fixed,
+        Some("m/s2"),
+        NONE,
+        "Gravity",
+        config.robot.g
+    ).range(0.0, 100.0),
 
     bool_setting!(
         30,
@@ -330,203 +234,147 @@ pub static VARIABLES: &[Row] = &[
         "Robot attached (false: the lever alone, Eq. 11)",
         config.robot_attached
     ),
-    Variable {
-        min: Some(0.0),
-        max: Some(std::f64::consts::PI),
-        ..real_setting!(
-            14,
-            "phi0",
-            Parameter,
-            Fixed,
-            RAD,
-            DEGU,
-            "Start lever angle when starting locked (passive process from rest)",
-            config.phi0
-        )
-    },
+    real_setting!(
+        14,
+        "phi0",
+        Parameter,
+        Fixed,
+        RAD,
+        DEGU,
+        "Start lever angle when starting locked (passive process from rest)",
+        config.phi0
+    ).range(0.0, std::f64::consts::PI),
 
     // ---- detent (docs/model.md sections 4-5)
-    Variable {
-        vr: 40,
-        name: "detent_profile",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        description:
-            "Plate profile CSV (x_mm,y_mm): a file name under resources/ or an absolute path",
-        kind: Kind::StringSetting {
+    Row::new(
+        40,
+        "detent_profile",
+        Causality::Parameter,
+        Variability::Fixed,
+        "Plate profile CSV (x_mm,y_mm): a file name under resources/ or an absolute path",
+        Kind::StringSetting {
             get: |s| &s.detent_profile,
             set: |s, v| s.detent_profile = v.to_string(),
         },
-        deps: Deps::None,
-        derivative_of: None,
-        initial_inputs: &[],
-        min: None,
-        max: None,
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(1.000000e08),
-        ..real_setting!(
-            15,
-            "detent_k",
-            Parameter,
-            Fixed,
-            Some("N/m"),
-            NONE,
-            "Detent spring stiffness k",
-            detent.k
-        )
-    },
+    ),
+    real_setting!(
+        15,
+        "detent_k",
+        Parameter,
+        Fixed,
+        Some("N/m"),
+        NONE,
+        "Detent spring stiffness k",
+        detent.k
+    ).range(0.0, 1.000000e08),
 
-    Variable {
-        min: Some(-10.0),
-        max: Some(10.0),
-        ..real_setting!(
-            16,
-            "detent_x0",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Spring deformation with the ball in P, x0",
-            detent.x0
-        )
-    },
+    real_setting!(
+        16,
+        "detent_x0",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Spring deformation with the ball in P, x0",
+        detent.x0
+    ).range(-10.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            17,
-            "detent_R0",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Ball-centre radius in P, R0",
-            detent.r0
-        )
-    },
+    real_setting!(
+        17,
+        "detent_R0",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Ball-centre radius in P, R0",
+        detent.r0
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            18,
-            "detent_ball_radius",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Ball radius r",
-            detent.ball_radius
-        )
-    },
+    real_setting!(
+        18,
+        "detent_ball_radius",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Ball radius r",
+        detent.ball_radius
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(-std::f64::consts::PI),
-        max: Some(std::f64::consts::PI),
-        ..real_setting!(
-            19,
-            "detent_offset",
-            Parameter,
-            Fixed,
-            RAD,
-            DEGU,
-            "Spring-lever offset delta (alpha = phi1 - delta)",
-            detent.offset
-        )
-    },
+    real_setting!(
+        19,
+        "detent_offset",
+        Parameter,
+        Fixed,
+        RAD,
+        DEGU,
+        "Spring-lever offset delta (alpha = phi1 - delta)",
+        detent.offset
+    ).range(-std::f64::consts::PI, std::f64::consts::PI),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            20,
-            "mu",
-            Parameter,
-            Fixed,
-            NONE,
-            NONE,
-            "Friction coefficient between ball and plate",
-            detent.mu
-        )
-    },
+    real_setting!(
+        20,
+        "mu",
+        Parameter,
+        Fixed,
+        NONE,
+        NONE,
+        "Friction coefficient between ball and plate",
+        detent.mu
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(1.0),
-        ..real_setting!(
-            21,
-            "restitution",
-            Parameter,
-            Fixed,
-            NONE,
-            NONE,
-            "Restitution coefficient e of the passive-joint blocks",
-            detent.restitution
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(1.0),
-        ..real_setting!(
-            32,
-            "end_stop_restitution",
-            Parameter,
-            Fixed,
-            NONE,
-            NONE,
-            "Restitution coefficient of the housing's end stops, beyond P and beyond S",
-            detent.end_stop_restitution
-        )
-    },
-    Variable {
-        min: Some(0.0),
-        max: Some(0.5),
-        ..real_setting!(
-            33,
-            "end_stop_margin",
-            Parameter,
-            Fixed,
-            RAD,
-            DEGU,
-            "How far inside the plate's travel the end stops stand (lever angle)",
-            detent.end_stop_margin
-        )
-    },
+    real_setting!(
+        21,
+        "restitution",
+        Parameter,
+        Fixed,
+        NONE,
+        NONE,
+        "Restitution coefficient e of the passive-joint blocks",
+        detent.restitution
+    ).range(0.0, 1.0),
+    real_setting!(
+        32,
+        "end_stop_restitution",
+        Parameter,
+        Fixed,
+        NONE,
+        NONE,
+        "Restitution coefficient of the housing's end stops, beyond P and beyond S",
+        detent.end_stop_restitution
+    ).range(0.0, 1.0),
+    real_setting!(
+        33,
+        "end_stop_margin",
+        Parameter,
+        Fixed,
+        RAD,
+        DEGU,
+        "How far inside the plate's travel the end stops stand (lever angle)",
+        detent.end_stop_margin
+    ).range(0.0, 0.5),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            26,
-            "profile_noise",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Standard deviation of the plate profile's measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it",
-            detent.profile_noise
-        )
-    },
+    real_setting!(
+        26,
+        "profile_noise",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Standard deviation of the plate profile's measurement in y: 0 interpolates the points, more fits a smoothing spline whose residual matches it",
+        detent.profile_noise
+    ).range(0.0, 10.0),
 
-    Variable {
-        min: Some(0.0),
-        max: Some(10.0),
-        ..real_setting!(
-            27,
-            "detent_min_depth",
-            Parameter,
-            Fixed,
-            M,
-            MM,
-            "Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named",
-            detent.min_depth
-        )
-    },
+    real_setting!(
+        27,
+        "detent_min_depth",
+        Parameter,
+        Fixed,
+        M,
+        MM,
+        "Least depth of a plate notch that is a gear (ball-centre travel); shallower notches are reported, not named",
+        detent.min_depth
+    ).range(0.0, 10.0),
 
     bool_setting!(
         31,
@@ -536,81 +384,61 @@ pub static VARIABLES: &[Row] = &[
         "Limit block on the passive joint fitted",
         config.limit_block_enabled
     ),
-    Variable {
-        min: Some(0.0),
-        max: Some(std::f64::consts::TAU),
-        ..real_setting!(
-            22,
-            "limit_block_joint_angle",
-            Parameter,
-            Fixed,
-            RAD,
-            DEGU,
-            "Passive-joint angle at which the limit block stops Link 2",
-            config.limit_block_joint_angle
-        )
-    },
+    real_setting!(
+        22,
+        "limit_block_joint_angle",
+        Parameter,
+        Fixed,
+        RAD,
+        DEGU,
+        "Passive-joint angle at which the limit block stops Link 2",
+        config.limit_block_joint_angle
+    ).range(0.0, std::f64::consts::TAU),
 
-    Variable {
-        min: Some(1.000000e-14),
-        max: Some(0.1),
-        ..real_setting!(
-            23,
-            "rel_tol",
-            Parameter,
-            Fixed,
-            NONE,
-            NONE,
-            "Relative tolerance of the integrator",
-            config.tol.rel
-        )
-    },
+    real_setting!(
+        23,
+        "rel_tol",
+        Parameter,
+        Fixed,
+        NONE,
+        NONE,
+        "Relative tolerance of the integrator",
+        config.tol.rel
+    ).range(1.000000e-14, 0.1),
 
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..real_setting!(
-            24,
-            "abs_tol",
-            Parameter,
-            Fixed,
-            NONE,
-            NONE,
-            "Absolute tolerance of the integrator",
-            config.tol.abs
-        )
-    },
+    real_setting!(
+        24,
+        "abs_tol",
+        Parameter,
+        Fixed,
+        NONE,
+        NONE,
+        "Absolute tolerance of the integrator",
+        config.tol.abs
+    ).at_least(0.0),
 
-    Variable {
-        min: Some(0.0),
-        max: None,
-        ..real_setting!(
-            25,
-            "rest_speed",
-            Parameter,
-            Fixed,
-            Some("rad/s"),
-            Some("deg/s"),
-            "Rebound speed below which the lever comes to rest on a block",
-            config.rest_speed
-        )
-    },
+    real_setting!(
+        25,
+        "rest_speed",
+        Parameter,
+        Fixed,
+        Some("rad/s"),
+        Some("deg/s"),
+        "Rebound speed below which the lever comes to rest on a block",
+        config.rest_speed
+    ).at_least(0.0),
 
     // ---- inputs (docs/model.md section 6)
-    Variable {
-        min: Some(-10.0),
-        max: Some(10.0),
-        ..real_setting!(
-            100,
-            "x",
-            Input,
-            Continuous,
-            M,
-            MM,
-            "X actuator position: D at (x, H)",
-            inputs.x
-        )
-    },
+    real_setting!(
+        100,
+        "x",
+        Input,
+        Continuous,
+        M,
+        MM,
+        "X actuator position: D at (x, H)",
+        inputs.x
+    ).range(-10.0, 10.0),
 
     real_setting!(
         101,
@@ -630,34 +458,26 @@ pub static VARIABLES: &[Row] = &[
         "Actuators locked: true = passive process, false = active push",
         inputs.locked
     ),
-    Variable {
-        min: Some(-1e4),
-        max: Some(1e4),
-        ..real_setting!(
-            103,
-            "base_ax",
-            Input,
-            Continuous,
-            Some("m/s2"),
-            NONE,
-            "Acceleration of the base (rig table or vehicle body at the shifter mount) along X; Co-Simulation holds it over a step",
-            inputs.base.ax
-        )
-    },
-    Variable {
-        min: Some(-1e4),
-        max: Some(1e4),
-        ..real_setting!(
-            104,
-            "base_ay",
-            Input,
-            Continuous,
-            Some("m/s2"),
-            NONE,
-            "Acceleration of the base along Y (up); gravity in the base's frame is (0, -g) minus the base's acceleration",
-            inputs.base.ay
-        )
-    },
+    real_setting!(
+        103,
+        "base_ax",
+        Input,
+        Continuous,
+        Some("m/s2"),
+        NONE,
+        "Acceleration of the base (rig table or vehicle body at the shifter mount) along X; Co-Simulation holds it over a step",
+        inputs.base.ax
+    ).range(-1e4, 1e4),
+    real_setting!(
+        104,
+        "base_ay",
+        Input,
+        Continuous,
+        Some("m/s2"),
+        NONE,
+        "Acceleration of the base along Y (up); gravity in the base's frame is (0, -g) minus the base's acceleration",
+        inputs.base.ay
+    ).range(-1e4, 1e4),
     // ---- outputs (docs/variables.md)
     output!(200, "phi1", Real, RAD, DEGU, "Shift-lever angle", phi1),
     output!(
@@ -667,9 +487,8 @@ pub static VARIABLES: &[Row] = &[
         Some("rad/s"),
         Some("deg/s"),
         "Shift-lever angular velocity",
-        phi1_dot,
-        Some(("phi1", Deps::On(&["phi1_dot"])))
-    ),
+        phi1_dot
+    ).derivative_of("phi1", Deps::On(&["phi1_dot"])),
     output!(
         216,
         "phi1_ddot",
@@ -677,9 +496,8 @@ pub static VARIABLES: &[Row] = &[
         Some("rad/s2"),
         NONE,
         "Shift-lever angular acceleration",
-        phi1_ddot,
-        Some(("phi1_dot", ACCELERATION))
-    ),
+        phi1_ddot
+    ).derivative_of("phi1_dot", ACCELERATION),
     output!(
         202,
         "phi2",
@@ -870,8 +688,7 @@ pub static VARIABLES: &[Row] = &[
         J,
         NONE,
         "Work done by friction since the start (a continuous state)",
-        friction_work,
-        None
+        friction_work
     ),
     output!(
         241,
@@ -880,9 +697,8 @@ pub static VARIABLES: &[Row] = &[
         Some("W"),
         NONE,
         "Power dissipated by friction",
-        friction_power,
-        Some(("friction_work", MECHANICAL))
-    ),
+        friction_power
+    ).derivative_of("friction_work", MECHANICAL),
 ];
 
 #[cfg(test)]
