@@ -1,6 +1,8 @@
 //! PNG figures with plotters: lever angle against time (the paper's Fig. 8, 10 and 11) and shift
 //! effort against travel.
 
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use shift_robot::model::scenario::Process;
 use shift_robot::model::Outputs;
@@ -41,6 +43,79 @@ fn ensure_dir(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))
 }
 
+/// Where a chart sits in its image: the margin around it and the room for each axis's labels.
+#[derive(Clone, Copy)]
+struct Layout {
+    margin: u32,
+    x_labels: u32,
+    y_labels: u32,
+}
+
+/// A figure of its own.
+const FIGURE: Layout = Layout {
+    margin: 15,
+    x_labels: 45,
+    y_labels: 60,
+};
+
+/// One of the four panels of a process grid.
+const PANEL: Layout = Layout {
+    margin: 12,
+    x_labels: 40,
+    y_labels: 55,
+};
+
+/// A chart with two linear axes on a bitmap.
+type Chart<'a, 'b> =
+    ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A white image of `size` pixels, written to `path` when it is presented.
+fn canvas(path: &Path, size: (u32, u32)) -> Result<DrawingArea<BitMapBackend<'_>, Shift>, String> {
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    Ok(root)
+}
+
+/// A chart on `area` with its caption (text, font size), its axes (x and y ranges; a range
+/// from the higher to the lower value runs the axis that way) and their titles, the mesh drawn.
+fn chart<'a, 'b>(
+    area: &'a DrawingArea<BitMapBackend<'b>, Shift>,
+    layout: Layout,
+    (caption, size): (&str, u32),
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    (x_desc, y_desc): (&str, &str),
+) -> Result<Chart<'a, 'b>, String> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", size))
+        .margin(layout.margin)
+        .x_label_area_size(layout.x_labels)
+        .y_label_area_size(layout.y_labels)
+        .build_cartesian_2d(x, y)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .draw()
+        .map_err(err)?;
+    Ok(chart)
+}
+
+/// The legend of the labelled series, on a translucent white box with a black border.
+fn legend<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    position: SeriesLabelPosition,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(position)
+        .draw()
+        .map_err(err)
+}
+
 /// One panel per process: lever angle (deg) against time (s), gear notches as dashed lines.
 fn process_grid(
     path: &Path,
@@ -48,8 +123,7 @@ fn process_grid(
     series: &[(Process, &Vec<(f64, f64)>)],
     detent: &Detent,
 ) -> Result<(), String> {
-    let root = BitMapBackend::new(path, (1200, 900)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    let root = canvas(path, (1200, 900))?;
     let root = root.titled(title, ("sans-serif", 26)).map_err(err)?;
     let panels = root.split_evenly((2, 2));
     for (panel, (p, pts)) in panels.iter().zip(series) {
@@ -59,22 +133,17 @@ fn process_grid(
             .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v.1), b.max(v.1)));
         lo -= 1.0;
         hi += 1.0;
-        let mut chart = ChartBuilder::on(panel)
-            .caption(
-                format!("{} (phi0 = {:.1} deg)", p.name(), p.phi0() / DEG),
-                ("sans-serif", 20),
-            )
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(55)
-            .build_cartesian_2d(0.0..t_max, lo..hi)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("time (s)")
-            .y_desc("lever angle (deg)")
-            .draw()
-            .map_err(err)?;
+        let mut chart = chart(
+            panel,
+            PANEL,
+            (
+                &format!("{} (phi0 = {:.1} deg)", p.name(), p.phi0() / DEG),
+                20,
+            ),
+            0.0..t_max,
+            lo..hi,
+            ("time (s)", "lever angle (deg)"),
+        )?;
         for g in &detent.gears {
             let a = g.notch / DEG;
             if a > lo && a < hi {
@@ -142,29 +211,23 @@ pub fn sweep_figure(
     register_fonts();
     ensure_dir(dir)?;
     let path = dir.join("fig11_limit_block_sweep.png");
-    let root = BitMapBackend::new(&path, (1200, 800)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    let root = canvas(&path, (1200, 800))?;
     let t_max = series
         .iter()
         .flat_map(|s| s.1.last())
         .map(|o| o.time)
         .fold(0.1, f64::max);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
+    let mut chart = chart(
+        &root,
+        FIGURE,
+        (
             "ND with the limit block at different lever angles (Fig. 11)",
-            ("sans-serif", 24),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_max, 69.5..77.0)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("time (s)")
-        .y_desc("lever angle (deg)")
-        .draw()
-        .map_err(err)?;
+            24,
+        ),
+        0.0..t_max,
+        69.5..77.0,
+        ("time (s)", "lever angle (deg)"),
+    )?;
     let d = detent
         .gears
         .iter()
@@ -208,13 +271,7 @@ pub fn sweep_figure(
                 .map_err(err)?;
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(err)?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     root.present().map_err(err)?;
     drop(chart);
     drop(root);
@@ -228,25 +285,19 @@ fn lever_angle_chart(
     size: (u32, u32),
     pts: &[(f64, f64)],
 ) -> Result<(), String> {
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    let root = canvas(path, size)?;
     let t_max = pts.last().map(|p| p.0).unwrap_or(1.0).max(1e-3);
     let (lo, hi) = pts
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 24))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_max, (lo - 0.5)..(hi + 0.5))
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("time (s)")
-        .y_desc("lever angle (deg)")
-        .draw()
-        .map_err(err)?;
+    let mut chart = chart(
+        &root,
+        FIGURE,
+        (title, 24),
+        0.0..t_max,
+        (lo - 0.5)..(hi + 0.5),
+        ("time (s)", "lever angle (deg)"),
+    )?;
     chart
         .draw_series(LineSeries::new(
             pts.iter().copied(),
@@ -374,21 +425,15 @@ pub fn effort_chart(
         return Ok(false);
     }
     let pad = 0.05 * (d - c).max(1.0);
-    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 24))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(b..a, (c - pad)..(d + pad))
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("lever angle (deg)")
-        .y_desc(y_desc)
-        .draw()
-        .map_err(err)?;
+    let root = canvas(path, (1000, 600))?;
+    let mut chart = chart(
+        &root,
+        FIGURE,
+        (title, 24),
+        b..a,
+        (c - pad)..(d + pad),
+        ("lever angle (deg)", y_desc),
+    )?;
     for (k, curve) in curves.iter().enumerate() {
         let color = COLORS[k % COLORS.len()];
         let drawn = if curve.dots {
@@ -415,12 +460,7 @@ pub fn effort_chart(
         }
     }
     if curves.iter().any(|c| c.label.is_some()) {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
     }
     root.present().map_err(err)?;
     Ok(true)
@@ -447,24 +487,18 @@ pub fn study_figures(dir: &Path, s: &shift_robot::study::Summary) -> Result<Vec<
     let mut files = Vec::new();
     let path = dir.join("study_probabilities.png");
     {
-        let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!("{} ({} samples per point)", s.study, s.samples),
-                ("sans-serif", 22),
-            )
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d((lo - pad)..(hi + pad), 0.0..100.0)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc(axis.as_str())
-            .y_desc("probability (%)")
-            .draw()
-            .map_err(err)?;
+        let root = canvas(&path, (1000, 600))?;
+        let mut chart = chart(
+            &root,
+            FIGURE,
+            (
+                &format!("{} ({} samples per point)", s.study, s.samples),
+                22,
+            ),
+            (lo - pad)..(hi + pad),
+            0.0..100.0,
+            (axis.as_str(), "probability (%)"),
+        )?;
         type Pick = fn(
             &shift_robot::study::summary::PointSummary,
         ) -> shift_robot::study::summary::Proportion;
@@ -501,12 +535,7 @@ pub fn study_figures(dir: &Path, s: &shift_robot::study::Summary) -> Result<Vec<
                 }))
                 .map_err(err)?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart, SeriesLabelPosition::MiddleRight)?;
         root.present().map_err(err)?;
     }
     files.push(path);
@@ -518,24 +547,15 @@ pub fn study_figures(dir: &Path, s: &shift_robot::study::Summary) -> Result<Vec<
         .collect();
     if !spreads.is_empty() {
         let top = spreads.iter().map(|t| t.1.max).fold(0.0, f64::max) * 1.05 + 1e-3;
-        let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                "Settle time: median and 5th to 95th percentile",
-                ("sans-serif", 22),
-            )
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d((lo - pad)..(hi + pad), 0.0..top)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc(axis.as_str())
-            .y_desc("settle time (s)")
-            .draw()
-            .map_err(err)?;
+        let root = canvas(&path, (1000, 600))?;
+        let mut chart = chart(
+            &root,
+            FIGURE,
+            ("Settle time: median and 5th to 95th percentile", 22),
+            (lo - pad)..(hi + pad),
+            0.0..top,
+            (axis.as_str(), "settle time (s)"),
+        )?;
         chart
             .draw_series(spreads.iter().map(|(x, t)| {
                 ErrorBar::new_vertical(*x, t.p05, t.median, t.p95, COLORS[0].filled(), 8)
@@ -572,24 +592,21 @@ pub fn plate_figure(dir: &Path, detent: &Detent) -> Result<PathBuf, String> {
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
     let pad = 0.05 * (r_hi - r_lo).max(1e-3);
-    let root = BitMapBackend::new(&path, (1100, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
+    let root = canvas(&path, (1100, 600))?;
+    let mut chart = chart(
+        &root,
+        Layout {
+            y_labels: 65,
+            ..FIGURE
+        },
+        (
             "Ball-centre radius R against the lever angle: gears and crests",
-            ("sans-serif", 24),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(65)
-        .build_cartesian_2d((hi / DEG)..(lo / DEG), (r_lo - pad)..(r_hi + pad))
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("lever angle (deg)")
-        .y_desc("R (mm)")
-        .draw()
-        .map_err(err)?;
+            24,
+        ),
+        (hi / DEG)..(lo / DEG),
+        (r_lo - pad)..(r_hi + pad),
+        ("lever angle (deg)", "R (mm)"),
+    )?;
     chart
         .draw_series(LineSeries::new(pts, COLORS[0].stroke_width(2)))
         .map_err(err)?
@@ -640,24 +657,18 @@ pub fn characteristic_figure(
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
     let pad = 0.1 * (e_hi - e_lo);
-    let root = BitMapBackend::new(&path, (1100, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
+    let root = canvas(&path, (1100, 600))?;
+    let mut chart = chart(
+        &root,
+        FIGURE,
+        (
             "Force-travel characteristic: effort against lever angle (quasi-static, toward S)",
-            ("sans-serif", 22),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(q_hi..q_lo, (e_lo - pad)..(e_hi + pad))
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("lever angle (deg)")
-        .y_desc("effort (N m, + resists)")
-        .draw()
-        .map_err(err)?;
+            22,
+        ),
+        q_hi..q_lo,
+        (e_lo - pad)..(e_hi + pad),
+        ("lever angle (deg)", "effort (N m, + resists)"),
+    )?;
     chart
         .draw_series(LineSeries::new(
             pts.iter().copied(),
