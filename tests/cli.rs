@@ -17,6 +17,15 @@ fn cli(args: &[&str]) -> (bool, String, String) {
     )
 }
 
+/// An empty directory of this test process's own, named for the test that writes in it.
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("shift_robot_cli_{name}_{}", std::process::id()));
+    // a directory left by an earlier process of the same id is not this test's
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
 #[test]
 fn each_commands_help_opens_with_its_description_and_lists_the_global_options_apart() {
     // the commands' arguments are built only for the command invoked (clap's defer): its
@@ -103,8 +112,7 @@ fn paper_json_has_eight_outcomes() {
 
 #[test]
 fn simulate_writes_a_csv_with_every_output_column() {
-    let dir = std::env::temp_dir().join(format!("shift_robot_cli_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("simulate");
     let csv = dir.join("nd.csv");
     let (ok, out, err) = cli(&[
         "simulate",
@@ -185,8 +193,7 @@ fn bad_values_are_rejected_with_a_message() {
 
 #[test]
 fn options_that_cannot_apply_are_refused_not_ignored() {
-    let dir = std::env::temp_dir().join(format!("shift_robot_cli_apply_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("apply");
     let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
     let plan = dir.join("plan.csv");
     let plan = plan.to_str().unwrap();
@@ -295,8 +302,7 @@ fn a_negative_value_meets_the_options_own_rule_not_taken_for_an_option() {
 
 #[test]
 fn malformed_profile_error_names_the_file_and_line() {
-    let dir = std::env::temp_dir().join(format!("shift_robot_cli_prof_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("prof");
     let p = dir.join("broken.csv");
     std::fs::write(&p, "x_mm,y_mm\n90,70\n89,71\n88,x72\n87,73\n").unwrap();
     let (ok, _, err) = cli(&["--profile", p.to_str().unwrap(), "paper"]);
@@ -341,8 +347,7 @@ fn rig_json_lists_the_shifts_in_order_with_the_nd_gear_skip_and_how_the_sequence
 
 #[test]
 fn rig_with_the_limit_block_writes_its_csv_and_figures_and_lands_every_shift() {
-    let dir = std::env::temp_dir().join(format!("shift_robot_rig_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("rig");
     let csv = dir.join("rig.csv");
     let (ok, out, err) = cli(&[
         "rig",
@@ -422,8 +427,7 @@ fn the_shipped_sample_push_is_the_synthetic_push_of_a_known_shifter() {
 
 #[test]
 fn fit_writes_a_shifter_within_2_percent_of_the_truth_that_every_command_takes() {
-    let dir = std::env::temp_dir().join(format!("shift-robot-fitw-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("fitw");
     let push = measured_push_file(&dir);
     let shifter = dir.join("fitted.toml");
     let (ok, _, err) = cli(&[
@@ -457,8 +461,7 @@ fn fit_writes_a_shifter_within_2_percent_of_the_truth_that_every_command_takes()
 
 #[test]
 fn fit_refuses_a_push_with_its_effort_sign_flipped_and_a_residual_far_above_the_noise() {
-    let dir = std::env::temp_dir().join(format!("shift-robot-fitf-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("fitf");
     let flipped: String = measured_push_text()
         .lines()
         .enumerate()
@@ -491,8 +494,7 @@ fn fit_refuses_a_push_with_its_effort_sign_flipped_and_a_residual_far_above_the_
 
 #[test]
 fn fit_json_gives_the_fitted_parameters_under_their_own_names_and_the_paper_outcomes() {
-    let dir = std::env::temp_dir().join(format!("shift-robot-fit-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("fit");
     let file = measured_push_file(&dir);
     let plots = dir.join("plots");
     let (ok, out, err) = cli(&[
@@ -545,8 +547,7 @@ fn fit_json_gives_the_fitted_parameters_under_their_own_names_and_the_paper_outc
 
 #[test]
 fn fit_refuses_a_malformed_effort_file_with_its_line() {
-    let dir = std::env::temp_dir().join(format!("shift-robot-fit-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("fit_bad");
     let path = dir.join("bad.csv");
     std::fs::write(
         &path,
@@ -564,8 +565,7 @@ fn fit_refuses_a_malformed_effort_file_with_its_line() {
 
 #[test]
 fn a_noisy_profile_warns_once_about_its_noise_notches_and_profile_noise_fits_it() {
-    let dir = std::env::temp_dir().join(format!("shift-robot-noisy-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("noisy");
     let text = plates::noisy_profile_text(5e-6, 5);
     let path = dir.join("measured.csv");
     std::fs::write(&path, text).unwrap();
@@ -594,8 +594,7 @@ fn a_noisy_profile_warns_once_about_its_noise_notches_and_profile_noise_fits_it(
 
 #[test]
 fn study_json_recommends_a_block_position_and_refuses_a_bad_file_with_its_line() {
-    let dir = std::env::temp_dir().join(format!("shift-robot-study-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("study");
     let file = dir.join("s.toml");
     std::fs::write(
         &file,
@@ -731,7 +730,7 @@ fn the_tool_loads_no_system_library_beyond_the_c_runtime_and_draws_with_its_embe
         );
     }
     // a figure still has its text: the embedded font renders it
-    let dir = std::env::temp_dir().join(format!("shift-robot-font-{}", std::process::id()));
+    let dir = scratch("font");
     let (ok, _, err) = cli(&["plate", "--plot", dir.to_str().unwrap()]);
     assert!(ok, "{err}");
     assert!(dir.join("plate_radius.png").metadata().unwrap().len() > 20_000);
@@ -740,7 +739,7 @@ fn the_tool_loads_no_system_library_beyond_the_c_runtime_and_draws_with_its_embe
 
 #[test]
 fn in_the_shipped_study_a_gear_skip_ends_past_the_target_and_a_fall_back_before_it() {
-    let dir = std::env::temp_dir().join(format!("shift-robot-outcomes-{}", std::process::id()));
+    let dir = scratch("outcomes");
     let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
     let (ok, out, err) = cli(&["study", study, "--out", dir.to_str().unwrap()]);
     assert!(ok, "{err}");
