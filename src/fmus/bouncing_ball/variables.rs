@@ -29,6 +29,24 @@ const fn calculated(
     .deps(Deps::States)
 }
 
+/// A Real parameter of the ball, fixed after initialization.
+const fn parameter(
+    vr: u32,
+    name: &'static str,
+    description: &'static str,
+    get: fn(&BallSettings) -> f64,
+    set: fn(&mut BallSettings, f64),
+) -> Row {
+    Row::new(
+        vr,
+        name,
+        Causality::Parameter,
+        Variability::Fixed,
+        description,
+        Kind::RealSetting { get, set },
+    )
+}
+
 pub static VARIABLES: &[Row] = &[
     calculated(
         1,
@@ -64,29 +82,21 @@ pub static VARIABLES: &[Row] = &[
         |o| o.der_v,
     )
     .derivative_of("v", Deps::None),
-    Row::new(
+    parameter(
         5,
         "g",
-        Causality::Parameter,
-        Variability::Fixed,
         "Gravity acting on the ball (negative: downward)",
-        Kind::RealSetting {
-            get: |s| s.g,
-            set: |s, v| s.g = v,
-        },
+        |s| s.g,
+        |s, v| s.g = v,
     )
     .units(Some("m/s2"), None)
     .at_most(0.0),
-    Row::new(
+    parameter(
         6,
         "e",
-        Causality::Parameter,
-        Variability::Fixed,
         "Coefficient of restitution",
-        Kind::RealSetting {
-            get: |s| s.e,
-            set: |s, v| s.e = v,
-        },
+        |s| s.e,
+        |s, v| s.e = v,
     )
     .range(0.0, 1.0),
     Row::new(
