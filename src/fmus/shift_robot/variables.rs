@@ -28,20 +28,25 @@ macro_rules! bool_setting {
     };
 }
 
+/// A calculated value: `Real`, `Integer` or `Boolean`, an output of that type; `Local`, a
+/// continuous value that is no output (a state or its derivative).
 macro_rules! output {
     (@discrete $vr:expr, $name:expr, $desc:expr, $kind:ident, $field:ident) => {
         Row::new($vr, $name, Causality::Output, Variability::Discrete, $desc, Kind::$kind(|o| o.$field))
             .deps(ROD)
             .initial_inputs(START)
     };
-    ($vr:expr, $name:expr, Real, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
-        output!($vr, $name, Output, $unit, $disp, $desc, $field)
-    };
-    ($vr:expr, $name:expr, $caus:ident, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
+    (@continuous $caus:ident, $vr:expr, $name:expr, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
         Row::new($vr, $name, Causality::$caus, Variability::Continuous, $desc, Kind::RealOutput(|o| o.$field))
             .units($unit, $disp)
             .deps(ROD)
             .initial_inputs(START)
+    };
+    ($vr:expr, $name:expr, Real, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
+        output!(@continuous Output, $vr, $name, $unit, $disp, $desc, $field)
+    };
+    ($vr:expr, $name:expr, Local, $unit:expr, $disp:expr, $desc:expr, $field:ident) => {
+        output!(@continuous Local, $vr, $name, $unit, $disp, $desc, $field)
     };
     ($vr:expr, $name:expr, Integer, $desc:expr, $field:ident) => {
         output!(@discrete $vr, $name, $desc, IntegerOutput, $field)
@@ -483,7 +488,7 @@ pub static VARIABLES: &[Row] = &[
     output!(
         201,
         "phi1_dot",
-        Output,
+        Real,
         Some("rad/s"),
         Some("deg/s"),
         "Shift-lever angular velocity",
@@ -492,7 +497,7 @@ pub static VARIABLES: &[Row] = &[
     output!(
         216,
         "phi1_ddot",
-        Output,
+        Real,
         Some("rad/s2"),
         NONE,
         "Shift-lever angular acceleration",
