@@ -730,16 +730,20 @@ fn the_tool_loads_no_system_library_beyond_the_c_runtime_and_draws_with_its_embe
         );
     }
     // a figure still has its text: the embedded font renders it
+    // (into a directory --plot creates)
     let dir = scratch("font");
-    let (ok, _, err) = cli(&["plate", "--plot", dir.to_str().unwrap()]);
+    let figures = dir.join("figures");
+    let (ok, _, err) = cli(&["plate", "--plot", figures.to_str().unwrap()]);
     assert!(ok, "{err}");
-    assert!(dir.join("plate_radius.png").metadata().unwrap().len() > 20_000);
+    assert!(figures.join("plate_radius.png").metadata().unwrap().len() > 20_000);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn in_the_shipped_study_a_gear_skip_ends_past_the_target_and_a_fall_back_before_it() {
-    let dir = scratch("outcomes");
+    // (into a directory --out creates)
+    let root = scratch("outcomes");
+    let dir = root.join("study");
     let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
     let (ok, out, err) = cli(&["study", study, "--out", dir.to_str().unwrap()]);
     assert!(ok, "{err}");
@@ -770,5 +774,5 @@ fn in_the_shipped_study_a_gear_skip_ends_past_the_target_and_a_fall_back_before_
     }
     // both happen in the shipped study: blocks too low let shifters skip, early releases fall back
     assert!(skips > 0 && backs > 0, "{skips} {backs}");
-    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_dir_all(&root).unwrap();
 }
