@@ -285,7 +285,7 @@ fn a_negative_value_meets_the_options_own_rule_not_taken_for_an_option() {
         ),
         (
             vec!["simulate", "--phi0", "-5"],
-            "phi0 = -5.000 deg is outside the lever's travel",
+            "phi0 = -5.0000 deg is outside the lever's travel",
         ),
     ] {
         let (ok, _, err) = cli(&args);
@@ -775,4 +775,122 @@ fn in_the_shipped_study_a_gear_skip_ends_past_the_target_and_a_fall_back_before_
     // both happen in the shipped study: blocks too low let shifters skip, early releases fall back
     assert!(skips > 0 && backs > 0, "{skips} {backs}");
     std::fs::remove_dir_all(&root).unwrap();
+}
+
+#[test]
+fn a_limit_block_placed_by_its_lever_angle_is_refused_alike_by_simulate_rig_sweep_limit_and_a_study(
+) {
+    // behind the end stop (the lever never gets there) and above the start (the self-lock
+    // block's side): the same refusal, in the same words, whichever command places the block
+    let dir = scratch("block_refused");
+    for q in [63.3, 80.0] {
+        let study = dir.join(format!("block_{q}.toml"));
+        std::fs::write(
+            &study,
+            format!("[study]\nprocess = \"ND\"\nsamples = 2\nseed = 1\n[grid]\nlimit_block_lever_angle_deg = [72.0, {q}]\n"),
+        )
+        .unwrap();
+        let plan = dir.join("plan.csv");
+        let out = dir.join("out");
+        let said: Vec<String> = [
+            vec![
+                "simulate",
+                "--phi0",
+                "76.3",
+                "--limit-lever-angle",
+                &q.to_string(),
+            ],
+            vec![
+                "rig",
+                "--limit-process",
+                "ND",
+                "--limit-lever-angle",
+                &q.to_string(),
+            ],
+            vec!["sweep-limit", "--angles", &format!("72,{q}")],
+            vec![
+                "study",
+                study.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            vec![
+                "study",
+                study.to_str().unwrap(),
+                "--plan",
+                plan.to_str().unwrap(),
+            ],
+        ]
+        .iter()
+        .map(|args| {
+            let (ok, _, err) = cli(args);
+            assert!(!ok, "{args:?} must be refused");
+            let why = err
+                .split_once("a limit block at lever angle ")
+                .unwrap_or_else(|| panic!("{args:?}: {err}"))
+                .1;
+            why.trim().to_string()
+        })
+        .collect();
+        assert!(
+            said[0].starts_with(&format!("{q:.4} deg is outside the lever's travel from phi0 = 76.3000 deg to the end stop at")),
+            "{}",
+            said[0]
+        );
+        assert!(said.iter().all(|s| *s == said[0]), "{said:#?}");
+        // nothing was run or written
+        assert!(!out.exists() && !plan.exists());
+    }
+}
+
+#[test]
+fn a_study_whose_runs_fail_says_how_many_and_why_the_first_did() {
+    // a release angle spread wide enough that some samples start off the lever's travel
+    let dir = scratch("study_failures");
+    let study = dir.join("wide.toml");
+    std::fs::write(
+        &study,
+        "[study]\nprocess = \"ND\"\nsamples = 20\nseed = 2026\n[grid]\nlimit_block_lever_angle_deg = [72.25]\n\
+         [uncertain]\nphi0 = { distribution = \"normal\", std = 0.15 }\n",
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let (ok, _, err) = cli(&[
+        "study",
+        study.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    let failed: Vec<(&str, &str)> = runs
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let (run, rest) = l.split_once(',')?;
+            let why = rest.rsplit(',').next()?;
+            (!why.is_empty()).then_some((run, why))
+        })
+        .collect();
+    assert!(!failed.is_empty() && failed.len() < 20, "{runs}");
+    let (run, why) = failed[0];
+    let warning = format!(
+        "shift-robot: warning: {} of 20 runs have no outcome (the results' error column says why); run {run}: ",
+        failed.len()
+    );
+    let said = err
+        .lines()
+        .find_map(|l| l.strip_prefix(&warning))
+        .unwrap_or_else(|| panic!("{warning}: {err}"));
+    // the table's column has the message with its commas as semicolons
+    assert_eq!(said.replace(',', ";"), why);
+    // a study whose runs all start: no warning
+    std::fs::write(&study, "[study]\nprocess = \"ND\"\nsamples = 2\nseed = 1\n").unwrap();
+    let (ok, _, err) = cli(&[
+        "study",
+        study.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok && !err.contains("warning"), "{err}");
 }

@@ -629,3 +629,44 @@ fn sampled_outputs_fall_exactly_on_the_grid_across_chunks_and_events() {
         assert!((t - k as f64 * 1e-3).abs() < 1e-12, "sample {k} at {t}");
     }
 }
+
+#[test]
+fn a_limit_block_behind_the_end_stop_is_refused_because_the_lever_never_meets_it() {
+    // between the plate's end and the end stop the lever never travels: a block there would
+    // silently do nothing; just inside the stop it is a block the lever can meet
+    let det = default_shifter();
+    let (plate_end, _) = det.lever_range();
+    let (stop, _) = det.end_stops();
+    assert!(plate_end < stop);
+    let phi0 = Process::ND.phi0();
+    let base = Config {
+        phi0,
+        limit_block_enabled: true,
+        ..Config::default()
+    };
+    let at = |q: f64| Config {
+        limit_block_joint_angle: scenario::joint_angle_for_lever(&base, phi0, q),
+        ..base.clone()
+    };
+    let behind = 0.5 * (plate_end + stop);
+    let Err(e) = ShiftRobot::new(at(behind), det.clone(), Inputs::default()) else {
+        panic!("a block behind the end stop must be refused");
+    };
+    let e = e.to_string();
+    assert!(
+        e.starts_with("limit_block_joint_angle = ") && e.contains("to the end stop at"),
+        "{e}"
+    );
+    assert!(ShiftRobot::new(at(stop + 0.01 * DEG), det.clone(), Inputs::default()).is_ok());
+    // placed by its lever angle, the same rule, in the lever's words
+    for q in [behind, phi0, phi0 + DEG] {
+        let e = scenario::limit_block_for_lever(&base, &det, phi0, q)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("a limit block at lever angle"), "{e}");
+    }
+    assert_eq!(
+        scenario::limit_block_for_lever(&base, &det, phi0, stop + 0.01 * DEG).unwrap(),
+        at(stop + 0.01 * DEG).limit_block_joint_angle
+    );
+}

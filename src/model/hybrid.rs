@@ -287,6 +287,21 @@ pub struct ShiftRobot {
     ramp: Ramp,
 }
 
+/// A passive process may start at `phi0` (rad): inside the lever's travel between the end
+/// stops ([`Detent::end_stops`]). The start's own error, naming the parameter, before any run.
+pub fn check_phi0(detent: &Detent, phi0: f64) -> Result<(), ModelError> {
+    let (lo, hi) = detent.end_stops();
+    if (lo..=hi).contains(&phi0) {
+        return Ok(());
+    }
+    Err(ModelError::Parameter(format!(
+        "phi0 = {:.4} deg is outside the lever's travel between the end stops, [{:.4}, {:.4}] deg",
+        phi0 / DEG,
+        lo / DEG,
+        hi / DEG
+    )))
+}
+
 impl ShiftRobot {
     /// A robot in its starting state (docs/model.md section 6, "Starting state").
     pub fn new(cfg: Config, detent: Arc<Detent>, inputs: Inputs) -> Result<ShiftRobot, ModelError> {
@@ -323,13 +338,7 @@ impl ShiftRobot {
         };
         let range = (lo, hi);
         if inputs.locked {
-            if !(lo..=hi).contains(&m.cfg.phi0) {
-                return Err(ModelError::OutOfProfile {
-                    t: 0.0,
-                    q: m.cfg.phi0,
-                    range,
-                });
-            }
+            check_phi0(&m.detent, m.cfg.phi0)?;
             m.check_limit_block()?;
             m.start_passive(m.state.x_lock);
         } else {
@@ -344,27 +353,27 @@ impl ShiftRobot {
     }
 
     /// With the block enabled, its joint angle must put it inside the lever's travel in this
-    /// process, between phi0 and the plate's end: otherwise the block would silently never be
-    /// met.
+    /// process, between phi0 and the end stop beyond it: otherwise the block would silently
+    /// never be met.
     fn check_limit_block(&self) -> Result<(), ModelError> {
         if !self.limit_active() {
             return Ok(());
         }
-        let (lo, _) = self.detent.lever_range();
+        let (stop, _) = self.detent.end_stops();
         let (p, phi0) = (&self.cfg.robot, self.cfg.phi0);
         let joint = self.cfg.limit_block_joint_angle;
-        if kinematics::lever_angle_for_joint_angle(p, phi0, joint, lo).is_some_and(|q| q > lo) {
+        if kinematics::lever_angle_for_joint_angle(p, phi0, joint, stop).is_some_and(|q| q > stop) {
             return Ok(());
         }
         let x_lock = kinematics::x_for_lever_angle(p, phi0);
         let at = |q: f64| kinematics::robot_pose(p, x_lock, q).theta_j.v / DEG;
         Err(ModelError::Parameter(format!(
-            "limit_block_joint_angle = {:.4} deg puts the enabled limit block outside the lever's travel from phi0 = {:.4} deg to the plate's end at {:.4} deg: it must lie in ({:.4}, {:.4}) deg",
+            "limit_block_joint_angle = {:.4} deg puts the enabled limit block outside the lever's travel from phi0 = {:.4} deg to the end stop at {:.4} deg: it must lie in ({:.4}, {:.4}) deg",
             joint / DEG,
             phi0 / DEG,
-            lo / DEG,
+            stop / DEG,
             at(phi0),
-            at(lo)
+            at(stop)
         )))
     }
 

@@ -10,6 +10,7 @@ mod settings;
 pub mod vehicle;
 
 pub use hybrid::{
-    Config, Inputs, ModelError, Motion, Outputs, Phase, ShiftRobot, State, Stop, EVENT_INDICATORS,
+    check_phi0, Config, Inputs, ModelError, Motion, Outputs, Phase, ShiftRobot, State, Stop,
+    EVENT_INDICATORS,
 };
 pub use settings::{Settings, DEFAULT_PROFILE, MAX_BASE_ACCELERATION};

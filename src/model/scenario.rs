@@ -1,7 +1,7 @@
 //! The paper's scenarios (docs/model.md section 8): the four passive shifting processes with and
 //! without the robot, and the limit-block sweep in ND (Fig. 11).
 
-use super::hybrid::{Config, Inputs, ModelError, Motion, Outputs, ShiftRobot, Stop};
+use super::hybrid::{check_phi0, Config, Inputs, ModelError, Motion, Outputs, ShiftRobot, Stop};
 use crate::physics::kinematics::{robot_pose, x_for_lever_angle, BaseAccel};
 use crate::physics::{Detent, DEG};
 use serde::Serialize;
@@ -232,6 +232,32 @@ pub fn joint_angle_for_lever(base: &Config, phi0: f64, q: f64) -> f64 {
         .v
 }
 
+/// The joint angle of a limit block placed by the lever angle `q` (rad) at which it stops the
+/// lever in a process from `phi0` ([`joint_angle_for_lever`]), if the lever travels there: `phi0`
+/// between the end stops ([`check_phi0`]) and `q` between the end stop beyond it and `phi0`.
+/// Every way of placing the block by its lever angle (simulate, rig, sweep-limit, a study's
+/// block axis) goes through this one check; the model checks a joint angle the same way.
+pub fn limit_block_for_lever(
+    base: &Config,
+    detent: &Detent,
+    phi0: f64,
+    q: f64,
+) -> Result<f64, ModelError> {
+    check_phi0(detent, phi0)?;
+    let (stop, _) = detent.end_stops();
+    if q > stop && q < phi0 {
+        return Ok(joint_angle_for_lever(base, phi0, q));
+    }
+    Err(ModelError::Parameter(format!(
+        "a limit block at lever angle {:.4} deg is outside the lever's travel from phi0 = {:.4} deg to the end stop at {:.4} deg: it must lie in ({:.4}, {:.4}) deg",
+        q / DEG,
+        phi0 / DEG,
+        stop / DEG,
+        stop / DEG,
+        phi0 / DEG
+    )))
+}
+
 /// One limit-block position of the ND sweep (Fig. 11).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SweepRow {
@@ -262,10 +288,15 @@ pub fn sweep_limit_from<P: FnMut()>(
     lever_angles: &[f64],
     mut progress: P,
 ) -> Result<Vec<SweepRow>, ModelError> {
+    // every position is checked before the first run
+    let thetas = lever_angles
+        .iter()
+        .map(|&q| limit_block_for_lever(base, &detent, phi0, q))
+        .collect::<Result<Vec<f64>, ModelError>>()?;
     lever_angles
         .iter()
-        .map(|&q| {
-            let theta = joint_angle_for_lever(base, phi0, q);
+        .zip(thetas)
+        .map(|(&q, theta)| {
             let cfg = Config {
                 phi0,
                 robot_attached: true,

@@ -7,7 +7,7 @@ pub mod run;
 pub mod spec;
 pub mod summary;
 
-pub use run::{plan, run_native, settings_of, PlannedRun, RunOutcome};
+pub use run::{check, plan, run_native, settings_of, PlannedRun, RunOutcome};
 pub use spec::{Distribution, Study, BLOCK_AXIS};
 pub use summary::{plan_csv, read_results, results_csv, summarize, Summary};
 

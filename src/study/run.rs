@@ -82,10 +82,7 @@ impl RunOutcome {
 /// `i` draws from stream `i` of the seed at every grid point (common random numbers: the grid
 /// points are compared on the same shifters).
 pub fn plan(study: &Study) -> Vec<PlannedRun> {
-    let mut base = study.base.clone();
-    for (name, v) in &study.fixed {
-        set(&mut base, name, *v);
-    }
+    let base = nominal_settings(study);
     // a block placed by its joint angle is a block: the study enables it
     let names_block = study
         .fixed
@@ -141,6 +138,60 @@ pub fn plan(study: &Study) -> Vec<PlannedRun> {
         }
     }
     runs
+}
+
+/// The settings before a run's own values: the study's base with its fixed parameters (the
+/// nominal shifter, from whose start the grid places the block).
+fn nominal_settings(study: &Study) -> Settings {
+    let mut base = study.base.clone();
+    for (name, v) in &study.fixed {
+        set(&mut base, name, *v);
+    }
+    base
+}
+
+/// What the study asks of its shifter, checked before any run on the nominal one (the base and
+/// the fixed parameters on `plate`), whichever runner runs it: that it starts (a fixed block
+/// inside the lever's travel, say), every block position of the grid inside the lever's travel
+/// from the process's start ([`scenario::limit_block_for_lever`], as sweep-limit's), and the
+/// shock's gear one of the plate's. A sampled start or part may still move a run out of it:
+/// that run fails alone, with its reason.
+pub fn check(study: &Study, plate: &Profile) -> Result<(), String> {
+    let s = nominal_settings(study);
+    s.validate().map_err(|e| e.to_string())?;
+    let detent = Arc::new(Detent::new(plate, s.detent)?);
+    match &study.shock {
+        Some(shock) => {
+            shock_gear(shock, &detent)?;
+        }
+        None => {
+            crate::model::ShiftRobot::new(s.config.clone(), detent.clone(), s.inputs)
+                .map_err(|e| e.to_string())?;
+        }
+    }
+    for axis in study.grid.iter().filter(|a| a.name == BLOCK_AXIS) {
+        for &v in &axis.values {
+            scenario::limit_block_for_lever(&s.config, &detent, s.config.phi0, v * DEG)
+                .map_err(|e| format!("`{BLOCK_AXIS}` = {v}: {e}"))?;
+        }
+    }
+    Ok(())
+}
+
+/// The index of a shock study's gear on `detent`'s plate, or why it has none.
+fn shock_gear(shock: &super::spec::Shock, detent: &Detent) -> Result<usize, String> {
+    detent
+        .gears
+        .iter()
+        .position(|g| g.name == shock.gear)
+        .ok_or_else(|| {
+            let names: Vec<&str> = detent.gears.iter().map(|g| g.name.as_str()).collect();
+            format!(
+                "gear `{}` is not one of the plate's gears ({})",
+                shock.gear,
+                names.join(", ")
+            )
+        })
 }
 
 /// Set a parameter of the table by name (a Boolean from 0 or 1).
@@ -298,13 +349,9 @@ fn passive_run(study: &Study, s: &Settings, detent: Arc<Detent>) -> RunOutcome {
 
 /// One run of a shock study: the shock test in the study's gear on this run's shifter.
 fn shock_run(shock: &super::spec::Shock, s: &Settings, detent: Arc<Detent>) -> RunOutcome {
-    let Some(gear) = detent.gears.iter().position(|g| g.name == shock.gear) else {
-        let names: Vec<&str> = detent.gears.iter().map(|g| g.name.as_str()).collect();
-        return RunOutcome::failed(format!(
-            "gear `{}` is not one of the plate's gears ({})",
-            shock.gear,
-            names.join(", ")
-        ));
+    let gear = match shock_gear(shock, &detent) {
+        Ok(g) => g,
+        Err(e) => return RunOutcome::failed(e),
     };
     match crate::model::vehicle::load_test(
         &s.config,

@@ -141,13 +141,17 @@ pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<R
         };
     params.validate()?;
     let limit = match (a.limit_lever_angle, a.limit_joint_angle) {
-        (Some(q), _) => Some(scenario::joint_angle_for_lever(
-            base,
-            a.limit_phi0
-                .map(|d| d * DEG)
-                .unwrap_or_else(|| a.limit_process.unwrap_or(Process::ND).phi0()),
-            q * DEG,
-        )),
+        (Some(q), _) => Some(
+            scenario::limit_block_for_lever(
+                base,
+                &detent,
+                a.limit_phi0
+                    .map(|d| d * DEG)
+                    .unwrap_or_else(|| a.limit_process.unwrap_or(Process::ND).phi0()),
+                q * DEG,
+            )
+            .map_err(|e| e.to_string())?,
+        ),
         (None, Some(j)) => Some(j * DEG),
         (None, None) => None,
     };

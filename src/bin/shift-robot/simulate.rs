@@ -8,7 +8,7 @@ use shift_robot::fmu::schema::{Causality, Kind};
 use shift_robot::fmus::shift_robot::variables::VARIABLES;
 use shift_robot::model::scenario::{self, Process};
 use shift_robot::model::vehicle::BaseSignal;
-use shift_robot::model::{Config, Outputs, MAX_BASE_ACCELERATION};
+use shift_robot::model::{check_phi0, Config, Outputs, MAX_BASE_ACCELERATION};
 use shift_robot::physics::BaseAccel;
 use shift_robot::physics::{Detent, DEG};
 use std::io::Write;
@@ -81,29 +81,16 @@ fn simulate(
         (None, Some(p)) => p.phi0(),
         (None, None) => Process::PR.phi0(),
     };
-    let (lo, hi) = detent.end_stops();
-    if !(lo..=hi).contains(&phi0) {
-        return Err(format!(
-            "phi0 = {:.3} deg is outside the lever's travel between the end stops, [{:.3}, {:.3}] deg",
-            phi0 / DEG,
-            lo / DEG,
-            hi / DEG
-        ));
-    }
+    check_phi0(&detent, phi0).map_err(|e| e.to_string())?;
     let mut cfg = Config {
         phi0,
         robot_attached: !a.no_robot,
         ..base.clone()
     };
     if let Some(q) = a.limit_lever_angle {
-        if q * DEG >= phi0 {
-            return Err(format!(
-                "--limit-lever-angle {q} must be below phi0 = {:.3} deg",
-                phi0 / DEG
-            ));
-        }
         cfg.limit_block_enabled = true;
-        cfg.limit_block_joint_angle = scenario::joint_angle_for_lever(&cfg, phi0, q * DEG);
+        cfg.limit_block_joint_angle = scenario::limit_block_for_lever(&cfg, &detent, phi0, q * DEG)
+            .map_err(|e| e.to_string())?;
     }
     if let Some(th) = a.limit_joint_angle {
         if th <= 180.0 {

@@ -65,6 +65,17 @@ fn study(
     use shift_robot::study;
     // the runs start from the command line's plate, noise and tolerances, in every runner
     let spec = study::load(file)?.on(cli.settings()?)?;
+    // the study's plate: the command line's, or the one its [fixed] names
+    let own = spec
+        .base
+        .profile_path(&shift_robot::physics::default_resources_dir());
+    let profile = if spec.fixed_text.iter().any(|(n, _)| n == "detent_profile") {
+        own.as_path()
+    } else {
+        profile
+    };
+    let plate = shift_robot::physics::Profile::load(profile).map_err(|e| e.to_string())?;
+    study::check(&spec, &plate).map_err(|e| format!("{}: {e}", file.display()))?;
     let runs = study::plan(&spec);
     if let Some(path) = plan_file {
         write_file(path, &study::plan_csv(&spec, &runs)?)?;
@@ -78,16 +89,6 @@ fn study(
             study::read_results(&spec, &runs, &text, &path.display().to_string())?
         }
         None => {
-            // the study's plate: the command line's, or the one its [fixed] names
-            let own = spec
-                .base
-                .profile_path(&shift_robot::physics::default_resources_dir());
-            let profile = if spec.fixed_text.iter().any(|(n, _)| n == "detent_profile") {
-                own.as_path()
-            } else {
-                profile
-            };
-            let plate = shift_robot::physics::Profile::load(profile).map_err(|e| e.to_string())?;
             // the native runner's table builds use the study's noise and depth (its base)
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads.unwrap_or(0))
@@ -110,6 +111,18 @@ fn study(
             outcomes
         }
     };
+    // a run without an outcome is counted in the table's `failed` column; say why here
+    let mut failed = runs
+        .iter()
+        .zip(&outcomes)
+        .filter_map(|(r, o)| Some((r.run, o.error.as_deref()?)));
+    if let Some((run, why)) = failed.next() {
+        eprintln!(
+            "shift-robot: warning: {} of {} runs have no outcome (the results' error column says why); run {run}: {why}",
+            failed.count() + 1,
+            runs.len()
+        );
+    }
     let summary = study::summarize(&spec, &runs, &outcomes);
     if summarize.is_none() {
         let path = out.join("summary.json");

@@ -76,20 +76,6 @@ fn sweep(
     angles: &[f64],
     plot: Option<&PathBuf>,
 ) -> Result<(), String> {
-    let (lo, hi) = detent.lever_range();
-    if !(lo..=hi).contains(&phi0) {
-        return Err(format!(
-            "phi0 = {:.3} deg lies off the plate ({:.3} to {:.3} deg)",
-            phi0 / DEG,
-            lo / DEG,
-            hi / DEG
-        ));
-    }
-    for &a in angles {
-        if a * DEG >= phi0 || a * DEG <= lo {
-            return Err(format!("limit-block lever angle {a} deg must lie between the profile's end {:.3} deg and phi0 = {:.3} deg", lo / DEG, phi0 / DEG));
-        }
-    }
     let target = &detent.gears[detent.target_gear(phi0)].name;
     let bar = ProgressBar::new(angles.len() as u64);
     bar.set_style(
@@ -97,6 +83,7 @@ fn sweep(
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let qs: Vec<f64> = angles.iter().map(|a| a * DEG).collect();
+    // phi0 and every position are checked before the first run
     let rows = scenario::sweep_limit_from(base, detent.clone(), phi0, &qs, || bar.inc(1))
         .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
