@@ -4,6 +4,8 @@
 use std::process::Command;
 
 mod plates;
+mod scratch;
+use scratch::scratch;
 
 fn cli(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_shift-robot"))
@@ -15,15 +17,6 @@ fn cli(args: &[&str]) -> (bool, String, String) {
         String::from_utf8_lossy(&out.stdout).into_owned(),
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
-}
-
-/// An empty directory of this test process's own, named for the test that writes in it.
-fn scratch(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("shift_robot_cli_{name}_{}", std::process::id()));
-    // a directory left by an earlier process of the same id is not this test's
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 #[test]

@@ -3,6 +3,8 @@
 
 mod common;
 mod plates;
+mod scratch;
+use scratch::scratch;
 
 use common::*;
 use shift_robot::model::scenario::{self, Process};
@@ -497,8 +499,7 @@ fn bad_values_are_rejected_and_leave_the_instance_unchanged_and_usable() {
 fn a_profile_file_chosen_by_string_parameter_is_loaded() {
     let lib = Lib::load();
     let (fmu, _) = lib.instantiate();
-    let dir = std::env::temp_dir().join(format!("shift_robot_profile_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("profile");
     let path = dir.join("plate copy.csv");
     std::fs::copy(default_resources_dir().join("detent_profile.csv"), &path).unwrap();
     assert_eq!(fmu.set_string("detent_profile", path.to_str().unwrap()), OK);
@@ -558,8 +559,7 @@ fn instantiate_rejects_wrong_guid_bad_resources_and_unknown_fmu_type_with_a_log_
 #[test]
 fn resource_location_with_percent_encoded_path_is_accepted() {
     let lib = Lib::load();
-    let dir = std::env::temp_dir().join(format!("shift robot res {}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("shift robot res");
     std::fs::copy(
         default_resources_dir().join("detent_profile.csv"),
         dir.join("detent_profile.csv"),
@@ -682,8 +682,7 @@ fn checked_in_model_description_is_current() {
 
 #[test]
 fn a_measured_plate_warns_once_in_the_log_and_profile_noise_smooths_it() {
-    let dir = std::env::temp_dir().join(format!("shift_robot_noisy_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("noisy");
     let text = plates::noisy_profile_text(5e-6, 3);
     let path = dir.join("measured.csv");
     std::fs::write(&path, text).unwrap();

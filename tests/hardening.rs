@@ -4,7 +4,9 @@
 //! absurd parameters, resources that are not regular files, and non-finite state fields.
 
 mod common;
+mod scratch;
 use common::*;
+use scratch::scratch;
 use std::ffi::c_void;
 
 fn cs_initialized(lib: &Lib) -> (Fmu<'_>, std::sync::Arc<Log>) {
@@ -179,10 +181,8 @@ fn absurd_parameters_are_refused_with_their_name() {
 fn a_profile_that_is_not_a_regular_file_is_refused_at_once() {
     let lib = Lib::load();
     let (f, log) = lib.instantiate();
-    let dir = std::env::temp_dir().join(format!("shift_robot_fifo_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("fifo");
     let fifo = dir.join("plate.csv");
-    let _ = std::fs::remove_file(&fifo);
     let made = std::process::Command::new("mkfifo")
         .arg(&fifo)
         .status()
@@ -355,8 +355,7 @@ fn an_absurd_rod_position_is_refused_at_the_set() {
 
 #[test]
 fn a_file_that_is_not_a_plate_is_refused_without_quoting_any_of_its_lines() {
-    let dir = std::env::temp_dir().join(format!("shift_robot_not_a_plate_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("not_a_plate");
     let path = dir.join("passwd");
     let lines = [
         "root:x:0:0:root:/root:/bin/bash",

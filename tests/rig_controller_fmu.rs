@@ -18,13 +18,12 @@ fn vr(name: &str) -> u32 {
 }
 
 fn controller() -> Ctrl {
-    let dir = std::env::temp_dir().join(format!("rig_ctrl_res_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    // the controller reads no resources: any directory is its resource location
     shift_robot::fmi2::new_instance(
         "ctrl",
         FmuKind::CoSimulation,
         &guid::<RigControllerFmu>(),
-        Some(&format!("file://{}", dir.display())),
+        Some(&format!("file://{}", env!("CARGO_TARGET_TMPDIR"))),
         false,
     )
     .unwrap()
@@ -117,12 +116,12 @@ fn controller_state_serialized_mid_push_restores_a_bit_identical_continuation() 
 
 #[test]
 fn the_controller_declares_no_model_exchange_and_refuses_it() {
-    let dir = std::env::temp_dir();
+    let dir = env!("CARGO_TARGET_TMPDIR");
     let e = shift_robot::fmi2::new_instance::<RigControllerFmu>(
         "ctrl",
         FmuKind::ModelExchange,
         &guid::<RigControllerFmu>(),
-        Some(&format!("file://{}", dir.display())),
+        Some(&format!("file://{dir}")),
         false,
     )
     .err()

@@ -1,6 +1,9 @@
 //! The exported C ABI from C: the cbindgen header compiles, links against a model's binary (the
 //! model is the harness's parameter) and runs.
 
+#[path = "../../tests/scratch/mod.rs"]
+mod scratch;
+use scratch::scratch;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -8,8 +11,7 @@ use std::process::Command;
 /// generated header, with the compiler's `args` (a library to link, flags); the program's path.
 fn build(name: &str, extra: &[&str], args: &[std::ffi::OsString]) -> PathBuf {
     let root = fmu_build::workspace_root();
-    let dir = std::env::temp_dir().join(format!("shift_robot_c_{name}_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch(name);
     fmu_build::generate_header(&root, &dir.join("fmi2_exports.h")).unwrap();
     let bin = dir.join(name);
     let c = |f: &str| root.join(format!("fmu-build/tests/c/{f}.c"));

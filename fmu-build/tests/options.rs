@@ -1,6 +1,9 @@
 //! fmu-build's options as a user gives them: a bad option of the SSPs is refused with a message
 //! before anything is built or written.
 
+#[path = "../../tests/scratch/mod.rs"]
+mod scratch;
+use scratch::scratch;
 use std::process::Command;
 
 #[test]
@@ -8,9 +11,8 @@ fn a_bad_ssp_option_is_refused_before_anything_is_built_or_written() {
     let root = fmu_build::workspace_root();
     let plate = root.join("resources/detent_profile.csv");
     let plate = plate.to_str().unwrap();
-    let dir = std::env::temp_dir().join(format!("fmu_build_options_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let bad_shifter = dir.with_extension("toml");
+    let dir = scratch("options");
+    let bad_shifter = dir.join("bad_shifter.toml");
     std::fs::write(&bad_shifter, "detent_k = -5.0\n").unwrap();
     let out = dir.join("out");
     for (args, says) in [
@@ -45,5 +47,4 @@ fn a_bad_ssp_option_is_refused_before_anything_is_built_or_written() {
             "{args:?}: nothing is written before the refusal"
         );
     }
-    let _ = std::fs::remove_file(&bad_shifter);
 }

@@ -8,6 +8,9 @@
 //! `RtlGenRandom` and puts it beside the DLL. Needs `x86_64-pc-windows-gnu`, MinGW and wine64:
 //! `scripts/test.sh` installs them and runs this test (`--ignored`) after `fmu-build --win64`.
 
+#[path = "../../tests/scratch/mod.rs"]
+mod scratch;
+use scratch::scratch;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -54,8 +57,7 @@ fn win64_dll_under_wine_gives_the_linux64_outcomes_of_the_paper_table() {
         "{} is missing: cargo run --release -p fmu-build -- --win64",
         dll.display()
     );
-    let dir = std::env::temp_dir().join(format!("shift_robot_win64_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("win64");
     fmu_build::generate_header(&root, &dir.join("fmi2_exports.h")).unwrap();
     let src = root.join("fmu-build/tests/c/paper.c");
     let guid = shift_robot::fmi2::xml::guid::<shift_robot::model::ShiftRobot>();
