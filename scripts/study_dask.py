@@ -2,8 +2,9 @@
 
 The study file is the native one (studies/*.toml). `shift-robot study FILE --plan` writes every
 run's FMU parameter values (the same draws as the native runner: one sampling code for both);
-each Dask task instantiates the FMU with fmpy once and runs a batch of those rows in
-Co-Simulation until the lever settles; the results table has the native table's columns, and
+each Dask worker unzips the FMU once (a worker plugin, FmuOnWorker) and each task runs a batch
+of those rows through fmpy in Co-Simulation until the lever settles, each run from a reset of
+its thread's instance; the results table has the native table's columns, and
 `shift-robot study FILE --summarize` makes the same summary from it. This is the path for
 systems that include the user's own FMUs: replace `run_batch` with the system's simulation.
 
@@ -23,18 +24,23 @@ import csv
 import math
 import os
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import tomllib
+
+from dask.distributed import WorkerPlugin
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 DEG = 3.141592653589793 / 180
 # the outcome columns in the native table's order, and the FMU outputs they come from
 OUTCOMES = ["gear", "target_gear", "gear_skip", "fall_back", "limit_hits", "secondary_collision", "settled",
             "settle_time", "final_angle"]
-_WORKER = {}
+# the name of the FMU's worker plugin (FmuOnWorker)
+PLUGIN = "shiftrobot-fmu"
 # the plan's columns that are not FMU variables: where a run sits in the study, and the grid axis
 # that places the limit block by its lever angle (the plan has its joint angle too)
 PLAN_COLUMNS = {"run", "grid_point", "sample", "limit_block_lever_angle_deg"}
@@ -44,24 +50,47 @@ PLAN_COLUMNS = {"run", "grid_point", "sample", "limit_block_lever_angle_deg"}
 CLI_OPTIONS = ["--shifter", "--profile", "--profile-noise", "--min-detent-depth", "--rel-tol", "--abs-tol"]
 
 
-def _fmu_on_worker(fmu_bytes):
-    """The worker's FMU instance, made once per worker process from the FMU's bytes."""
-    key = hash(fmu_bytes)
-    if key not in _WORKER:
-        import fmpy
-        from fmpy.fmi2 import FMU2Slave
-        directory = tempfile.mkdtemp(prefix="shiftrobot-worker-")
-        path = os.path.join(directory, "ShiftRobot.fmu")
-        with open(path, "wb") as f:
-            f.write(fmu_bytes)
-        md = fmpy.read_model_description(path)
-        unzipped = fmpy.extract(path, os.path.join(directory, "unzipped"))
-        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName="study")
-        # the FMU's messages go to stderr: stdout is the summary's (JSON with --json)
-        from fmpy.fmi2 import (addLoggerProxy, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+class FmuOnWorker(WorkerPlugin):
+    """The FMU on each Dask worker, as a worker plugin (registered under PLUGIN).
 
+    A task's function arrives pickled by value with its globals, so a cache in this module's
+    globals would be a new one for every task: the plugin is what stays on the worker. Its setup
+    unzips the FMU once per worker, in a directory of the worker's own (Dask removes it with the
+    worker, or the next worker on the machine does if this one died); each thread that runs tasks
+    gets its own instance (a worker of an existing cluster may run several tasks at once); the
+    teardown, when the study unregisters the plugin or the worker closes, frees them."""
+
+    def __init__(self, fmu_bytes):
+        self.fmu_bytes = fmu_bytes
+
+    def setup(self, worker):
+        import fmpy
+        self.directory = tempfile.mkdtemp(prefix="shiftrobot-", dir=worker.local_directory)
+        path = os.path.join(self.directory, "ShiftRobot.fmu")
+        with open(path, "wb") as f:
+            f.write(self.fmu_bytes)
+        self.md = fmpy.read_model_description(path)
+        self.unzipped = fmpy.extract(path, os.path.join(self.directory, "unzipped"))
+        self.variables = {v.name: v for v in self.md.modelVariables}
+        self.instances = {}  # thread id -> (instance, its callbacks, kept alive with it)
+        self.lock = threading.Lock()
+
+    def instance(self):
+        """This thread's FMU instance, instantiated on the thread's first task."""
+        with self.lock:
+            ident = threading.get_ident()
+            if ident not in self.instances:
+                self.instances[ident] = self._instantiate()
+            return self.instances[ident][0]
+
+    def _instantiate(self):
+        import fmpy
+        from fmpy.fmi2 import (FMU2Slave, addLoggerProxy, fmi2CallbackAllocateMemoryTYPE,
+                               fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+        slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipped,
+                          modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="study")
+
+        # the FMU's messages go to stderr: stdout is the summary's (JSON with --json)
         def logger(env, name, status, category, message):
             print(f"[{name.decode()}] {message.decode(errors='replace')}", file=sys.stderr)
 
@@ -70,16 +99,22 @@ def _fmu_on_worker(fmu_bytes):
         callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
         callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
         addLoggerProxy(byref(callbacks))
-        _WORKER[key + 1] = callbacks  # kept alive with the instance
         slave.instantiate(callbacks=callbacks)
-        variables = {v.name: v for v in md.modelVariables}
-        _WORKER[key] = (slave, variables)
-    return _WORKER[key]
+        return slave, callbacks
+
+    def teardown(self, worker):
+        with self.lock:
+            for slave, _ in self.instances.values():
+                slave.freeInstance()  # and fmpy unloads the library
+            self.instances.clear()
+        shutil.rmtree(self.directory, ignore_errors=True)
 
 
-def run_batch(fmu_bytes, names, rows, t_end, step):
+def run_batch(names, rows, t_end, step):
     """Run plan rows (lists of cells under `names`) through the FMU; one outcome dict per row."""
-    slave, variables = _fmu_on_worker(fmu_bytes)
+    from dask.distributed import get_worker
+    fmu = get_worker().plugins[PLUGIN]
+    slave, variables = fmu.instance(), fmu.variables
     vr = lambda n: variables[n].valueReference  # noqa: E731
     out = []
     for row in rows:
@@ -184,17 +219,18 @@ def main():
         cluster = LocalCluster(n_workers=args.workers or os.cpu_count(), threads_per_worker=1, processes=True,
                                dashboard_address=None)
         client = Client(cluster)
-    fmu_bytes = pathlib.Path(args.fmu).read_bytes()
-    fmu_future = client.scatter(fmu_bytes, broadcast=True)
+    client.register_plugin(FmuOnWorker(pathlib.Path(args.fmu).read_bytes()), name=PLUGIN)
     batches = [rows[i:i + args.batch] for i in range(0, len(rows), args.batch)]
     start = time.perf_counter()
-    futures = [client.submit(run_batch, fmu_future, names, b, t_end, args.step, pure=False) for b in batches]
+    futures = [client.submit(run_batch, names, b, t_end, args.step, pure=False) for b in batches]
     with contextlib.redirect_stdout(sys.stderr):  # stdout is the summary's (JSON with --json)
         progress(futures)
     print(file=sys.stderr)
     results = [r for batch in client.gather(futures) for r in batch]
     wall = time.perf_counter() - start
     workers = len(client.scheduler_info()["workers"])
+    # the workers free their instances and unzipped FMUs: an existing cluster is left as it was
+    client.unregister_worker_plugin(PLUGIN)
     client.close()
 
     table = out / "runs.csv"

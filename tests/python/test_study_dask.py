@@ -5,6 +5,7 @@ scheduler (--scheduler)."""
 import csv
 import json
 import math
+import os
 import subprocess
 import sys
 
@@ -53,9 +54,9 @@ def native(study, out):
     return json.loads(res.stdout)
 
 
-def dask(study, out, *extra):
+def dask(study, out, *extra, env=None):
     res = subprocess.run([sys.executable, str(ROOT / "scripts" / "study_dask.py"), str(study), "--out", str(out),
-                          "--json", "--batch", "10", *extra], capture_output=True, text=True, cwd=ROOT)
+                          "--json", "--batch", "10", *extra], capture_output=True, text=True, cwd=ROOT, env=env)
     assert res.returncode == 0, res.stdout + res.stderr
     assert "Completed" in res.stderr, "Dask's progress report"
     return json.loads(res.stdout)
@@ -69,11 +70,16 @@ def assert_same_tables(a, b):
         assert all(same_cell(x, y) for x, y in zip(ra, rb)), (ra, rb)
 
 
-def test_the_fmu_on_a_local_dask_cluster_gives_the_native_outcomes_row_for_row(tmp_path):
+def test_the_fmu_on_a_local_dask_cluster_gives_the_native_outcomes_row_for_row_and_leaves_no_fmu_behind(tmp_path):
     study = tmp_path / "small.toml"
     study.write_text(STUDY)
     ref = native(study, tmp_path / "native")
-    got = dask(study, tmp_path / "dask", "--workers", "2")
+    # each worker unzips the FMU in its own directory, which goes with the worker
+    temp = tmp_path / "temp"
+    temp.mkdir()
+    got = dask(study, tmp_path / "dask", "--workers", "2", env={**os.environ, "TMPDIR": str(temp)})
+    left = [p.relative_to(temp) for p in temp.rglob("*") if p.is_file() and p.suffix != ".lock"]
+    assert left == [], f"left in the temporary directory: {left}"
     assert_same_tables(tmp_path / "native" / "runs.csv", tmp_path / "dask" / "runs.csv")
     assert got == ref
     assert ref["recommended_lever_angle_deg"] in (71.25, 71.75, 72.25)
