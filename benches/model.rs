@@ -350,40 +350,43 @@ fn study(c: &mut Criterion) {
         );
         std::fs::write(dir.join("shipped_study_over_grid.json"), json).unwrap();
     }
-    // the same run through the FMI instance layer, as the Dask path drives the FMU
-    let runs = study::plan(&shared);
-    let mut inst = nd_instance();
+    // the same runs through the FMI instance layer, as the Dask path drives the FMU: with the
+    // shared ball and with a new ball each run
     let vr = |n: &str| {
         shift_robot::fmu::schema::by_name(shift_robot::fmus::shift_robot::variables::VARIABLES, n)
             .unwrap()
             .vr
     };
     let settled = vr("settled");
-    let mut k = 0;
-    c.bench_function("fmu_nd_run_50ms_steps", |b| {
-        b.iter(|| {
-            let run = &runs[k % runs.len()];
-            k += 1;
-            inst.reset().unwrap();
-            for (name, v) in &run.parameters {
-                if name == "limit_block_enabled" {
-                    inst.set_boolean(&[vr(name)], &[*v != 0.0]).unwrap();
-                } else {
-                    inst.set_real(&[vr(name)], &[*v]).unwrap();
+    for (name, s) in [("", &shared), ("_new_ball_each_run", &new_ball)] {
+        let runs = study::plan(s);
+        let mut inst = nd_instance();
+        let mut k = 0;
+        c.bench_function(&format!("fmu_nd_run_50ms_steps{name}"), |b| {
+            b.iter(|| {
+                let run = &runs[k % runs.len()];
+                k += 1;
+                inst.reset().unwrap();
+                for (name, v) in &run.parameters {
+                    if name == "limit_block_enabled" {
+                        inst.set_boolean(&[vr(name)], &[*v != 0.0]).unwrap();
+                    } else {
+                        inst.set_real(&[vr(name)], &[*v]).unwrap();
+                    }
                 }
-            }
-            inst.setup_experiment(None, 0.0, None).unwrap();
-            inst.enter_initialization_mode().unwrap();
-            inst.exit_initialization_mode().unwrap();
-            let mut t = 0.0;
-            let mut done = [false];
-            while t < 10.0 && !done[0] {
-                inst.do_step(t, 0.05).unwrap();
-                t += 0.05;
-                inst.get_boolean(&[settled], &mut done).unwrap();
-            }
-        })
-    });
+                inst.setup_experiment(None, 0.0, None).unwrap();
+                inst.enter_initialization_mode().unwrap();
+                inst.exit_initialization_mode().unwrap();
+                let mut t = 0.0;
+                let mut done = [false];
+                while t < 10.0 && !done[0] {
+                    inst.do_step(t, 0.05).unwrap();
+                    t += 0.05;
+                    inst.get_boolean(&[settled], &mut done).unwrap();
+                }
+            })
+        });
+    }
 }
 
 criterion_group!(benches, model, do_step, rig, setup, study);

@@ -38,6 +38,7 @@ ROWS = [
     ("runs_per_second/shipped_grid_without_tolerances_1_thread", "its grid without the tolerances (6000 nominal runs), 1 thread", 6000, 1),
     ("runs_per_second/shipped_grid_without_tolerances_2_thread", "the same on 2 threads", 6000, 1),
     ("fmu_nd_run_50ms_steps", "one study run through the FMI instance layer (reset, parameters, 50 ms steps)", 1, 1),
+    ("fmu_nd_run_50ms_steps_new_ball_each_run", "the same with a new ball in every run, as the Dask path runs the shipped study", 1, 1),
 ]
 
 

@@ -1185,10 +1185,7 @@ impl RadiusTable {
         ball_radius: f64,
         spare: Option<NodeMemory>,
     ) -> Option<RadiusTable> {
-        let base = match &self.nodes {
-            Nodes::Built { .. } => self.clone(),
-            Nodes::Offset { base, .. } => base.clone(),
-        };
+        let base = self.base();
         let delta = ball_radius - base.ball_radius;
         if ball_radius.is_nan() || ball_radius <= 0.0 {
             return None;
@@ -1257,6 +1254,14 @@ impl RadiusTable {
     /// The ball this table is for (m).
     pub fn ball_radius(&self) -> f64 {
         self.ball_radius
+    }
+
+    /// The built table this one's nodes come from: itself, if built.
+    pub fn base(self: &Arc<Self>) -> Arc<RadiusTable> {
+        match &self.nodes {
+            Nodes::Built { .. } => self.clone(),
+            Nodes::Offset { base, .. } => base.clone(),
+        }
     }
 
     /// The ball of the built table this one's nodes come from (its own, if built).

@@ -16,16 +16,22 @@ use crate::physics::{Detent, DetentParams, Dimensions, Profile};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// The last plate's profile, its radius table, by profile path, ball and measurement noise (the
-/// only parameters that change it), and the last detent built on it, by its parameters. A new
-/// ball on the same plate and noise takes its table from the last one by the offset rule.
+/// The last plate's profile; the tables of the grid balls built on it (the last `BASES`, by
+/// measurement noise), from which the table of every ball near one follows by the offset rule;
+/// the last table, by profile path, ball and measurement noise (the only parameters that change
+/// it); and the last detent built on it, by its parameters.
 #[derive(Default)]
 pub struct DetentCache {
     profile: Option<(PathBuf, Profile, Dimensions)>,
+    bases: Vec<(u64, Arc<RadiusTable>)>,
     table_key: Option<(PathBuf, u64, u64)>,
     table: Option<Arc<RadiusTable>>,
     detent: Option<(DetentParams, Arc<Detent>)>,
 }
+
+/// The grid balls' tables an instance keeps: an uncertain ball of a few microns, runs of which
+/// reset the instance to the nominal ball between them, reads two or three.
+const BASES: usize = 4;
 
 fn step_error(e: ModelError) -> StepError {
     match e {
@@ -91,16 +97,28 @@ impl FmuModel for ShiftRobot {
                 let profile = Profile::load(&path).map_err(|e| e.to_string())?;
                 let dims = profile.dimensions();
                 cache.profile = Some((path.clone(), profile, dims));
-                cache.table = None;
+                cache.bases.clear();
             }
             let (_, profile, dims) = cache.profile.as_ref().expect("loaded above");
-            let same_plate = cache
-                .table_key
-                .as_ref()
-                .is_some_and(|k| k.0 == key.0 && k.2 == key.2);
-            let table = match cache.table.as_ref().filter(|_| same_plate) {
-                Some(near) => Detent::plate_table_from(near, profile, dims, &p, None)?,
-                None => Arc::new(Detent::plate_table(profile, &p)?),
+            // the grid ball's table this ball's comes from (or is), as a study finds it
+            let grid = Detent::grid_ball(p.ball_radius).unwrap_or(p.ball_radius);
+            let base = cache
+                .bases
+                .iter()
+                .find(|(noise, b)| *noise == key.2 && b.ball_radius() == grid);
+            let table = match base {
+                Some((_, base)) => Detent::plate_table_from(base, profile, dims, &p, None)?,
+                None => {
+                    let table = Arc::new(Detent::plate_table(profile, &p)?);
+                    let base = table.base();
+                    if base.ball_radius() == grid {
+                        if cache.bases.len() == BASES {
+                            cache.bases.remove(0);
+                        }
+                        cache.bases.push((key.2, base));
+                    }
+                    table
+                }
             };
             cache.table = Some(table);
             cache.table_key = Some(key);
@@ -243,5 +261,58 @@ impl FmuModel for ShiftRobot {
         inputs.locked != applied.locked
             || (matches!(self.state().phase, Phase::Active { .. }) && inputs.x != applied.x)
             || inputs.y != applied.y
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::default_resources_dir;
+
+    fn with_ball(r: f64) -> Settings {
+        let mut s = Settings::default();
+        s.detent.ball_radius = r;
+        s
+    }
+
+    #[test]
+    fn runs_of_new_balls_reset_to_the_nominal_between_them_build_each_grid_table_once() {
+        // the Dask path: reset (the nominal ball), set the run's ball, initialize; the balls
+        // near 1.5 mm follow from its table, those past 1.51 mm from the 1.52 mm grid ball's
+        let resources = default_resources_dir();
+        let mut cache = DetentCache::default();
+        ShiftRobot::build(&Settings::default(), &resources, &mut cache).unwrap();
+        let nominal = cache.table.clone().unwrap();
+        let profile = Profile::load(&Settings::default().profile_path(&resources)).unwrap();
+        let mut far_base: Option<Arc<RadiusTable>> = None;
+        for r in [1.503e-3, 1.512e-3, 1.497e-3, 1.518e-3, 1.5e-3, 1.511e-3] {
+            for s in [with_ball(r), Settings::default()] {
+                ShiftRobot::build(&s, &resources, &mut cache).unwrap();
+                let table = cache.table.clone().unwrap();
+                let r = s.detent.ball_radius;
+                let base = table.base();
+                if r == 1.5e-3 {
+                    assert!(
+                        Arc::ptr_eq(&table, &nominal),
+                        "the nominal table, not a new one"
+                    );
+                } else if r < 1.51e-3 {
+                    assert!(Arc::ptr_eq(&base, &nominal), "{r}: from the nominal table");
+                } else {
+                    let first = far_base.get_or_insert_with(|| base.clone());
+                    assert!(Arc::ptr_eq(&base, first), "{r}: from the one 1.52 mm table");
+                }
+                // the table a direct build gives, bit for bit
+                let direct = Detent::plate_table(&profile, &s.detent).unwrap();
+                let (lo, hi) = direct.alpha_range();
+                assert_eq!(table.alpha_range(), (lo, hi));
+                for k in 0..=200 {
+                    let a = lo + (hi - lo) * k as f64 / 200.0;
+                    assert_eq!(table.eval(a), direct.eval(a), "{r} at alpha = {a}");
+                }
+            }
+        }
+        assert_eq!(far_base.unwrap().ball_radius(), 1.52e-3);
+        assert_eq!(cache.bases.len(), 2, "the two grid balls' tables");
     }
 }
