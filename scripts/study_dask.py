@@ -220,18 +220,21 @@ def main():
                                dashboard_address=None)
         client = Client(cluster)
     client.register_plugin(FmuOnWorker(pathlib.Path(args.fmu).read_bytes()), name=PLUGIN)
-    batches = [rows[i:i + args.batch] for i in range(0, len(rows), args.batch)]
-    start = time.perf_counter()
-    futures = [client.submit(run_batch, names, b, t_end, args.step, pure=False) for b in batches]
-    with contextlib.redirect_stdout(sys.stderr):  # stdout is the summary's (JSON with --json)
-        progress(futures)
-    print(file=sys.stderr)
-    results = [r for batch in client.gather(futures) for r in batch]
-    wall = time.perf_counter() - start
-    workers = len(client.scheduler_info()["workers"])
-    # the workers free their instances and unzipped FMUs: an existing cluster is left as it was
-    client.unregister_worker_plugin(PLUGIN)
-    client.close()
+    try:
+        batches = [rows[i:i + args.batch] for i in range(0, len(rows), args.batch)]
+        start = time.perf_counter()
+        futures = [client.submit(run_batch, names, b, t_end, args.step, pure=False) for b in batches]
+        with contextlib.redirect_stdout(sys.stderr):  # stdout is the summary's (JSON with --json)
+            progress(futures)
+        print(file=sys.stderr)
+        results = [r for batch in client.gather(futures) for r in batch]
+        wall = time.perf_counter() - start
+        workers = len(client.scheduler_info()["workers"])
+    finally:
+        # the workers free their instances and unzipped FMUs, whether the study ran or failed:
+        # an existing cluster is left as it was
+        client.unregister_worker_plugin(PLUGIN)
+        client.close()
 
     table = out / "runs.csv"
     with open(table, "w", newline="") as f:

@@ -88,13 +88,16 @@ def test_the_fmu_on_a_local_dask_cluster_gives_the_native_outcomes_row_for_row_a
     assert len(settle) > 40
 
 
-def test_the_fmu_path_runs_on_an_existing_scheduler(tmp_path):
-    from dask.distributed import LocalCluster
+def test_the_fmu_path_runs_on_an_existing_scheduler_and_leaves_its_workers_without_the_fmu(tmp_path):
+    from dask.distributed import Client, LocalCluster
     study = tmp_path / "small.toml"
     study.write_text(STUDY)
     ref = native(study, tmp_path / "native")
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
         got = dask(study, tmp_path / "dask", "--scheduler", cluster.scheduler_address)
+        with Client(cluster) as client:
+            plugins = client.run(lambda dask_worker: sorted(dask_worker.plugins))
+    assert all("shiftrobot-fmu" not in names for names in plugins.values()), plugins
     assert got == ref
     assert_same_tables(tmp_path / "native" / "runs.csv", tmp_path / "dask" / "runs.csv")
 
