@@ -7,6 +7,7 @@ use super::profile::{Dimensions, Profile};
 pub use super::radius::{
     radius_exact, NodeMemory, RadiusTable, Shape, BALL_GRID, EXTENSION, R_TABLE_STEP,
 };
+use std::collections::{HashMap, VecDeque};
 use std::sync::Arc;
 
 /// A gear notch or a crest between two gears, in lever angle.
@@ -381,6 +382,115 @@ impl Detent {
     }
 }
 
+/// The radius tables of the grid balls ([`BALL_GRID`]) built on one plate, by grid ball and
+/// measurement noise: the table of every ball near a kept one follows from it in O(1)
+/// ([`Detent::plate_table_from`]), and the others are built ([`Detent::plate_table`]). The one
+/// keeper for every path that makes many tables of a plate: the FMU keeps the last few it built
+/// (an instance reset to the nominal ball between runs of new balls), a study one per grid ball
+/// of its plan, built ahead. Which tables are kept changes how fast a table comes, never what it
+/// is: the offset rule from the grid ball's table is what `plate_table` computes.
+pub struct GridTables {
+    kept: HashMap<GridKey, Arc<RadiusTable>>,
+    /// The kept tables' keys, oldest first.
+    order: VecDeque<GridKey>,
+    limit: usize,
+}
+
+/// The grid ball and the measurement noise (their bits) a table comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct GridKey(u64, u64);
+
+impl GridKey {
+    /// The key of the grid table `params`' table comes from (or is, for a ball on the grid).
+    pub fn of(params: &DetentParams) -> GridKey {
+        let r = params.ball_radius;
+        GridKey(
+            Detent::grid_ball(r).unwrap_or(r).to_bits(),
+            params.profile_noise.to_bits(),
+        )
+    }
+}
+
+impl GridTables {
+    /// Keeping at most `limit` tables (the oldest goes first).
+    pub fn new(limit: usize) -> GridTables {
+        GridTables {
+            kept: HashMap::new(),
+            order: VecDeque::new(),
+            limit: limit.max(1),
+        }
+    }
+
+    /// The table [`Detent::plate_table`] gives for `params` on `profile` (the plate whose
+    /// tables these are; `dims` its [`Profile::dimensions`]): from the grid ball's table if kept,
+    /// its nodes in `spare` where given ([`Detent::plate_table_from`]), else built.
+    pub fn table(
+        &self,
+        profile: &Profile,
+        dims: &Dimensions,
+        params: &DetentParams,
+        spare: Option<NodeMemory>,
+    ) -> Result<Arc<RadiusTable>, String> {
+        match self.kept.get(&GridKey::of(params)) {
+            Some(base) => Detent::plate_table_from(base, profile, dims, params, spare),
+            None => Detent::plate_table(profile, params).map(Arc::new),
+        }
+    }
+
+    /// [`GridTables::table`], keeping the grid table a built one comes from.
+    pub fn table_keeping(
+        &mut self,
+        profile: &Profile,
+        dims: &Dimensions,
+        params: &DetentParams,
+    ) -> Result<Arc<RadiusTable>, String> {
+        let kept = self.kept.contains_key(&GridKey::of(params));
+        let table = self.table(profile, dims, params, None)?;
+        if !kept {
+            self.keep(params, &table);
+        }
+        Ok(table)
+    }
+
+    /// Keep the table `table` (built for `params`) comes from, when that is its grid ball's:
+    /// not a table the ball had to have built for itself because its grid ball does not fit.
+    pub fn keep(&mut self, params: &DetentParams, table: &Arc<RadiusTable>) {
+        let key = GridKey::of(params);
+        let base = table.base();
+        if base.ball_radius().to_bits() != key.0 || self.kept.contains_key(&key) {
+            return;
+        }
+        if self.kept.len() == self.limit {
+            if let Some(oldest) = self.order.pop_front() {
+                self.kept.remove(&oldest);
+            }
+        }
+        self.kept.insert(key, base);
+        self.order.push_back(key);
+    }
+
+    /// Whether the grid table of `params`' table is kept.
+    pub fn holds(&self, params: &DetentParams) -> bool {
+        self.kept.contains_key(&GridKey::of(params))
+    }
+
+    /// How many tables are kept.
+    pub fn len(&self) -> usize {
+        self.kept.len()
+    }
+
+    /// Whether no table is kept.
+    pub fn is_empty(&self) -> bool {
+        self.kept.is_empty()
+    }
+
+    /// Drop every table (another plate).
+    pub fn clear(&mut self) {
+        self.kept.clear();
+        self.order.clear();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -402,6 +512,46 @@ mod tests {
             })
             .collect();
         Profile::parse(&format!("x_mm,y_mm\n{pts}"), "arc").unwrap()
+    }
+
+    #[test]
+    fn grid_tables_past_their_limit_drop_the_oldest_and_every_table_is_the_direct_build() {
+        let profile = default_profile();
+        let dims = profile.dimensions();
+        let ball = |r: f64| DetentParams {
+            ball_radius: r,
+            ..DetentParams::default()
+        };
+        let mut grid = GridTables::new(2);
+        // grid balls 1.50, 1.50, 1.52, 1.54 mm: the third drops the first
+        for (r, kept) in [(1.503e-3, 1), (1.497e-3, 1), (1.518e-3, 2), (1.541e-3, 2)] {
+            let table = grid.table_keeping(&profile, &dims, &ball(r)).unwrap();
+            assert_eq!(grid.len(), kept, "{r}");
+            assert!(table.is_offset(), "{r}: from its grid ball's table");
+            let direct = Detent::plate_table(&profile, &ball(r)).unwrap();
+            let (lo, hi) = direct.alpha_range();
+            assert_eq!(table.alpha_range(), (lo, hi));
+            for k in 0..=200 {
+                let a = lo + (hi - lo) * k as f64 / 200.0;
+                assert_eq!(table.eval(a), direct.eval(a), "{r} at alpha = {a}");
+            }
+        }
+        assert!(!grid.holds(&ball(1.503e-3)), "the oldest is dropped");
+        assert!(grid.holds(&ball(1.518e-3)) && grid.holds(&ball(1.541e-3)));
+        let noisy = DetentParams {
+            profile_noise: 1e-6,
+            ..ball(1.518e-3)
+        };
+        assert!(
+            !grid.holds(&noisy),
+            "another measurement noise, another table"
+        );
+        // a table a ball off the grid built for itself is not its grid ball's: not kept
+        let own = Arc::new(RadiusTable::new(&profile, 1.509e-3).unwrap());
+        grid.keep(&ball(1.509e-3), &own);
+        assert!(!grid.holds(&ball(1.509e-3)));
+        grid.clear();
+        assert!(grid.is_empty());
     }
 
     #[test]

@@ -7,7 +7,7 @@ use crate::fmu::schema::{by_name, Kind};
 use crate::fmus::shift_robot::variables::VARIABLES;
 use crate::model::scenario::{self, joint_angle_for_lever};
 use crate::model::Settings;
-use crate::physics::detent::{NodeMemory, RadiusTable};
+use crate::physics::detent::{GridKey, GridTables, NodeMemory, RadiusTable};
 use crate::physics::{Detent, Dimensions, Profile, DEG};
 use crate::random::Random;
 use rayon::prelude::*;
@@ -261,22 +261,13 @@ fn table_key(s: &Settings) -> (u64, u64) {
 /// the offset rule ([`RadiusTable::for_ball`]).
 const SHARED_TABLES: usize = 64;
 
-/// The tables runs share: by (ball, noise), or by (grid ball, noise) the table a run's comes
-/// from ([`Detent::plate_table`]).
+/// The tables runs share: by (ball, noise), or the grid ball's table a run's comes from
+/// ([`Detent::plate_table`]).
 struct Tables {
     shared: HashMap<(u64, u64), Arc<RadiusTable>>,
-    bases: HashMap<(u64, u64), Arc<RadiusTable>>,
+    bases: GridTables,
     /// The study's plate's dimensions, which every run's ball is checked against.
     dims: Dimensions,
-}
-
-/// The key of the grid ball's table a run's table comes from.
-fn base_key(s: &Settings) -> (u64, u64) {
-    let r = s.detent.ball_radius;
-    (
-        Detent::grid_ball(r).unwrap_or(r).to_bits(),
-        s.detent.profile_noise.to_bits(),
-    )
 }
 
 /// Run one planned run natively, with its table from `tables` (shared, or from a base). A
@@ -294,12 +285,11 @@ fn run_one(
         return RunOutcome::failed(e.to_string());
     }
     let key = table_key(&s);
-    let table = match (tables.shared.get(&key), tables.bases.get(&base_key(&s))) {
-        (Some(t), _) => Ok(t.clone()),
-        (None, Some(base)) => {
-            Detent::plate_table_from(base, profile, &tables.dims, &s.detent, spare.take())
-        }
-        (None, None) => Detent::plate_table(profile, &s.detent).map(Arc::new),
+    let table = match tables.shared.get(&key) {
+        Some(t) => Ok(t.clone()),
+        None => tables
+            .bases
+            .table(profile, &tables.dims, &s.detent, spare.take()),
     };
     let table = match table {
         Ok(t) => t,
@@ -388,17 +378,16 @@ pub fn run_native(
 ) -> Vec<RunOutcome> {
     // one base table per grid ball and noise, built once (in parallel), from the first run
     // there whose table builds: every other table of the study follows from one of them
-    let mut groups: Vec<((u64, u64), Vec<usize>)> = Vec::new();
-    let mut group_of: HashMap<(u64, u64), usize> = HashMap::new();
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut group_of: HashMap<GridKey, usize> = HashMap::new();
     let mut keys: Vec<((u64, u64), usize)> = Vec::new();
     for (i, r) in runs.iter().enumerate() {
         let s = settings_of(study, r);
-        let base = base_key(&s);
-        let g = *group_of.entry(base).or_insert_with(|| {
-            groups.push((base, Vec::new()));
+        let g = *group_of.entry(GridKey::of(&s.detent)).or_insert_with(|| {
+            groups.push(Vec::new());
             groups.len() - 1
         });
-        groups[g].1.push(i);
+        groups[g].push(i);
         let key = table_key(&s);
         if keys.len() <= SHARED_TABLES && !keys.iter().any(|k| k.0 == key) {
             keys.push((key, i));
@@ -407,16 +396,21 @@ pub fn run_native(
     let build = |i: usize| {
         let s = settings_of(study, &runs[i]);
         s.validate().ok()?;
-        Detent::plate_table(profile, &s.detent).ok().map(Arc::new)
+        let table = Detent::plate_table(profile, &s.detent).ok()?;
+        Some((s.detent, Arc::new(table)))
     };
+    let built: Vec<_> = groups
+        .par_iter()
+        .filter_map(|members| members.iter().find_map(|&i| build(i)))
+        .collect();
     let mut tables = Tables {
-        bases: groups
-            .par_iter()
-            .filter_map(|(key, members)| members.iter().find_map(|&i| build(i)).map(|t| (*key, t)))
-            .collect(),
+        bases: GridTables::new(built.len()),
         shared: HashMap::new(),
         dims: profile.dimensions(),
     };
+    for (params, table) in &built {
+        tables.bases.keep(params, table);
+    }
     // few distinct tables: each made once, from its base, and shared by every thread
     if keys.len() <= SHARED_TABLES {
         tables.shared = keys
@@ -424,12 +418,7 @@ pub fn run_native(
             .filter_map(|&(key, i)| {
                 let s = settings_of(study, &runs[i]);
                 s.validate().ok()?;
-                let table = match tables.bases.get(&base_key(&s)) {
-                    Some(base) => {
-                        Detent::plate_table_from(base, profile, &tables.dims, &s.detent, None)
-                    }
-                    None => Detent::plate_table(profile, &s.detent).map(Arc::new),
-                };
+                let table = tables.bases.table(profile, &tables.dims, &s.detent, None);
                 table.ok().map(|t| (key, t))
             })
             .collect();

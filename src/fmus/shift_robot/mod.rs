@@ -11,7 +11,7 @@ use crate::fmu::schema::Variable;
 use crate::fmu::{Experiment, FmuModel, StepError};
 use crate::model::{ModelError, Outputs, Phase, Settings, ShiftRobot};
 use crate::ode::Dopri5;
-use crate::physics::detent::RadiusTable;
+use crate::physics::detent::{GridTables, RadiusTable};
 use crate::physics::{Detent, DetentParams, Dimensions, Profile};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -20,10 +20,9 @@ use std::sync::Arc;
 /// measurement noise), from which the table of every ball near one follows by the offset rule;
 /// the last table, by profile path, ball and measurement noise (the only parameters that change
 /// it); and the last detent built on it, by its parameters.
-#[derive(Default)]
 pub struct DetentCache {
     profile: Option<(PathBuf, Profile, Dimensions)>,
-    bases: Vec<(u64, Arc<RadiusTable>)>,
+    bases: GridTables,
     table_key: Option<(PathBuf, u64, u64)>,
     table: Option<Arc<RadiusTable>>,
     detent: Option<(DetentParams, Arc<Detent>)>,
@@ -32,6 +31,18 @@ pub struct DetentCache {
 /// The grid balls' tables an instance keeps: an uncertain ball of a few microns, runs of which
 /// reset the instance to the nominal ball between them, reads two or three.
 const BASES: usize = 4;
+
+impl Default for DetentCache {
+    fn default() -> DetentCache {
+        DetentCache {
+            profile: None,
+            bases: GridTables::new(BASES),
+            table_key: None,
+            table: None,
+            detent: None,
+        }
+    }
+}
 
 fn step_error(e: ModelError) -> StepError {
     match e {
@@ -100,26 +111,7 @@ impl FmuModel for ShiftRobot {
                 cache.bases.clear();
             }
             let (_, profile, dims) = cache.profile.as_ref().expect("loaded above");
-            // the grid ball's table this ball's comes from (or is), as a study finds it
-            let grid = Detent::grid_ball(p.ball_radius).unwrap_or(p.ball_radius);
-            let base = cache
-                .bases
-                .iter()
-                .find(|(noise, b)| *noise == key.2 && b.ball_radius() == grid);
-            let table = match base {
-                Some((_, base)) => Detent::plate_table_from(base, profile, dims, &p, None)?,
-                None => {
-                    let table = Arc::new(Detent::plate_table(profile, &p)?);
-                    let base = table.base();
-                    if base.ball_radius() == grid {
-                        if cache.bases.len() == BASES {
-                            cache.bases.remove(0);
-                        }
-                        cache.bases.push((key.2, base));
-                    }
-                    table
-                }
-            };
+            let table = cache.bases.table_keeping(profile, dims, &p)?;
             cache.table = Some(table);
             cache.table_key = Some(key);
             cache.detent = None;
