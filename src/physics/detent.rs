@@ -444,16 +444,14 @@ impl GridTables {
         dims: &Dimensions,
         params: &DetentParams,
     ) -> Result<Arc<RadiusTable>, String> {
-        let kept = self.kept.contains_key(&GridKey::of(params));
         let table = self.table(profile, dims, params, None)?;
-        if !kept {
-            self.keep(params, &table);
-        }
+        self.keep(params, &table);
         Ok(table)
     }
 
-    /// Keep the table `table` (built for `params`) comes from, when that is its grid ball's:
-    /// not a table the ball had to have built for itself because its grid ball does not fit.
+    /// Keep the table `table` (built for `params`) comes from, when that is its grid ball's and
+    /// not kept yet: not a table the ball had to have built for itself because its grid ball
+    /// does not fit.
     pub fn keep(&mut self, params: &DetentParams, table: &Arc<RadiusTable>) {
         let key = GridKey::of(params);
         let base = table.base();
@@ -470,18 +468,15 @@ impl GridTables {
     }
 
     /// Whether the grid table of `params`' table is kept.
-    pub fn holds(&self, params: &DetentParams) -> bool {
+    #[cfg(test)]
+    pub(crate) fn holds(&self, params: &DetentParams) -> bool {
         self.kept.contains_key(&GridKey::of(params))
     }
 
     /// How many tables are kept.
-    pub fn len(&self) -> usize {
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
         self.kept.len()
-    }
-
-    /// Whether no table is kept.
-    pub fn is_empty(&self) -> bool {
-        self.kept.is_empty()
     }
 
     /// Drop every table (another plate).
@@ -551,7 +546,7 @@ mod tests {
         grid.keep(&ball(1.509e-3), &own);
         assert!(!grid.holds(&ball(1.509e-3)));
         grid.clear();
-        assert!(grid.is_empty());
+        assert_eq!(grid.len(), 0);
     }
 
     #[test]
