@@ -164,8 +164,7 @@ fn absurd_parameters_are_refused_with_their_name() {
     for (name, v) in [
         ("l1", 1e221),
         ("detent_k", 3e195),
-        ("rho1", 0.5), // beyond l1 = 0.367
-        ("detent_ball_radius", 0.5),
+        ("detent_R0", 11.0),
         ("m2", 1e9),
     ] {
         assert_eq!(f.set_real(name, v), ERROR, "{name} = {v}");
@@ -175,6 +174,79 @@ fn absurd_parameters_are_refused_with_their_name() {
     f.init();
     assert_eq!(f.do_step(0.0, 1e-3), OK);
     assert!(f.real("phi1").is_finite());
+}
+
+/// The lever angle after `steps` steps of 1 ms of ND, with `values` set one call each, in
+/// this order, before initialization.
+fn nd_with(lib: &Lib, values: &[(&str, f64)], steps: usize) -> f64 {
+    let (f, log) = lib.instantiate();
+    assert_eq!(f.set_real("phi0", 76.3f64.to_radians()), OK);
+    for (name, v) in values {
+        assert_eq!(
+            f.set_real(name, *v),
+            OK,
+            "{name} = {v}: {}",
+            last_message(&log)
+        );
+    }
+    f.init();
+    steps_ok(&f, steps);
+    f.real("phi1")
+}
+
+#[test]
+fn parameters_bound_to_each_other_are_taken_in_any_order_of_set_calls() {
+    // a shorter lever: l1 below the default rho1 (0.278 m), so l1 first leaves rho1 > l1 for
+    // a moment; a taller one: l1 above the default H (0.678 m) until H is set (fmpy sets in
+    // the model description's order, the first of these pairs); a measurement noise above
+    // the default ball (1.5 mm) set before the larger ball it is measured with
+    for pair in [
+        [("l1", 0.25), ("rho1", 0.19)],
+        [("l1", 0.7), ("H", 0.9)],
+        [("profile_noise", 2e-3), ("detent_ball_radius", 3e-3)],
+    ] {
+        let lib = Lib::load();
+        let forward = nd_with(&lib, &pair, 200);
+        let backward = nd_with(&lib, &[pair[1], pair[0]], 200);
+        assert!(forward.is_finite());
+        assert_eq!(forward.to_bits(), backward.to_bits(), "{pair:?}");
+    }
+}
+
+#[test]
+fn parameters_out_of_relation_are_refused_at_initialization_naming_both_and_can_be_mended() {
+    let lib = Lib::load();
+    for (name, bad, good, other) in [
+        ("rho1", 0.5, 0.2, "l1 = 0.367"),
+        ("detent_ball_radius", 0.5, 0.002, "detent_R0 = 0.11911"),
+        ("H", 0.3, 0.7, "l1 = 0.367"),
+    ] {
+        // set before initialization: refused on entering it, the instance still instantiated
+        let (f, log) = lib.instantiate();
+        assert_eq!(f.set_real(name, bad), OK, "{name} = {bad}");
+        assert_eq!(f.setup(0.0), OK);
+        assert_eq!(f.enter_init(), ERROR, "{name} = {bad}");
+        let m = last_message(&log);
+        assert!(
+            m.starts_with("fmi2EnterInitializationMode: ")
+                && m.contains(&format!("{name} = {bad}"))
+                && m.contains(other),
+            "{m}"
+        );
+        assert_eq!(f.set_real(name, good), OK);
+        assert_eq!(f.enter_init(), OK, "{}", last_message(&log));
+        // set in Initialization Mode: refused on leaving it, and mended there
+        assert_eq!(f.set_real(name, bad), OK);
+        assert_eq!(f.exit_init(), ERROR);
+        let m = last_message(&log);
+        assert!(
+            m.starts_with("fmi2ExitInitializationMode: ") && m.contains(other),
+            "{m}"
+        );
+        assert_eq!(f.set_real(name, good), OK);
+        assert_eq!(f.exit_init(), OK, "{}", last_message(&log));
+        steps_ok(&f, 10);
+    }
 }
 
 #[test]
@@ -263,8 +335,8 @@ fn rig_controller_values_it_cannot_run_are_refused_at_the_set_and_the_instance_r
         ("overtravel", 3.5),
         ("overtravel", 1e300),
         ("overtravel", std::f64::consts::PI),
-        ("crest_DS", 1e-300),
-        ("crest_DS", 5e-324),
+        ("crest_DS", 0.0),
+        ("crest_DS", -5e-324),
     ] {
         let (f, log) = lib.instantiate();
         assert_eq!(f.set_real(name, v), ERROR, "{name} = {v}");
@@ -278,6 +350,45 @@ fn rig_controller_values_it_cannot_run_are_refused_at_the_set_and_the_instance_r
         assert_eq!(f.set_real("phi1", 94f64.to_radians()), OK);
         f.init();
         steps_ok(&f, 300);
+    }
+}
+
+#[test]
+fn rig_controller_crests_are_taken_in_any_order_and_checked_together_at_initialization() {
+    use shift_robot::fmus::rig_controller::RigControllerFmu;
+    let lib = Lib::of(model::<RigControllerFmu>());
+    let names = ["crest_PR", "crest_RN", "crest_ND", "crest_DS"];
+    let defaults = shift_robot::rig::RigParams::default().crests;
+    // a plate whose crests all lie 10 deg lower: crest_PR set first is below the default
+    // crest_RN for a moment
+    let lower: Vec<f64> = defaults.iter().map(|c| c - 10f64.to_radians()).collect();
+    for order in [[0, 1, 2, 3], [3, 2, 1, 0]] {
+        let (f, log) = lib.instantiate();
+        for k in order {
+            assert_eq!(f.set_real(names[k], lower[k]), OK, "{}", last_message(&log));
+        }
+        assert_eq!(f.set_real("phi1", 84f64.to_radians()), OK);
+        f.init();
+        steps_ok(&f, 100);
+        assert_eq!(f.integer("gear"), 0, "P's basin of the lower crests");
+    }
+    // crests out of order, or an overtravel wider than a gap between them, are refused on
+    // entering initialization, with the values; the instance takes mended ones
+    for (name, bad) in [("crest_RN", defaults[0] + 0.01), ("crest_DS", 1e-300)] {
+        let (f, log) = lib.instantiate();
+        assert_eq!(f.set_real(name, bad), OK);
+        assert_eq!(f.setup(0.0), OK);
+        assert_eq!(f.enter_init(), ERROR, "{name} = {bad}");
+        let m = last_message(&log);
+        assert!(
+            m.starts_with("fmi2EnterInitializationMode: ")
+                && (m.contains("crest_PR = ") || m.contains("overtravel = ")),
+            "{m}"
+        );
+        let k = names.iter().position(|n| *n == name).unwrap();
+        assert_eq!(f.set_real(name, defaults[k]), OK);
+        assert_eq!(f.enter_init(), OK, "{}", last_message(&log));
+        assert_eq!(f.exit_init(), OK);
     }
 }
 

@@ -1,9 +1,11 @@
 //! A seeded, bounded fuzz of RigController through both C shells: random parameter values from
 //! inside and far outside their ranges (zero, negative, NaN, infinities, 1e300, the smallest
 //! subnormal, pi, 3.5 rad), random shift orders, then initialization and a run against random
-//! sensor readings. No call may return Fatal; a value the controller cannot run is refused with
-//! an Error at the call that set it, which then leaves the instance usable; every value it
-//! accepts initializes and runs, with finite outputs.
+//! sensor readings. No call may return Fatal; a value the controller cannot run on its own is
+//! refused with an Error at the call that set it, and values out of their relation (the crests
+//! out of order, an overtravel wider than a gap between them) on entering initialization, where
+//! they are first used together; either leaves the instance usable, and every value it accepts
+//! on its own initializes, with the relations mended, and runs with finite outputs.
 
 mod common;
 mod common3;
@@ -61,6 +63,11 @@ fn sensors(rng: &mut Rng, t: f64) -> [f64; 3] {
     s
 }
 
+/// The parameters bound to each other: the crests and `overtravel`.
+fn related(name: &str) -> bool {
+    name.starts_with("crest_") || name == "overtravel"
+}
+
 /// The parameters' start values, from the table.
 fn defaults() -> Vec<f64> {
     use shift_robot::fmu::schema::{by_name, Kind};
@@ -77,11 +84,11 @@ fn defaults() -> Vec<f64> {
 }
 
 #[test]
-fn fmi2_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_it_is_set() {
+fn fmi2_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_first_known() {
     let lib = Lib::of(model::<RigControllerFmu>());
     let d = defaults();
     let mut rng = Rng(0x71c0_2000_0000_0001);
-    let (mut refused, mut ran) = (0, 0);
+    let (mut refused, mut out_of_relation, mut ran) = (0, 0, 0);
     for round in 0..300 {
         // a NULL resource location: the controller reads no resources
         let (fmu, log) = lib.instantiate_with("fuzz", 1, &lib.model.guid.clone(), None, true);
@@ -106,14 +113,29 @@ fn fmi2_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_
             let s = fmu.set_string("shift_order", o);
             assert!(s == OK || s == ERROR, "shift_order = {o:?}: status {s}");
         }
-        // whatever was accepted initializes and runs
+        // whatever was accepted initializes, or is refused for a relation on entering
+        // initialization and then initializes with the related parameters at their defaults
         assert_eq!(fmu.setup(0.0), OK);
-        assert_eq!(
-            fmu.enter_init(),
-            OK,
-            "round {round}: {:?}",
-            log.messages.lock().unwrap()
-        );
+        let s = fmu.enter_init();
+        assert!(s == OK || s == ERROR, "round {round}: status {s}");
+        if s == ERROR {
+            out_of_relation += 1;
+            let last = log.messages.lock().unwrap().last().cloned().unwrap();
+            assert!(
+                last.2.starts_with("fmi2EnterInitializationMode: ")
+                    && (last.2.contains("crest") || last.2.contains("overtravel")),
+                "round {round}: {last:?}"
+            );
+            for (k, name) in PARAMS.iter().enumerate().filter(|(_, n)| related(n)) {
+                assert_eq!(fmu.set_real(name, d[k]), OK, "{name}");
+            }
+            assert_eq!(
+                fmu.enter_init(),
+                OK,
+                "round {round}: {:?}",
+                log.messages.lock().unwrap()
+            );
+        }
         assert_eq!(
             fmu.exit_init(),
             OK,
@@ -150,17 +172,17 @@ fn fmi2_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_
         ran += 1;
     }
     assert!(
-        refused > 50 && ran == 300,
-        "{refused} refusals in {ran} runs"
+        refused > 50 && out_of_relation > 20 && ran == 300,
+        "{refused} refusals at the set and {out_of_relation} at initialization in {ran} runs"
     );
 }
 
 #[test]
-fn fmi3_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_it_is_set() {
+fn fmi3_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_first_known() {
     let fmi = common3::Fmi3::of::<RigControllerFmu>();
     let d = defaults();
     let mut rng = Rng(0x71c0_3000_0000_0001);
-    let mut refused = 0;
+    let (mut refused, mut out_of_relation) = (0, 0);
     for round in 0..300 {
         let log = Mutex::new(Vec::new());
         let i = fmi.cs(&log, false, false);
@@ -179,7 +201,27 @@ fn fmi3_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_
                 assert!(last.1.starts_with("fmi3SetFloat64: "), "{last:?}");
             }
         }
-        fmi.init(i);
+        let s = fmi.enter_init(i);
+        assert!(s == OK || s == ERROR, "round {round}: status {s}");
+        if s == ERROR {
+            out_of_relation += 1;
+            let last = log.lock().unwrap().last().cloned().unwrap();
+            assert!(
+                last.1.starts_with("fmi3EnterInitializationMode: ")
+                    && (last.1.contains("crest") || last.1.contains("overtravel")),
+                "round {round}: {last:?}"
+            );
+            for (k, name) in PARAMS.iter().enumerate().filter(|(_, n)| related(n)) {
+                assert_eq!(fmi.set_f64(i, name, d[k]), OK, "{name}");
+            }
+            assert_eq!(
+                fmi.enter_init(i),
+                OK,
+                "round {round}: {:?}",
+                log.lock().unwrap()
+            );
+        }
+        assert_eq!(fmi.call("fmi3ExitInitializationMode", i), OK);
         for k in 0..1500 {
             let t = k as f64 * 2e-3;
             for (name, v) in ["phi1", "joint_angle", "robot_torque"]
@@ -201,5 +243,8 @@ fn fmi3_rig_controller_never_returns_fatal_and_refuses_what_it_cannot_run_where_
         }
         fmi.free(i);
     }
-    assert!(refused > 50, "{refused} refusals");
+    assert!(
+        refused > 50 && out_of_relation > 20,
+        "{refused} refusals at the set and {out_of_relation} at initialization"
+    );
 }

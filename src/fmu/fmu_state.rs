@@ -218,6 +218,9 @@ impl<M: FmuModel> Instance<M> {
         }
         M::validate(&settings, &settings, &self.resources).map_err(e)?;
         let model = if r.bool("has_model").map_err(e)? {
+            // as before a build in the instance (a state taken between set calls before
+            // initialization may hold values whose relations are not yet met: no model)
+            M::validate_relations(&settings).map_err(e)?;
             let mut m = M::build(&settings, &self.resources, &mut self.cache).map_err(e)?;
             m.load(&r).map_err(e)?;
             Some(m)

@@ -187,6 +187,8 @@ impl<M: FmuModel> Instance<M> {
                 return settable;
             }
         }
+        // each value on its own: the relations between parameters wait for the build, so that
+        // the importer may set them in any order
         M::validate(&self.trial, &self.settings, &self.resources).map_err(error)
     }
 

@@ -253,6 +253,8 @@ impl<M: FmuModel> Instance<M> {
     /// Rebuild the model from the settings if they changed.
     pub(super) fn ensure_model(&mut self) -> Result<&mut M, CallError> {
         if self.dirty || self.model.is_none() {
+            // the values were each checked when set; here they are first used together
+            M::validate_relations(&self.settings).map_err(error)?;
             let mut m =
                 M::build(&self.settings, &self.resources, &mut self.cache).map_err(error)?;
             m.set_start_time(self.start_time);

@@ -74,12 +74,20 @@ pub trait FmuModel: Clone + Sized + 'static {
     const STATES: usize;
     const EVENT_INDICATORS: usize;
 
-    /// Check settings about to replace `current` (a set call); errors name the variable.
+    /// Check settings about to replace `current` (a set call): each value on its own and the
+    /// files it names; errors name the variable. An importer sets variables one at a time and
+    /// in any order (fmpy in the model description's), so the rules between variables wait
+    /// for [`FmuModel::validate_relations`].
     fn validate(
         trial: &Self::Settings,
         current: &Self::Settings,
         resources: &Path,
     ) -> Result<(), String>;
+    /// Check the rules between parameters (a centroid on its link, the crests in order), on
+    /// settings whose values each passed [`FmuModel::validate`]. The engine calls it where the
+    /// values are first used together: before every build, at the entry to and the exit from
+    /// Initialization Mode (parameters are fixed after it) and in a deserialized state.
+    fn validate_relations(settings: &Self::Settings) -> Result<(), String>;
     /// Build the model in its starting state from the settings; errors name the cause.
     fn build(
         settings: &Self::Settings,

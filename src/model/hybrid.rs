@@ -44,9 +44,21 @@ impl Default for Config {
 }
 
 impl Config {
+    /// Check every parameter: each on its own, then their relations.
     pub fn validate(&self) -> Result<(), ParamError> {
+        self.validate_values()?;
+        self.validate_relations()
+    }
+
+    /// Check the relations between the parameters (the robot's geometry).
+    pub fn validate_relations(&self) -> Result<(), ParamError> {
+        self.robot.validate_relations()
+    }
+
+    /// Check each parameter on its own against its physical range.
+    pub fn validate_values(&self) -> Result<(), ParamError> {
         use crate::physics::params::{check, Rule};
-        self.robot.validate()?;
+        self.robot.validate_values()?;
         check("phi0", self.phi0, Rule::Positive)?;
         check(
             "limit_block_joint_angle",
@@ -61,6 +73,7 @@ impl Config {
                 name: "rel_tol",
                 value: self.tol.rel,
                 requirement: "in [1e-14, 0.1]",
+                against: None,
             });
         }
         if self.phi0 >= std::f64::consts::PI {
@@ -68,6 +81,7 @@ impl Config {
                 name: "phi0",
                 value: self.phi0,
                 requirement: "below 180 deg",
+                against: None,
             });
         }
         Ok(())

@@ -35,11 +35,25 @@ pub const MAX_BASE_ACCELERATION: f64 = 1e4;
 pub const DEFAULT_PROFILE: &str = "detent_profile.csv";
 
 impl Settings {
-    /// Check every parameter and input against its physical range.
+    /// Check every parameter and input: each on its own, then their relations.
     pub fn validate(&self) -> Result<(), ParamError> {
+        self.validate_values()?;
+        self.validate_relations()
+    }
+
+    /// Check the relations between parameters (`rho1` at most `l1`, the ball smaller than
+    /// `detent_R0`, ...): an FMU checks them where the values are used together, as an importer
+    /// sets them one at a time in any order.
+    pub fn validate_relations(&self) -> Result<(), ParamError> {
+        self.config.validate_relations()?;
+        self.detent.validate_relations()
+    }
+
+    /// Check each parameter and input on its own against its physical range.
+    pub fn validate_values(&self) -> Result<(), ParamError> {
         use crate::physics::params::{check, Rule};
-        self.config.validate()?;
-        self.detent.validate()?;
+        self.config.validate_values()?;
+        self.detent.validate_values()?;
         check("x", self.inputs.x, Rule::Finite)?;
         check("y", self.inputs.y, Rule::Finite)?;
         // the carriage rides on the rig: a rod position beyond 10 m is no rig's
@@ -48,6 +62,7 @@ impl Settings {
                 name: "x",
                 value: self.inputs.x,
                 requirement: "within [-10, 10] m (the carriage's travel on a rig)",
+                against: None,
             });
         }
         for (name, v) in [
@@ -60,6 +75,7 @@ impl Settings {
                     name,
                     value: v,
                     requirement: "within [-10000, 10000] m/s2 (1000 g)",
+                    against: None,
                 });
             }
         }

@@ -111,12 +111,14 @@ impl Default for DetentParams {
     }
 }
 
-/// A parameter outside its physical range.
+/// A parameter outside its physical range, or out of its relation to another parameter.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
     pub name: &'static str,
     pub value: f64,
     pub requirement: &'static str,
+    /// The other parameter of a relation (`rho1` at most `l1`) and its value.
+    pub against: Option<(&'static str, f64)>,
 }
 
 impl fmt::Display for ParamError {
@@ -125,7 +127,11 @@ impl fmt::Display for ParamError {
             f,
             "parameter {} = {} is invalid: it must be {}",
             self.name, self.value, self.requirement
-        )
+        )?;
+        if let Some((other, v)) = self.against {
+            write!(f, ", and {other} = {v:?}")?;
+        }
+        Ok(())
     }
 }
 
@@ -147,6 +153,7 @@ pub fn check(name: &'static str, value: f64, rule: Rule) -> Result<(), ParamErro
             name,
             value,
             requirement: rule.text(),
+            against: None,
         })
     }
 }
@@ -172,7 +179,14 @@ impl Rule {
 }
 
 impl RobotParams {
+    /// Check every parameter: each on its own, then their relations.
     pub fn validate(&self) -> Result<(), ParamError> {
+        self.validate_values()?;
+        self.validate_relations()
+    }
+
+    /// Check each parameter on its own against its physical range.
+    pub fn validate_values(&self) -> Result<(), ParamError> {
         use Rule::*;
         check("rho1", self.rho1, Positive)?;
         check("l1", self.l1, Positive)?;
@@ -187,13 +201,6 @@ impl RobotParams {
         check("J3", self.j3, NonNegative)?;
         check("H", self.h, Positive)?;
         check("g", self.g, NonNegative)?;
-        if self.h <= self.l1 {
-            return Err(ParamError {
-                name: "H",
-                value: self.h,
-                requirement: "greater than l1 (D above the lever top)",
-            });
-        }
         // plausibility: finite but absurd values would make the model overflow or meaningless
         for (name, v) in [
             ("rho1", self.rho1),
@@ -211,20 +218,29 @@ impl RobotParams {
         for (name, v) in [("J1", self.j1), ("J2", self.j2), ("J3", self.j3)] {
             at_most(name, v, 100.0, "at most 100 kg.m2")?;
         }
-        at_most("g", self.g, 100.0, "at most 100 m/s2")?;
-        at_most(
-            "rho1",
-            self.rho1,
-            self.l1,
+        at_most("g", self.g, 100.0, "at most 100 m/s2")
+    }
+
+    /// Check the relations between the parameters (of values each in its range).
+    pub fn validate_relations(&self) -> Result<(), ParamError> {
+        relation(
+            self.h > self.l1,
+            ("H", self.h),
+            ("l1", self.l1),
+            "greater than l1 (D above the lever top)",
+        )?;
+        relation(
+            self.rho1 <= self.l1,
+            ("rho1", self.rho1),
+            ("l1", self.l1),
             "at most l1 (the centroid lies on the lever)",
         )?;
-        at_most(
-            "rho2",
-            self.rho2,
-            self.l2,
+        relation(
+            self.rho2 <= self.l2,
+            ("rho2", self.rho2),
+            ("l2", self.l2),
             "at most l2 (the centroid lies on Link 2)",
-        )?;
-        Ok(())
+        )
     }
 }
 
@@ -241,12 +257,39 @@ fn at_most(
             name,
             value,
             requirement,
+            against: None,
+        })
+    }
+}
+
+/// A relation between two parameters that `holds` or not: the error names both values.
+fn relation(
+    holds: bool,
+    (name, value): (&'static str, f64),
+    against: (&'static str, f64),
+    requirement: &'static str,
+) -> Result<(), ParamError> {
+    if holds {
+        Ok(())
+    } else {
+        Err(ParamError {
+            name,
+            value,
+            requirement,
+            against: Some(against),
         })
     }
 }
 
 impl DetentParams {
+    /// Check every parameter: each on its own, then their relations.
     pub fn validate(&self) -> Result<(), ParamError> {
+        self.validate_values()?;
+        self.validate_relations()
+    }
+
+    /// Check each parameter on its own against its physical range.
+    pub fn validate_values(&self) -> Result<(), ParamError> {
         use Rule::*;
         check("detent_k", self.k, Positive)?;
         check("detent_x0", self.x0, Finite)?;
@@ -265,40 +308,43 @@ impl DetentParams {
         )?;
         check("profile_noise", self.profile_noise, NonNegative)?;
         check("detent_min_depth", self.min_depth, Positive)?;
-        at_most(
-            "profile_noise",
-            self.profile_noise,
-            self.ball_radius,
-            "below detent_ball_radius (a measurement noisier than the ball is no plate)",
-        )?;
-        at_most(
-            "detent_min_depth",
-            self.min_depth,
-            self.r0,
-            "below detent_R0",
-        )?;
         at_most("detent_k", self.k, 1e8, "at most 1e8 N/m")?;
         at_most("detent_R0", self.r0, 10.0, "at most 10 m")?;
-        at_most(
-            "detent_x0",
-            self.x0.abs(),
-            self.r0,
-            "at most detent_R0 in magnitude",
-        )?;
-        at_most(
-            "detent_ball_radius",
-            self.ball_radius,
-            self.r0,
-            "below detent_R0 (the ball fits inside the plate)",
-        )?;
         at_most(
             "detent_offset",
             self.offset.abs(),
             std::f64::consts::PI,
             "within +-180 deg",
         )?;
-        at_most("mu", self.mu, 10.0, "at most 10")?;
-        Ok(())
+        at_most("mu", self.mu, 10.0, "at most 10")
+    }
+
+    /// Check the relations between the parameters (of values each in its range).
+    pub fn validate_relations(&self) -> Result<(), ParamError> {
+        relation(
+            self.profile_noise <= self.ball_radius,
+            ("profile_noise", self.profile_noise),
+            ("detent_ball_radius", self.ball_radius),
+            "below detent_ball_radius (a measurement noisier than the ball is no plate)",
+        )?;
+        relation(
+            self.min_depth <= self.r0,
+            ("detent_min_depth", self.min_depth),
+            ("detent_R0", self.r0),
+            "below detent_R0",
+        )?;
+        relation(
+            self.x0.abs() <= self.r0,
+            ("detent_x0", self.x0),
+            ("detent_R0", self.r0),
+            "at most detent_R0 in magnitude",
+        )?;
+        relation(
+            self.ball_radius <= self.r0,
+            ("detent_ball_radius", self.ball_radius),
+            ("detent_R0", self.r0),
+            "below detent_R0 (the ball fits inside the plate)",
+        )
     }
 }
 

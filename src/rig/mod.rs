@@ -142,23 +142,28 @@ impl RigParams {
         Ok(gears.windows(2).map(|w| (w[0], w[1])).collect())
     }
 
-    /// Check every parameter; the message names the parameter.
+    /// Check every parameter, each on its own and then their relations; the message names the
+    /// parameter.
     pub fn validate(&self) -> Result<(), String> {
-        self.check_order()?;
-        positive("H", self.h)?;
-        for (name, c) in CREST_NAMES.iter().zip(self.crests) {
-            if !(c.is_finite() && c > 0.0 && c < std::f64::consts::PI) {
-                return Err(format!(
-                    "{name} = {c} rad must lie in (0, pi): a lever angle the rod can reach"
-                ));
-            }
-        }
+        self.validate_values()?;
+        self.validate_relations()
+    }
+
+    /// Check the relations between parameters: the crests in order, `overtravel` within the
+    /// gaps between them. An FMU checks them where the values are used together, as an
+    /// importer sets them one at a time in any order.
+    pub fn validate_relations(&self) -> Result<(), String> {
         if self.crests.windows(2).any(|w| w[1] >= w[0]) {
-            return Err("the crests must decrease from crest_PR to crest_DS".into());
+            let values: Vec<String> = CREST_NAMES
+                .iter()
+                .zip(self.crests)
+                .map(|(name, c)| format!("{name} = {c:?}"))
+                .collect();
+            return Err(format!(
+                "the crests must decrease from crest_PR to crest_DS: {} rad",
+                values.join(", ")
+            ));
         }
-        positive("slider_speed", self.slider_speed)?;
-        positive("slider_accel", self.slider_accel)?;
-        positive("overtravel", self.overtravel)?;
         // each push ends `overtravel` past its crest: before the next crest, and at a lever
         // angle the rod reaches (the D-S push ends above 0)
         let spacing = self
@@ -170,6 +175,31 @@ impl RigParams {
         if self.overtravel >= spacing {
             return Err(format!(
                 "overtravel = {} rad must be below the smallest gap between crests, and below crest_DS ({spacing} rad): allowed (0, {spacing})",
+                self.overtravel
+            ));
+        }
+        Ok(())
+    }
+
+    /// Check each parameter on its own; the message names the parameter.
+    pub fn validate_values(&self) -> Result<(), String> {
+        self.check_order()?;
+        positive("H", self.h)?;
+        for (name, c) in CREST_NAMES.iter().zip(self.crests) {
+            if !(c.is_finite() && c > 0.0 && c < std::f64::consts::PI) {
+                return Err(format!(
+                    "{name} = {c} rad must lie in (0, pi): a lever angle the rod can reach"
+                ));
+            }
+        }
+        positive("slider_speed", self.slider_speed)?;
+        positive("slider_accel", self.slider_accel)?;
+        positive("overtravel", self.overtravel)?;
+        // on its own: less than a half turn of the lever (the gaps between the crests, which
+        // bound it further, are a relation)
+        if self.overtravel >= std::f64::consts::PI {
+            return Err(format!(
+                "overtravel = {} rad must lie in (0, pi): an angle of the lever's travel",
                 self.overtravel
             ));
         }

@@ -172,11 +172,16 @@ impl Fmi3 {
         unsafe { set(i, &self.vr(name), 1, &(v as u8), 1) }
     }
 
-    /// Enter and exit initialization at time 0.
-    pub fn init(&self, i: Inst) {
+    /// Enter initialization at time 0: the status.
+    pub fn enter_init(&self, i: Inst) -> i32 {
         let enter: EnterInit = self.lib.sym("fmi3EnterInitializationMode");
         // SAFETY: a live instance.
-        assert_eq!(unsafe { enter(i, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        unsafe { enter(i, 0, 0.0, 0.0, 0, 0.0) }
+    }
+
+    /// Enter and exit initialization at time 0.
+    pub fn init(&self, i: Inst) {
+        assert_eq!(self.enter_init(i), OK);
         assert_eq!(self.call("fmi3ExitInitializationMode", i), OK);
     }
 

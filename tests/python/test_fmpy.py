@@ -103,6 +103,35 @@ def test_bad_start_value_fails_with_the_fmus_message(fmu_path):
                and b"outside its range [0, 1]" in m[4] for m in messages), messages
 
 
+def test_start_values_bound_to_each_other_are_taken_in_fmpys_order_and_checked_together(fmu_path):
+    """fmpy sets start values one call each, in the model description's order, whatever the
+    dict's: a shorter lever sets l1 (0.25 m) while rho1 is still the default 0.278 m. The FMU
+    takes both and checks the rule between them (rho1 at most l1) at initialization, where a
+    pair that breaks it fails with both values; the same holds for RigController's crests."""
+    ends = []
+    for start in ({"l1": 0.25, "rho1": 0.19}, {"rho1": 0.19, "l1": 0.25}):
+        r = simulate(fmu_path, phi0=76.3 * DEG, **start)
+        assert r[-1]["settled"]
+        ends.append(r[-1]["phi1"])
+    assert ends[0] == ends[1]
+    # the lever is not the default one: it ends elsewhere
+    assert abs(ends[0] - simulate(fmu_path, phi0=76.3 * DEG)[-1]["phi1"]) > 1e-3
+    messages = []
+    with pytest.raises(Exception, match="fmi2EnterInitializationMode failed"):
+        fmpy.simulate_fmu(fmu_path, start_values={"rho1": 0.5}, stop_time=0.01,
+                          logger=lambda *args: messages.append(args))
+    assert any(b"rho1 = 0.5 is invalid: it must be at most l1" in m[4] and b"l1 = 0.367" in m[4]
+               for m in messages), messages
+    controller = str(pathlib.Path(fmu_path).parent / "RigController.fmu")
+    crests = {v.name: float(v.start) for v in fmpy.read_model_description(controller).modelVariables
+              if v.name.startswith("crest_")}
+    # a plate whose crests all lie 10 deg lower (crest_PR set first is below the default crest_RN),
+    # the lever at 84 deg: P of that plate (R of the shipped one)
+    lower = {name: c - 10 * DEG for name, c in crests.items()}
+    r = fmpy.simulate_fmu(controller, start_values={**lower, "phi1": 84 * DEG}, stop_time=0.05, output=["gear"])
+    assert GEARS[r[-1]["gear"]] == "P"
+
+
 def test_win64_binary_exports_exactly_the_fmi2_and_fmi3_apis_and_needs_only_system_dlls(fmu_path):
     import shutil
     import subprocess

@@ -196,6 +196,11 @@ impl FmuModel for BouncingBall {
         Ok(())
     }
 
+    /// `h`, `v`, `g` and `e` each stand on their own.
+    fn validate_relations(_: &BallSettings) -> Result<(), String> {
+        Ok(())
+    }
+
     fn build(settings: &BallSettings, resources: &Path, _: &mut ()) -> Result<Self, String> {
         Self::validate(settings, settings, resources)?;
         Ok(BouncingBall::new(settings))

@@ -167,7 +167,11 @@ impl FmuModel for RigControllerFmu {
     const EVENT_INDICATORS: usize = 0;
 
     fn validate(trial: &RigSettings, _current: &RigSettings, _: &Path) -> Result<(), String> {
-        trial.params.validate()
+        trial.params.validate_values()
+    }
+
+    fn validate_relations(settings: &RigSettings) -> Result<(), String> {
+        settings.params.validate_relations()
     }
 
     fn build(settings: &RigSettings, _: &Path, _: &mut ()) -> Result<Self, String> {

@@ -77,7 +77,7 @@ impl FmuModel for ShiftRobot {
     const EVENT_INDICATORS: usize = crate::model::EVENT_INDICATORS;
 
     fn validate(trial: &Settings, current: &Settings, resources: &Path) -> Result<(), String> {
-        trial.validate().map_err(|e| e.to_string())?;
+        trial.validate_values().map_err(|e| e.to_string())?;
         if trial.detent_profile.trim().is_empty() {
             return Err("detent_profile is empty: it names the plate profile CSV".into());
         }
@@ -87,6 +87,10 @@ impl FmuModel for ShiftRobot {
                 .map_err(|e| format!("detent_profile: {e}"))?;
         }
         Ok(())
+    }
+
+    fn validate_relations(settings: &Settings) -> Result<(), String> {
+        settings.validate_relations().map_err(|e| e.to_string())
     }
 
     fn build(
