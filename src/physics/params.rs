@@ -111,6 +111,11 @@ impl Default for DetentParams {
     }
 }
 
+/// The least measurement noise (m) of a plate other than 0: a picometre, far below any
+/// profilometer's. Far below it the smoothing spline's weights (σ²) underflow, and the fit
+/// would be the interpolant to rounding anyway.
+pub const MIN_PROFILE_NOISE: f64 = 1e-12;
+
 /// A parameter outside its physical range, or out of its relation to another parameter.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
@@ -126,12 +131,25 @@ impl fmt::Display for ParamError {
         write!(
             f,
             "parameter {} = {} is invalid: it must be {}",
-            self.name, self.value, self.requirement
+            self.name,
+            Short(self.value),
+            self.requirement
         )?;
         if let Some((other, v)) = self.against {
-            write!(f, ", and {other} = {v:?}")?;
+            write!(f, ", and {other} = {}", Short(v))?;
         }
         Ok(())
+    }
+}
+
+/// A value in the fewest digits that read back to it, exponential where it is very small or
+/// large (`1e-300`, not three hundred zeros), and without a trailing `.0`.
+struct Short(f64);
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = format!("{:?}", self.0);
+        f.write_str(s.strip_suffix(".0").unwrap_or(&s))
     }
 }
 
@@ -307,6 +325,14 @@ impl DetentParams {
             "at most 0.5 rad (the stops stand inside the plate's travel)",
         )?;
         check("profile_noise", self.profile_noise, NonNegative)?;
+        if self.profile_noise > 0.0 && self.profile_noise < MIN_PROFILE_NOISE {
+            return Err(ParamError {
+                name: "profile_noise",
+                value: self.profile_noise,
+                requirement: "0 (the points interpolated) or at least 1e-12 m (a picometre, far below any measurement)",
+                against: None,
+            });
+        }
         check("detent_min_depth", self.min_depth, Positive)?;
         at_most("detent_k", self.k, 1e8, "at most 1e8 N/m")?;
         at_most("detent_R0", self.r0, 10.0, "at most 10 m")?;
@@ -369,5 +395,42 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(d.validate().unwrap_err().name, "detent_k");
+    }
+
+    #[test]
+    fn a_measurement_noise_between_zero_and_a_picometre_is_refused_and_zero_and_a_picometre_are_not(
+    ) {
+        for noise in [1e-300, 5e-324, 0.999e-12] {
+            let d = DetentParams {
+                profile_noise: noise,
+                ..Default::default()
+            };
+            let e = d.validate().unwrap_err();
+            assert_eq!(e.name, "profile_noise", "{noise}");
+            assert!(e.to_string().contains("at least 1e-12 m"), "{e}");
+            assert!(e.to_string().len() < 160, "the value in few digits: {e}");
+        }
+        for noise in [0.0, MIN_PROFILE_NOISE, 2e-6] {
+            let d = DetentParams {
+                profile_noise: noise,
+                ..Default::default()
+            };
+            assert_eq!(d.validate(), Ok(()), "{noise}");
+        }
+    }
+
+    #[test]
+    fn a_relation_broken_names_both_parameters_and_their_values() {
+        let r = RobotParams {
+            rho1: 0.5,
+            ..Default::default()
+        };
+        assert_eq!(r.validate_values(), Ok(()));
+        let e = r.validate_relations().unwrap_err();
+        assert_eq!((e.name, e.against), ("rho1", Some(("l1", 0.367))));
+        assert_eq!(
+            e.to_string(),
+            "parameter rho1 = 0.5 is invalid: it must be at most l1 (the centroid lies on the lever), and l1 = 0.367"
+        );
     }
 }
