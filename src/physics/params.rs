@@ -241,24 +241,27 @@ impl RobotParams {
 
     /// Check the relations between the parameters (of values each in its range).
     pub fn validate_relations(&self) -> Result<(), ParamError> {
-        relation(
-            self.h > self.l1,
-            ("H", self.h),
-            ("l1", self.l1),
-            "greater than l1 (D above the lever top)",
-        )?;
-        relation(
-            self.rho1 <= self.l1,
-            ("rho1", self.rho1),
-            ("l1", self.l1),
-            "at most l1 (the centroid lies on the lever)",
-        )?;
-        relation(
-            self.rho2 <= self.l2,
-            ("rho2", self.rho2),
-            ("l2", self.l2),
-            "at most l2 (the centroid lies on Link 2)",
-        )
+        let (h, l1, l2) = (("H", self.h), ("l1", self.l1), ("l2", self.l2));
+        relations(&[
+            (
+                self.h > self.l1,
+                h,
+                l1,
+                "greater than l1 (D above the lever top)",
+            ),
+            (
+                self.rho1 <= self.l1,
+                ("rho1", self.rho1),
+                l1,
+                "at most l1 (the centroid lies on the lever)",
+            ),
+            (
+                self.rho2 <= self.l2,
+                ("rho2", self.rho2),
+                l2,
+                "at most l2 (the centroid lies on Link 2)",
+            ),
+        ])
     }
 }
 
@@ -280,22 +283,20 @@ fn at_most(
     }
 }
 
-/// A relation between two parameters that `holds` or not: the error names both values.
-fn relation(
-    holds: bool,
-    (name, value): (&'static str, f64),
-    against: (&'static str, f64),
-    requirement: &'static str,
-) -> Result<(), ParamError> {
-    if holds {
-        Ok(())
-    } else {
-        Err(ParamError {
+/// A rule between two parameters: whether it holds, the parameter it names and its value, the
+/// other parameter and its value, and the requirement.
+type Relation = (bool, (&'static str, f64), (&'static str, f64), &'static str);
+
+/// The first of `rules` that does not hold, as an error that names both values.
+fn relations(rules: &[Relation]) -> Result<(), ParamError> {
+    match rules.iter().find(|r| !r.0) {
+        None => Ok(()),
+        Some(&(_, (name, value), against, requirement)) => Err(ParamError {
             name,
             value,
             requirement,
             against: Some(against),
-        })
+        }),
     }
 }
 
@@ -347,30 +348,36 @@ impl DetentParams {
 
     /// Check the relations between the parameters (of values each in its range).
     pub fn validate_relations(&self) -> Result<(), ParamError> {
-        relation(
-            self.profile_noise <= self.ball_radius,
-            ("profile_noise", self.profile_noise),
-            ("detent_ball_radius", self.ball_radius),
-            "below detent_ball_radius (a measurement noisier than the ball is no plate)",
-        )?;
-        relation(
-            self.min_depth <= self.r0,
-            ("detent_min_depth", self.min_depth),
-            ("detent_R0", self.r0),
-            "below detent_R0",
-        )?;
-        relation(
-            self.x0.abs() <= self.r0,
-            ("detent_x0", self.x0),
-            ("detent_R0", self.r0),
-            "at most detent_R0 in magnitude",
-        )?;
-        relation(
-            self.ball_radius <= self.r0,
+        let (ball, r0) = (
             ("detent_ball_radius", self.ball_radius),
             ("detent_R0", self.r0),
-            "below detent_R0 (the ball fits inside the plate)",
-        )
+        );
+        relations(&[
+            (
+                self.profile_noise <= self.ball_radius,
+                ("profile_noise", self.profile_noise),
+                ball,
+                "below detent_ball_radius (a measurement noisier than the ball is no plate)",
+            ),
+            (
+                self.min_depth <= self.r0,
+                ("detent_min_depth", self.min_depth),
+                r0,
+                "below detent_R0",
+            ),
+            (
+                self.x0.abs() <= self.r0,
+                ("detent_x0", self.x0),
+                r0,
+                "at most detent_R0 in magnitude",
+            ),
+            (
+                self.ball_radius <= self.r0,
+                ball,
+                r0,
+                "below detent_R0 (the ball fits inside the plate)",
+            ),
+        ])
     }
 }
 
