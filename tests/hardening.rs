@@ -385,6 +385,8 @@ fn rig_controller_crests_are_taken_in_any_order_and_checked_together_at_initiali
                 && (m.contains("crest_PR = ") || m.contains("overtravel = ")),
             "{m}"
         );
+        // the values in the fewest digits that read back: 1e-300, not three hundred zeros
+        assert!(m.contains(&format!("{bad:?}")) && m.len() < 300, "{m}");
         let k = names.iter().position(|n| *n == name).unwrap();
         assert_eq!(f.set_real(name, defaults[k]), OK);
         assert_eq!(f.enter_init(), OK, "{}", last_message(&log));

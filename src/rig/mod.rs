@@ -174,7 +174,7 @@ impl RigParams {
             .fold(f64::INFINITY, f64::min);
         if self.overtravel >= spacing {
             return Err(format!(
-                "overtravel = {} rad must be below the smallest gap between crests, and below crest_DS ({spacing} rad): allowed (0, {spacing})",
+                "overtravel = {:?} rad must be below the smallest gap between crests, and below crest_DS ({spacing:?} rad): allowed (0, {spacing:?})",
                 self.overtravel
             ));
         }
@@ -188,7 +188,7 @@ impl RigParams {
         for (name, c) in CREST_NAMES.iter().zip(self.crests) {
             if !(c.is_finite() && c > 0.0 && c < std::f64::consts::PI) {
                 return Err(format!(
-                    "{name} = {c} rad must lie in (0, pi): a lever angle the rod can reach"
+                    "{name} = {c:?} rad must lie in (0, pi): a lever angle the rod can reach"
                 ));
             }
         }
@@ -199,7 +199,7 @@ impl RigParams {
         // bound it further, are a relation)
         if self.overtravel >= std::f64::consts::PI {
             return Err(format!(
-                "overtravel = {} rad must lie in (0, pi): an angle of the lever's travel",
+                "overtravel = {:?} rad must lie in (0, pi): an angle of the lever's travel",
                 self.overtravel
             ));
         }
@@ -209,18 +209,18 @@ impl RigParams {
         positive("characteristic_rate", self.characteristic_rate)?;
         if !(self.characteristic_end > 0.0 && self.characteristic_end < std::f64::consts::PI) {
             return Err(format!(
-                "characteristic_end = {} rad must lie in (0, pi): a lever angle the rod can reach",
+                "characteristic_end = {:?} rad must lie in (0, pi): a lever angle the rod can reach",
                 self.characteristic_end
             ));
         }
         if !(self.release_torque.is_finite() && self.release_torque >= 0.0) {
             return Err(format!(
-                "release_torque = {} must be finite and >= 0",
+                "release_torque = {:?} must be finite and >= 0",
                 self.release_torque
             ));
         }
         if !(self.dwell.is_finite() && self.dwell >= 0.0) {
-            return Err(format!("dwell = {} must be finite and >= 0", self.dwell));
+            return Err(format!("dwell = {:?} must be finite and >= 0", self.dwell));
         }
         Ok(())
     }
