@@ -11,6 +11,7 @@ pub mod fmi3;
 pub mod fmu;
 pub mod fmus;
 pub mod model;
+pub mod number;
 pub mod ode;
 pub mod physics;
 pub mod random;

@@ -283,11 +283,7 @@ impl<S, O> Variable<S, O> {
     }
 }
 
-/// Shortest text that parses back to the same f64.
-pub fn format_real(v: f64) -> String {
-    let s = format!("{v:?}");
-    s.strip_suffix(".0").map(str::to_string).unwrap_or(s)
-}
+pub use crate::number::format_real;
 
 /// The row with value reference `vr` and type `ty`, if any (a linear scan over a few dozen rows
 /// is faster than hashing at this size and needs no allocation).

@@ -1,5 +1,6 @@
 //! Physical parameters (docs/model.md sections 1, 4, 5; Table 1 of the paper) and their validation.
 
+use crate::number::format_real;
 use std::fmt;
 
 /// Degrees to radians.
@@ -132,24 +133,13 @@ impl fmt::Display for ParamError {
             f,
             "parameter {} = {} is invalid: it must be {}",
             self.name,
-            Short(self.value),
+            format_real(self.value),
             self.requirement
         )?;
         if let Some((other, v)) = self.against {
-            write!(f, ", and {other} = {}", Short(v))?;
+            write!(f, ", and {other} = {}", format_real(v))?;
         }
         Ok(())
-    }
-}
-
-/// A value in the fewest digits that read back to it, exponential where it is very small or
-/// large (`1e-300`, not three hundred zeros), and without a trailing `.0`.
-struct Short(f64);
-
-impl fmt::Display for Short {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let s = format!("{:?}", self.0);
-        f.write_str(s.strip_suffix(".0").unwrap_or(&s))
     }
 }
 

@@ -107,15 +107,12 @@ def test_start_values_bound_to_each_other_are_taken_in_fmpys_order_and_checked_t
     """fmpy sets start values one call each, in the model description's order, whatever the
     dict's: a shorter lever sets l1 (0.25 m) while rho1 is still the default 0.278 m. The FMU
     takes both and checks the rule between them (rho1 at most l1) at initialization, where a
-    pair that breaks it fails with both values; the same holds for RigController's crests."""
-    ends = []
-    for start in ({"l1": 0.25, "rho1": 0.19}, {"rho1": 0.19, "l1": 0.25}):
-        r = simulate(fmu_path, phi0=76.3 * DEG, **start)
-        assert r[-1]["settled"]
-        ends.append(r[-1]["phi1"])
-    assert ends[0] == ends[1]
+    pair that breaks it fails with both values; the same holds for RigController's crests.
+    (Both orders of the calls giving one run bit for bit: tests/hardening.rs.)"""
+    r = simulate(fmu_path, phi0=76.3 * DEG, l1=0.25, rho1=0.19)
+    assert r[-1]["settled"]
     # the lever is not the default one: it ends elsewhere
-    assert abs(ends[0] - simulate(fmu_path, phi0=76.3 * DEG)[-1]["phi1"]) > 1e-3
+    assert abs(r[-1]["phi1"] - simulate(fmu_path, phi0=76.3 * DEG)[-1]["phi1"]) > 1e-3
     messages = []
     with pytest.raises(Exception, match="fmi2EnterInitializationMode failed"):
         fmpy.simulate_fmu(fmu_path, start_values={"rho1": 0.5}, stop_time=0.01,
