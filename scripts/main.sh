@@ -11,6 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/venv.sh
+source scripts/cross.sh
 OUT="${OUT:-out}"
 pythonfmu build -f scripts/vehicle/car.py -d target/vehicle >/dev/null
 cargo run --release -p fmu-build -- --vehicle target/vehicle/Car.fmu

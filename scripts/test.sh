@@ -8,19 +8,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 rustup component add rustfmt clippy >/dev/null 2>&1 || true
 # libclang for the bindgen of the `fmi` importer crate (tests/rust-fmi); valgrind for the
-# memcheck of the C ABI (fmu-build/tests/c_abi.rs); libtbb12 for Ecos (ecospy); qemu-user and
-# the aarch64 C compiler for the aarch64 binary's test (tests/python/test_platforms.py); Debian's
-# chromium renders the HTML test report headless (tests/python/test_report.py)
+# memcheck of the C ABI (fmu-build/tests/c_abi.rs); qemu-user and the aarch64 C compiler for
+# the aarch64 binary's test (tests/python/test_platforms.py); Debian's chromium renders the HTML
+# test report headless (tests/python/test_report.py). libtbb12 (Ecos) comes with the venv.
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || ! command -v valgrind >/dev/null || \
-   ! ls /usr/lib/x86_64-linux-gnu/libtbb.so.12* >/dev/null 2>&1 || ! command -v qemu-aarch64 >/dev/null || \
-   ! command -v aarch64-linux-gnu-gcc >/dev/null || ! command -v chromium >/dev/null; then
-    apt-get update -qq && apt-get install -y -qq libclang-dev valgrind libtbb12 qemu-user gcc-aarch64-linux-gnu chromium >/dev/null
+   ! command -v qemu-aarch64 >/dev/null || ! command -v aarch64-linux-gnu-gcc >/dev/null || \
+   ! command -v chromium >/dev/null; then
+    apt-get update -qq && apt-get install -y -qq libclang-dev valgrind qemu-user gcc-aarch64-linux-gnu chromium >/dev/null
 fi
 source scripts/venv.sh
-# cargo-zigbuild (with PyPI's ziglang from the venv) links the Linux binaries against glibc 2.28
-# and builds the aarch64 ones
-rustup target add aarch64-unknown-linux-gnu >/dev/null 2>&1
-command -v cargo-zigbuild >/dev/null || cargo install cargo-zigbuild --locked --quiet
+source scripts/cross.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet

@@ -75,6 +75,17 @@ def fmu_path():
     return str(p)
 
 
+def user_env():
+    """The environment of a user's fresh shell, for the docs' examples: this one without the venv
+    that scripts/test.sh puts on PATH (and without VIRTUAL_ENV), so an example finds fmpy and the
+    other importers only when the page tells the user how (the README's `source
+    venv/bin/activate`)."""
+    venv = str(ROOT / "venv")
+    env = {k: v for k, v in os.environ.items() if k != "VIRTUAL_ENV"}
+    env["PATH"] = os.pathsep.join(p for p in env["PATH"].split(os.pathsep) if not p.startswith(venv))
+    return env
+
+
 def native(*args):
     exe = ROOT / "target" / "release" / "shift-robot"
     assert exe.exists(), f"{exe} is missing: cargo build --release"

@@ -2,13 +2,11 @@
 `<!-- tested: NAME -->` is extracted from README.md or docs/*.md and executed the way the page
 tells a user to."""
 
-import os
 import pathlib
 import re
 import subprocess
-import sys
 
-from conftest import ROOT
+from conftest import ROOT, user_env
 
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 README = "\n".join(p.read_text() for p in PAGES)
@@ -42,14 +40,34 @@ def run(args, cwd=ROOT, **kw):
     return out.stdout
 
 
+def in_venv(script, **env):
+    """A shell example as a user runs it: in a fresh shell (no venv on PATH), from the
+    repository's root, after the README's `venv` line."""
+    return run(["bash", "-e", "-c", example("venv") + script], env={**user_env(), **env})
+
+
+def python_example(name):
+    """A Python example, run by the venv's `python` after the README's `venv` line."""
+    return in_venv('python -c "$EXAMPLE"', EXAMPLE=example(name))
+
+
+def test_the_examples_need_the_venv_and_the_readmes_venv_line_gives_it():
+    """The fresh shell the examples run in has no fmpy until the README's line activates the
+    venv: so the line is what makes them run, not the tests' own PATH."""
+    bare = subprocess.run(["bash", "-c", 'python -c "import fmpy"'], cwd=ROOT, env=user_env(),
+                          capture_output=True, text=True)
+    assert bare.returncode != 0, "fmpy is importable without the venv: the examples' shell is not a fresh one"
+    in_venv('python -c "import fmpy, libcosimpy, ecospy"')
+
+
 def test_readme_libcosim_ssp_example_prints_every_shift_in_its_target_gear():
-    out = run([sys.executable, "-c", example("libcosim-ssp")])
+    out = python_example("libcosim-ssp")
     # exactly the four shifts: no warning or other message from the FMUs or libcosim
     assert out.splitlines() == [f"shift {k}: gear reached {g}" for k, g in zip(range(1, 5), "RNDS")], out
 
 
 def test_readme_ecos_example_runs_the_fmi3_ssp_with_its_shared_parameter_set_into_every_target_gear():
-    out = run([sys.executable, "-c", example("ecos-ssp")])
+    out = python_example("ecos-ssp")
     shifts = [line for line in out.splitlines() if line.startswith("shift ")]
     assert shifts == [f"shift {k}: gear reached {g}" for k, g in zip(range(1, 5), "RNDS")], out
     # besides them only Ecos's own loader lines (its version probe, see the README)
@@ -58,15 +76,14 @@ def test_readme_ecos_example_runs_the_fmi3_ssp_with_its_shared_parameter_set_int
 
 
 def test_readme_shiftrig_example_reports_the_nd_gear_skip_through_fmpy():
-    out = run(["bash", "-c", example("shiftrig")], env={**os.environ, "PATH": f"{ROOT / 'venv' / 'bin'}:{os.environ['PATH']}"})
+    out = in_venv(example("shiftrig"))
     rows = [line.split() for line in out.splitlines() if "->" in line and line[0] in "PRNDS"]
     assert [(r[0], r[5], r[6]) for r in rows] == [("P->R", "R", "-"), ("R->N", "N", "-"), ("N->D", "S", "SKIP")], out
     assert (ROOT / "out" / "rig-fmpy" / "rig_effort_vs_lever_angle.png").exists()
 
 
 def test_the_ssp_report_example_writes_a_report_that_passes_the_shipped_spec():
-    out = run(["bash", "-c", example("shiftrig-report")],
-              env={**os.environ, "PATH": f"{ROOT / 'venv' / 'bin'}:{os.environ['PATH']}"})
+    out = in_venv(example("shiftrig-report"))
     assert "Every metric passes the spec." in out
     rows = [line.split() for line in out.splitlines() if "->" in line and line[0] in "PRNDS" and "peak" not in line]
     assert [(r[0], r[5], r[6]) for r in rows] == [("P->R", "R", "-"), ("R->N", "N", "-"), ("N->D", "D", "-"),
@@ -75,7 +92,7 @@ def test_the_ssp_report_example_writes_a_report_that_passes_the_shipped_spec():
 
 
 def test_readme_fmpy_example_prints_the_nd_gear_skip():
-    out = run([sys.executable, "-c", example("fmpy")])
+    out = python_example("fmpy")
     assert out.strip() == "ND ends in S with a gear-skip", out
 
 
@@ -93,7 +110,7 @@ def test_readme_c_example_compiles_against_the_header_and_runs_nd(tmp_path):
 
 
 def test_readme_dask_study_example_recommends_the_native_position_with_the_native_table():
-    out = run(["bash", "-c", example("study-dask")])
+    out = run(["bash", "-e", "-c", example("study-dask")], env=user_env())
     stated = re.search(r"The recommended\s+position is \*\*([0-9.]+)°\*\*", README).group(1)
     assert f"Recommended limit-block position: {stated} deg lever angle" in out, out
     native = run([str(ROOT / "target" / "release" / "shift-robot"), "study", "studies/limit_block.toml",
@@ -108,7 +125,7 @@ def test_readme_dask_study_example_recommends_the_native_position_with_the_nativ
 
 
 def test_readme_fmpy_fmi3_example_returns_early_at_the_events():
-    out = run([sys.executable, "-c", example("fmpy3")]).strip()
+    out = python_example("fmpy3").strip()
     m = re.fullmatch(r"ND ends in S; steps returned early at (\d+) events", out)
     assert m and int(m.group(1)) >= 4, out
 

@@ -4,7 +4,6 @@ is the native model's under the same recorded acceleration, and a user's own veh
 the car's place as the README shows."""
 
 import math
-import pathlib
 import re
 import subprocess
 import sys
@@ -58,14 +57,13 @@ def test_the_ssp_runs_in_libcosim_for_5_s_and_agrees_with_the_native_model_on_th
 
 
 def test_the_readme_vehicle_example_prints_whether_the_lever_held_its_gear():
-    from test_readme import example, run
-    out = run(["bash", "-c", example("vehicle-ssp")],
-              env={"PATH": f"{ROOT / 'venv' / 'bin'}:/usr/bin:/bin"})
+    from test_readme import example, in_venv
+    out = in_venv(example("vehicle-ssp"))
     assert re.search(r"the lever in D (held its gear|jumped out of its gear at t = [\d.]+ s)", out), out
 
 
 def test_a_users_own_vehicle_fmu_takes_the_cars_place_as_the_readme_shows(tmp_path):
-    from test_readme import example, run
+    from test_readme import example, in_venv
     # a user's vehicle: another PythonFMU model whose outputs have its own names
     src = tmp_path / "my_car.py"
     src.write_text((ROOT / "scripts" / "vehicle" / "car.py").read_text()
@@ -79,9 +77,7 @@ def test_a_users_own_vehicle_fmu_takes_the_cars_place_as_the_readme_shows(tmp_pa
     mine = ROOT / "my_car.fmu"
     (tmp_path / "MyCar.fmu").replace(mine)
     try:
-        out = run(["bash", "-c", example("vehicle-yours")],
-                  env={"PATH": f"{ROOT / 'venv' / 'bin'}:{pathlib.Path.home() / '.cargo' / 'bin'}:/usr/bin:/bin",
-                       "HOME": str(pathlib.Path.home())})
+        out = in_venv(example("vehicle-yours"))
     finally:
         mine.unlink()
     # the stronger bump of this vehicle throws the lever out of D

@@ -2,17 +2,17 @@
 block with bash from the repository's root, and what each step says it gives checked."""
 
 import json
-import os
 import re
 import subprocess
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, user_env
 
 PAGE = (ROOT / "docs" / "your-shifter.md").read_text()
 OUT = ROOT / "out" / "your-shifter"
-ENV = {**os.environ, "PATH": f"{ROOT / 'venv' / 'bin'}:{os.environ['PATH']}"}
+# a user's fresh shell: the page's commands name the venv's python themselves
+ENV = user_env()
 
 
 def step(name):
