@@ -2,12 +2,20 @@
 //! characteristic) shares: a header naming the columns, then one row of finite numbers per
 //! line; an error names the file and its line.
 
+/// `text` without the byte-order mark a spreadsheet may write first (Excel's "CSV UTF-8"
+/// does): U+FEFF is no data, and left in it would be the start of the header's first name,
+/// which then reads as the expected header and is refused as another. Every CSV input (this
+/// module's and the plate's) reads its text through it.
+pub fn without_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
 /// The rows of `text` (the file `file`) as (1-based line, the values of `columns` in that
 /// order), for messages about a row's meaning that name its line. The header
 /// must name every column of `columns`; it may hold others, which are skipped. Blank lines are
 /// skipped; every cell of a column read must be a finite number.
 pub fn read(text: &str, file: &str, columns: &[&str]) -> Result<Vec<(usize, Vec<f64>)>, String> {
-    let mut lines = text
+    let mut lines = without_bom(text)
         .lines()
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty());
@@ -63,6 +71,19 @@ pub fn read(text: &str, file: &str, columns: &[&str]) -> Result<Vec<(usize, Vec<
 #[cfg(test)]
 mod tests {
     use super::read;
+
+    #[test]
+    fn a_byte_order_mark_before_the_header_is_no_part_of_it() {
+        let text = "a,b\n1,2\n";
+        let marked = format!("\u{feff}{text}");
+        assert_eq!(
+            read(&marked, "t.csv", &["a", "b"]).unwrap(),
+            read(text, "t.csv", &["a", "b"]).unwrap()
+        );
+        // only at the start: elsewhere it is a character of a cell
+        let e = read("a\n\u{feff}1\n", "t.csv", &["a"]).unwrap_err();
+        assert_eq!(e, "t.csv:2: a `\u{feff}1` is not a finite number");
+    }
 
     #[test]
     fn columns_are_read_by_name_and_bad_cells_name_the_file_and_line() {

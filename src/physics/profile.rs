@@ -91,7 +91,7 @@ impl Profile {
             line,
             message,
         };
-        let mut lines = lines_of(text)
+        let mut lines = lines_of(crate::csv_file::without_bom(text))
             .enumerate()
             .filter(|(_, l)| !trim(l).is_empty());
         let (hline, header) = lines
@@ -498,6 +498,15 @@ fn describe_fields(line: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_plate_saved_with_a_byte_order_mark_reads_as_without_it() {
+        let text = "x_mm,y_mm\n90.5,70.25\n80,80\n70,90\n60,95\n";
+        let plain = Profile::parse(text, "p.csv").unwrap();
+        let marked = Profile::parse(&format!("\u{feff}{text}"), "p.csv").unwrap();
+        assert_eq!(marked.points, plain.points);
+        assert_eq!(marked.lines, plain.lines);
+    }
 
     #[test]
     fn the_byte_scan_splits_lines_and_cells_as_the_standard_library_does() {
