@@ -122,6 +122,10 @@ fn axpy<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f6
 }
 
 impl<const N: usize> Dopri5<N> {
+    /// The smallest step, relative to max(|t|, 1 s): a step this small is an underflow (the
+    /// time would no longer advance by it to rounding that means anything).
+    const MIN_STEP: f64 = 1e-14;
+
     pub fn new(tol: Tolerances) -> Self {
         Dopri5 {
             tol,
@@ -219,7 +223,13 @@ impl<const N: usize> Dopri5<N> {
         } else {
             (0.01 / d1.max(d2)).powf(0.2)
         };
-        (100.0 * h0).min(h1).min(span).min(self.h_max)
+        // Hairer's h0 = 0.01 ||y|| / ||f|| weighs the components by their tolerances: a state
+        // at zero with a nonzero rate weighs 1 / abs_tol, so a tiny abs_tol (1e-21 here) gave a
+        // first step below the floor `step` calls underflow, and the run failed before any
+        // attempt. Start at least a hundred times above that floor: the error control takes it
+        // down from there if it must, and grows it fivefold per step otherwise.
+        let floor = 100.0 * Self::MIN_STEP * self.t.abs().max(1.0);
+        (100.0 * h0).min(h1).max(floor).min(span).min(self.h_max)
     }
 
     /// One Runge–Kutta attempt of size `h`: the new state, f at it, the error vector, the stages.
@@ -304,7 +314,7 @@ impl<const N: usize> Dopri5<N> {
                 h = span;
                 last = true;
             }
-            if h <= 1e-14 * self.t.abs().max(1.0) {
+            if h <= Self::MIN_STEP * self.t.abs().max(1.0) {
                 return Err(SolverError::StepTooSmall { t: self.t });
             }
             match self.attempt(sys, h) {
@@ -322,7 +332,7 @@ impl<const N: usize> Dopri5<N> {
                     if !en.is_finite() || y1.iter().any(|v| !v.is_finite()) {
                         self.stats.rejected += 1;
                         self.h = 0.25 * h;
-                        if self.h <= 1e-14 * self.t.abs().max(1.0) {
+                        if self.h <= Self::MIN_STEP * self.t.abs().max(1.0) {
                             return Err(SolverError::NonFinite { t: self.t });
                         }
                         rejected_last = true;
@@ -493,6 +503,22 @@ mod tests {
             assert_eq!(s.t(), t_out, "lands exactly on the output time");
             assert!((s.y()[0] - t_out.cos()).abs() < 1e-8);
             assert!((s.y()[1] + t_out.sin()).abs() < 1e-8);
+        }
+    }
+
+    #[test]
+    fn a_tiny_absolute_tolerance_starts_above_the_step_floor_and_still_meets_the_tolerance() {
+        // x = 1 weighs 1 / rel_tol and its rate 0, v = 0 weighs 1 / abs_tol and its rate -1:
+        // Hairer's first guess 0.01 ||y|| / ||f|| is about 1e-294 s, far below the floor
+        for abs in [1e-21, 1e-100, 1e-300, 5e-324] {
+            let mut s = Dopri5::<2>::new(Tolerances { rel: 1e-10, abs });
+            s.reset(0.0, [1.0, 0.0]);
+            while s.t() < 2.0 {
+                s.step(&Oscillator, 2.0)
+                    .unwrap_or_else(|e| panic!("abs_tol {abs:e}: {e:?}"));
+            }
+            assert!((s.y()[0] - 2f64.cos()).abs() < 1e-8, "abs_tol {abs:e}");
+            assert!((s.y()[1] + 2f64.sin()).abs() < 1e-8, "abs_tol {abs:e}");
         }
     }
 
