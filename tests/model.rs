@@ -452,6 +452,34 @@ fn final_angle_and_settle_time_converge_between_rel_tol_1e_8_and_1e_10() {
 }
 
 #[test]
+fn an_absolute_tolerance_down_to_the_smallest_double_gives_every_process_of_the_default_one() {
+    // a state at zero with a nonzero rate once made the first step underflow at t = 0
+    let det = default_shifter();
+    for p in Process::ALL {
+        for robot in [true, false] {
+            let run = |abs: f64| {
+                let cfg = Config {
+                    tol: Tolerances { rel: 1e-8, abs },
+                    ..Default::default()
+                };
+                scenario::run_process(&cfg, det.clone(), p, robot)
+                    .unwrap_or_else(|e| panic!("{p:?} {robot} abs_tol {abs:e}: {e}"))
+            };
+            let nominal = run(1e-10);
+            for abs in [1e-21, 1e-100, 1e-300, 5e-324] {
+                let o = run(abs);
+                assert_eq!(o.final_gear, nominal.final_gear, "{p:?} {robot} {abs:e}");
+                assert!(
+                    (o.final_angle_deg - nominal.final_angle_deg).abs() < 1e-4
+                        && (o.settle_time - nominal.settle_time).abs() < 1e-4,
+                    "{p:?} {robot} {abs:e}: {o:?} {nominal:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn a_lever_thrown_past_s_bounces_on_the_end_stop_and_rests_against_it() {
     // a frictionless lever alone under strong gravity from DS runs past S into the housing's
     // stop: it rebounds with the stop's restitution, comes to rest on it, and energy balances
