@@ -278,6 +278,93 @@ fn resting_on_the_limit_block_ends_the_zeno_bounces() {
 }
 
 #[test]
+fn a_rebound_too_slight_to_resolve_rests_on_the_limit_block_whatever_the_rest_speed() {
+    // below rest_speed = 1e-4 the bounces go on until the rebound's rise (~1e-12 rad) is below
+    // the integrator's error in the lever angle; the lever passed through the block there
+    let phi0 = Process::ND.phi0();
+    for rest_speed in [1e-4, 1e-8, 1e-12, 1e-300] {
+        let cfg = Config {
+            phi0,
+            limit_block_enabled: true,
+            limit_block_joint_angle: scenario::joint_angle_for_lever(
+                &Config::default(),
+                phi0,
+                70.5 * DEG,
+            ),
+            rest_speed,
+            ..Default::default()
+        };
+        let out = run_passive(&cfg, default_shifter(), 3.0, f64::INFINITY, |_| {}).unwrap();
+        assert_eq!(
+            out.rest, "held by limit block",
+            "rest_speed {rest_speed:e}: {out:?}"
+        );
+        assert!((out.final_angle_deg - 70.5).abs() < 1e-9, "{out:?}");
+        assert!(out.limit_hits >= 10, "{out:?}");
+    }
+}
+
+#[test]
+fn no_stop_is_passed_through_however_small_the_rest_speed() {
+    let det = default_shifter();
+    let (lo, hi) = det.end_stops();
+    for rest_speed in [1e-4, 1e-8, 1e-300] {
+        for p in Process::ALL {
+            let phi0 = p.phi0();
+            // the robot with no block, with a block 2 and 5.5 deg below phi0, and the lever alone
+            for (robot, block) in [
+                (true, None),
+                (true, Some(2.0)),
+                (true, Some(5.5)),
+                (false, None),
+            ] {
+                // at rest, and on a base thrown either way onto the end stops
+                for ax in [0.0, -200.0, 200.0] {
+                    let cfg = Config {
+                        phi0,
+                        rest_speed,
+                        robot_attached: robot,
+                        limit_block_enabled: block.is_some(),
+                        limit_block_joint_angle: block.map_or(
+                            Config::default().limit_block_joint_angle,
+                            |b| {
+                                scenario::joint_angle_for_lever(
+                                    &Config::default(),
+                                    phi0,
+                                    phi0 - b * DEG,
+                                )
+                            },
+                        ),
+                        ..Default::default()
+                    };
+                    let case = format!(
+                        "rest_speed {rest_speed:e} {p:?} robot {robot} block {block:?} ax {ax}"
+                    );
+                    let mut worst = f64::NEG_INFINITY;
+                    let base = BaseAccel { ax, ay: 0.0 };
+                    let out = scenario::run_passive_on(&cfg, det.clone(), base, 3.0, 1e-4, |o| {
+                        let mut beyond = (o.phi1 - hi).max(lo - o.phi1);
+                        if robot {
+                            beyond = beyond.max(o.phi1 - phi0);
+                        }
+                        if cfg.limit_block_enabled {
+                            beyond = beyond.max(o.joint_angle - cfg.limit_block_joint_angle);
+                        }
+                        worst = worst.max(beyond);
+                    })
+                    .unwrap_or_else(|e| panic!("{case}: {e}"));
+                    assert!(
+                        worst <= 1e-9,
+                        "{case}: {worst:e} rad beyond a stop ({out:?})"
+                    );
+                    assert!(out.settled, "{case}: {out:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn paper_table_with_robot_skips_d_in_nd_and_settles_in_target_otherwise() {
     let rows = scenario::paper_table(&Config::default(), default_shifter()).unwrap();
     let want = [("PR", "R"), ("RN", "N"), ("ND", "D"), ("DS", "S")];

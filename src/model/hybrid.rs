@@ -1105,7 +1105,9 @@ impl ShiftRobot {
                 let base = self.base_at(self.state.t);
                 let m = kinematics::inertia(&self.cfg.robot, self.mechanism(), q_stop, base).m;
                 let qd_plus = -e * qd;
-                if qd_plus.abs() < self.cfg.rest_speed {
+                if qd_plus.abs() < self.cfg.rest_speed
+                    || !self.rebound_leaves(q_stop, qd_plus, self.state.w_friction)
+                {
                     self.state.w_impact += 0.5 * m * qd * qd;
                     self.set_rest(q_stop, Some(stop));
                 } else {
@@ -1116,6 +1118,22 @@ impl ShiftRobot {
                 }
                 Ok(())
             }
+        }
+    }
+
+    /// Does a rebound off the stop at `q_stop` at speed `v` lift the lever off it by an angle
+    /// the lever's angle can hold? It rises `v² / 2|q̈|` before the torques turn it back (q̈ in
+    /// the rebound's slip); below a few units in the last place of `q_stop` (~1e-15 rad) it
+    /// never leaves the stop in floating point, and an integrator (ours or an importer's) that
+    /// went on bouncing would chatter at the stop: it rests there instead, whatever
+    /// `rest_speed` (on the default shifter's limit block, a rebound below about 3e-7 rad/s).
+    fn rebound_leaves(&self, q_stop: f64, v: f64, w_friction: f64) -> bool {
+        let resolution = 4.0 * f64::EPSILON * q_stop.abs().max(1.0);
+        match self.passive_rhs(v.signum(), &[q_stop, v, w_friction]) {
+            // pushed on away from the stop, or decelerated too slowly to turn back so soon
+            Ok([_, qdd, _]) => qdd * v >= 0.0 || v * v > 2.0 * qdd.abs() * resolution,
+            // off the plate: the motion's own check says so
+            Err(_) => true,
         }
     }
 

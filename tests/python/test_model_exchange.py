@@ -133,3 +133,32 @@ def test_active_push_then_lock_in_model_exchange_follows_the_rod_and_matches_co_
         # explicit Euler at 1e-5 s is first order: through the bounces of the passive run its
         # error grows to a few hundredths of a radian, the outcome stays the same
         assert diff < 0.1
+
+
+def test_a_rest_speed_far_below_any_integrators_resolution_still_ends_the_bounces_on_the_block(fmu_path):
+    """Bounces with e < 1 on the limit block accumulate (Zeno). With rest_speed = 1e-300 the
+    lever rests where a rebound could not lift it off the block in floating point (docs/model.md
+    section 5): fmpy's CVode run ends with the lever on the block, as Co-Simulation's does. It
+    runs in a subprocess with a time limit: before, the Model Exchange run never finished (the
+    lever chattered at the block) and Co-Simulation's passed through the block."""
+    import json
+    import subprocess
+    import sys
+    code = f"""
+import json, math, fmpy
+start = dict(phi0={76.3 * DEG!r}, rest_speed=1e-300, limit_block_enabled=True,
+             limit_block_joint_angle={joint_angle_for_lever(70.5 * DEG, 76.3 * DEG)!r})
+out = {{}}
+for kind in ["ModelExchange", "CoSimulation"]:
+    r = fmpy.simulate_fmu({fmu_path!r}, fmi_type=kind, start_values=start, stop_time=1.0,
+                          output=["phi1", "settled", "limit_hits"])
+    out[kind] = dict(phi1=float(r["phi1"][-1]), settled=bool(r["settled"][-1]), hits=int(r["limit_hits"][-1]),
+                     lowest=float(min(r["phi1"])))
+print(json.dumps(out))
+"""
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    for kind, o in json.loads(run.stdout).items():
+        assert o["settled"] and o["hits"] >= 5, (kind, o)
+        # on the block: at 70.5 deg, never below it by more than CVode's event location
+        assert abs(o["phi1"] / DEG - 70.5) < 1e-6 and o["lowest"] / DEG > 70.5 - 1e-6, (kind, o)
