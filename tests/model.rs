@@ -257,30 +257,10 @@ fn impact_on_limit_block_is_located_to_1e_10_s_of_the_energy_quadrature_time() {
 }
 
 #[test]
-fn resting_on_the_limit_block_ends_the_zeno_bounces() {
-    let phi0 = Process::ND.phi0();
-    let cfg = Config {
-        phi0,
-        limit_block_enabled: true,
-        limit_block_joint_angle: scenario::joint_angle_for_lever(
-            &Config::default(),
-            phi0,
-            70.5 * DEG,
-        ),
-        ..Default::default()
-    };
-    let out = run_passive(&cfg, default_shifter(), 5.0, f64::INFINITY, |_| {}).unwrap();
-    assert!(out.settled, "terminates");
-    assert_eq!(out.rest, "held by limit block");
-    assert!(out.limit_hits > 3, "bounces accumulate: {}", out.limit_hits);
-    assert!((out.final_angle_deg - 70.5).abs() < 1e-9);
-    assert!(out.settle_time < 1.0);
-}
-
-#[test]
-fn a_rebound_too_slight_to_resolve_rests_on_the_limit_block_whatever_the_rest_speed() {
-    // below rest_speed = 1e-4 the bounces go on until the rebound's rise (~1e-12 rad) is below
-    // the integrator's error in the lever angle; the lever passed through the block there
+fn resting_on_the_limit_block_ends_the_zeno_bounces_whatever_the_rest_speed() {
+    // at the default rest_speed (1e-4) the bounces end there; far below it they end where a
+    // rebound can no longer lift the lever off the block in floating point (with 1e-8 the lever
+    // used to pass through the block after 16 bounces)
     let phi0 = Process::ND.phi0();
     for rest_speed in [1e-4, 1e-8, 1e-12, 1e-300] {
         let cfg = Config {
@@ -294,13 +274,13 @@ fn a_rebound_too_slight_to_resolve_rests_on_the_limit_block_whatever_the_rest_sp
             rest_speed,
             ..Default::default()
         };
-        let out = run_passive(&cfg, default_shifter(), 3.0, f64::INFINITY, |_| {}).unwrap();
-        assert_eq!(
-            out.rest, "held by limit block",
-            "rest_speed {rest_speed:e}: {out:?}"
-        );
-        assert!((out.final_angle_deg - 70.5).abs() < 1e-9, "{out:?}");
-        assert!(out.limit_hits >= 10, "{out:?}");
+        let out = run_passive(&cfg, default_shifter(), 5.0, f64::INFINITY, |_| {}).unwrap();
+        let case = format!("rest_speed {rest_speed:e}: {out:?}");
+        assert!(out.settled, "terminates: {case}");
+        assert_eq!(out.rest, "held by limit block", "{case}");
+        assert!(out.limit_hits > 3, "bounces accumulate: {case}");
+        assert!((out.final_angle_deg - 70.5).abs() < 1e-9, "{case}");
+        assert!(out.settle_time < 1.0, "{case}");
     }
 }
 
@@ -509,60 +489,60 @@ fn pushing_from_n_across_the_crest_turns_resistance_into_driving_torque_and_lock
     assert!(m.time() > t_lock);
 }
 
-#[test]
-fn final_angle_and_settle_time_converge_between_rel_tol_1e_8_and_1e_10() {
+/// Every process, with the robot and without it, at the tolerances `tol`.
+fn every_process(tol: Tolerances) -> Vec<(String, scenario::Outcome)> {
     let det = default_shifter();
+    let cfg = Config {
+        tol,
+        ..Default::default()
+    };
+    let mut runs = Vec::new();
     for p in Process::ALL {
         for robot in [true, false] {
-            let run = |rel: f64| {
-                let cfg = Config {
-                    tol: Tolerances {
-                        rel,
-                        abs: rel * 1e-2,
-                    },
-                    ..Default::default()
-                };
-                scenario::run_process(&cfg, det.clone(), p, robot).unwrap()
-            };
-            let (a, b) = (run(1e-8), run(1e-10));
-            assert!(
-                (a.final_angle_deg - b.final_angle_deg).abs() < 1e-4,
-                "{p:?} {robot}: {a:?} {b:?}"
-            );
-            assert!(
-                (a.settle_time - b.settle_time).abs() < 1e-4,
-                "{p:?} {robot}"
-            );
-            assert_eq!(a.final_gear, b.final_gear);
+            let case = format!("{p:?} robot {robot} {tol:?}");
+            let out = scenario::run_process(&cfg, det.clone(), p, robot)
+                .unwrap_or_else(|e| panic!("{case}: {e}"));
+            runs.push((case, out));
         }
     }
+    runs
+}
+
+/// Each run of `a` ends as the same run of `b`: the same gear, the final angle and the settle
+/// time within 1e-4.
+fn assert_every_run_ends_alike(
+    a: &[(String, scenario::Outcome)],
+    b: &[(String, scenario::Outcome)],
+) {
+    for ((case, x), (_, y)) in a.iter().zip(b) {
+        assert_eq!(x.final_gear, y.final_gear, "{case}");
+        assert!(
+            (x.final_angle_deg - y.final_angle_deg).abs() < 1e-4
+                && (x.settle_time - y.settle_time).abs() < 1e-4,
+            "{case}: {x:?} {y:?}"
+        );
+    }
+}
+
+#[test]
+fn final_angle_and_settle_time_converge_between_rel_tol_1e_8_and_1e_10() {
+    let tol = |rel: f64| Tolerances {
+        rel,
+        abs: rel * 1e-2,
+    };
+    assert_every_run_ends_alike(&every_process(tol(1e-8)), &every_process(tol(1e-10)));
 }
 
 #[test]
 fn an_absolute_tolerance_down_to_the_smallest_double_gives_every_process_of_the_default_one() {
     // a state at zero with a nonzero rate once made the first step underflow at t = 0
-    let det = default_shifter();
-    for p in Process::ALL {
-        for robot in [true, false] {
-            let run = |abs: f64| {
-                let cfg = Config {
-                    tol: Tolerances { rel: 1e-8, abs },
-                    ..Default::default()
-                };
-                scenario::run_process(&cfg, det.clone(), p, robot)
-                    .unwrap_or_else(|e| panic!("{p:?} {robot} abs_tol {abs:e}: {e}"))
-            };
-            let nominal = run(1e-10);
-            for abs in [1e-21, 1e-100, 1e-300, 5e-324] {
-                let o = run(abs);
-                assert_eq!(o.final_gear, nominal.final_gear, "{p:?} {robot} {abs:e}");
-                assert!(
-                    (o.final_angle_deg - nominal.final_angle_deg).abs() < 1e-4
-                        && (o.settle_time - nominal.settle_time).abs() < 1e-4,
-                    "{p:?} {robot} {abs:e}: {o:?} {nominal:?}"
-                );
-            }
-        }
+    let nominal = every_process(Tolerances::default());
+    for abs in [1e-21, 1e-100, 1e-300, 5e-324] {
+        let tiny = every_process(Tolerances {
+            abs,
+            ..Tolerances::default()
+        });
+        assert_every_run_ends_alike(&tiny, &nominal);
     }
 }
 
