@@ -122,9 +122,11 @@ fn axpy<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f6
 }
 
 impl<const N: usize> Dopri5<N> {
-    /// The smallest step, relative to max(|t|, 1 s): a step this small is an underflow (the
-    /// time would no longer advance by it to rounding that means anything).
-    const MIN_STEP: f64 = 1e-14;
+    /// The smallest step at the current time, `1e-14 * max(|t|, 1 s)`: a step this small is an
+    /// underflow (the time would no longer advance by it to rounding that means anything).
+    fn min_step(&self) -> f64 {
+        1e-14 * self.t.abs().max(1.0)
+    }
 
     pub fn new(tol: Tolerances) -> Self {
         Dopri5 {
@@ -228,7 +230,7 @@ impl<const N: usize> Dopri5<N> {
         // first step below the floor `step` calls underflow, and the run failed before any
         // attempt. Start at least a hundred times above that floor: the error control takes it
         // down from there if it must, and grows it fivefold per step otherwise.
-        let floor = 100.0 * Self::MIN_STEP * self.t.abs().max(1.0);
+        let floor = 100.0 * self.min_step();
         (100.0 * h0).min(h1).max(floor).min(span).min(self.h_max)
     }
 
@@ -314,7 +316,7 @@ impl<const N: usize> Dopri5<N> {
                 h = span;
                 last = true;
             }
-            if h <= Self::MIN_STEP * self.t.abs().max(1.0) {
+            if h <= self.min_step() {
                 return Err(SolverError::StepTooSmall { t: self.t });
             }
             match self.attempt(sys, h) {
@@ -332,7 +334,7 @@ impl<const N: usize> Dopri5<N> {
                     if !en.is_finite() || y1.iter().any(|v| !v.is_finite()) {
                         self.stats.rejected += 1;
                         self.h = 0.25 * h;
-                        if self.h <= Self::MIN_STEP * self.t.abs().max(1.0) {
+                        if self.h <= self.min_step() {
                             return Err(SolverError::NonFinite { t: self.t });
                         }
                         rejected_last = true;
