@@ -195,6 +195,19 @@ fn options_that_cannot_apply_are_refused_not_ignored() {
     for (args, names) in [
         (vec!["simulate", "--push-speed", "5"], "--push-from"),
         (vec!["simulate", "--dt", "0.01"], "--csv"),
+        // the robot's push and its joint's block, to the lever alone
+        (
+            vec!["simulate", "--no-robot", "--push-from", "95"],
+            "--push-from",
+        ),
+        (
+            vec!["simulate", "--no-robot", "--limit-joint-angle", "190"],
+            "--limit-joint-angle",
+        ),
+        (
+            vec!["simulate", "--no-robot", "--limit-lever-angle", "72"],
+            "--limit-lever-angle",
+        ),
         (
             vec!["simulate", "--process", "ND", "--phi0", "76"],
             "--process",
@@ -834,6 +847,49 @@ fn a_limit_block_placed_by_its_lever_angle_is_refused_alike_by_simulate_rig_swee
         // nothing was run or written
         assert!(!out.exists() && !plan.exists());
     }
+}
+
+#[test]
+fn a_study_that_places_a_limit_block_on_the_lever_alone_is_refused_before_any_run() {
+    // the block stops the robot's passive joint: with `robot_attached = false` it cannot apply,
+    // whether the grid places it by lever angle or the study by its joint angle
+    let dir = scratch("block_no_robot");
+    for (axis, by) in [
+        (
+            "limit_block_lever_angle_deg = [71.5, 72.0]",
+            "`limit_block_lever_angle_deg` places a limit block",
+        ),
+        (
+            "limit_block_joint_angle = [3.30, 3.32]",
+            "`limit_block_joint_angle` places a limit block",
+        ),
+    ] {
+        let study = dir.join("alone.toml");
+        std::fs::write(
+            &study,
+            format!("[study]\nprocess = \"ND\"\nsamples = 2\nseed = 1\n[fixed]\nrobot_attached = false\n[grid]\n{axis}\n"),
+        )
+        .unwrap();
+        let (plan, out) = (dir.join("plan.csv"), dir.join("out"));
+        for run in [
+            ["--out", out.to_str().unwrap()],
+            ["--plan", plan.to_str().unwrap()],
+        ] {
+            let (ok, _, err) = cli(&["study", study.to_str().unwrap(), run[0], run[1]]);
+            assert!(!ok, "{axis} {run:?} must be refused");
+            assert!(
+                err.contains(by)
+                    && err.contains("limit_block_enabled = true")
+                    && err.contains("robot_attached = false"),
+                "{err}"
+            );
+        }
+        assert!(
+            !out.exists() && !plan.exists(),
+            "nothing was run or written"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

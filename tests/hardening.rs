@@ -250,6 +250,36 @@ fn parameters_out_of_relation_are_refused_at_initialization_naming_both_and_can_
 }
 
 #[test]
+fn a_limit_block_on_the_lever_alone_is_refused_at_initialization_in_either_order_and_can_be_mended()
+{
+    // the block stops the robot's passive joint, so without the robot it cannot apply: refused
+    // where the two are used together, not at the set (either may come first), naming both
+    let lib = Lib::load();
+    for order in [
+        [("robot_attached", false), ("limit_block_enabled", true)],
+        [("limit_block_enabled", true), ("robot_attached", false)],
+    ] {
+        let (f, log) = lib.instantiate();
+        for (name, v) in order {
+            assert_eq!(f.set_bool(name, v), OK, "{name} = {v}");
+        }
+        assert_eq!(f.setup(0.0), OK);
+        assert_eq!(f.enter_init(), ERROR, "{order:?}");
+        let m = last_message(&log);
+        assert!(
+            m.starts_with("fmi2EnterInitializationMode: ")
+                && m.contains("limit_block_enabled = true")
+                && m.contains("robot_attached = false"),
+            "{m}"
+        );
+        assert_eq!(f.set_bool("limit_block_enabled", false), OK);
+        assert_eq!(f.enter_init(), OK, "{}", last_message(&log));
+        assert_eq!(f.exit_init(), OK, "{}", last_message(&log));
+        steps_ok(&f, 10);
+    }
+}
+
+#[test]
 fn a_profile_that_is_not_a_regular_file_is_refused_at_once() {
     let lib = Lib::load();
     let (f, log) = lib.instantiate();

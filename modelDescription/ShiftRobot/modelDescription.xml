@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{a3539009-3f84-8e19-3d3d-5bf39b00769b}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
+<fmiModelDescription fmiVersion="2.0" modelName="ShiftRobot" guid="{5cb1e68b-2f63-f47d-45c1-646358bc09a6}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="6">
   <ModelExchange modelIdentifier="ShiftRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ShiftRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -164,7 +164,7 @@
       <Real start="0.0001" min="0" max="10" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="limit_block_enabled" valueReference="31" description="Limit block on the passive joint fitted" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="limit_block_enabled" valueReference="31" description="Limit block on the passive joint fitted (with the robot only: robot_attached = false and a block fail to initialize)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 29 -->

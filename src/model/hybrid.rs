@@ -50,9 +50,20 @@ impl Config {
         self.validate_relations()
     }
 
-    /// Check the relations between the parameters (the robot's geometry).
+    /// Check the relations between the parameters: the robot's geometry, and a limit block only
+    /// with the robot (it stops the robot's passive joint: without the robot there is none, and
+    /// the block would be ignored).
     pub fn validate_relations(&self) -> Result<(), ParamError> {
-        self.robot.validate_relations()
+        self.robot.validate_relations()?;
+        if self.limit_block_enabled && !self.robot_attached {
+            return Err(ParamError {
+                name: "limit_block_enabled",
+                value: true.into(),
+                requirement: "false without the robot (the block stops the robot's passive joint)",
+                against: Some(("robot_attached", false.into())),
+            });
+        }
+        Ok(())
     }
 
     /// Check each parameter on its own against its physical range.
@@ -71,7 +82,7 @@ impl Config {
         if self.tol.rel > 0.1 || self.tol.rel < 1e-14 {
             return Err(ParamError {
                 name: "rel_tol",
-                value: self.tol.rel,
+                value: self.tol.rel.into(),
                 requirement: "in [1e-14, 0.1]",
                 against: None,
             });
@@ -79,7 +90,7 @@ impl Config {
         if self.phi0 >= std::f64::consts::PI {
             return Err(ParamError {
                 name: "phi0",
-                value: self.phi0,
+                value: self.phi0.into(),
                 requirement: "below 180 deg",
                 against: None,
             });

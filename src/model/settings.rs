@@ -60,7 +60,7 @@ impl Settings {
         if self.inputs.x.abs() > MAX_ROD_POSITION {
             return Err(crate::physics::ParamError {
                 name: "x",
-                value: self.inputs.x,
+                value: self.inputs.x.into(),
                 requirement: "within [-10, 10] m (the carriage's travel on a rig)",
                 against: None,
             });
@@ -73,7 +73,7 @@ impl Settings {
             if v.abs() > MAX_BASE_ACCELERATION {
                 return Err(crate::physics::ParamError {
                     name,
-                    value: v,
+                    value: v.into(),
                     requirement: "within [-10000, 10000] m/s2 (1000 g)",
                     against: None,
                 });

@@ -121,10 +121,38 @@ pub const MIN_PROFILE_NOISE: f64 = 1e-12;
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
     pub name: &'static str,
-    pub value: f64,
+    pub value: ParamValue,
     pub requirement: &'static str,
     /// The other parameter of a relation (`rho1` at most `l1`) and its value.
-    pub against: Option<(&'static str, f64)>,
+    pub against: Option<(&'static str, ParamValue)>,
+}
+
+/// A parameter's value as an error names it: a Real, or a Boolean (an option of the model).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamValue {
+    Real(f64),
+    Bool(bool),
+}
+
+impl From<f64> for ParamValue {
+    fn from(v: f64) -> Self {
+        ParamValue::Real(v)
+    }
+}
+
+impl From<bool> for ParamValue {
+    fn from(v: bool) -> Self {
+        ParamValue::Bool(v)
+    }
+}
+
+impl fmt::Display for ParamValue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            ParamValue::Real(v) => f.write_str(&format_real(v)),
+            ParamValue::Bool(b) => write!(f, "{b}"),
+        }
+    }
 }
 
 impl fmt::Display for ParamError {
@@ -132,12 +160,10 @@ impl fmt::Display for ParamError {
         write!(
             f,
             "parameter {} = {} is invalid: it must be {}",
-            self.name,
-            format_real(self.value),
-            self.requirement
+            self.name, self.value, self.requirement
         )?;
         if let Some((other, v)) = self.against {
-            write!(f, ", and {other} = {}", format_real(v))?;
+            write!(f, ", and {other} = {v}")?;
         }
         Ok(())
     }
@@ -159,7 +185,7 @@ pub fn check(name: &'static str, value: f64, rule: Rule) -> Result<(), ParamErro
     } else {
         Err(ParamError {
             name,
-            value,
+            value: value.into(),
             requirement: rule.text(),
             against: None,
         })
@@ -266,7 +292,7 @@ fn at_most(
     } else {
         Err(ParamError {
             name,
-            value,
+            value: value.into(),
             requirement,
             against: None,
         })
@@ -283,9 +309,9 @@ fn relations(rules: &[Relation]) -> Result<(), ParamError> {
         None => Ok(()),
         Some(&(_, (name, value), against, requirement)) => Err(ParamError {
             name,
-            value,
+            value: value.into(),
             requirement,
-            against: Some(against),
+            against: Some((against.0, against.1.into())),
         }),
     }
 }
@@ -319,7 +345,7 @@ impl DetentParams {
         if self.profile_noise > 0.0 && self.profile_noise < MIN_PROFILE_NOISE {
             return Err(ParamError {
                 name: "profile_noise",
-                value: self.profile_noise,
+                value: self.profile_noise.into(),
                 requirement: "0 (the points interpolated) or at least 1e-12 m (a picometre, far below any measurement)",
                 against: None,
             });
@@ -424,7 +450,7 @@ mod tests {
         };
         assert_eq!(r.validate_values(), Ok(()));
         let e = r.validate_relations().unwrap_err();
-        assert_eq!((e.name, e.against), ("rho1", Some(("l1", 0.367))));
+        assert_eq!((e.name, e.against), ("rho1", Some(("l1", 0.367.into()))));
         assert_eq!(
             e.to_string(),
             "parameter rho1 = 0.5 is invalid: it must be at most l1 (the centroid lies on the lever), and l1 = 0.367"

@@ -83,15 +83,7 @@ impl RunOutcome {
 /// points are compared on the same shifters).
 pub fn plan(study: &Study) -> Vec<PlannedRun> {
     let base = nominal_settings(study);
-    // a block placed by its joint angle is a block: the study enables it
-    let names_block = study
-        .fixed
-        .iter()
-        .map(|f| f.0.as_str())
-        .chain(study.grid.iter().map(|a| a.name.as_str()))
-        .chain(study.uncertain.iter().map(|u| u.0.as_str()))
-        .any(|n| n == "limit_block_joint_angle");
-    let enables_block = names_block && !study.fixed.iter().any(|f| f.0 == "limit_block_enabled");
+    let enables_block = names_block_angle(study);
     let draws: Vec<Vec<f64>> = (0..study.samples)
         .map(|i| {
             let mut rng = Random::stream(study.seed, i as u64);
@@ -140,6 +132,19 @@ pub fn plan(study: &Study) -> Vec<PlannedRun> {
     runs
 }
 
+/// Whether the study names the block by its joint angle and leaves `limit_block_enabled` to it: a
+/// block placed by its joint angle is a block, so the study enables it in every run.
+fn names_block_angle(study: &Study) -> bool {
+    let names_block = study
+        .fixed
+        .iter()
+        .map(|f| f.0.as_str())
+        .chain(study.grid.iter().map(|a| a.name.as_str()))
+        .chain(study.uncertain.iter().map(|u| u.0.as_str()))
+        .any(|n| n == "limit_block_joint_angle");
+    names_block && !study.fixed.iter().any(|f| f.0 == "limit_block_enabled")
+}
+
 /// The settings before a run's own values: the study's base with its fixed parameters (the
 /// nominal shifter, from whose start the grid places the block).
 fn nominal_settings(study: &Study) -> Settings {
@@ -159,6 +164,22 @@ fn nominal_settings(study: &Study) -> Settings {
 pub fn check(study: &Study, plate: &Profile) -> Result<(), String> {
     let s = nominal_settings(study);
     s.validate().map_err(|e| e.to_string())?;
+    // the block the runs have where the nominal has none: by the grid's lever angles, or by its
+    // joint angle (an option of every run: a block without the robot is refused here, once)
+    let placed_by = if study.grid.iter().any(|a| a.name == BLOCK_AXIS) {
+        Some(format!("`{BLOCK_AXIS}` places a limit block"))
+    } else {
+        names_block_angle(study).then(|| "`limit_block_joint_angle` places a limit block".into())
+    };
+    if let Some(by) = placed_by {
+        let with_block = crate::model::Config {
+            limit_block_enabled: true,
+            ..s.config.clone()
+        };
+        with_block
+            .validate_relations()
+            .map_err(|e| format!("{by}: {e}"))?;
+    }
     let detent = Arc::new(Detent::new(plate, s.detent)?);
     match &study.shock {
         Some(shock) => {

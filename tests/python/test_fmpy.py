@@ -129,6 +129,25 @@ def test_start_values_bound_to_each_other_are_taken_in_fmpys_order_and_checked_t
     assert GEARS[r[-1]["gear"]] == "P"
 
 
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_a_limit_block_on_the_lever_alone_fails_initialization_naming_both_parameters(fmu_path, version):
+    """The block stops the robot's passive joint: with robot_attached = false it cannot apply, so
+    the pair fails to initialize, in either FMI version, naming both values (as the command
+    line's `simulate --no-robot --limit-joint-angle` is refused), where it used to be ignored."""
+    path = fmu_path if version == "2.0" else str(pathlib.Path(fmu_path).parent / "3.0" / "ShiftRobot.fmu")
+    messages = []
+    with pytest.raises(Exception, match="EnterInitializationMode"):
+        fmpy.simulate_fmu(path, start_values={"robot_attached": False, "limit_block_enabled": True,
+                                              "phi0": 76.3 * DEG}, stop_time=0.01,
+                          logger=lambda *args: messages.append(args))
+    assert any(b"limit_block_enabled = true is invalid" in m[-1] and b"robot_attached = false" in m[-1]
+               for m in messages), messages
+    # each alone runs
+    for start in ({"robot_attached": False}, {"limit_block_enabled": True}):
+        r = fmpy.simulate_fmu(path, start_values={**start, "phi0": 76.3 * DEG}, stop_time=2.0, output=["settled"])
+        assert r[-1]["settled"], start
+
+
 def test_win64_binary_exports_exactly_the_fmi2_and_fmi3_apis_and_needs_only_system_dlls(fmu_path):
     import shutil
     import subprocess

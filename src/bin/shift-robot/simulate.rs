@@ -16,7 +16,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 // One passive process, or an active push followed by the passive process. Options that cannot
-// apply are refused: a push speed without a push, an output interval without a series to write.
+// apply are refused: a push speed without a push, an output interval without a series to write,
+// a push or a limit block without the robot.
 #[derive(Args)]
 #[command(group(clap::ArgGroup::new("series").args(["csv", "plot"]).multiple(true)))]
 pub struct SimulateArgs {
@@ -26,8 +27,9 @@ pub struct SimulateArgs {
     /// Start angle (deg), instead of --process.
     #[arg(long, value_parser = finite, conflicts_with = "process", allow_hyphen_values = true)]
     pub phi0: Option<f64>,
-    /// The lever alone (Eq. 11), without the robot.
-    #[arg(long)]
+    /// The lever alone (Eq. 11), without the robot: no push, and no limit block (it stops the
+    /// robot's passive joint).
+    #[arg(long, conflicts_with_all = ["push_from", "limit_lever_angle", "limit_joint_angle"])]
     pub no_robot: bool,
     /// Limit block at this lever angle (deg) for the process's phi0.
     #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle", allow_hyphen_values = true)]
@@ -100,11 +102,6 @@ fn simulate(
         }
         cfg.limit_block_enabled = true;
         cfg.limit_block_joint_angle = th * DEG;
-    }
-    if cfg.limit_block_enabled && a.no_robot {
-        return Err(
-            "a limit block needs the robot (it sits on the passive joint); drop --no-robot".into(),
-        );
     }
     cfg.validate().map_err(|e| e.to_string())?;
     let mut samples: Vec<Outputs> = Vec::new();

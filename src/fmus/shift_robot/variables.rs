@@ -386,7 +386,7 @@ pub static VARIABLES: &[Row] = &[
         "limit_block_enabled",
         Parameter,
         Fixed,
-        "Limit block on the passive joint fitted",
+        "Limit block on the passive joint fitted (with the robot only: robot_attached = false and a block fail to initialize)",
         config.limit_block_enabled
     ),
     real_setting!(
