@@ -216,6 +216,15 @@ fn options_that_cannot_apply_are_refused_not_ignored() {
             vec!["sweep-limit", "--angles", "71", "--step", "0.5"],
             "--step",
         ),
+        // what a block's lever angle is for, to a block placed by its joint angle
+        (
+            vec!["rig", "--limit-joint-angle", "189", "--limit-process", "ND"],
+            "--limit-process",
+        ),
+        (
+            vec!["rig", "--limit-joint-angle", "189", "--limit-phi0", "76"],
+            "--limit-phi0",
+        ),
         // the integrator's tolerances, to a command that integrates nothing
         (vec!["--rel-tol", "1e-6", "plate"], "--rel-tol"),
         (vec!["--abs-tol", "1e-12", "characteristic"], "--abs-tol"),
@@ -847,6 +856,60 @@ fn a_limit_block_placed_by_its_lever_angle_is_refused_alike_by_simulate_rig_swee
         // nothing was run or written
         assert!(!out.exists() && !plan.exists());
     }
+}
+
+#[test]
+fn values_converted_to_another_unit_read_in_the_text_as_they_were_given() {
+    // 3e-5 m is 0.03 mm and 1e-7 s is 0.0001 ms, without the conversion's last-bit rounding
+    let (ok, out, err) = cli(&["--min-detent-depth", "3e-5", "plate"]);
+    assert!(ok, "{err}");
+    assert!(
+        out.lines()
+            .next()
+            .unwrap()
+            .ends_with("with a ball of 1.5 mm (gears: notches at least 0.03 mm deep)"),
+        "{out}"
+    );
+    let (ok, out, err) = cli(&["rig", "--step", "1e-7", "--t-max", "1e-4"]);
+    assert!(ok, "{err}");
+    assert!(
+        out.starts_with("Rig test sequence PRNDS (communication step 0.0001 ms, no limit block)"),
+        "{out}"
+    );
+}
+
+#[test]
+fn a_closed_pipe_ends_the_tool_quietly_and_a_full_disk_is_an_error_not_a_panic() {
+    use std::process::Stdio;
+    // `shift-robot paper | head -1`: the reader is gone before the table is printed (the
+    // table takes tens of milliseconds to compute); the tool ends as a filter killed by SIGPIPE
+    // would, with nothing on stderr
+    let mut child = Command::new(env!("CARGO_BIN_EXE_shift-robot"))
+        .arg("paper")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(141));
+    assert_eq!(String::from_utf8_lossy(&out.stderr), "");
+    // stdout on a full device: the command's error, no panic
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_shift-robot"))
+        .arg("paper")
+        .stdout(full)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert_eq!(
+        err.trim(),
+        "shift-robot: error: writing to stdout: No space left on device (os error 28)"
+    );
 }
 
 #[test]

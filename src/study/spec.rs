@@ -97,7 +97,7 @@ impl Shock {
             "shock in {}: half-sine {} m/s2 for {} ms along {}",
             self.gear,
             self.peak,
-            self.duration * 1e3,
+            crate::number::format_converted(self.duration * 1e3),
             self.direction_name
         )
     }

@@ -64,10 +64,10 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
             .collect(),
         })?;
     } else {
-        println!("Force-travel characteristic (quasi-static push toward S; effort positive where it resists)");
-        println!("shift  peak (N m)  at (deg)  min (N m)  drop (N m)  snap ratio  crest (deg)  climb work (J)");
+        out!("Force-travel characteristic (quasi-static push toward S; effort positive where it resists)");
+        out!("shift  peak (N m)  at (deg)  min (N m)  drop (N m)  snap ratio  crest (deg)  climb work (J)");
         for t in &c.transitions {
-            println!(
+            out!(
                 "{}->{}  {:>10.3}  {:>8.3}  {:>9.3}  {:>10.3}  {:>10.3}  {:>11.3}  {:>14.4}",
                 t.from,
                 t.to,
@@ -97,7 +97,7 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
         let pts: Vec<(f64, f64)> = c.points.iter().map(|p| (p.0 / DEG, p.1)).collect();
         let f = plot::characteristic_figure(dir, &pts, &c.transitions)?;
         if !cli.json {
-            println!("wrote {}", f.display());
+            out!("wrote {}", f.display());
         }
     }
     Ok(())
@@ -107,7 +107,7 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
 pub fn print_checks(checks: &[Check], pass: Option<bool>) {
     let Some(pass) = pass else { return };
     for k in checks {
-        println!(
+        out!(
             "  {:<3} {:<17} {:>10.4}  {:<14} {}",
             k.of,
             k.metric,
@@ -116,7 +116,7 @@ pub fn print_checks(checks: &[Check], pass: Option<bool>) {
             if k.pass { "pass" } else { "FAIL" }
         );
     }
-    println!(
+    out!(
         "{}",
         if pass {
             "Every metric passes the spec."

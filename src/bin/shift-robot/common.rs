@@ -211,8 +211,27 @@ pub fn write_file(path: &std::path::Path, text: &str) -> Result<(), String> {
     std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// One line of the tool's output on stdout (the [`out!`] macro). When the reader has closed the
+/// pipe, the tool ends at once with the status a Unix filter killed by SIGPIPE has (141): the
+/// reader has what it wanted. When stdout cannot be written (a full disk), it ends with the
+/// error, status 1, where `println!` would panic.
+pub fn write_stdout(line: std::fmt::Arguments) {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    let written = stdout
+        .write_fmt(line)
+        .and_then(|()| stdout.write_all(b"\n"));
+    if let Err(e) = written {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(141);
+        }
+        eprintln!("shift-robot: error: writing to stdout: {e}");
+        std::process::exit(1);
+    }
+}
+
 pub fn print_json<T: Serialize>(v: &T) -> Result<(), String> {
-    println!(
+    out!(
         "{}",
         serde_json::to_string_pretty(v).map_err(|e| e.to_string())?
     );
@@ -268,18 +287,21 @@ pub struct PaperRow<'a> {
 
 /// The section-8 table in text.
 pub fn print_paper_table(rows: &[PaperCells]) {
-    println!("Shifting processes (docs/model.md section 8): final gear, final angle (deg), settle time (s), impacts on self-lock / limit block, gear-skip");
-    println!(
+    out!("Shifting processes (docs/model.md section 8): final gear, final angle (deg), settle time (s), impacts on self-lock / limit block, gear-skip");
+    out!(
         "{:<8} {:>6} | {:^43} | {:^43}",
-        "process", "phi0", "with robot", "without robot (Eq. 11)"
+        "process",
+        "phi0",
+        "with robot",
+        "without robot (Eq. 11)"
     );
     let h = format!(
         "{:>4}  {:>9}  {:>9}  {:>4} {:>5}  {:<4}",
         "gear", "final", "settle", "lock", "limit", "skip"
     );
-    println!("{:<8} {:>6} | {h:<43} | {h:<43}", "", "deg");
+    out!("{:<8} {:>6} | {h:<43} | {h:<43}", "", "deg");
     for (p, a, b) in rows {
-        println!(
+        out!(
             "{:<8} {:>6.1} | {:<43} | {:<43}",
             p.name(),
             p.phi0() / DEG,

@@ -80,7 +80,7 @@ fn fit(
             &shift_robot::fmus::shift_robot::shifter::Shifter::render(&settings, &resources),
         )?;
         if !cli.json {
-            println!("wrote the fitted shifter to {}", path.display());
+            out!("wrote the fitted shifter to {}", path.display());
         }
     }
     // the fit stands even where the fitted shifter's paper runs fail (a lever that leaves the
@@ -111,7 +111,7 @@ fn fit(
             paper,
         })?;
     } else {
-        println!(
+        out!(
             "Fit of {} points from {} ({} iterations): rms residual {:.4} N m",
             data.len(),
             effort.display(),
@@ -125,7 +125,7 @@ fn fit(
                 "detent_k" => (1.0, "N/m"),
                 _ => (1.0, ""),
             };
-            println!(
+            out!(
                 "  {:<14} {:>12.6} {unit:<4} +- {:.6}",
                 e.name,
                 e.value * scale,
@@ -133,9 +133,9 @@ fn fit(
             );
         }
         for h in &result.held {
-            println!("  {h:<14} held at its start value: the data do not fix it");
+            out!("  {h:<14} held at its start value: the data do not fix it");
         }
-        println!("\nThe paper's table with the fitted detent:");
+        out!("\nThe paper's table with the fitted detent:");
         print_paper_table(&table);
     }
     if let Some(dir) = plot {

@@ -122,14 +122,20 @@ fn print_rows(cli: &Global, title: &str, rows: &[LoadRow]) -> Result<(), String>
     if cli.json {
         return print_json(&rows);
     }
-    println!("{title}");
-    println!(
+    out!("{title}");
+    out!(
         "{:<9} {:<4} {:<8} {:<5} {:<6} {:>15} {:>9}",
-        "direction", "gear", "robot", "held", "final", "excursion (deg)", "end stop"
+        "direction",
+        "gear",
+        "robot",
+        "held",
+        "final",
+        "excursion (deg)",
+        "end stop"
     );
     for r in rows {
         let o = &r.outcome;
-        println!(
+        out!(
             "{:<9} {:<4} {:<8} {:<5} {:<6} {:>15.4} {:>9}",
             r.direction,
             o.gear,
@@ -145,7 +151,7 @@ fn print_rows(cli: &Global, title: &str, rows: &[LoadRow]) -> Result<(), String>
         );
     }
     let failed = rows.iter().filter(|r| !r.outcome.held).count();
-    println!(
+    out!(
         "{} of {} cases held their gear{}",
         rows.len() - failed,
         rows.len(),

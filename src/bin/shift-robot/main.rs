@@ -3,6 +3,15 @@
 //! sequence, design studies and the calibration fit. One module per command, each with its
 //! arguments and its `run`; this file only parses and dispatches.
 
+/// `println!` for what the tool prints on stdout: [`common::write_stdout`] stops the tool quietly
+/// when stdout is closed (`shift-robot paper | head -3`), as a Unix filter does, and with an
+/// error message when it cannot be written (a full disk), where `println!` would panic.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::common::write_stdout(format_args!($($arg)*))
+    };
+}
+
 mod characteristic;
 mod common;
 mod fit;

@@ -6,6 +6,7 @@ use crate::common::*;
 use crate::plot;
 use clap::Args;
 use serde::Serialize;
+use shift_robot::number::format_converted;
 use shift_robot::physics::{Detent, DEG};
 use shift_robot::rig::CREST_NAMES;
 use std::path::PathBuf;
@@ -68,7 +69,7 @@ pub fn run(cli: &Global, a: &PlateArgs) -> Result<(), String> {
     if let Some(dir) = &a.plot {
         let f = plot::plate_figure(dir, &detent)?;
         if !cli.json {
-            println!("wrote {}", f.display());
+            out!("wrote {}", f.display());
         }
     }
     Ok(())
@@ -125,33 +126,42 @@ fn report(d: &Detent, profile: String) -> PlateReport<'_> {
 }
 
 fn print_text(r: &PlateReport) {
-    println!(
+    out!(
         "Plate {} with a ball of {} mm (gears: notches at least {} mm deep)",
-        r.profile, r.ball_radius_mm, r.min_depth_mm
+        r.profile,
+        format_converted(r.ball_radius_mm),
+        format_converted(r.min_depth_mm)
     );
-    println!("gear  notch (deg)  depth (mm)  R (mm)");
+    out!("gear  notch (deg)  depth (mm)  R (mm)");
     for g in &r.gears {
-        println!(
+        out!(
             "{:<4}  {:>11.4}  {:>10.4}  {:>8.4}",
-            g.name, g.notch_deg, g.depth_mm, g.radius_mm
+            g.name,
+            g.notch_deg,
+            g.depth_mm,
+            g.radius_mm
         );
     }
-    println!("crest  lever angle (deg)  R (mm)");
+    out!("crest  lever angle (deg)  R (mm)");
     for c in &r.crests {
-        println!(
+        out!(
             "{:<5}  {:>17.4}  {:>8.4}",
-            c.between, c.lever_angle_deg, c.radius_mm
+            c.between,
+            c.lever_angle_deg,
+            c.radius_mm
         );
     }
-    println!(
+    out!(
         "travel: lever angle {:.4} deg to {:.4} deg",
-        r.travel_deg[0], r.travel_deg[1]
+        r.travel_deg[0],
+        r.travel_deg[1]
     );
     match &r.minor_notches {
-        None => println!("shallow maxima that are no gears: none"),
-        Some(m) => println!(
+        None => out!("shallow maxima that are no gears: none"),
+        Some(m) => out!(
             "shallow maxima that are no gears: {} (the deepest {:.4} mm)",
-            m.count, m.largest_depth_mm
+            m.count,
+            m.largest_depth_mm
         ),
     }
     match &r.controller {
@@ -160,8 +170,8 @@ fn print_text(r: &PlateReport) {
                 .iter()
                 .map(|k| format!("{k} = {:?} rad ({:.4} deg)", c[k], c[k] / DEG))
                 .collect();
-            println!("RigController: {}", parts.join(", "));
+            out!("RigController: {}", parts.join(", "));
         }
-        None => println!("RigController: the plate has not the five gears P, R, N, D, S"),
+        None => out!("RigController: the plate has not the five gears P, R, N, D, S"),
     }
 }

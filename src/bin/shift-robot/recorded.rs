@@ -126,7 +126,7 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
             "pass": spec.as_ref().map(|_| checks.iter().all(|k| k.pass)),
         }))?;
     } else {
-        println!("wrote {}", path.display());
+        out!("wrote {}", path.display());
     }
     Ok(())
 }

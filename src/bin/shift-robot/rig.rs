@@ -8,6 +8,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use shift_robot::model::scenario::{self, Process};
 use shift_robot::model::Config;
+use shift_robot::number::format_converted;
 use shift_robot::physics::{Detent, DEG};
 use std::io::Write;
 use std::path::PathBuf;
@@ -22,10 +23,10 @@ pub struct RigArgs {
     #[arg(long, value_parser = finite, conflicts_with = "limit_joint_angle", allow_hyphen_values = true)]
     pub limit_lever_angle: Option<f64>,
     /// The process whose start --limit-lever-angle is for: PR, RN, ND or DS.
-    #[arg(long, value_parser = parse_process, requires = "limit_lever_angle", conflicts_with = "limit_phi0")]
+    #[arg(long, value_parser = parse_process, requires = "limit_lever_angle", conflicts_with_all = ["limit_phi0", "limit_joint_angle"])]
     pub limit_process: Option<Process>,
     /// The start angle (deg) --limit-lever-angle is for, instead of --limit-process.
-    #[arg(long, value_parser = finite, requires = "limit_lever_angle", allow_hyphen_values = true)]
+    #[arg(long, value_parser = finite, requires = "limit_lever_angle", conflicts_with = "limit_joint_angle", allow_hyphen_values = true)]
     pub limit_phi0: Option<f64>,
     /// Limit block at this passive-joint angle (deg).
     #[arg(long, value_parser = finite, allow_hyphen_values = true)]
@@ -275,18 +276,18 @@ fn report_and_print(
             pass,
         })?;
     } else {
-        println!(
+        out!(
             "Rig test sequence {} (communication step {} ms{}): one row per shift",
             a.shift_order,
-            a.step * 1e3,
+            format_converted(a.step * 1e3),
             match limit {
                 Some(j) => format!(", limit block at joint angle {:.3} deg", j / DEG),
                 None => ", no limit block".into(),
             }
         );
-        println!("shift  released at (deg)  peak effort (N m)  displacement (deg)  rest (deg)  gear  skip  settle (s)");
+        out!("shift  released at (deg)  peak effort (N m)  displacement (deg)  rest (deg)  gear  skip  settle (s)");
         for r in rows {
-            println!(
+            out!(
                 "{}->{}  {:>17.4}  {:>17.3}  {:>18.4}  {:>10.4}  {:>4}  {:<4}  {:>10.4}",
                 r.from,
                 r.to,
@@ -305,7 +306,7 @@ fn report_and_print(
                 r.settle_time_s
             );
         }
-        println!("{summary}");
+        out!("{summary}");
         crate::characteristic::print_checks(&checks, pass);
     }
     if let Some(path) = &a.csv {

@@ -139,7 +139,7 @@ fn simulate(
     if cli.json {
         print_json(&outcome)
     } else {
-        println!(
+        out!(
             "phi0 {:.3} deg, robot {}: {} in {} (target {}), final angle {:.4} deg, settle time {:.4} s, impacts: self-lock {}, limit {}, end stops {}{}",
             outcome.phi0_deg,
             if outcome.robot_attached { "attached" } else { "detached" },

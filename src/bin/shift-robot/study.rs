@@ -147,9 +147,12 @@ fn study(
 
 /// The summary's title line; the grid's axis names.
 fn print_title(s: &shift_robot::study::Summary) -> Vec<&str> {
-    println!(
+    out!(
         "{}: {} with {} samples per grid point (seed {}); 95 % Wilson intervals",
-        s.study, s.process, s.samples, s.seed
+        s.study,
+        s.process,
+        s.samples,
+        s.seed
     );
     s.points
         .first()
@@ -162,7 +165,7 @@ fn print_study(s: &shift_robot::study::Summary) {
         return print_shock_study(s);
     }
     let axes = print_title(s);
-    println!(
+    out!(
         "{:>28} | {:>21} | {:>21} | {:>21} | {:>21} | {:>21} | settle p05/p50/p95 (s) | failed",
         axes.join(" "),
         "P(target gear)",
@@ -185,7 +188,7 @@ fn print_study(s: &shift_robot::study::Summary) {
             .settle_time
             .map(|t| format!("{:.3}/{:.3}/{:.3}", t.p05, t.median, t.p95))
             .unwrap_or_else(|| "-".into());
-        println!(
+        out!(
             "{:>28} | {} | {} | {} | {} | {} | {:>22} | {}{}",
             values.join(" "),
             pc(&p.target_gear),
@@ -203,19 +206,19 @@ fn print_study(s: &shift_robot::study::Summary) {
         );
     }
     match (s.recommended, s.recommended_lever_angle_deg) {
-        (_, Some(a)) => println!(
+        (_, Some(a)) => out!(
             "Recommended limit-block position: {a:.3} deg lever angle (joint angle {:.3} deg)",
             s.recommended_joint_angle_deg.unwrap_or(f64::NAN)
         ),
-        (Some(g), None) => println!("Recommended grid point: {g}"),
-        _ => println!("No grid point lands a single hit in the target gear"),
+        (Some(g), None) => out!("Recommended grid point: {g}"),
+        _ => out!("No grid point lands a single hit in the target gear"),
     }
 }
 
 /// A shock study's summary: the probability of jumping out and the excursion, per grid point.
 fn print_shock_study(s: &shift_robot::study::Summary) {
     let axes = print_title(s);
-    println!(
+    out!(
         "{:>28} | {:>21} | excursion p05/p50/p95 (deg) | failed",
         axes.join(" "),
         "P(jump out)"
@@ -227,7 +230,7 @@ fn print_shock_study(s: &shift_robot::study::Summary) {
             .excursion_deg
             .map(|t| format!("{:.3}/{:.3}/{:.3}", t.p05, t.median, t.p95))
             .unwrap_or_else(|| "-".into());
-        println!(
+        out!(
             "{:>28} | {:5.1} % [{:5.1}, {:5.1}] | {:>27} | {}{}",
             values.join(" "),
             100.0 * j.p,

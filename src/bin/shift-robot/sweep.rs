@@ -94,13 +94,19 @@ fn sweep(
             best_lever_angle_deg: best.map(|b| b.lever_angle_deg),
         })?;
     } else {
-        println!("{process} with the limit block (Fig. 11): lever angle and joint angle of the block (deg), impacts on it, secondary collision, settle time (s), final gear");
-        println!(
+        out!("{process} with the limit block (Fig. 11): lever angle and joint angle of the block (deg), impacts on it, secondary collision, settle time (s), final gear");
+        out!(
             "{:>8} {:>9} {:>7} {:>9} {:>9} {:>5} {:>9}",
-            "lever", "joint", "impacts", "secondary", "settle", "gear", "final"
+            "lever",
+            "joint",
+            "impacts",
+            "secondary",
+            "settle",
+            "gear",
+            "final"
         );
         for r in &rows {
-            println!(
+            out!(
                 "{:>8.3} {:>9.3} {:>7} {:>9} {:>9.4} {:>5} {:>9.3}",
                 r.lever_angle_deg,
                 r.joint_angle_deg,
@@ -112,8 +118,8 @@ fn sweep(
             );
         }
         match best {
-            Some(b) => println!("best position (closest to {target} without secondary collision): lever {:.3} deg, joint {:.3} deg", b.lever_angle_deg, b.joint_angle_deg),
-            None => println!("no position in the sweep is hit once and settles in {target}"),
+            Some(b) => out!("best position (closest to {target} without secondary collision): lever {:.3} deg, joint {:.3} deg", b.lever_angle_deg, b.joint_angle_deg),
+            None => out!("no position in the sweep is hit once and settles in {target}"),
         }
     }
     if let Some(dir) = plot {
