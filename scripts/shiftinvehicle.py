@@ -17,8 +17,9 @@ acceleration at the shifter's mount along the lever plane's X and Y in m/s²):
 import argparse
 import json
 import pathlib
-import subprocess
 import sys
+
+import shift_robot_cli
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NS = 1_000_000_000
@@ -56,8 +57,7 @@ def main():
     if not (args.step > 0 and args.stop >= args.step):
         ap.error("--step must be > 0 and --stop at least one step")
     rows = run(args.ssp, args.step, args.stop)
-    plate = json.loads(subprocess.run([str(ROOT / "target" / "release" / "shift-robot"), "--json", "plate"],
-                                      check=True, capture_output=True, text=True).stdout)
+    plate = json.loads(shift_robot_cli.run(["--json", "plate"]))
     start = rows[0][2]
     notch = plate["gears"][start]["notch_rad"]
     left = [r for r in rows if r[2] != start]

@@ -29,8 +29,9 @@ import argparse
 import json
 import math
 import pathlib
-import subprocess
 import tomllib
+
+import shift_robot_cli
 
 DEG = math.pi / 180
 GEARS = ["P", "R", "N", "D", "S"]
@@ -109,13 +110,13 @@ PARAMETER_SET = "rig"
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
-def shifter_overrides(path, cli=ROOT / "target" / "release" / "shift-robot"):
+def shifter_overrides(path, cli=shift_robot_cli.CLI):
     """(component, name, value) start values for the shifter file `path`: the robot's
     parameters and plate, its start in P's notch, and the controller's crests of that plate."""
     path = pathlib.Path(path)
+    # the tool reads the file first: a missing or malformed one is refused in its words, with the line
+    plate = json.loads(shift_robot_cli.run(["--json", "--shifter", path, "plate"], cli))
     values = tomllib.loads(path.read_text())
-    plate = json.loads(subprocess.run([str(cli), "--json", "--shifter", str(path), "plate"], check=True,
-                                      capture_output=True, text=True).stdout)
     out = []
     for key, value in values.items():
         if key == "profile":
@@ -389,6 +390,12 @@ def main():
     ap.add_argument("--report", metavar="DIR", help="also run ShiftCharacteristic.ssp and write DIR/report.html")
     ap.add_argument("--spec", metavar="FILE", help="with --report: judge the shifts and the characteristic")
     args = ap.parse_args()
+    if not pathlib.Path(args.ssp).is_file():
+        ap.error(f"--ssp {args.ssp}: no such file (the main job writes target/fmu/ShiftRig.ssp: bash scripts/main.sh)")
+    if args.fmi3:
+        missing = [n for n in ("ShiftRobot.fmu", "RigController.fmu") if not (pathlib.Path(args.fmi3) / n).is_file()]
+        if missing:
+            ap.error(f"--fmi3 {args.fmi3}: no {' or '.join(missing)} in it (target/fmu/3.0 holds the FMI 3.0 FMUs)")
     if args.spec and not args.report:
         ap.error("--spec judges the report: give --report DIR with it")
     overrides = [("robot", "limit_block_enabled", False)] if args.no_limit_block else []
@@ -424,10 +431,9 @@ def main():
         if sweep["stage"] != 3:
             raise SystemExit(f"{char_ssp}: the controller's sweep did not end (stage {sweep['stage']})")
         write_recording(result, sweep, args.report)
-        cmd = [str(ROOT / "target" / "release" / "shift-robot"), "--json"]
-        cmd += ["--shifter", args.shifter] if args.shifter else []
+        cmd = ["--json"] + (["--shifter", args.shifter] if args.shifter else [])
         cmd += ["report", args.report] + (["--spec", args.spec] if args.spec else [])
-        made = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+        made = json.loads(shift_robot_cli.run(cmd))
         print(f"characteristic through {char_ssp}:")
         for t in made["transitions"]:
             print(f"  {t['from']}->{t['to']}  peak {t['peak_effort_Nm']:.3f} N m  snap ratio {t['snap_ratio']:.3f}")

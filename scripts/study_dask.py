@@ -25,12 +25,13 @@ import math
 import os
 import pathlib
 import shutil
-import subprocess
 import sys
 import tempfile
 import threading
 import time
 import tomllib
+
+import shift_robot_cli
 
 from dask.distributed import WorkerPlugin
 
@@ -194,11 +195,12 @@ def main():
 
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    plan_path = out / "plan.csv"
+    # the tool reads the study first: a missing or malformed file is refused in its words, with the line
+    shift_robot_cli.run([*cli_options, "study", args.study, "--plan", plan_path], args.cli, capture=False)
     spec = tomllib.loads(pathlib.Path(args.study).read_text())["study"]
     outcomes = spec.get("outcomes", OUTCOMES)
     t_end = float(spec.get("t_end", 10.0))
-    plan_path = out / "plan.csv"
-    subprocess.run([args.cli, *cli_options, "study", args.study, "--plan", str(plan_path)], check=True)
     with open(plan_path, newline="") as f:
         reader = csv.reader(f)
         names = next(reader)
@@ -245,8 +247,8 @@ def main():
     print(f"wrote {table} ({len(rows)} runs through the FMU on {workers} Dask workers in {wall:.2f} s: "
           f"{len(rows) / wall:.0f} runs/s, {1e3 * wall * workers / len(rows):.2f} ms per run per worker)",
           file=sys.stderr)
-    cmd = [args.cli, *cli_options] + (["--json"] if args.json else []) + ["study", args.study, "--summarize", str(table)]
-    subprocess.run(cmd, check=True)
+    cmd = [*cli_options] + (["--json"] if args.json else []) + ["study", args.study, "--summarize", table]
+    shift_robot_cli.run(cmd, args.cli, capture=False)
 
 
 if __name__ == "__main__":

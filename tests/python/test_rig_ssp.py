@@ -116,6 +116,8 @@ def test_ecos_refuses_overrides_it_cannot_apply():
     (["--tool", "ecos", "--shifter", "resources/shifter.toml"], "--shifter cannot apply in Ecos"),
     (["--tool", "ecos", "--no-limit-block"], "--no-limit-block cannot apply in Ecos"),
     (["--tool", "libcosim", "--fmi3", "target/fmu/3.0"], "--fmi3 runs the FMI 3.0 FMUs through fmpy"),
+    (["--ssp", "target/fmu/NoSuch.ssp"], "--ssp target/fmu/NoSuch.ssp: no such file"),
+    (["--fmi3", "resources"], "--fmi3 resources: no ShiftRobot.fmu or RigController.fmu in it"),
 ])
 def test_shiftrig_refuses_a_bad_or_inapplicable_option_before_it_runs(tmp_path, args, says):
     import subprocess
@@ -124,6 +126,23 @@ def test_shiftrig_refuses_a_bad_or_inapplicable_option_before_it_runs(tmp_path, 
                          cwd=ROOT, capture_output=True, text=True)
     assert res.returncode == 2 and says in res.stderr, res.stderr
     assert not out.exists(), "nothing run or written"
+
+
+@pytest.mark.parametrize("content, says", [
+    (None, "No such file or directory"),
+    ('detent_k = "stiff"\n', "shifter.toml:1: detent_k must be a number (SI units)"),
+])
+def test_shiftrig_refuses_a_missing_or_malformed_shifter_file_in_the_tools_words_not_a_traceback(
+        tmp_path, content, says):
+    import subprocess
+    shifter = tmp_path / "shifter.toml"
+    if content is not None:
+        shifter.write_text(content)
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--out", str(tmp_path / "out"),
+                          "--shifter", str(shifter)], cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 1, res.stderr
+    assert res.stderr.startswith("shift-robot: error: ") and says in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr, res.stderr
 
 
 def test_rig_controller_fmu_passes_fmpys_validation():

@@ -258,3 +258,21 @@ def test_study_dask_refuses_a_bad_or_inapplicable_option_before_it_plans(tmp_pat
                           "--out", str(out), *args], capture_output=True, text=True)
     assert res.returncode == 2 and says in res.stderr, res.stderr
     assert not out.exists(), "nothing planned or written"
+
+
+
+@pytest.mark.parametrize("content, says", [
+    (None, "cannot read: No such file or directory"),
+    ('[study]\nsamples = "many"\n', "study.toml:2: "),
+])
+def test_study_dask_refuses_a_missing_or_malformed_study_file_in_the_tools_words_not_a_traceback(
+        tmp_path, content, says):
+    study = tmp_path / "study.toml"
+    if content is not None:
+        study.write_text(content)
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "study_dask.py"), str(study),
+                          "--out", str(tmp_path / "out")], capture_output=True, text=True)
+    assert res.returncode == 1, res.stderr
+    assert res.stderr.startswith("shift-robot: error: ") and says in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr, res.stderr
+    assert not (tmp_path / "out" / "plan.csv").exists()

@@ -1,0 +1,18 @@
+"""The command-line tool as the scripts run it (target/release/shift-robot): what it prints on
+stdout, and when it refuses its input (a shifter or study file with the line at fault, a missing
+file), its own message on stderr and its status, not a Python traceback around it."""
+
+import pathlib
+import subprocess
+import sys
+
+CLI = pathlib.Path(__file__).resolve().parent.parent / "target" / "release" / "shift-robot"
+
+
+def run(args, cli=CLI, capture=True):
+    """Run the tool with `args`: its stdout as text when `capture` (else it goes to the script's
+    stdout). Its stderr is the script's. When it fails, the script exits with its status."""
+    done = subprocess.run([str(cli), *map(str, args)], stdout=subprocess.PIPE if capture else None, text=True)
+    if done.returncode != 0:
+        sys.exit(done.returncode)
+    return done.stdout
