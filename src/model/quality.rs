@@ -162,7 +162,7 @@ pub type Range = [f64; 2];
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TransitionLimits {
-    #[serde(rename = "peak_effort_Nm")]
+    #[serde(rename = "peak_effort_Nm", default, deserialize_with = "ordered")]
     pub peak_effort_nm: Option<Range>,
     pub min_snap_ratio: Option<f64>,
     #[serde(rename = "max_climb_work_J")]
@@ -173,10 +173,26 @@ pub struct TransitionLimits {
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShiftLimits {
-    #[serde(rename = "peak_effort_Nm")]
+    #[serde(rename = "peak_effort_Nm", default, deserialize_with = "ordered")]
     pub peak_effort_nm: Option<Range>,
+    #[serde(default, deserialize_with = "ordered")]
     pub displacement_deg: Option<Range>,
     pub max_settle_time_s: Option<f64>,
+}
+
+/// A `[low, high]` limit, refused where the file writes it (its line) unless both are finite and
+/// low <= high.
+fn ordered<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Range>, D::Error> {
+    let [low, high]: Range = serde::Deserialize::deserialize(d)?;
+    if low.is_finite() && high.is_finite() && low <= high {
+        Ok(Some([low, high]))
+    } else {
+        Err(serde::de::Error::custom(format!(
+            "a range must be [low, high] with low <= high, both finite: found [{}, {}]",
+            crate::number::format_real(low),
+            crate::number::format_real(high)
+        )))
+    }
 }
 
 #[derive(serde::Deserialize)]
@@ -214,8 +230,6 @@ impl Spec {
     pub fn parse(text: &str, file: &str) -> Result<Spec, String> {
         let parsed: SpecFile = crate::toml_file::parse(text, file)?;
         let at = |span, m| crate::toml_file::at(text, file, span, m);
-        let range_ok =
-            |r: &Option<Range>| r.is_none_or(|[a, b]| a.is_finite() && b.is_finite() && a <= b);
         let mut spec = Spec::default();
         for (key, limits) in parsed.transition.into_iter().flatten() {
             if !KEYS.contains(&key.get_ref().as_str()) {
@@ -227,12 +241,6 @@ impl Spec {
                     ),
                 ));
             }
-            if !range_ok(&limits.get_ref().peak_effort_nm) {
-                return Err(at(
-                    limits.span(),
-                    "peak_effort_Nm must be [low, high] with low <= high".into(),
-                ));
-            }
             spec.transition
                 .insert(key.into_inner(), limits.into_inner());
         }
@@ -241,13 +249,6 @@ impl Spec {
                 return Err(at(
                     key.span(),
                     format!("`{}` is not a shift (all, PR, RN, ND, DS)", key.get_ref()),
-                ));
-            }
-            let l = limits.get_ref();
-            if !range_ok(&l.peak_effort_nm) || !range_ok(&l.displacement_deg) {
-                return Err(at(
-                    limits.span(),
-                    "a range must be [low, high] with low <= high".into(),
                 ));
             }
             spec.shift.insert(key.into_inner(), limits.into_inner());
@@ -452,8 +453,23 @@ mod tests {
         assert!(e.starts_with("s.toml:1: `XY` is not a transition"), "{e}");
         let e = Spec::parse("[shift.PR]\n\nsettle = 1\n", "s.toml").unwrap_err();
         assert!(e.starts_with("s.toml:3:"), "{e}");
-        let e =
-            Spec::parse("[transition.PR]\npeak_effort_Nm = [7.0, 3.0]\n", "s.toml").unwrap_err();
-        assert!(e.contains("low <= high"), "{e}");
+        // a range out of order is refused at its own line, in a transition or a shift
+        for table in ["transition.PR", "shift.all"] {
+            let e = Spec::parse(
+                &format!("[{table}]\n\npeak_effort_Nm = [7.0, 3.0]\n"),
+                "s.toml",
+            )
+            .unwrap_err();
+            assert!(
+                e.starts_with("s.toml:3: a range must be [low, high] with low <= high")
+                    && e.contains("found [7, 3]"),
+                "{e}"
+            );
+        }
+        let e = Spec::parse("[shift.ND]\ndisplacement_deg = [5.0, nan]\n", "s.toml").unwrap_err();
+        assert!(
+            e.starts_with("s.toml:2: ") && e.contains("both finite"),
+            "{e}"
+        );
     }
 }
