@@ -185,6 +185,47 @@ fn bad_values_are_rejected_with_a_message() {
 }
 
 #[test]
+fn a_base_acceleration_beyond_1000_g_is_refused_by_every_command_that_takes_one() {
+    // the FMU's base_ax and base_ay take [-1e4, 1e4] m/s2: so does every native way in
+    let dir = scratch("base_range");
+    let record = dir.join("record.csv");
+    std::fs::write(
+        &record,
+        "time_s,ax_mps2,ay_mps2\n0,0,0\n0.01,2e4,0\n0.02,0,0\n",
+    )
+    .unwrap();
+    let study = dir.join("shock.toml");
+    std::fs::write(
+        &study,
+        "[study]\nsamples = 2\nseed = 1\nshock = { gear = \"D\", peak = 2e4, duration_ms = 6.0, direction = \"-x\" }\n[fixed]\nrobot_attached = false\n",
+    )
+    .unwrap();
+    for args in [
+        vec!["simulate", "--base-ax", "2e4"],
+        vec!["simulate", "--base-ay", "-2e4"],
+        vec!["simulate", "--base-acceleration", record.to_str().unwrap()],
+        vec!["shock", "--peak", "2e4"],
+        vec![
+            "study",
+            study.to_str().unwrap(),
+            "--out",
+            dir.join("out").to_str().unwrap(),
+        ],
+    ] {
+        let (ok, _, err) = cli(&args);
+        assert!(!ok, "{args:?} must be refused");
+        assert!(
+            err.contains("10000") && err.contains("m/s2 (1000 g"),
+            "{args:?}: {err}"
+        );
+    }
+    // at the bound, they run
+    let (ok, _, err) = cli(&["shock", "--peak", "1e4", "--direction", "+x"]);
+    assert!(ok, "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn options_that_cannot_apply_are_refused_not_ignored() {
     let dir = scratch("apply");
     let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");

@@ -4,6 +4,7 @@
 //! rest in each gear and reports whether it held.
 
 use super::hybrid::{Config, Inputs, ModelError, ShiftRobot};
+use super::settings::MAX_BASE_ACCELERATION;
 use crate::physics::kinematics::BaseAccel;
 use crate::physics::{Detent, DEG};
 use crate::random::Random;
@@ -61,6 +62,16 @@ impl BaseSignal {
                     "{file}:{}: time_s = {} is not after the line before's {}",
                     w[1].0, w[1].1[0], w[0].1[0]
                 ));
+            }
+        }
+        // the model's input range (the FMU's base_ax and base_ay)
+        for (line, v) in &rows {
+            for (name, a) in [("ax_mps2", v[1]), ("ay_mps2", v[2])] {
+                if a.abs() > MAX_BASE_ACCELERATION {
+                    return Err(format!(
+                        "{file}:{line}: {name} = {a} is beyond {MAX_BASE_ACCELERATION} m/s2 (1000 g), the base acceleration the model takes"
+                    ));
+                }
             }
         }
         let times = rows.iter().map(|r| r.1[0]).collect();
@@ -351,7 +362,16 @@ impl Psd {
         rustfft::FftPlanner::new()
             .plan_fft_inverse(n)
             .process(&mut spectrum);
-        Ok(spectrum.iter().map(|c| c.re).collect())
+        let series: Vec<f64> = spectrum.iter().map(|c| c.re).collect();
+        // the model's input range (the FMU's base_ax and base_ay)
+        let peak = series.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+        if peak > MAX_BASE_ACCELERATION {
+            return Err(format!(
+                "the vibration of {:.1} m/s2 rms reaches {peak:.1} m/s2 (seed {seed}), beyond {MAX_BASE_ACCELERATION} m/s2 (1000 g), the base acceleration the model takes",
+                self.rms()
+            ));
+        }
+        Ok(series)
     }
 }
 
@@ -497,6 +517,31 @@ mod tests {
         assert!(e.starts_with("a.csv:2:"), "{e}");
         let too_fast = Psd::iso_16750_3_vehicle_body().synthesize(1.0, 1500.0, 1);
         assert!(too_fast.unwrap_err().contains("twice"));
+    }
+
+    #[test]
+    fn a_base_acceleration_beyond_what_the_model_takes_is_refused_as_the_fmus_input_is() {
+        // the FMU's base_ax and base_ay take [-1e4, 1e4] m/s2: a record or a synthesized
+        // vibration beyond it is refused before it runs, with the line of the sample
+        let at_limit = format!("time_s,ax_mps2,ay_mps2\n0,0,0\n0.01,0,-{MAX_BASE_ACCELERATION}\n");
+        assert!(BaseSignal::parse_csv(&at_limit, "a.csv").is_ok());
+        let e = BaseSignal::parse_csv("time_s,ax_mps2,ay_mps2\n0,0,0\n0.01,50000,0\n", "a.csv")
+            .unwrap_err();
+        assert!(
+            e.starts_with("a.csv:3: ax_mps2 = 50000 is beyond 10000 m/s2"),
+            "{e}"
+        );
+        let e = BaseSignal::parse_csv("time_s,ax_mps2,ay_mps2\n0,0,-1e4\n0.01,0,-1.5e4\n", "a.csv")
+            .unwrap_err();
+        assert!(e.starts_with("a.csv:3: ay_mps2 = -15000 is beyond"), "{e}");
+        // about 10^4 m/s2 rms: its peaks reach several times that
+        let loud = Psd::new(vec![(10.0, 1e5), (1000.0, 1e5)]).unwrap();
+        let e = loud.synthesize(1.0, 4096.0, 1).unwrap_err();
+        assert!(e.contains("beyond 10000 m/s2"), "{e}");
+        let default = Psd::iso_16750_3_vehicle_body()
+            .synthesize(5.0, 8192.0, 1)
+            .unwrap();
+        assert!(default.iter().all(|v| v.abs() <= MAX_BASE_ACCELERATION));
     }
 
     #[test]

@@ -5,7 +5,7 @@
 use crate::fmu::schema::{by_name, Causality, Kind};
 use crate::fmus::shift_robot::variables::VARIABLES;
 use crate::model::scenario::{Process, PAPER_T_MAX};
-use crate::model::Settings;
+use crate::model::{Settings, MAX_BASE_ACCELERATION};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use toml::Spanned;
@@ -266,8 +266,11 @@ impl Study {
             Some(sp) => {
                 let k = sp.get_ref();
                 let bad = |m: String| at(sp.span(), format!("[study.shock]: {m}"));
-                if !(k.peak.is_finite() && k.peak > 0.0 && k.peak <= 1e4) {
-                    return Err(bad(format!("peak = {} must be in (0, 10000] m/s2", k.peak)));
+                if !(k.peak.is_finite() && k.peak > 0.0 && k.peak <= MAX_BASE_ACCELERATION) {
+                    return Err(bad(format!(
+                        "peak = {} must be in (0, {MAX_BASE_ACCELERATION}] m/s2 (1000 g, the base acceleration the model takes)",
+                        k.peak
+                    )));
                 }
                 if !(k.duration_ms.is_finite() && k.duration_ms > 0.0 && k.duration_ms <= 1e4) {
                     return Err(bad(format!(

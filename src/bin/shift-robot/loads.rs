@@ -7,7 +7,7 @@ use clap::Args;
 use rayon::prelude::*;
 use serde::Serialize;
 use shift_robot::model::vehicle::{self, BaseSignal, LoadOutcome, Psd};
-use shift_robot::model::Config;
+use shift_robot::model::{Config, MAX_BASE_ACCELERATION};
 use shift_robot::physics::{BaseAccel, Detent};
 use std::io::Write;
 use std::path::PathBuf;
@@ -30,7 +30,7 @@ pub struct LoadArgs {
 pub struct ShockArgs {
     /// Peak acceleration of the pulse (m/s²): ISO 16750-3's shock for devices on the body is
     /// 500 m/s² for 6 ms.
-    #[arg(long, default_value_t = 500.0, value_parser = positive, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 500.0, value_parser = base_peak, allow_hyphen_values = true)]
     pub peak: f64,
     /// Duration of the pulse (ms).
     #[arg(long, default_value_t = 6.0, value_parser = positive, allow_hyphen_values = true)]
@@ -69,6 +69,19 @@ pub struct LoadRow {
     pub direction: String,
     #[serde(flatten)]
     pub outcome: LoadOutcome,
+}
+
+/// `--peak`: positive, and within the base acceleration the model takes (the FMU's base_ax and
+/// base_ay range, `simulate --base-ax`'s, a shock study's).
+fn base_peak(s: &str) -> Result<f64, String> {
+    let v = positive(s)?;
+    if v <= MAX_BASE_ACCELERATION {
+        Ok(v)
+    } else {
+        Err(format!(
+            "`{s}` m/s2 is beyond {MAX_BASE_ACCELERATION} m/s2 (1000 g), the base acceleration the model takes"
+        ))
+    }
 }
 
 /// The directions asked for, or `default`.
