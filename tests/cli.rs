@@ -185,6 +185,21 @@ fn bad_values_are_rejected_with_a_message() {
 }
 
 #[test]
+fn a_load_direction_given_twice_is_refused_whatever_its_spelling() {
+    for (dirs, again) in [
+        ("45,45", "`45` again"),
+        ("+x,0", "`+x` again"),
+        ("-y,270", "`-y` again"),
+        ("0,360", "`0` again"),
+    ] {
+        for command in ["shock", "vibration"] {
+            let (ok, _, err) = cli(&[command, "--direction", dirs]);
+            assert!(!ok && err.contains(again), "{command} {dirs}: {err}");
+        }
+    }
+}
+
+#[test]
 fn a_base_acceleration_beyond_1000_g_is_refused_by_every_command_that_takes_one() {
     // the FMU's base_ax and base_ay take [-1e4, 1e4] m/s2: so does every native way in
     let dir = scratch("base_range");

@@ -17,7 +17,7 @@ use std::sync::Arc;
 #[derive(Args)]
 pub struct LoadArgs {
     /// Directions of the load in the lever plane: +x, -x, +y, -y, or angles in degrees from +X
-    /// toward +Y, comma-separated.
+    /// toward +Y, comma-separated, each once.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub direction: Vec<String>,
     /// Time after the load for the lever to come to rest (s).
@@ -84,17 +84,30 @@ fn base_peak(s: &str) -> Result<f64, String> {
     }
 }
 
-/// The directions asked for, or `default`.
+/// The directions asked for, or `default`. One direction given twice (`45,45`, `+x,0`,
+/// `0,360`) is refused: its cases would count twice in the held count.
 fn directions(a: &LoadArgs, default: &[&str]) -> Result<Vec<(String, BaseAccel)>, String> {
     let names: Vec<String> = if a.direction.is_empty() {
         default.iter().map(|s| s.to_string()).collect()
     } else {
         a.direction.clone()
     };
-    names
+    let dirs = names
         .into_iter()
         .map(|n| vehicle::direction(&n).map(|d| (n, d)))
-        .collect()
+        .collect::<Result<Vec<_>, _>>()?;
+    for (i, (name, d)) in dirs.iter().enumerate() {
+        // unit vectors: the same direction to rounding of the angle's cosine and sine
+        if let Some((first, _)) = dirs[..i]
+            .iter()
+            .find(|(_, e)| (d.ax - e.ax).hypot(d.ay - e.ay) < 1e-9)
+        {
+            return Err(format!(
+                "--direction `{name}` is the direction `{first}` again: give each once"
+            ));
+        }
+    }
+    Ok(dirs)
 }
 
 /// Every gear, lever alone and with the robot, under each direction's signal.
