@@ -453,6 +453,28 @@ impl Study {
                     ))
                 }
             };
+            // a value twice is one grid point run twice, and counted twice in its summary
+            if let Some((i, v)) = values
+                .iter()
+                .enumerate()
+                .find(|(i, v)| values[..*i].contains(v))
+            {
+                return Err(at(
+                    spec.span(),
+                    format!(
+                        "{n}: the value {} is in the grid twice (values {} and {}): give each once",
+                        crate::number::format_real(*v),
+                        values.iter().position(|w| w == v).unwrap_or(0) + 1,
+                        i + 1
+                    ),
+                ));
+            }
+            if fixed.iter().any(|f| f.0 == *n) {
+                return Err(at(
+                    name.span(),
+                    format!("`{n}` is both fixed and swept: the grid's values would replace the fixed one"),
+                ));
+            }
             points = points.saturating_mul(values.len() as u64);
             grid.push(Axis {
                 name: n.clone(),
@@ -466,6 +488,19 @@ impl Study {
                     "{points} grid points times {samples} samples is more than {MAX_RUNS} runs"
                 ),
             ));
+        }
+        // the grid's lever angles place the block by setting its joint angle in every run
+        if parsed.grid.keys().any(|k| k.get_ref() == BLOCK_AXIS) {
+            let names = parsed.fixed.keys().chain(parsed.grid.keys());
+            if let Some(k) = names
+                .chain(parsed.uncertain.keys())
+                .find(|k| k.get_ref() == "limit_block_joint_angle")
+            {
+                return Err(at(
+                    k.span(),
+                    format!("`limit_block_joint_angle` and `{BLOCK_AXIS}` both place the limit block: the grid's lever angles would replace the joint angle; give one"),
+                ));
+            }
         }
         let mut uncertain = Vec::new();
         for (name, spec) in &parsed.uncertain {
@@ -789,5 +824,54 @@ restitution = { distribution = "truncated_normal", std = 0.05, low = 0.45, high 
             e.starts_with("s.toml:8:") && e.contains("not a real parameter"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_grid_value_twice_or_a_parameter_given_two_ways_is_refused_with_its_line() {
+        // a value twice would be one grid point run and summarized twice
+        let e = refused((
+            "{ from = 71.0, to = 72.0, step = 0.5 }",
+            "[71.0, 71.5, 71.0]",
+        ));
+        assert!(
+            e.starts_with("s.toml:8: limit_block_lever_angle_deg: the value 71 is in the grid twice (values 1 and 3)"),
+            "{e}"
+        );
+        // a swept value would replace the fixed one
+        let e = refused((
+            "[grid]\n",
+            "[fixed]\nmu = 0.15\n[grid]\nmu = [0.14, 0.16]\n",
+        ));
+        assert!(
+            e.starts_with("s.toml:10: `mu` is both fixed and swept"),
+            "{e}"
+        );
+        // the grid's lever angles set the block's joint angle in every run: a joint angle fixed,
+        // swept or uncertain beside them would be replaced
+        for (table, entry) in [
+            ("[fixed]", "limit_block_joint_angle = 3.3"),
+            ("[grid]", "limit_block_joint_angle = [3.3, 3.31]"),
+            (
+                "[uncertain]",
+                "limit_block_joint_angle = { distribution = \"normal\", mean = 3.3, std = 0.01 }",
+            ),
+        ] {
+            let e = if table == "[fixed]" {
+                refused(("[grid]\n", &format!("[fixed]\n{entry}\n[grid]\n")))
+            } else {
+                refused((&format!("{table}\n"), &format!("{table}\n{entry}\n")))
+            };
+            assert!(
+                e.contains("`limit_block_joint_angle` and `limit_block_lever_angle_deg` both place the limit block"),
+                "{table}: {e}"
+            );
+        }
+        // a fixed value centring an uncertain one stays a feature
+        let s = Study::parse(
+            &GOOD.replace("[grid]\n", "[fixed]\nmu = 0.15\n[grid]\n"),
+            "s.toml",
+        )
+        .unwrap();
+        assert!(s.fixed.iter().any(|f| f.0 == "mu"));
     }
 }
