@@ -12,8 +12,9 @@ Usage: python scripts/shiftrig.py [--ssp target/fmu/ShiftRig.ssp] [--tool libcos
 
 With --report DIR it also runs the force-travel characteristic through the SSP beside --ssp,
 ShiftCharacteristic.ssp (the controller's sweep from P's notch to S's), in the same tool, and
-writes what both recorded (DIR/rig.json, DIR/rig.csv, DIR/characteristic.csv) and the test
-report DIR/report.html from them (`shift-robot report DIR`, with --spec judged there).
+writes what both recorded (DIR/rig.json, with the robot's parameters as the run had them,
+DIR/rig.csv, DIR/characteristic.csv) and the test report DIR/report.html from them (`shift-robot
+report DIR`, with --spec judged there).
 
 With --shifter FILE (a shifter file, as the CLI's --shifter) the robot gets the file's parameters
 and plate, starts in the notch of P on that plate, and the controller gets its crests (from
@@ -308,9 +309,48 @@ def summary(result):
             + (" after a gear-skip" if any(s["gear_skip"] for s in result["shifts"]) else ""))
 
 
-def write_recording(result, sweep, out):
+def parameter_sets(ssp):
+    """(the SSD's root, {component: (set name, {parameter: (type, value text)})}) of an SSP's
+    inline parameter sets."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    sets = {}
+    for c in root.iter(f"{{{ns['ssd']}}}Component"):
+        for ps in c.iter(f"{{{ns['ssv']}}}ParameterSet"):
+            values = {}
+            for p in ps.iter(f"{{{ns['ssv']}}}Parameter"):
+                (v,) = list(p)
+                values[p.get("name")] = (v.tag.split("}")[1], v.get("value"))
+            sets[c.get("name")] = (ps.get("name"), values)
+    return root, sets
+
+
+def robot_parameters(ssp, overrides=()):
+    """The robot's parameter values a run of `ssp` has where they differ from the FMU's start
+    values: its parameter set, then the robot's `overrides` (what rig.json records for the
+    report)."""
+    def value(tag, text):
+        if tag == "Boolean":
+            return text == "true"
+        if tag == "String":
+            return text
+        return int(text) if tag.startswith("Int") else float(text)
+
+    values = {name: value(tag, text) for name, (tag, text) in parameter_sets(ssp)[1]["robot"][1].items()}
+    values.update({name: v for comp, name, v in overrides if comp == "robot"})
+    return values
+
+
+def write_recording(result, sweep, out, robot=None):
     """What `shift-robot report DIR` reads: the rig's shifts (rig.json, as `shift-robot --json
-    rig` names them), its series (rig.csv) and the characteristic's sweep (characteristic.csv)."""
+    rig` names them, with `robot`, the robot's parameter values the run had where they differ
+    from the FMU's start values), its series (rig.csv) and the characteristic's sweep
+    (characteristic.csv)."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows = [dict(from_=GEARS[s["from"]], to=GEARS[s["to"]], released_at_deg=s["released_at"] / DEG,
@@ -321,7 +361,10 @@ def write_recording(result, sweep, out):
             for s in result["shifts"]]
     for r in rows:
         r["from"] = r.pop("from_")
-    (out / "rig.json").write_text(json.dumps(dict(shifts=rows, summary=summary(result)), indent=1))
+    recorded = dict(shifts=rows, summary=summary(result))
+    if robot is not None:
+        recorded["robot_parameters"] = robot
+    (out / "rig.json").write_text(json.dumps(recorded, indent=1))
 
     def csv(path, series, names):
         lines = [",".join(names)]
@@ -430,9 +473,9 @@ def main():
         sweep = run(str(char_ssp), args.step, [o for o in overrides if o[1] != "limit_block_enabled"])
         if sweep["stage"] != 3:
             raise SystemExit(f"{char_ssp}: the controller's sweep did not end (stage {sweep['stage']})")
-        write_recording(result, sweep, args.report)
-        cmd = ["--json"] + (["--shifter", args.shifter] if args.shifter else [])
-        cmd += ["report", args.report] + (["--spec", args.spec] if args.spec else [])
+        # the report describes the robot as it ran: the SSP's parameter set and our start values
+        write_recording(result, sweep, args.report, robot_parameters(args.ssp, overrides))
+        cmd = ["--json", "report", args.report] + (["--spec", args.spec] if args.spec else [])
         made = json.loads(shift_robot_cli.run(cmd))
         print(f"characteristic through {char_ssp}:")
         for t in made["transitions"]:

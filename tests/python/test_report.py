@@ -137,3 +137,32 @@ def test_characteristic_report_builds_the_plate_once_and_warns_of_a_shallow_notc
     assert len(warnings) == 1, r.stderr
     assert "the plate has 1 notch shallower" in warnings[0] and "that is not a gear (" in warnings[0]
     assert (tmp_path / "report.html").stat().st_size > 10_000
+
+
+def test_a_recorded_run_is_reported_with_the_robot_it_ran_with_and_refuses_another_shifter(tmp_path):
+    """rig.json records the robot's parameters the SSP run had (its parameter set and
+    shiftrig.py's start values): `shift-robot report DIR` describes that shifter, not the
+    shipped one, whoever runs it again, and refuses a shifter or tolerance given beside them."""
+    shifter = tmp_path / "stiff.toml"
+    shifter.write_text(f'profile = "{ROOT / "resources" / "detent_profile.csv"}"\ndetent_k = 13500.0\ndetent_x0 = 0.0039\n')
+    rec = tmp_path / "rec"
+    subprocess.run([str(ROOT / "venv" / "bin" / "python"), str(ROOT / "scripts" / "shiftrig.py"), "--shifter",
+                    str(shifter), "--no-limit-block", "--report", str(rec), "--out", str(tmp_path / "fig")],
+                   capture_output=True, check=True, cwd=ROOT)
+    import json
+    robot = json.loads((rec / "rig.json").read_text())["robot_parameters"]
+    assert robot["detent_k"] == 13500.0 and robot["limit_block_enabled"] is False
+    first = (rec / "report.html").read_text()
+    assert "<tr><td><code>detent_k</code></td><td>13500</td>" in first
+    # the tool alone, later: the same report
+    subprocess.run([EXE, "report", str(rec)], capture_output=True, check=True)
+    assert (rec / "report.html").read_text() == first
+    for option in (["--shifter", str(ROOT / "resources" / "shifter.toml")], ["--rel-tol", "1e-6"]):
+        r = subprocess.run([EXE, *option, "report", str(rec)], capture_output=True, text=True)
+        assert r.returncode == 1 and f"{option[0]} cannot apply to `report {rec}`" in r.stderr, r.stderr
+    # a parameter ShiftRobot does not have, or of the wrong type, is refused naming rig.json
+    for bad, says in ((dict(robot, colour=1.0), "`colour` = 1.0 is not a parameter of ShiftRobot"),
+                      (dict(robot, detent_k="stiff"), "`detent_k` = \"stiff\" is not a number")):
+        (rec / "rig.json").write_text(json.dumps(dict(json.loads((rec / "rig.json").read_text()), robot_parameters=bad)))
+        r = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True)
+        assert r.returncode == 1 and f"{rec / 'rig.json'}: robot_parameters: {says}" in r.stderr, r.stderr

@@ -43,24 +43,7 @@ def test_ssp_validates_against_the_ssp_schema_with_both_components_connected():
         assert ("controller", command, "robot", command) in ends
 
 
-def parameter_sets(ssp):
-    """{component: (set name, {parameter: (type, value)})} of an SSP's inline parameter sets."""
-    import xml.etree.ElementTree as ET
-    import zipfile
-
-    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-          "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
-    with zipfile.ZipFile(ssp) as z:
-        root = ET.fromstring(z.read("SystemStructure.ssd"))
-    sets = {}
-    for c in root.iter(f"{{{ns['ssd']}}}Component"):
-        for ps in c.iter(f"{{{ns['ssv']}}}ParameterSet"):
-            values = {}
-            for p in ps.iter(f"{{{ns['ssv']}}}Parameter"):
-                (v,) = list(p)
-                values[p.get("name")] = (v.tag.split("}")[1], v.get("value"))
-            sets[c.get("name")] = (ps.get("name"), values)
-    return root, sets
+parameter_sets = shiftrig.parameter_sets
 
 
 @pytest.mark.parametrize("ssp", [SSP, SSP3], ids=["fmi2", "fmi3"])

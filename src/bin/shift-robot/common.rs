@@ -114,20 +114,37 @@ impl Global {
         Ok(detent)
     }
 
+    /// Where the shifter, the plate and the tolerances come from elsewhere (`what` says where):
+    /// an error naming the first of their options given, which would be ignored.
+    pub fn refuse_shifter_options(&self, what: &str) -> Result<(), String> {
+        let model = [
+            ("--shifter", self.shifter.is_some()),
+            ("--profile", self.profile.is_some()),
+            ("--profile-noise", self.plate.profile_noise.is_some()),
+            ("--min-detent-depth", self.plate.min_detent_depth.is_some()),
+        ];
+        match first_given(&model).or_else(|| first_given(&self.tolerances_given())) {
+            Some(flag) => Err(format!("{flag} cannot apply to {what}")),
+            None => Ok(()),
+        }
+    }
+
+    fn tolerances_given(&self) -> [(&'static str, bool); 2] {
+        [
+            ("--rel-tol", self.tol.rel_tol.is_some()),
+            ("--abs-tol", self.tol.abs_tol.is_some()),
+        ]
+    }
+
     /// For a command that integrates nothing (`instead` says what it does): an error naming
     /// the tolerance given, which would be ignored.
     pub fn refuse_tolerances(&self, command: &str, instead: &str) -> Result<(), String> {
-        for (flag, given) in [
-            ("--rel-tol", self.tol.rel_tol.is_some()),
-            ("--abs-tol", self.tol.abs_tol.is_some()),
-        ] {
-            if given {
-                return Err(format!(
-                    "{flag} cannot apply to `{command}`, which integrates nothing: {instead}"
-                ));
-            }
+        match first_given(&self.tolerances_given()) {
+            Some(flag) => Err(format!(
+                "{flag} cannot apply to `{command}`, which integrates nothing: {instead}"
+            )),
+            None => Ok(()),
         }
-        Ok(())
     }
 
     /// The FMU settings these options stand for: the shifter file's parameters, the plate (an
@@ -209,6 +226,11 @@ pub fn write_file(path: &std::path::Path, text: &str) -> Result<(), String> {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
     std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The first of `flags` (an option and whether it was given) that was given.
+fn first_given(flags: &[(&'static str, bool)]) -> Option<&'static str> {
+    flags.iter().find(|f| f.1).map(|f| f.0)
 }
 
 /// One line of the tool's output on stdout (the [`out!`] macro). When the reader has closed the

@@ -7,18 +7,31 @@
 //! - `characteristic.csv`: the characteristic's sweep (`time,phi1,effort,stage`; the rows of
 //!   stage 5, the sweep, are the curve), as ShiftCharacteristic.ssp's controller gives it.
 //!
+//! `rig.json` may also hold `robot_parameters`, the robot's parameter values the run had where
+//! they differ from the FMU's start values (name to number, Boolean or string, as the model
+//! description names them; scripts/shiftrig.py writes them from the SSP's parameter set and its
+//! own start values). The report then describes that robot and shifter, and the command line's
+//! shifter, plate and tolerance options cannot apply. Without them, they come from those options
+//! (the shipped shifter by default).
+//!
 //! The metrics of the recorded characteristic come from the same code as the quasi-static one's
-//! (between the notches of the shifter given with `--shifter`, or the shipped one's), and
-//! `--spec` judges them and the shifts as `rig --spec` does. Writes DIR/report.html.
+//! (between the notches of that shifter), and `--spec` judges them and the shifts as `rig
+//! --spec` does. Writes DIR/report.html.
 
 use crate::common::*;
 use crate::rig::{all_checks, write_report, ShiftRow};
 use clap::Args;
+use shift_robot::fmu::schema::{by_name, Causality, Kind};
+use shift_robot::fmus::shift_robot::variables::VARIABLES;
 use shift_robot::model::quality::{Characteristic, Spec};
 use shift_robot::model::Outputs;
+use shift_robot::model::Settings;
+use shift_robot::physics::{default_resources_dir, load_detent};
 use shift_robot::rig::system::RigSample;
 use shift_robot::rig::{Command, Stage};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 // The test report of a recorded run.
 #[derive(Args)]
@@ -34,6 +47,39 @@ pub struct RecordedArgs {
 struct RecordedRig {
     shifts: Vec<ShiftRow>,
     summary: String,
+    /// The robot's parameters the run had, where they differ from the FMU's start values.
+    #[serde(default)]
+    robot_parameters: Option<BTreeMap<String, serde_json::Value>>,
+}
+
+/// The settings of a recording's `robot_parameters` (`file` names rig.json in errors): each set
+/// through ShiftRobot's variable table by its name, then the settings' own checks.
+fn recorded_settings(
+    values: &BTreeMap<String, serde_json::Value>,
+    file: &str,
+) -> Result<Settings, String> {
+    let mut s = Settings::default();
+    for (name, v) in values {
+        let bad = |what: &str| format!("{file}: robot_parameters: `{name}` = {v} is not {what}");
+        match by_name(VARIABLES, name).filter(|r| r.causality == Causality::Parameter) {
+            Some(r) => match r.kind {
+                Kind::RealSetting { set, .. } => {
+                    set(&mut s, v.as_f64().ok_or_else(|| bad("a number"))?)
+                }
+                Kind::BoolSetting { set, .. } => {
+                    set(&mut s, v.as_bool().ok_or_else(|| bad("a Boolean"))?)
+                }
+                Kind::StringSetting { set, .. } => {
+                    set(&mut s, v.as_str().ok_or_else(|| bad("a string"))?)
+                }
+                _ => return Err(bad("a parameter of ShiftRobot")),
+            },
+            None => return Err(bad("a parameter of ShiftRobot")),
+        }
+    }
+    s.validate()
+        .map_err(|e| format!("{file}: robot_parameters: {e}"))?;
+    Ok(s)
 }
 
 fn read(path: &Path) -> Result<String, String> {
@@ -104,12 +150,26 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
     let rig: RecordedRig = serde_json::from_str(&read(&json)?)
         .map_err(|e| format!("{}:{}: {e}", json.display(), e.line()))?;
     let samples = samples(&a.dir.join("rig.csv"))?;
-    let detent = cli.detent()?;
+    let (settings, profile, detent) = match &rig.robot_parameters {
+        Some(values) => {
+            cli.refuse_shifter_options(&format!(
+                "`report {}`, whose recording names the robot's parameters ({})",
+                a.dir.display(),
+                json.display()
+            ))?;
+            let s = recorded_settings(values, &json.display().to_string())?;
+            let profile = s.profile_path(&default_resources_dir());
+            let detent = Arc::new(load_detent(&profile, s.detent)?);
+            (s, profile, detent)
+        }
+        None => (cli.settings()?, cli.profile_path()?, cli.detent()?),
+    };
     let c = Characteristic::from_points(sweep(&a.dir.join("characteristic.csv"))?, &detent.gears)?;
     let spec = a.spec.as_deref().map(Spec::load).transpose()?;
     let checks = all_checks(spec.as_ref(), &c, &rig.shifts);
     let path = write_report(
-        cli,
+        &settings,
+        &profile,
         &a.dir,
         &rig.shifts,
         &rig.summary,

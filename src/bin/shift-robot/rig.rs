@@ -256,7 +256,8 @@ fn report_and_print(
         let c = shift_robot::model::quality::characteristic(&base.robot, &detent)?;
         let all = all_checks(spec.as_ref(), &c, rows);
         let path = write_report(
-            cli,
+            &cli.settings()?,
+            &cli.profile_path()?,
             dir,
             rows,
             summary,
@@ -357,7 +358,8 @@ fn write_rig_csv(
 /// The test report of a rig run and a characteristic (see [`crate::report`]).
 #[allow(clippy::too_many_arguments)]
 pub fn write_report(
-    cli: &Global,
+    settings: &shift_robot::model::Settings,
+    profile: &std::path::Path,
     dir: &std::path::Path,
     rows: &[ShiftRow],
     summary: &str,
@@ -388,8 +390,8 @@ pub fn write_report(
     crate::report::write(
         dir,
         &crate::report::Report {
-            settings: &cli.settings()?,
-            profile: cli.profile_path()?.display().to_string(),
+            settings,
+            profile: profile.display().to_string(),
             shifts: &lines,
             summary,
             samples,
@@ -414,7 +416,8 @@ pub fn report_with_default_rig(
     let run = run_sequence(&base, detent, &default_args())?;
     let checks = all_checks(spec, c, &run.rows);
     write_report(
-        cli,
+        &cli.settings()?,
+        &cli.profile_path()?,
         dir,
         &run.rows,
         &run.summary,
