@@ -147,3 +147,11 @@ def noisy_plate(path, sigma, seed):
         x, y = (float(c) for c in line.split(","))
         out.append(f"{x!r},{y + 1e3 * sigma * rng.standard_normal()!r}")
     path.write_text("\n".join(out) + "\n")
+
+
+def assert_refused_in_the_tools_words(res, says):
+    """A script that runs the command-line tool ended as the tool did when it refused its input:
+    status 1, the tool's own message on stderr (`says` in it), and no Python traceback."""
+    assert res.returncode == 1, res.stderr
+    assert res.stderr.startswith("shift-robot: error: ") and says in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr, res.stderr

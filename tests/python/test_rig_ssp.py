@@ -11,7 +11,7 @@ import pytest
 from fmpy.ssp.ssd import read_ssd
 from fmpy.validation import validate_fmu
 
-from conftest import GEARS, ROOT, native, noisy_plate
+from conftest import GEARS, ROOT, assert_refused_in_the_tools_words, native, noisy_plate
 
 sys.path.insert(0, str(ROOT / "scripts"))
 import shiftrig  # noqa: E402
@@ -123,9 +123,7 @@ def test_shiftrig_refuses_a_missing_or_malformed_shifter_file_in_the_tools_words
         shifter.write_text(content)
     res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--out", str(tmp_path / "out"),
                           "--shifter", str(shifter)], cwd=ROOT, capture_output=True, text=True)
-    assert res.returncode == 1, res.stderr
-    assert res.stderr.startswith("shift-robot: error: ") and says in res.stderr, res.stderr
-    assert "Traceback" not in res.stderr, res.stderr
+    assert_refused_in_the_tools_words(res, says)
 
 
 def test_rig_controller_fmu_passes_fmpys_validation():

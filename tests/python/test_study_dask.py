@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, noisy_plate
+from conftest import ROOT, assert_refused_in_the_tools_words, noisy_plate
 
 STUDY = """
 [study]
@@ -260,7 +260,6 @@ def test_study_dask_refuses_a_bad_or_inapplicable_option_before_it_plans(tmp_pat
     assert not out.exists(), "nothing planned or written"
 
 
-
 @pytest.mark.parametrize("content, says", [
     (None, "cannot read: No such file or directory"),
     ('[study]\nsamples = "many"\n', "study.toml:2: "),
@@ -272,7 +271,5 @@ def test_study_dask_refuses_a_missing_or_malformed_study_file_in_the_tools_words
         study.write_text(content)
     res = subprocess.run([sys.executable, str(ROOT / "scripts" / "study_dask.py"), str(study),
                           "--out", str(tmp_path / "out")], capture_output=True, text=True)
-    assert res.returncode == 1, res.stderr
-    assert res.stderr.startswith("shift-robot: error: ") and says in res.stderr, res.stderr
-    assert "Traceback" not in res.stderr, res.stderr
+    assert_refused_in_the_tools_words(res, says)
     assert not (tmp_path / "out" / "plan.csv").exists()
