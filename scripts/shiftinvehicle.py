@@ -15,11 +15,10 @@ acceleration at the shifter's mount along the lever plane's X and Y in m/s²):
 """
 
 import argparse
-import json
 import pathlib
 import sys
 
-import shift_robot_cli
+import shiftrig
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NS = 1_000_000_000
@@ -57,9 +56,10 @@ def main():
     if not (args.step > 0 and args.stop >= args.step):
         ap.error("--step must be > 0 and --stop at least one step")
     rows = run(args.ssp, args.step, args.stop)
-    plate = json.loads(shift_robot_cli.run(["--json", "plate"]))
     start = rows[0][2]
-    notch = plate["gears"][start]["notch_rad"]
+    # the robot starts at rest in its gear's notch of the SSP's shifter (fmu-build --ssp-shifter
+    # may have written another plate than the shipped one): its start angle, phi0
+    notch = shiftrig.robot_parameters(args.ssp)["phi0"]
     left = [r for r in rows if r[2] != start]
     excursion = max(abs(r[1] - notch) for r in rows)
     print(f"The shifter in a vehicle through {args.ssp} in libcosim, {args.stop:g} s, step {args.step * 1e3:g} ms")

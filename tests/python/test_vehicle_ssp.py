@@ -84,3 +84,35 @@ def test_a_users_own_vehicle_fmu_takes_the_cars_place_as_the_readme_shows(tmp_pa
     assert "the lever in D jumped out of its gear" in out and "|ay| 200.00" in out, out
     ssd = zipfile.ZipFile(ROOT / "out" / "my-vehicle" / "ShiftInVehicle.ssp").read("SystemStructure.ssd").decode()
     assert 'startConnector="a_long" endElement="robot" endConnector="base_ax"' in ssd
+
+
+def test_the_vehicle_ssp_of_another_shifter_measures_the_excursion_from_that_shifters_notch(tmp_path):
+    """fmu-build --ssp-shifter puts the lever at rest in D's notch of the shifter's plate; a
+    plate turned 2 deg about the pivot moves that notch by 2 deg. shiftinvehicle.py measures the
+    excursion from the robot's start angle in the SSP, not from the shipped plate's notch."""
+    rows = (ROOT / "resources" / "detent_profile.csv").read_text().split()
+    turn = math.radians(2.0)
+    out = [rows[0]]
+    for row in rows[1:]:
+        x, y = (float(v) for v in row.split(","))
+        out.append(f"{x * math.cos(turn) - y * math.sin(turn)!r},{x * math.sin(turn) + y * math.cos(turn)!r}")
+    (tmp_path / "turned.csv").write_text("\n".join(out) + "\n")
+    (tmp_path / "turned.toml").write_text('profile = "turned.csv"\n')
+    subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-build", "--", "--no-build", "--out-dir",
+                    str(tmp_path / "fmu"), "--ssp-shifter", str(tmp_path / "turned.toml"), "--vehicle",
+                    str(ROOT / "target" / "vehicle" / "Car.fmu")], cwd=ROOT, check=True, capture_output=True)
+    series = tmp_path / "vehicle.csv"
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftinvehicle.py"), "--ssp",
+                          str(tmp_path / "fmu" / "ShiftInVehicle.ssp"), "--csv", str(series)],
+                         capture_output=True, text=True, check=True)
+    excursion = float(re.search(r"largest excursion from the notch ([\d.]+) deg", res.stdout).group(1))
+    assert "the lever in D held its gear" in res.stdout, res.stdout
+    # the notch of D on the turned plate, from the tool, against the lever's recorded angle
+    import json
+    plate = json.loads(subprocess.run([CLI, "--json", "--shifter", str(tmp_path / "turned.toml"), "plate"],
+                                      capture_output=True, text=True, check=True).stdout)
+    notch = next(g["notch_rad"] for g in plate["gears"] if g["name"] == "D")
+    phi1 = np.loadtxt(series, delimiter=",", skiprows=1)[:, 1]
+    assert abs(excursion - math.degrees(np.max(np.abs(phi1 - notch)))) < 1e-3, res.stdout
+    # the shipped plate's notch lies 2 deg away: measured from it, the excursion would exceed 1 deg
+    assert excursion < 1.0, res.stdout
