@@ -185,7 +185,10 @@ fn bad_values_are_rejected_with_a_message() {
 }
 
 #[test]
-fn a_load_direction_given_twice_is_refused_whatever_its_spelling() {
+fn a_load_direction_or_a_block_position_given_twice_is_refused_whatever_its_spelling() {
+    // one position twice would be one row of the sweep twice
+    let (ok, _, err) = cli(&["sweep-limit", "--angles", "72,71.5,72.0"]);
+    assert!(!ok && err.contains("--angles lists 72 deg twice"), "{err}");
     for (dirs, again) in [
         ("45,45", "`45` again"),
         ("+x,0", "`+x` again"),

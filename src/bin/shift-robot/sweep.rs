@@ -38,7 +38,17 @@ pub struct SweepArgs {
 
 pub fn run(cli: &Global, a: &SweepArgs) -> Result<(), String> {
     let list: Vec<f64> = match &a.angles {
-        Some(angles) => angles.clone(),
+        Some(angles) => {
+            // a position twice would be one row twice (a study's grid refuses it alike)
+            if let Some(q) = angles
+                .iter()
+                .enumerate()
+                .find_map(|(i, q)| angles[..i].contains(q).then_some(q))
+            {
+                return Err(format!("--angles lists {q} deg twice: give each once"));
+            }
+            angles.clone()
+        }
         None => {
             if a.to < a.from {
                 return Err(format!("--to {} is below --from {}", a.to, a.from));
