@@ -454,17 +454,19 @@ impl Study {
                 }
             };
             // a value twice is one grid point run twice, and counted twice in its summary
-            if let Some((i, v)) = values
-                .iter()
-                .enumerate()
-                .find(|(i, v)| values[..*i].contains(v))
-            {
+            let repeat = (0..values.len()).find_map(|i| {
+                values[..i]
+                    .iter()
+                    .position(|w| *w == values[i])
+                    .map(|j| (j, i))
+            });
+            if let Some((first, i)) = repeat {
                 return Err(at(
                     spec.span(),
                     format!(
                         "{n}: the value {} is in the grid twice (values {} and {}): give each once",
-                        crate::number::format_real(*v),
-                        values.iter().position(|w| w == v).unwrap_or(0) + 1,
+                        crate::number::format_real(values[i]),
+                        first + 1,
                         i + 1
                     ),
                 ));
