@@ -939,18 +939,16 @@ fn values_converted_to_another_unit_read_in_the_text_as_they_were_given() {
 
 #[test]
 fn a_closed_pipe_ends_the_tool_quietly_and_a_full_disk_is_an_error_not_a_panic() {
-    use std::process::Stdio;
-    // `shift-robot paper | head -1`: the reader is gone before the table is printed (the
-    // table takes tens of milliseconds to compute); the tool ends as a filter killed by SIGPIPE
-    // would, with nothing on stderr
-    let mut child = Command::new(env!("CARGO_BIN_EXE_shift-robot"))
+    // `shift-robot paper | head -1` once head has gone: the pipe's reading end is closed before
+    // the tool starts, so its first line meets a closed pipe whatever the timing; the tool ends
+    // as a filter killed by SIGPIPE would, with nothing on stderr
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let out = Command::new(env!("CARGO_BIN_EXE_shift-robot"))
         .arg("paper")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
+        .stdout(writer)
+        .output()
         .unwrap();
-    drop(child.stdout.take());
-    let out = child.wait_with_output().unwrap();
     assert_eq!(out.status.code(), Some(141));
     assert_eq!(String::from_utf8_lossy(&out.stderr), "");
     // stdout on a full device: the command's error, no panic
