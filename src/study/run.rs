@@ -2,8 +2,8 @@
 //! so that run `i` is the same whatever the thread or the machine that runs it) and the native
 //! runner (rayon over every core; the radius tables that runs share are built once).
 
-use super::spec::{Study, BLOCK_AXIS};
-use crate::fmu::schema::{by_name, Kind};
+use super::spec::{set, Study, BLOCK_AXIS};
+use crate::fmu::schema::by_name;
 use crate::fmus::shift_robot::variables::VARIABLES;
 use crate::model::scenario::{self, joint_angle_for_lever};
 use crate::model::Settings;
@@ -213,15 +213,6 @@ fn shock_gear(shock: &super::spec::Shock, detent: &Detent) -> Result<usize, Stri
                 names.join(", ")
             )
         })
-}
-
-/// Set a parameter of the table by name (a Boolean from 0 or 1).
-fn set(s: &mut Settings, name: &str, v: f64) {
-    match by_name(VARIABLES, name).map(|v| v.kind) {
-        Some(Kind::RealSetting { set, .. }) => set(s, v),
-        Some(Kind::BoolSetting { set, .. }) => set(s, v != 0.0),
-        _ => unreachable!("study names are checked against the table when parsed"),
-    }
 }
 
 /// The settings of one run: the study's base (the process's start and the command line's plate,

@@ -183,6 +183,23 @@ pub struct Study {
     pub base: Settings,
 }
 
+/// Set a parameter of the table by name (a Boolean from 0 or 1).
+pub(super) fn set(s: &mut Settings, name: &str, v: f64) {
+    match by_name(VARIABLES, name).map(|v| v.kind) {
+        Some(Kind::RealSetting { set, .. }) => set(s, v),
+        Some(Kind::BoolSetting { set, .. }) => set(s, v != 0.0),
+        _ => unreachable!("study names are checked against the table when parsed"),
+    }
+}
+
+/// `v` against `name`'s own range, as the model checks each value on its own (the FMU at every
+/// set): a grid or fixed value outside it would fail in every run it is in.
+fn within_own_range(name: &str, v: f64) -> Result<(), String> {
+    let mut s = Settings::default();
+    set(&mut s, name, v);
+    s.validate_values().map_err(|e| e.to_string())
+}
+
 /// A real parameter of the FMU by name, or why not.
 fn real_parameter(name: &str) -> Result<(), String> {
     match by_name(VARIABLES, name) {
@@ -359,6 +376,7 @@ impl Study {
                             format!("{} must be finite", name.get_ref()),
                         ));
                     }
+                    within_own_range(name.get_ref(), *v).map_err(|m| at(value.span(), m))?;
                     *v
                 }
                 FixedValue::Bool(b) => {
@@ -470,6 +488,16 @@ impl Study {
                         i + 1
                     ),
                 ));
+            }
+            if n != BLOCK_AXIS {
+                for (i, &v) in values.iter().enumerate() {
+                    within_own_range(n, v).map_err(|m| {
+                        at(
+                            spec.span(),
+                            format!("{n}: value {} of the grid: {m}", i + 1),
+                        )
+                    })?;
+                }
             }
             if fixed.iter().any(|f| f.0 == *n) {
                 return Err(at(
@@ -589,6 +617,14 @@ impl Study {
                     )))
                 }
             };
+            // a bounded distribution draws up to its bounds: every draw must be a value
+            if let Distribution::Uniform { low, high }
+            | Distribution::TruncatedNormal { low, high, .. } = dist
+            {
+                for (bound, v) in [("low", low), ("high", high)] {
+                    within_own_range(n, v).map_err(|m| bad(format!("its {bound} bound: {m}")))?;
+                }
+            }
             uncertain.push((n.clone(), dist));
         }
         if shock.is_some() {
@@ -825,6 +861,40 @@ restitution = { distribution = "truncated_normal", std = 0.05, low = 0.45, high 
         assert!(
             e.starts_with("s.toml:8:") && e.contains("not a real parameter"),
             "{e}"
+        );
+    }
+
+    #[test]
+    fn a_value_outside_its_parameters_range_is_refused_at_its_line_before_any_run() {
+        // a grid value, a fixed value or a bound of a bounded distribution outside the model's
+        // range would fail in every run that has it
+        let e = refused(("[uncertain]\n", "base_ax = [1.0, 2e4]\n[uncertain]\n"));
+        assert!(
+            e.starts_with("s.toml:10: base_ax: value 2 of the grid: parameter base_ax = 20000 is invalid: it must be within [-10000, 10000]"),
+            "{e}"
+        );
+        let e = refused(("[grid]\n", "[fixed]\nl1 = -0.3\n[grid]\n"));
+        assert!(
+            e.starts_with("s.toml:8: parameter l1 = -0.3 is invalid"),
+            "{e}"
+        );
+        let e = refused(("low = 0.13", "low = -0.01"));
+        assert!(
+            e.starts_with("s.toml:12: mu: its low bound: parameter mu = -0.01 is invalid: it must be finite and >= 0"),
+            "{e}"
+        );
+        let e = refused(("high = 0.65", "high = 1.5"));
+        assert!(
+            e.starts_with(
+                "s.toml:13: restitution: its high bound: parameter restitution = 1.5 is invalid"
+            ),
+            "{e}"
+        );
+        // at the edge of the range is a value
+        let edge = GOOD.replace("[uncertain]\n", "base_ax = [-1e4, 1e4]\n[uncertain]\n");
+        assert_eq!(
+            Study::parse(&edge, "s.toml").unwrap().grid[0].values,
+            [-1e4, 1e4]
         );
     }
 
