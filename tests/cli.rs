@@ -185,6 +185,41 @@ fn bad_values_are_rejected_with_a_message() {
 }
 
 #[test]
+fn a_series_finer_than_its_time_column_or_too_long_for_memory_is_refused_before_the_run() {
+    // the time column has 9 decimals: a finer interval would write rows of one time
+    let (ok, _, err) = cli(&["simulate", "--csv", "/dev/null", "--dt", "1e-10"]);
+    assert!(
+        !ok && err.contains("--dt 1e-10 s is finer than the CSV's time column"),
+        "{err}"
+    );
+    // a mistyped interval over the run would hold billions of points in memory
+    let (ok, _, err) = cli(&["simulate", "--plot", "/nowhere", "--dt", "1e-9"]);
+    assert!(
+        !ok && err.contains("--dt 1e-9 s to --t-end 2 s is 2.000e9 points of the time series, more than 1e7: a larger --dt or a shorter --t-end"),
+        "{err}"
+    );
+    // the rig keeps every communication point
+    let (ok, _, err) = cli(&["rig", "--step", "1e-9"]);
+    assert!(
+        !ok && err.contains("--step 1e-9 s to --t-max 30 s is 3.000e10 points"),
+        "{err}"
+    );
+    let (ok, _, err) = cli(&["rig", "--step", "1e-10", "--t-max", "1e-3"]);
+    assert!(!ok && err.contains("--step 1e-10 s is finer"), "{err}");
+    // a fine interval over a short run is a series
+    let (ok, _, err) = cli(&[
+        "simulate",
+        "--csv",
+        "/dev/null",
+        "--dt",
+        "1e-5",
+        "--t-end",
+        "0.01",
+    ]);
+    assert!(ok, "{err}");
+}
+
+#[test]
 fn a_load_direction_or_a_block_position_given_twice_is_refused_whatever_its_spelling() {
     // one position twice would be one row of the sweep twice
     let (ok, _, err) = cli(&["sweep-limit", "--angles", "72,71.5,72.0"]);

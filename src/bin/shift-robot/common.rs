@@ -217,6 +217,33 @@ pub fn positive(s: &str) -> Result<f64, String> {
     }
 }
 
+/// Most points of a time series a command holds: each is in memory (about 200 bytes) until the
+/// run ends, and a row of its CSV (about 330 bytes), so 10 million is 2 GB of memory and 3 GB of
+/// CSV.
+pub const MAX_SERIES_POINTS: f64 = 1e7;
+
+/// A time series' interval, the option `interval` = (name, s), to the run's end `end` = (name,
+/// s), or why not: an interval finer than the CSV's time column resolves (9 decimals) would
+/// write rows of one time, and more than [`MAX_SERIES_POINTS`] would fill the memory (a mistyped
+/// 1e-9 over 2 s is 2 billion points). Judged before the run, against its longest time.
+pub fn series_interval(interval: (&str, f64), end: (&str, f64)) -> Result<f64, String> {
+    use shift_robot::number::format_real;
+    let ((option, dt), (end_option, t_end)) = (interval, end);
+    let (dt_text, t_text) = (format_real(dt), format_real(t_end));
+    if dt < 1e-9 {
+        return Err(format!(
+            "{option} {dt_text} s is finer than the CSV's time column (9 decimals, 1e-9 s)"
+        ));
+    }
+    let points = t_end / dt;
+    if points > MAX_SERIES_POINTS {
+        return Err(format!(
+            "{option} {dt_text} s to {end_option} {t_text} s is {points:.3e} points of the time series, more than {MAX_SERIES_POINTS:.0e}: a larger {option} or a shorter {end_option}"
+        ));
+    }
+    Ok(dt)
+}
+
 pub fn parse_process(s: &str) -> Result<Process, String> {
     Process::parse(s).ok_or_else(|| format!("`{s}` is not a process (PR, RN, ND, DS)"))
 }

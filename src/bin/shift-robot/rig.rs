@@ -34,7 +34,8 @@ pub struct RigArgs {
     /// Gears in the order they are shifted, each the next toward S.
     #[arg(long, default_value = "PRNDS")]
     pub shift_order: String,
-    /// Communication step between controller and robot (s).
+    /// Communication step between controller and robot (s): 1e-9 s or more, and at most 10
+    /// million steps to --t-max (each is kept for the figures, the report and the CSV).
     #[arg(long, default_value_t = 1e-3, value_parser = positive, allow_hyphen_values = true)]
     pub step: f64,
     /// X slider speed limit (mm/s).
@@ -165,6 +166,8 @@ pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<R
             .map_err(|e| e.to_string())?,
     );
     bar.set_message("rig");
+    // every communication point is kept, for the figures, the report and the CSV
+    series_interval(("--step", a.step), ("--t-max", a.t_max))?;
     let mut samples = Vec::new();
     let mut done = 0;
     system::run(&mut robot, &mut ctrl, a.step, a.t_max, |s| {

@@ -49,7 +49,8 @@ pub struct SimulateArgs {
     /// Write the time series of every output to FILE (CSV).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Output interval of the CSV and the figures (s) [default: 0.001].
+    /// Output interval of the CSV and the figures (s): 1e-9 s or more, and at most 10 million
+    /// rows to --t-end [default: 0.001].
     #[arg(long, value_parser = positive, requires = "series", allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Write PNG figures (lever angle against time; effort against travel for a push) into DIR.
@@ -107,7 +108,7 @@ fn simulate(
     let mut samples: Vec<Outputs> = Vec::new();
     let want_series = a.csv.is_some() || a.plot.is_some();
     let dt = if want_series {
-        a.dt.unwrap_or(1e-3)
+        series_interval(("--dt", a.dt.unwrap_or(1e-3)), ("--t-end", a.t_end))?
     } else {
         f64::INFINITY
     };
