@@ -15,6 +15,7 @@ acceleration at the shifter's mount along the lever plane's X and Y in m/s²):
 """
 
 import argparse
+import math
 import pathlib
 import sys
 
@@ -22,6 +23,8 @@ import shiftrig
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NS = 1_000_000_000
+# most steps of a run (each a row held in memory), as the command line's time series
+MAX_STEPS = 1e7
 GEARS = ["P", "R", "N", "D", "S"]
 
 
@@ -46,15 +49,28 @@ def run(ssp, step=1e-3, stop=5.0):
     return rows
 
 
+def stop_time(text):
+    """argparse type of --stop: seconds, finite and > 0."""
+    stop = float(text)
+    if not (math.isfinite(stop) and stop > 0):
+        raise argparse.ArgumentTypeError(f"{text} s is not a stop time (a finite time > 0)")
+    return stop
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--ssp", default=str(ROOT / "target" / "fmu" / "ShiftInVehicle.ssp"))
-    ap.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
-    ap.add_argument("--stop", type=float, default=5.0, help="stop time (s)")
+    ap.add_argument("--step", type=shiftrig.communication_step, default=1e-3, help="communication step (s)")
+    ap.add_argument("--stop", type=stop_time, default=5.0, help="stop time (s)")
     ap.add_argument("--csv", help="write the time series to this file")
     args = ap.parse_args()
-    if not (args.step > 0 and args.stop >= args.step):
-        ap.error("--step must be > 0 and --stop at least one step")
+    steps = args.stop / args.step
+    if steps < 1:
+        ap.error(f"--stop {args.stop:g} s is shorter than one --step ({args.step:g} s)")
+    # every step is a row held until the run ends, as the command line's series
+    if steps > MAX_STEPS:
+        ap.error(f"--stop {args.stop:g} s at --step {args.step:g} s is {steps:.3e} steps, more than "
+                 f"{MAX_STEPS:.0e}: a larger --step or a shorter --stop")
     rows = run(args.ssp, args.step, args.stop)
     start = rows[0][2]
     # the robot starts at rest in its gear's notch of the SSP's shifter (fmu-build --ssp-shifter

@@ -10,6 +10,7 @@ import sys
 import zipfile
 
 import numpy as np
+import pytest
 
 from conftest import ROOT
 
@@ -116,3 +117,19 @@ def test_the_vehicle_ssp_of_another_shifter_measures_the_excursion_from_that_shi
     assert abs(excursion - math.degrees(np.max(np.abs(phi1 - notch)))) < 1e-3, res.stdout
     # the shipped plate's notch lies 2 deg away: measured from it, the excursion would exceed 1 deg
     assert excursion < 1.0, res.stdout
+
+
+@pytest.mark.parametrize("args, says", [
+    (["--stop", "inf"], "inf s is not a stop time"),
+    (["--stop", "nan"], "nan s is not a stop time"),
+    (["--step", "1e-12"], "1e-12 s is not a communication step"),
+    (["--step", "0.01", "--stop", "0.001"], "--stop 0.001 s is shorter than one --step (0.01 s)"),
+    (["--stop", "1e6"], "--stop 1e+06 s at --step 0.001 s is 1.000e+09 steps, more than 1e+07"),
+])
+def test_shiftinvehicle_refuses_a_run_it_cannot_do_before_it_starts(args, says):
+    """A stop time or step the run cannot have is refused by argparse (status 2) with its reason,
+    before libcosim loads the SSP: no traceback, no run of a billion steps."""
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftinvehicle.py"), *args],
+                         capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and says in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr, res.stderr
