@@ -220,6 +220,25 @@ fn a_series_finer_than_its_time_column_or_too_long_for_memory_is_refused_before_
 }
 
 #[test]
+fn a_sweep_of_more_than_a_million_positions_is_refused_before_any_run() {
+    // a mistyped step would list a billion positions (8 GB) before running the first
+    let (ok, _, err) = cli(&[
+        "sweep-limit",
+        "--from",
+        "71",
+        "--to",
+        "72",
+        "--step",
+        "1e-9",
+    ]);
+    assert!(
+        !ok && err
+            .contains("--from 71 --to 72 --step 1e-9 is 1000000000 positions, more than a million"),
+        "{err}"
+    );
+}
+
+#[test]
 fn a_load_direction_or_a_block_position_given_twice_is_refused_whatever_its_spelling() {
     // one position twice would be one row of the sweep twice
     let (ok, _, err) = cli(&["sweep-limit", "--angles", "72,71.5,72.0"]);

@@ -8,7 +8,7 @@ pub mod spec;
 pub mod summary;
 
 pub use run::{check, plan, run_native, settings_of, PlannedRun, RunOutcome};
-pub use spec::{Distribution, Study, BLOCK_AXIS};
+pub use spec::{range_values, Distribution, Study, BLOCK_AXIS};
 pub use summary::{plan_csv, read_results, results_csv, summarize, Summary};
 
 /// Read and parse a study file.

@@ -183,6 +183,23 @@ pub struct Study {
     pub base: Settings,
 }
 
+/// Most values of a range: a study's grid axis, sweep-limit's positions.
+const MAX_RANGE_VALUES: f64 = 1e6;
+
+/// The values of a range, `from`, `from + step`, ... up to `to` (`to` itself when the steps
+/// reach it within 1e-9 of a step), as a study's `{ from, to, step }` and sweep-limit's
+/// `--from`/`--to`/`--step` give them; or their count where it is more than a million. The
+/// range must have finite `from <= to` and `step > 0`.
+pub fn range_values(from: f64, to: f64, step: f64) -> Result<Vec<f64>, f64> {
+    let count = ((to - from) / step + 1e-9).floor() + 1.0;
+    if count > MAX_RANGE_VALUES {
+        return Err(count);
+    }
+    Ok((0..count as usize)
+        .map(|i| from + i as f64 * step)
+        .collect())
+}
+
 /// Set a parameter of the table by name (a Boolean from 0 or 1).
 pub(super) fn set(s: &mut Settings, name: &str, v: f64) {
     match by_name(VARIABLES, name).map(|v| v.kind) {
@@ -452,16 +469,15 @@ impl Study {
                     {
                         return Err(at(spec.span(), format!("{n}: the range needs finite from <= to and step > 0 (from = {from}, to = {to}, step = {step})")));
                     }
-                    let count = ((to - from) / step + 1e-9).floor() + 1.0;
-                    if count > 1e6 {
-                        return Err(at(
+                    range_values(*from, *to, *step).map_err(|count| {
+                        at(
                             spec.span(),
-                            format!("{n}: {count} grid values is more than a million"),
-                        ));
-                    }
-                    (0..count as usize)
-                        .map(|i| from + i as f64 * step)
-                        .collect()
+                            format!(
+                                "{n}: {} grid values is more than a million",
+                                crate::number::format_real(count)
+                            ),
+                        )
+                    })?
                 }
                 AxisSpec::List(v) if !v.is_empty() && v.iter().all(|x| x.is_finite()) => v.clone(),
                 AxisSpec::List(_) => {

@@ -53,8 +53,16 @@ pub fn run(cli: &Global, a: &SweepArgs) -> Result<(), String> {
             if a.to < a.from {
                 return Err(format!("--to {} is below --from {}", a.to, a.from));
             }
-            let n = ((a.to - a.from) / a.step + 1e-9).floor() as usize;
-            (0..=n).map(|i| a.from + i as f64 * a.step).collect()
+            shift_robot::study::range_values(a.from, a.to, a.step).map_err(|count| {
+                use shift_robot::number::format_real;
+                format!(
+                    "--from {} --to {} --step {} is {} positions, more than a million",
+                    format_real(a.from),
+                    format_real(a.to),
+                    format_real(a.step),
+                    format_real(count)
+                )
+            })?
         }
     };
     let phi0 = a.phi0.map(|d| d * DEG).unwrap_or_else(|| a.process.phi0());
