@@ -31,8 +31,10 @@ pub const OUTCOMES: [&str; 9] = [
 /// The outcomes of a shock study (its `[study.shock]`), in the results table's column order.
 pub const SHOCK_OUTCOMES: [&str; 5] = ["gear", "held", "excursion", "settled", "final_angle"];
 
-/// Largest number of grid points times samples one study may ask for.
-pub const MAX_RUNS: u64 = 50_000_000;
+/// Largest number of grid points times samples one study may ask for. Every run's plan and
+/// outcome is held until the results are written, about 500 bytes a run (56 MB for 100,000 runs
+/// of the tool, measured): 10 million runs is 5 GB.
+pub const MAX_RUNS: u64 = 10_000_000;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -531,7 +533,7 @@ impl Study {
             return Err(at(
                 h.samples.span(),
                 format!(
-                    "{points} grid points times {samples} samples is more than {MAX_RUNS} runs"
+                    "{points} grid points times {samples} samples is more than {MAX_RUNS} runs (each is held in memory until the results are written, about 500 bytes a run)"
                 ),
             ));
         }
@@ -912,6 +914,21 @@ restitution = { distribution = "truncated_normal", std = 0.05, low = 0.45, high 
             Study::parse(&edge, "s.toml").unwrap().grid[0].values,
             [-1e4, 1e4]
         );
+    }
+
+    #[test]
+    fn a_study_of_more_runs_than_memory_holds_is_refused_at_its_samples_line() {
+        // GOOD's grid has 3 points: 3 times 3,333,334 samples is one run past the limit
+        let e = refused(("samples = 10", "samples = 3333334"));
+        assert!(
+            e.starts_with("s.toml:4: 3 grid points times 3333334 samples is more than 10000000 runs (each is held in memory"),
+            "{e}"
+        );
+        let at_limit = GOOD
+            .replace("samples = 10", "samples = 2000000")
+            .replace("step = 0.5", "step = 0.25");
+        let s = Study::parse(&at_limit, "s.toml").unwrap();
+        assert_eq!(s.grid_points() * s.samples, MAX_RUNS as usize);
     }
 
     #[test]
