@@ -220,6 +220,28 @@ fn a_series_finer_than_its_time_column_or_too_long_for_memory_is_refused_before_
 }
 
 #[test]
+fn a_load_tests_pulse_and_settling_time_have_a_shock_studys_limits() {
+    // a shock study refuses a pulse over 10 s and a settling time over 100 s: so do the commands
+    for (args, says) in [
+        (
+            vec!["shock", "--duration-ms", "1e9"],
+            "`1000000000` ms is more than 10000 ms, the longest shock pulse",
+        ),
+        (
+            vec!["shock", "--after", "1e6"],
+            "`1000000` s is more than 100 s, the longest settling time after a load",
+        ),
+        (
+            vec!["vibration", "--after", "101"],
+            "`101` s is more than 100 s, the longest settling time after a load",
+        ),
+    ] {
+        let (ok, _, err) = cli(&args);
+        assert!(!ok && err.contains(says), "{args:?}: {err}");
+    }
+}
+
+#[test]
 fn a_sweep_of_more_than_a_million_positions_is_refused_before_any_run() {
     // a mistyped step would list a billion positions (8 GB) before running the first
     let (ok, _, err) = cli(&[

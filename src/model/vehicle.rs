@@ -184,6 +184,9 @@ impl BaseSignal {
 /// Linear pieces of a half-sine shock pulse.
 pub const SHOCK_SEGMENTS: usize = 64;
 
+/// Longest half-sine shock pulse (s): at 10 s a pulse is a slow, quasi-static load.
+pub const MAX_SHOCK_DURATION: f64 = 10.0;
+
 /// Advance `m` to `t_end` under `signal`: the acceleration now is applied, then each piece
 /// between two samples is a linear ramp ([`ShiftRobot::advance_ramped`]), so that every sample
 /// time is a step boundary. `sample` as in [`ShiftRobot::advance_sampled`].
@@ -419,6 +422,10 @@ pub struct LoadOutcome {
 /// The interval (s) at which the load test watches the lever's angle for its excursion and a
 /// crest crossed.
 pub const WATCH_INTERVAL: f64 = 1e-4;
+
+/// Longest time after a load for the lever to come to rest (s): a lever that has not settled
+/// 100 s after the load will not.
+pub const MAX_SETTLE_AFTER: f64 = 100.0;
 
 /// Apply `signal` (its time 0 at the moment the lever rests) to the lever resting in `gear`
 /// (index into the plate's gears): it starts at the notch, comes to rest there under gravity

@@ -5,6 +5,7 @@
 use crate::fmu::schema::{by_name, Causality, Kind};
 use crate::fmus::shift_robot::variables::VARIABLES;
 use crate::model::scenario::{Process, PAPER_T_MAX};
+use crate::model::vehicle::{MAX_SETTLE_AFTER, MAX_SHOCK_DURATION};
 use crate::model::{Settings, MAX_BASE_ACCELERATION};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -308,15 +309,18 @@ impl Study {
                         k.peak
                     )));
                 }
-                if !(k.duration_ms.is_finite() && k.duration_ms > 0.0 && k.duration_ms <= 1e4) {
+                let longest = MAX_SHOCK_DURATION * 1e3;
+                if !(k.duration_ms.is_finite() && k.duration_ms > 0.0 && k.duration_ms <= longest) {
                     return Err(bad(format!(
-                        "duration_ms = {} must be in (0, 10000] ms",
+                        "duration_ms = {} must be in (0, {longest}] ms",
                         k.duration_ms
                     )));
                 }
                 let after = k.after.unwrap_or(0.5);
-                if !(after.is_finite() && after > 0.0 && after <= 100.0) {
-                    return Err(bad(format!("after = {after} must be in (0, 100] s")));
+                if !(after.is_finite() && after > 0.0 && after <= MAX_SETTLE_AFTER) {
+                    return Err(bad(format!(
+                        "after = {after} must be in (0, {MAX_SETTLE_AFTER}] s"
+                    )));
                 }
                 Some(Shock {
                     gear: k.gear.clone(),
@@ -584,6 +588,13 @@ impl Study {
             });
             let bad = |m: String| at(spec.span(), format!("{n}: {m}"));
             let finite = |v: Option<f64>| v.filter(|x| x.is_finite());
+            // a mean outside the range would have most draws fail
+            if let Some(mean) = d.mean {
+                if !mean.is_finite() {
+                    return Err(bad(format!("its mean {mean} must be finite")));
+                }
+                within_own_range(n, mean).map_err(|m| bad(format!("its mean: {m}")))?;
+            }
             let dist = match d.distribution.as_str() {
                 "normal" => {
                     if d.low.is_some() || d.high.is_some() {
@@ -884,8 +895,8 @@ restitution = { distribution = "truncated_normal", std = 0.05, low = 0.45, high 
 
     #[test]
     fn a_value_outside_its_parameters_range_is_refused_at_its_line_before_any_run() {
-        // a grid value, a fixed value or a bound of a bounded distribution outside the model's
-        // range would fail in every run that has it
+        // a grid value, a fixed value, a bound of a bounded distribution or a mean outside the
+        // model's range would fail in every run that has it, or in most
         let e = refused(("[uncertain]\n", "base_ax = [1.0, 2e4]\n[uncertain]\n"));
         assert!(
             e.starts_with("s.toml:10: base_ax: value 2 of the grid: parameter base_ax = 20000 is invalid: it must be within [-10000, 10000]"),
@@ -899,6 +910,16 @@ restitution = { distribution = "truncated_normal", std = 0.05, low = 0.45, high 
         let e = refused(("low = 0.13", "low = -0.01"));
         assert!(
             e.starts_with("s.toml:12: mu: its low bound: parameter mu = -0.01 is invalid: it must be finite and >= 0"),
+            "{e}"
+        );
+        let e = refused(("std = 300.0", "mean = -1.0, std = 300.0"));
+        assert!(
+            e.starts_with("s.toml:11: detent_k: its mean: parameter detent_k = -1 is invalid"),
+            "{e}"
+        );
+        let e = refused(("std = 300.0", "mean = nan, std = 300.0"));
+        assert!(
+            e.starts_with("s.toml:11: detent_k: its mean NaN must be finite"),
             "{e}"
         );
         let e = refused(("high = 0.65", "high = 1.5"));

@@ -6,7 +6,9 @@ use crate::common::*;
 use clap::Args;
 use rayon::prelude::*;
 use serde::Serialize;
-use shift_robot::model::vehicle::{self, BaseSignal, LoadOutcome, Psd};
+use shift_robot::model::vehicle::{
+    self, BaseSignal, LoadOutcome, Psd, MAX_SETTLE_AFTER, MAX_SHOCK_DURATION,
+};
 use shift_robot::model::{Config, MAX_BASE_ACCELERATION};
 use shift_robot::physics::{BaseAccel, Detent};
 use std::io::Write;
@@ -20,8 +22,8 @@ pub struct LoadArgs {
     /// toward +Y, comma-separated, each once.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub direction: Vec<String>,
-    /// Time after the load for the lever to come to rest (s).
-    #[arg(long, default_value_t = 0.5, value_parser = positive, allow_hyphen_values = true)]
+    /// Time after the load for the lever to come to rest (s), up to 100 s.
+    #[arg(long, default_value_t = 0.5, value_parser = settle_after, allow_hyphen_values = true)]
     pub after: f64,
 }
 
@@ -32,8 +34,8 @@ pub struct ShockArgs {
     /// 500 m/s² for 6 ms.
     #[arg(long, default_value_t = 500.0, value_parser = base_peak, allow_hyphen_values = true)]
     pub peak: f64,
-    /// Duration of the pulse (ms).
-    #[arg(long, default_value_t = 6.0, value_parser = positive, allow_hyphen_values = true)]
+    /// Duration of the pulse (ms), up to 10000 ms.
+    #[arg(long, default_value_t = 6.0, value_parser = pulse_duration_ms, allow_hyphen_values = true)]
     pub duration_ms: f64,
     #[command(flatten)]
     pub load: LoadArgs,
@@ -80,6 +82,36 @@ fn base_peak(s: &str) -> Result<f64, String> {
     } else {
         Err(format!(
             "`{s}` m/s2 is beyond {MAX_BASE_ACCELERATION} m/s2 (1000 g), the base acceleration the model takes"
+        ))
+    }
+}
+
+/// `--duration-ms`: positive, and at most a shock study's longest pulse.
+fn pulse_duration_ms(s: &str) -> Result<f64, String> {
+    at_most(
+        positive(s)?,
+        (MAX_SHOCK_DURATION * 1e3, "ms"),
+        "the longest shock pulse, here and in a shock study",
+    )
+}
+
+/// `--after`: positive, and at most a shock study's longest settling time.
+fn settle_after(s: &str) -> Result<f64, String> {
+    at_most(
+        positive(s)?,
+        (MAX_SETTLE_AFTER, "s"),
+        "the longest settling time after a load, here and in a shock study",
+    )
+}
+
+/// `v` if it is at most `max` (in `unit`); `whose` names the limit.
+fn at_most(v: f64, (max, unit): (f64, &str), whose: &str) -> Result<f64, String> {
+    if v <= max {
+        Ok(v)
+    } else {
+        Err(format!(
+            "`{}` {unit} is more than {max} {unit}, {whose}",
+            shift_robot::number::format_real(v)
         ))
     }
 }
