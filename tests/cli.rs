@@ -220,8 +220,9 @@ fn a_series_finer_than_its_time_column_or_too_long_for_memory_is_refused_before_
 }
 
 #[test]
-fn a_load_tests_pulse_and_settling_time_have_a_shock_studys_limits() {
-    // a shock study refuses a pulse over 10 s and a settling time over 100 s: so do the commands
+fn a_load_tests_pulse_and_settling_time_and_a_processs_end_have_a_studys_limits() {
+    // a shock study refuses a pulse over 10 s and a settling time over 100 s, a study an end
+    // time over 10000 s: so do the commands
     for (args, says) in [
         (
             vec!["shock", "--duration-ms", "1e9"],
@@ -234,6 +235,11 @@ fn a_load_tests_pulse_and_settling_time_have_a_shock_studys_limits() {
         (
             vec!["vibration", "--after", "101"],
             "`101` s is more than 100 s, the longest settling time after a load",
+        ),
+        // and a process's end time a study's
+        (
+            vec!["simulate", "--t-end", "1e5"],
+            "`1e5` s is more than 10000 s, the longest end time of a process",
         ),
     ] {
         let (ok, _, err) = cli(&args);

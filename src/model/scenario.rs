@@ -186,6 +186,9 @@ pub fn run_process(
 /// Longest a paper scenario runs before it is reported as not settled (s).
 pub const PAPER_T_MAX: f64 = 10.0;
 
+/// Longest end time a process may be given (s), by `simulate --t-end` or a study's `t_end`.
+pub const MAX_T_END: f64 = 1e4;
+
 /// The section-8 table: PR, RN, ND, DS, each with and without the robot.
 /// One row of the section-8 table where each run stands alone: a run that fails (a lever
 /// that leaves the plate) is its cell's error, not the table's.

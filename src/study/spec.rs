@@ -4,7 +4,7 @@
 
 use crate::fmu::schema::{by_name, Causality, Kind};
 use crate::fmus::shift_robot::variables::VARIABLES;
-use crate::model::scenario::{Process, PAPER_T_MAX};
+use crate::model::scenario::{Process, MAX_T_END, PAPER_T_MAX};
 use crate::model::vehicle::{MAX_SETTLE_AFTER, MAX_SHOCK_DURATION};
 use crate::model::{Settings, MAX_BASE_ACCELERATION};
 use serde::Deserialize;
@@ -376,13 +376,15 @@ impl Study {
         };
         let t_end = match &h.t_end {
             None => PAPER_T_MAX,
-            Some(t) if t.get_ref().is_finite() && *t.get_ref() > 0.0 && *t.get_ref() <= 1e4 => {
+            Some(t)
+                if t.get_ref().is_finite() && *t.get_ref() > 0.0 && *t.get_ref() <= MAX_T_END =>
+            {
                 *t.get_ref()
             }
             Some(t) => {
                 return Err(at(
                     t.span(),
-                    format!("t_end = {} must be in (0, 10000] s", t.get_ref()),
+                    format!("t_end = {} must be in (0, {MAX_T_END}] s", t.get_ref()),
                 ))
             }
         };

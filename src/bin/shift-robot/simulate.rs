@@ -43,8 +43,8 @@ pub struct SimulateArgs {
     /// Push speed (deg/s) of --push-from [default: 20].
     #[arg(long, value_parser = positive, requires = "push_from", allow_hyphen_values = true)]
     pub push_speed: Option<f64>,
-    /// End time (s); the run also ends when the lever settles.
-    #[arg(long, default_value_t = 2.0, value_parser = positive, allow_hyphen_values = true)]
+    /// End time (s), up to 10000 s; the run also ends when the lever settles.
+    #[arg(long, default_value_t = 2.0, value_parser = end_time, allow_hyphen_values = true)]
     pub t_end: f64,
     /// Write the time series of every output to FILE (CSV).
     #[arg(long, value_name = "FILE")]
@@ -178,6 +178,19 @@ fn base_signal(a: &SimulateArgs) -> Result<Option<BaseSignal>, String> {
         }
     }
     Ok(Some(BaseSignal::constant(base)))
+}
+
+/// `--t-end`: positive, and at most a study's longest `t_end`.
+fn end_time(s: &str) -> Result<f64, String> {
+    let t = positive(s)?;
+    if t <= scenario::MAX_T_END {
+        Ok(t)
+    } else {
+        Err(format!(
+            "`{s}` s is more than {} s, the longest end time of a process, here and in a study",
+            scenario::MAX_T_END
+        ))
+    }
 }
 
 /// CSV with the time and every output of the variable table, in SI units.
