@@ -242,9 +242,15 @@ fn a_load_tests_pulse_and_settling_time_and_a_processs_end_have_a_studys_limits(
             "`1e5` s is more than 10000 s, the longest end time of a process",
         ),
     ] {
-        let (ok, _, err) = cli(&args);
-        assert!(!ok && err.contains(says), "{args:?}: {err}");
+        assert_refused_saying(&args, says);
     }
+}
+
+/// The tool refuses `args` (a failure status) with a message that holds `says`.
+fn assert_refused_saying(args: &[&str], says: &str) {
+    let (ok, _, err) = cli(args);
+    assert!(!ok, "{args:?} must fail");
+    assert!(err.contains(says), "{args:?}: says {says:?}: {err}");
 }
 
 #[test]
@@ -444,9 +450,7 @@ fn a_negative_value_meets_the_options_own_rule_not_taken_for_an_option() {
             "phi0 = -5.0000 deg is outside the lever's travel",
         ),
     ] {
-        let (ok, _, err) = cli(&args);
-        assert!(!ok, "{args:?} must fail");
-        assert!(err.contains(says), "{args:?}: says {says:?}: {err}");
+        assert_refused_saying(&args, says);
     }
     let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
     let (ok, _, err) = cli(&["study", study, "--threads", "0"]);
