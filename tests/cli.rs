@@ -226,11 +226,11 @@ fn a_load_tests_pulse_and_settling_time_and_a_processs_end_have_a_studys_limits(
     for (args, says) in [
         (
             vec!["shock", "--duration-ms", "1e9"],
-            "`1000000000` ms is more than 10000 ms, the longest shock pulse",
+            "`1e9` ms is more than 10000 ms, the longest shock pulse",
         ),
         (
             vec!["shock", "--after", "1e6"],
-            "`1000000` s is more than 100 s, the longest settling time after a load",
+            "`1e6` s is more than 100 s, the longest settling time after a load",
         ),
         (
             vec!["vibration", "--after", "101"],

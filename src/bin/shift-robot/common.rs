@@ -217,6 +217,16 @@ pub fn positive(s: &str) -> Result<f64, String> {
     }
 }
 
+/// A positive value of at most `max` (in `unit`); `whose` names the limit.
+pub fn positive_at_most(s: &str, (max, unit): (f64, &str), whose: &str) -> Result<f64, String> {
+    let v = positive(s)?;
+    if v <= max {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` {unit} is more than {max} {unit}, {whose}"))
+    }
+}
+
 /// Most points of a time series a command holds: each is in memory (about 200 bytes) until the
 /// run ends, and a row of its CSV (about 330 bytes), so 10 million is 2 GB of memory and 3 GB of
 /// CSV.

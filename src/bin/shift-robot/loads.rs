@@ -88,8 +88,8 @@ fn base_peak(s: &str) -> Result<f64, String> {
 
 /// `--duration-ms`: positive, and at most a shock study's longest pulse.
 fn pulse_duration_ms(s: &str) -> Result<f64, String> {
-    at_most(
-        positive(s)?,
+    positive_at_most(
+        s,
         (MAX_SHOCK_DURATION * 1e3, "ms"),
         "the longest shock pulse, here and in a shock study",
     )
@@ -97,23 +97,11 @@ fn pulse_duration_ms(s: &str) -> Result<f64, String> {
 
 /// `--after`: positive, and at most a shock study's longest settling time.
 fn settle_after(s: &str) -> Result<f64, String> {
-    at_most(
-        positive(s)?,
+    positive_at_most(
+        s,
         (MAX_SETTLE_AFTER, "s"),
         "the longest settling time after a load, here and in a shock study",
     )
-}
-
-/// `v` if it is at most `max` (in `unit`); `whose` names the limit.
-fn at_most(v: f64, (max, unit): (f64, &str), whose: &str) -> Result<f64, String> {
-    if v <= max {
-        Ok(v)
-    } else {
-        Err(format!(
-            "`{}` {unit} is more than {max} {unit}, {whose}",
-            shift_robot::number::format_real(v)
-        ))
-    }
 }
 
 /// The directions asked for, or `default`. One direction given twice (`45,45`, `+x,0`,

@@ -130,6 +130,8 @@ fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<
 /// Run the sequence `a` describes.
 pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<RigRun, String> {
     use shift_robot::rig::{system, RigController, RigParams, Stage, GEARS};
+    // every communication point is kept, for the figures, the report and the CSV
+    series_interval(("--step", a.step), ("--t-max", a.t_max))?;
     let params =
         RigParams {
             shift_order: a.shift_order.clone(),
@@ -166,8 +168,6 @@ pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<R
             .map_err(|e| e.to_string())?,
     );
     bar.set_message("rig");
-    // every communication point is kept, for the figures, the report and the CSV
-    series_interval(("--step", a.step), ("--t-max", a.t_max))?;
     let mut samples = Vec::new();
     let mut done = 0;
     system::run(&mut robot, &mut ctrl, a.step, a.t_max, |s| {

@@ -182,15 +182,11 @@ fn base_signal(a: &SimulateArgs) -> Result<Option<BaseSignal>, String> {
 
 /// `--t-end`: positive, and at most a study's longest `t_end`.
 fn end_time(s: &str) -> Result<f64, String> {
-    let t = positive(s)?;
-    if t <= scenario::MAX_T_END {
-        Ok(t)
-    } else {
-        Err(format!(
-            "`{s}` s is more than {} s, the longest end time of a process, here and in a study",
-            scenario::MAX_T_END
-        ))
-    }
+    positive_at_most(
+        s,
+        (scenario::MAX_T_END, "s"),
+        "the longest end time of a process, here and in a study",
+    )
 }
 
 /// CSV with the time and every output of the variable table, in SI units.
