@@ -213,7 +213,8 @@ pub(super) fn set(s: &mut Settings, name: &str, v: f64) {
 }
 
 /// `v` against `name`'s own range, as the model checks each value on its own (the FMU at every
-/// set): a grid or fixed value outside it would fail in every run it is in.
+/// set): a fixed or grid value outside it would fail in every run it is in, a distribution's
+/// bound or mean in some or most.
 fn within_own_range(name: &str, v: f64) -> Result<(), String> {
     let mut s = Settings::default();
     set(&mut s, name, v);
@@ -590,13 +591,6 @@ impl Study {
             });
             let bad = |m: String| at(spec.span(), format!("{n}: {m}"));
             let finite = |v: Option<f64>| v.filter(|x| x.is_finite());
-            // a mean outside the range would have most draws fail
-            if let Some(mean) = d.mean {
-                if !mean.is_finite() {
-                    return Err(bad(format!("its mean {mean} must be finite")));
-                }
-                within_own_range(n, mean).map_err(|m| bad(format!("its mean: {m}")))?;
-            }
             let dist = match d.distribution.as_str() {
                 "normal" => {
                     if d.low.is_some() || d.high.is_some() {
@@ -648,13 +642,20 @@ impl Study {
                     )))
                 }
             };
-            // a bounded distribution draws up to its bounds: every draw must be a value
+            // a bounded distribution draws up to its bounds, so every draw must be a value; a
+            // mean outside the range would have most draws fail (a uniform has none, refused above)
             if let Distribution::Uniform { low, high }
             | Distribution::TruncatedNormal { low, high, .. } = dist
             {
                 for (bound, v) in [("low", low), ("high", high)] {
                     within_own_range(n, v).map_err(|m| bad(format!("its {bound} bound: {m}")))?;
                 }
+            }
+            if let Some(mean) = d.mean {
+                if !mean.is_finite() {
+                    return Err(bad(format!("its mean {mean} must be finite")));
+                }
+                within_own_range(n, mean).map_err(|m| bad(format!("its mean: {m}")))?;
             }
             uncertain.push((n.clone(), dist));
         }
@@ -899,38 +900,40 @@ restitution = { distribution = "truncated_normal", std = 0.05, low = 0.45, high 
     fn a_value_outside_its_parameters_range_is_refused_at_its_line_before_any_run() {
         // a grid value, a fixed value, a bound of a bounded distribution or a mean outside the
         // model's range would fail in every run that has it, or in most
-        let e = refused(("[uncertain]\n", "base_ax = [1.0, 2e4]\n[uncertain]\n"));
-        assert!(
-            e.starts_with("s.toml:10: base_ax: value 2 of the grid: parameter base_ax = 20000 is invalid: it must be within [-10000, 10000]"),
-            "{e}"
-        );
-        let e = refused(("[grid]\n", "[fixed]\nl1 = -0.3\n[grid]\n"));
-        assert!(
-            e.starts_with("s.toml:8: parameter l1 = -0.3 is invalid"),
-            "{e}"
-        );
-        let e = refused(("low = 0.13", "low = -0.01"));
-        assert!(
-            e.starts_with("s.toml:12: mu: its low bound: parameter mu = -0.01 is invalid: it must be finite and >= 0"),
-            "{e}"
-        );
-        let e = refused(("std = 300.0", "mean = -1.0, std = 300.0"));
-        assert!(
-            e.starts_with("s.toml:11: detent_k: its mean: parameter detent_k = -1 is invalid"),
-            "{e}"
-        );
-        let e = refused(("std = 300.0", "mean = nan, std = 300.0"));
-        assert!(
-            e.starts_with("s.toml:11: detent_k: its mean NaN must be finite"),
-            "{e}"
-        );
-        let e = refused(("high = 0.65", "high = 1.5"));
-        assert!(
-            e.starts_with(
-                "s.toml:13: restitution: its high bound: parameter restitution = 1.5 is invalid"
+        for (edit, says) in [
+            (
+                ("[uncertain]\n", "base_ax = [1.0, 2e4]\n[uncertain]\n"),
+                "s.toml:10: base_ax: value 2 of the grid: parameter base_ax = 20000 is invalid: it must be within [-10000, 10000]",
             ),
-            "{e}"
-        );
+            (
+                ("[grid]\n", "[fixed]\nl1 = -0.3\n[grid]\n"),
+                "s.toml:8: parameter l1 = -0.3 is invalid",
+            ),
+            (
+                ("low = 0.13", "low = -0.01"),
+                "s.toml:12: mu: its low bound: parameter mu = -0.01 is invalid: it must be finite and >= 0",
+            ),
+            (
+                ("std = 300.0", "mean = -1.0, std = 300.0"),
+                "s.toml:11: detent_k: its mean: parameter detent_k = -1 is invalid",
+            ),
+            (
+                ("std = 300.0", "mean = nan, std = 300.0"),
+                "s.toml:11: detent_k: its mean NaN must be finite",
+            ),
+            (
+                ("high = 0.65", "high = 1.5"),
+                "s.toml:13: restitution: its high bound: parameter restitution = 1.5 is invalid",
+            ),
+            // a uniform has no mean: that is what it is told, whatever the mean's value
+            (
+                ("low = 0.13, high = 0.17", "low = 0.13, high = 0.17, mean = -1.0"),
+                "s.toml:12: mu: a uniform distribution takes low and high only",
+            ),
+        ] {
+            let e = refused(edit);
+            assert!(e.starts_with(says), "{edit:?}: {e}");
+        }
         // at the edge of the range is a value
         let edge = GOOD.replace("[uncertain]\n", "base_ax = [-1e4, 1e4]\n[uncertain]\n");
         assert_eq!(
