@@ -23,8 +23,6 @@ import shiftrig
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NS = 1_000_000_000
-# most steps of a run (each a row held in memory), as the command line's time series
-MAX_STEPS = 1e7
 GEARS = ["P", "R", "N", "D", "S"]
 
 
@@ -68,9 +66,9 @@ def main():
     if steps < 1:
         ap.error(f"--stop {args.stop:g} s is shorter than one --step ({args.step:g} s)")
     # every step is a row held until the run ends, as the command line's series
-    if steps > MAX_STEPS:
+    if steps > shiftrig.MAX_STEPS:
         ap.error(f"--stop {args.stop:g} s at --step {args.step:g} s is {steps:.3e} steps, more than "
-                 f"{MAX_STEPS:.0e}: a larger --step or a shorter --stop")
+                 f"{shiftrig.MAX_STEPS:.0e}: a larger --step or a shorter --stop")
     rows = run(args.ssp, args.step, args.stop)
     start = rows[0][2]
     # the robot starts at rest in its gear's notch of the SSP's shifter (fmu-build --ssp-shifter

@@ -37,6 +37,10 @@ import shift_robot_cli
 DEG = math.pi / 180
 GEARS = ["P", "R", "N", "D", "S"]
 NS = 1_000_000_000
+# the longest the sequence runs (s), and the most communication points it records (each a row
+# held in memory until it ends, as the command line's `rig`)
+T_MAX = 30.0
+MAX_STEPS = 1e7
 FIELDS = ["from", "to", "released_at", "peak_effort", "displacement", "rest_angle",
           "gear_reached", "gear_skip", "settle_time"]
 SERIES = {"robot": ["phi1", "robot_torque"], "controller": ["stage", "locked", "shift", "effort"]}
@@ -77,7 +81,7 @@ def record(get, advance, step, t_max, from_start=True):
                 stage=get("controller", "stage"), t_end=t)
 
 
-def run_libcosim(ssp, step=1e-3, overrides=(), t_max=30.0):
+def run_libcosim(ssp, step=1e-3, overrides=(), t_max=T_MAX):
     """Run the SSP as shipped in libcosim; `overrides` are (component, name, value) start values."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -134,7 +138,7 @@ def shifter_overrides(path, cli=shift_robot_cli.CLI):
     return out
 
 
-def run_ecos(ssp, step=1e-3, overrides=(), t_max=30.0):
+def run_ecos(ssp, step=1e-3, overrides=(), t_max=T_MAX):
     """Run the SSP as shipped in Ecos (ecospy), with the parameter set every component shares.
     Ecos applies that set at initialization over any value set before, and the FMUs' parameters
     are fixed after it: other values need an SSP of their own (fmu-build), so `overrides` are
@@ -171,7 +175,7 @@ def parameter_values(components, overrides):
     return values
 
 
-def run_fmpy(ssp, step=1e-3, overrides=(), t_max=30.0):
+def run_fmpy(ssp, step=1e-3, overrides=(), t_max=T_MAX):
     """Run the SSP with fmpy's SSP functions: the SSD's parameter bindings are applied and the
     connections exchanged once before the first step (fmpy's simulate_ssp does neither: it starts
     every connection at 0, which would hand the robot x = 0 and locked = false)."""
@@ -222,7 +226,7 @@ def run_fmpy(ssp, step=1e-3, overrides=(), t_max=30.0):
     return result
 
 
-def run_fmpy3(ssp, fmu_dir, step=1e-3, overrides=(), t_max=30.0):
+def run_fmpy3(ssp, fmu_dir, step=1e-3, overrides=(), t_max=T_MAX):
     """The SSD's system with the FMI 3.0 FMUs of `fmu_dir` in place of its FMI 2.0 ones: the
     same parameter set and connections, stepped together as run_fmpy does."""
     from fmpy import extract, read_model_description
@@ -433,6 +437,9 @@ def main():
     ap.add_argument("--report", metavar="DIR", help="also run ShiftCharacteristic.ssp and write DIR/report.html")
     ap.add_argument("--spec", metavar="FILE", help="with --report: judge the shifts and the characteristic")
     args = ap.parse_args()
+    if T_MAX / args.step > MAX_STEPS:
+        ap.error(f"--step {args.step:g} s over the sequence's {T_MAX:g} s is {T_MAX / args.step:.3e} "
+                 f"communication points, more than {MAX_STEPS:.0e} (each is recorded): a larger --step")
     if not pathlib.Path(args.ssp).is_file():
         ap.error(f"--ssp {args.ssp}: no such file (the main job writes target/fmu/ShiftRig.ssp: bash scripts/main.sh)")
     if args.fmi3:

@@ -95,6 +95,7 @@ def test_ecos_refuses_overrides_it_cannot_apply():
 @pytest.mark.parametrize("args, says", [
     (["--step", "0"], "argument --step: 0 s is not a communication step"),
     (["--step", "nan"], "argument --step: nan s is not a communication step"),
+    (["--step", "1e-9"], "--step 1e-09 s over the sequence's 30 s is 3.000e+10 communication points, more than 1e+07"),
     (["--spec", "specs/default_shifter.toml"], "--spec judges the report"),
     (["--tool", "ecos", "--shifter", "resources/shifter.toml"], "--shifter cannot apply in Ecos"),
     (["--tool", "ecos", "--no-limit-block"], "--no-limit-block cannot apply in Ecos"),
