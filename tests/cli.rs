@@ -254,6 +254,82 @@ fn assert_refused_saying(args: &[&str], says: &str) {
 }
 
 #[test]
+fn a_spec_with_no_limit_on_what_the_command_judges_is_refused() {
+    let dir = scratch("cli-spec-unjudged");
+    let only = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.display().to_string()
+    };
+    let transitions = only(
+        "transitions.toml",
+        "[transition.all]\nmin_snap_ratio = 1.2\n",
+    );
+    let shifts = only("shifts.toml", "[shift.all]\nmax_settle_time_s = 0.5\n");
+    assert_refused_saying(
+        &["rig", "--spec", &transitions],
+        "`rig` judges the rig's shifts, and the spec sets no [shift] limit",
+    );
+    assert_refused_saying(
+        &["characteristic", "--spec", &shifts],
+        "`characteristic` judges the characteristic's transitions, and the spec sets no [transition] limit",
+    );
+    // with --report both are judged, so either spec applies
+    let report = dir.join("report").display().to_string();
+    for args in [
+        ["rig", "--spec", &transitions, "--report", &report],
+        ["characteristic", "--spec", &shifts, "--report", &report],
+    ] {
+        let (ok, _, err) = cli(&args);
+        assert!(ok, "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn with_a_report_the_verdict_printed_is_the_reports() {
+    // the shifts pass and the transitions fail: the report says FAILS, and so must the command
+    let dir = scratch("cli-spec-report");
+    let spec = dir.join("spec.toml");
+    std::fs::write(
+        &spec,
+        "[transition.all]\npeak_effort_Nm = [0.0, 1.0]\n[shift.all]\nmax_settle_time_s = 5\n",
+    )
+    .unwrap();
+    let spec = spec.display().to_string();
+    for command in ["rig", "characteristic"] {
+        let report = dir.join(command);
+        let (ok, out, err) = cli(&[
+            "--json",
+            command,
+            "--spec",
+            &spec,
+            "--report",
+            &report.display().to_string(),
+        ]);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let checks = v["checks"].as_array().unwrap();
+        let of = |metric: &str| checks.iter().filter(|k| k["metric"] == metric).count();
+        assert_eq!(of("peak_effort_Nm"), 4, "{command}: each transition judged");
+        assert!(of("settle_time_s") >= 3, "{command}: each shift judged");
+        assert_eq!(v["pass"], false, "{command}");
+        let html = std::fs::read_to_string(report.join("report.html")).unwrap();
+        assert!(html.contains("Some metric FAILS the spec."), "{command}");
+        let (_, text, _) = cli(&[
+            command,
+            "--spec",
+            &spec,
+            "--report",
+            &report.display().to_string(),
+        ]);
+        assert!(
+            text.contains("Some metric FAILS the spec."),
+            "{command}: {text}"
+        );
+    }
+}
+
+#[test]
 fn a_sweep_of_more_than_a_million_positions_is_refused_before_any_run() {
     // a mistyped step would list a billion positions (8 GB) before running the first
     let (ok, _, err) = cli(&[

@@ -164,8 +164,13 @@ pub type Range = [f64; 2];
 pub struct TransitionLimits {
     #[serde(rename = "peak_effort_Nm", default, deserialize_with = "ordered")]
     pub peak_effort_nm: Option<Range>,
+    #[serde(default, deserialize_with = "finite")]
     pub min_snap_ratio: Option<f64>,
-    #[serde(rename = "max_climb_work_J")]
+    #[serde(
+        rename = "max_climb_work_J",
+        default,
+        deserialize_with = "not_negative"
+    )]
     pub max_climb_work_j: Option<f64>,
 }
 
@@ -177,6 +182,7 @@ pub struct ShiftLimits {
     pub peak_effort_nm: Option<Range>,
     #[serde(default, deserialize_with = "ordered")]
     pub displacement_deg: Option<Range>,
+    #[serde(default, deserialize_with = "not_negative")]
     pub max_settle_time_s: Option<f64>,
 }
 
@@ -192,6 +198,32 @@ fn ordered<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Range>, D::E
             crate::number::format_real(low),
             crate::number::format_real(high)
         )))
+    }
+}
+
+/// A one-sided limit, refused where the file writes it unless finite.
+fn finite<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
+    let v: f64 = serde::Deserialize::deserialize(d)?;
+    if v.is_finite() {
+        Ok(Some(v))
+    } else {
+        Err(serde::de::Error::custom(format!(
+            "a limit must be finite: found {}",
+            crate::number::format_real(v)
+        )))
+    }
+}
+
+/// The upper limit of a quantity that is never negative (a work, a time): refused where the
+/// file writes it unless finite and at least 0, as no value could pass a negative one.
+fn not_negative<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
+    let v = finite(d)?;
+    match v {
+        Some(b) if b < 0.0 => Err(serde::de::Error::custom(format!(
+            "this upper limit must be at least 0, as the quantity it limits is never negative: found {}",
+            crate::number::format_real(b)
+        ))),
+        _ => Ok(v),
     }
 }
 
@@ -241,6 +273,12 @@ impl Spec {
                     ),
                 ));
             }
+            if *limits.get_ref() == TransitionLimits::default() {
+                return Err(at(
+                    key.span(),
+                    format!("[transition.{}] sets no limit", key.get_ref()),
+                ));
+            }
             spec.transition
                 .insert(key.into_inner(), limits.into_inner());
         }
@@ -251,7 +289,18 @@ impl Spec {
                     format!("`{}` is not a shift (all, PR, RN, ND, DS)", key.get_ref()),
                 ));
             }
+            if *limits.get_ref() == ShiftLimits::default() {
+                return Err(at(
+                    key.span(),
+                    format!("[shift.{}] sets no limit", key.get_ref()),
+                ));
+            }
             spec.shift.insert(key.into_inner(), limits.into_inner());
+        }
+        if spec.transition.is_empty() && spec.shift.is_empty() {
+            return Err(format!(
+                "{file}: the spec sets no limit: it needs one at least, in a [transition.X] or [shift.X] table"
+            ));
         }
         Ok(spec)
     }
@@ -471,5 +520,48 @@ mod tests {
             e.starts_with("s.toml:2: ") && e.contains("both finite"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_spec_that_could_fail_or_pass_nothing_is_refused_at_its_line() {
+        // (spec, its refusal): a limit no value can meet, or a verdict with nothing judged
+        let cases = [
+            (
+                "[transition.all]\n\nmin_snap_ratio = nan\n",
+                "s.toml:3: a limit must be finite: found NaN",
+            ),
+            (
+                "[shift.all]\nmax_settle_time_s = inf\n",
+                "s.toml:2: a limit must be finite: found inf",
+            ),
+            (
+                "[transition.ND]\nmax_climb_work_J = -0.1\n",
+                "s.toml:2: this upper limit must be at least 0",
+            ),
+            (
+                "[shift.PR]\nmax_settle_time_s = -1\n",
+                "s.toml:2: this upper limit must be at least 0",
+            ),
+            (
+                "[shift.all]\nmax_settle_time_s = 1\n\n[transition.ND]\n",
+                "s.toml:4: [transition.ND] sets no limit",
+            ),
+            ("[shift.DS]\n", "s.toml:1: [shift.DS] sets no limit"),
+            ("# nothing yet\n", "s.toml: the spec sets no limit"),
+            ("transition = {}\n", "s.toml: the spec sets no limit"),
+        ];
+        for (text, says) in cases {
+            let e = Spec::parse(text, "s.toml").unwrap_err();
+            assert!(e.starts_with(says), "{text:?}: {e}");
+        }
+        // a limit of 0 on a quantity that is never negative, and a negative least snap ratio, are
+        // limits a value can meet
+        let spec = Spec::parse(
+            "[transition.PR]\nmax_climb_work_J = 0.0\nmin_snap_ratio = -1\n[shift.all]\nmax_settle_time_s = 0\n",
+            "s.toml",
+        )
+        .unwrap();
+        assert_eq!(spec.transition["PR"].max_climb_work_j, Some(0.0));
+        assert_eq!(spec.shift["all"].max_settle_time_s, Some(0.0));
     }
 }

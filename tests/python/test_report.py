@@ -49,8 +49,9 @@ def test_the_report_renders_with_the_rigs_numbers_its_figures_and_nothing_extern
     for external in ("src=", "href=", "url(", "@import", "http:", "https:", "<link", "<script"):
         assert external not in source, external
     assert "@media print" in source
-    if command[0] == "rig":
-        assert "Every metric passes the spec." in text
+    # the verdict the command prints is the report's
+    verdict = "Every metric passes the spec." if command[0] == "rig" else "Some metric FAILS the spec."
+    assert verdict in text
 
 
 def test_a_failing_metric_is_marked_in_the_report(tmp_path):

@@ -14,7 +14,8 @@ use std::path::PathBuf;
 // The force–travel characteristic and its metrics per transition.
 #[derive(Args)]
 pub struct CharacteristicArgs {
-    /// Judge every metric against this spec (TOML: [transition.<PR|RN|ND|DS|all>] limits).
+    /// Judge every metric against this spec (TOML: [transition.<PR|RN|ND|DS|all>] limits);
+    /// with --report, the rig's shifts too, as the report does.
     #[arg(long, value_name = "FILE")]
     pub spec: Option<PathBuf>,
     /// Write the characteristic with its metrics marked (PNG) into DIR.
@@ -37,14 +38,35 @@ struct Report<'a> {
 }
 
 pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
+    let judged = if a.report.is_some() {
+        Judged::Both
+    } else {
+        Judged::Transitions
+    };
+    let spec = load_spec(a.spec.as_deref(), judged)?;
     let detent = cli.detent()?;
     let robot = cli.config()?.robot;
     let c = characteristic(&robot, &detent)?;
-    let spec = a.spec.as_deref().map(Spec::load).transpose()?;
-    let checks = spec
-        .as_ref()
-        .map(|s| s.judge_transitions(&c.transitions))
-        .unwrap_or_default();
+    // with --report, the verdict is the report's: the rig's shifts are judged too
+    let (checks, report) = match &a.report {
+        Some(dir) => {
+            let (path, checks) = crate::rig::report_with_default_rig(
+                cli,
+                detent,
+                dir,
+                &c,
+                spec.as_ref(),
+                a.spec.as_deref(),
+            )?;
+            (checks, Some(path))
+        }
+        None => (
+            spec.as_ref()
+                .map(|s| s.judge_transitions(&c.transitions))
+                .unwrap_or_default(),
+            None,
+        ),
+    };
     let pass = spec.as_ref().map(|_| checks.iter().all(|k| k.pass));
     if cli.json {
         print_json(&Report {
@@ -82,15 +104,7 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
         }
         print_checks(&checks, pass);
     }
-    if let Some(dir) = &a.report {
-        let path = crate::rig::report_with_default_rig(
-            cli,
-            detent,
-            dir,
-            &c,
-            spec.as_ref(),
-            a.spec.as_deref(),
-        )?;
+    if let Some(path) = report {
         eprintln!("wrote {}", path.display());
     }
     if let Some(dir) = &a.plot {
@@ -101,6 +115,42 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// What a command's verdict judges: the characteristic's transitions (`characteristic`), the
+/// rig's shifts (`rig`), or both (a report).
+#[derive(Clone, Copy, PartialEq)]
+pub enum Judged {
+    Transitions,
+    Shifts,
+    Both,
+}
+
+/// Read `--spec FILE` for a verdict on `judged`. A spec that sets no limit on what is judged is
+/// refused, naming the file: its verdict would pass with nothing judged.
+pub fn load_spec(path: Option<&std::path::Path>, judged: Judged) -> Result<Option<Spec>, String> {
+    let Some(path) = path else { return Ok(None) };
+    let spec = Spec::load(path)?;
+    let unjudged = match judged {
+        Judged::Transitions if spec.transition.is_empty() => Some((
+            "`characteristic` judges the characteristic's transitions",
+            "[transition]",
+            "[shift] limits judge the rig's shifts: `rig --spec`, or with `--report`",
+        )),
+        Judged::Shifts if spec.shift.is_empty() => Some((
+            "`rig` judges the rig's shifts",
+            "[shift]",
+            "[transition] limits judge the characteristic: `characteristic --spec`, or with `--report`",
+        )),
+        _ => None,
+    };
+    match unjudged {
+        Some((judges, section, others)) => Err(format!(
+            "{}: {judges}, and the spec sets no {section} limit ({others})",
+            path.display()
+        )),
+        None => Ok(Some(spec)),
+    }
 }
 
 /// The spec's verdicts in text.

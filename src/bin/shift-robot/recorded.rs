@@ -23,7 +23,7 @@ use crate::rig::{all_checks, write_report, ShiftRow};
 use clap::Args;
 use shift_robot::fmu::schema::{by_name, Causality, Kind};
 use shift_robot::fmus::shift_robot::variables::VARIABLES;
-use shift_robot::model::quality::{Characteristic, Spec};
+use shift_robot::model::quality::Characteristic;
 use shift_robot::model::Outputs;
 use shift_robot::model::Settings;
 use shift_robot::physics::{default_resources_dir, load_detent};
@@ -165,7 +165,8 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
         None => (cli.settings()?, cli.profile_path()?, cli.detent()?),
     };
     let c = Characteristic::from_points(sweep(&a.dir.join("characteristic.csv"))?, &detent.gears)?;
-    let spec = a.spec.as_deref().map(Spec::load).transpose()?;
+    let spec =
+        crate::characteristic::load_spec(a.spec.as_deref(), crate::characteristic::Judged::Both)?;
     let checks = all_checks(spec.as_ref(), &c, &rig.shifts);
     let path = write_report(
         &settings,

@@ -53,7 +53,8 @@ pub struct RigArgs {
     /// Write PNG figures (effort against lever angle per shift, lever angle against time).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
-    /// Judge every shift against this spec (TOML: [shift.<PR|RN|ND|DS|all>] limits).
+    /// Judge every shift against this spec (TOML: [shift.<PR|RN|ND|DS|all>] limits); with
+    /// --report, the characteristic's transitions too, as the report does.
     #[arg(long, value_name = "FILE")]
     pub spec: Option<PathBuf>,
     /// Write the test report, DIR/report.html (one self-contained file with its figures).
@@ -115,6 +116,13 @@ pub fn default_args() -> RigArgs {
 }
 
 fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<(), String> {
+    use crate::characteristic::{load_spec, Judged};
+    let judged = if a.report.is_some() {
+        Judged::Both
+    } else {
+        Judged::Shifts
+    };
+    let spec = load_spec(a.spec.as_deref(), judged)?;
     let RigRun {
         rows,
         samples,
@@ -123,7 +131,16 @@ fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<
         limit,
     } = run_sequence(base, detent.clone(), a)?;
     report_and_print(
-        cli, base, detent, a, &rows, &samples, ended, &summary, limit,
+        cli,
+        base,
+        detent,
+        a,
+        spec.as_ref(),
+        &rows,
+        &samples,
+        ended,
+        &summary,
+        limit,
     )
 }
 
@@ -239,38 +256,35 @@ fn report_and_print(
     base: &Config,
     detent: Arc<Detent>,
     a: &RigArgs,
+    spec: Option<&shift_robot::model::quality::Spec>,
     rows: &[ShiftRow],
     samples: &[shift_robot::rig::system::RigSample],
     ended: &'static str,
     summary: &str,
     limit: Option<f64>,
 ) -> Result<(), String> {
-    let spec = a
-        .spec
-        .as_deref()
-        .map(shift_robot::model::quality::Spec::load)
-        .transpose()?;
-    let checks = spec
-        .as_ref()
-        .map(|s| shift_checks(s, rows))
-        .unwrap_or_default();
-    let pass = spec.as_ref().map(|_| checks.iter().all(|k| k.pass));
-    if let Some(dir) = &a.report {
-        let c = shift_robot::model::quality::characteristic(&base.robot, &detent)?;
-        let all = all_checks(spec.as_ref(), &c, rows);
-        let path = write_report(
-            &cli.settings()?,
-            &cli.profile_path()?,
-            dir,
-            rows,
-            summary,
-            samples,
-            &c,
-            &all,
-            a.spec.as_deref(),
-        )?;
-        eprintln!("wrote {}", path.display());
-    }
+    // with --report, the verdict is the report's: the characteristic's transitions are judged too
+    let checks = match &a.report {
+        Some(dir) => {
+            let c = shift_robot::model::quality::characteristic(&base.robot, &detent)?;
+            let all = all_checks(spec, &c, rows);
+            let path = write_report(
+                &cli.settings()?,
+                &cli.profile_path()?,
+                dir,
+                rows,
+                summary,
+                samples,
+                &c,
+                &all,
+                a.spec.as_deref(),
+            )?;
+            eprintln!("wrote {}", path.display());
+            all
+        }
+        None => spec.map(|s| shift_checks(s, rows)).unwrap_or_default(),
+    };
+    let pass = spec.map(|_| checks.iter().all(|k| k.pass));
     if cli.json {
         print_json(&RigReport {
             shifts: rows,
@@ -406,7 +420,7 @@ pub fn write_report(
 }
 
 /// The report for `characteristic --report`: a rig run with the rig's defaults beside it, on
-/// the detent the characteristic was found on.
+/// the detent the characteristic was found on; its path and its verdicts.
 pub fn report_with_default_rig(
     cli: &Global,
     detent: Arc<Detent>,
@@ -414,11 +428,11 @@ pub fn report_with_default_rig(
     c: &shift_robot::model::quality::Characteristic,
     spec: Option<&shift_robot::model::quality::Spec>,
     spec_path: Option<&std::path::Path>,
-) -> Result<PathBuf, String> {
+) -> Result<(PathBuf, Vec<shift_robot::model::quality::Check>), String> {
     let base = cli.config()?;
     let run = run_sequence(&base, detent, &default_args())?;
     let checks = all_checks(spec, c, &run.rows);
-    write_report(
+    let path = write_report(
         &cli.settings()?,
         &cli.profile_path()?,
         dir,
@@ -428,7 +442,8 @@ pub fn report_with_default_rig(
         c,
         &checks,
         spec_path,
-    )
+    )?;
+    Ok((path, checks))
 }
 
 /// The spec's verdicts on a characteristic's transitions and a run's shifts (none without one).
