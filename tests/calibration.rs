@@ -168,3 +168,33 @@ fn a_push_that_covers_no_notch_holds_the_offset_and_says_so() {
     assert_eq!(fit.held, ["detent_offset"]);
     assert_eq!(fit.params.offset, true_params().offset);
 }
+
+#[test]
+fn a_push_at_one_lever_angle_is_refused_not_given_standard_errors_of_zero() {
+    // both directions measured again and again at 80 deg only: two efforts cannot fix three
+    // parameters, and the normal matrix's inverse would be rounding noise (it printed +- 0)
+    let at_80: Vec<EffortPoint> = measured_push(true_params(), 0.0, 1)
+        .into_iter()
+        .filter(|p| (p.lever_angle / DEG - 80.0).abs() < 1e-9)
+        .collect();
+    assert_eq!(at_80.len(), 2);
+    let mut rng = Random::new(7);
+    let data: Vec<EffortPoint> = (0..50)
+        .flat_map(|_| at_80.iter())
+        .map(|p| EffortPoint {
+            effort: p.effort + 0.05 * rng.normal(),
+            ..*p
+        })
+        .collect();
+    let e = fit_detent(
+        &RobotParams::default(),
+        &nominal_table(),
+        DetentParams::default(),
+        &data,
+    )
+    .unwrap_err();
+    assert!(
+        e.starts_with("the data do not fix detent_k, detent_x0 and mu together"),
+        "{e}"
+    );
+}

@@ -383,6 +383,11 @@ fn levenberg_marquardt(
     finish(p, &r, &j, free, iterations)
 }
 
+/// The least eigenvalue of the fit's normal matrix scaled to a unit diagonal (its largest is at
+/// most the number of parameters) below which the data are taken not to fix the parameters: the
+/// rounding of the matrix is about 1e-16, and a fit of the shipped push has 5e-3.
+const LEAST_EIGENVALUE: f64 = 1e-10;
+
 fn finish(
     params: DetentParams,
     r: &nalgebra::DVector<f64>,
@@ -393,17 +398,36 @@ fn finish(
     let (m, n) = (r.len(), free.len());
     let dof = (m - n) as f64;
     let s2 = r.norm_squared() / dof;
-    let cov = (j.transpose() * j)
-        .try_inverse()
+    // The normal matrix scaled to a unit diagonal: a combination of the parameters that the data
+    // do not see makes it singular to rounding (all points at one lever angle, say), where its
+    // inverse would be noise, with variances of either sign.
+    let jtj = j.transpose() * j;
+    let scale: Vec<f64> = (0..n).map(|c| jtj[(c, c)].sqrt()).collect();
+    let scaled = nalgebra::DMatrix::from_fn(n, n, |a, b| jtj[(a, b)] / (scale[a] * scale[b]));
+    let least = if scale.iter().all(|v| v.is_finite() && *v > 0.0) {
+        scaled.clone().symmetric_eigenvalues().min()
+    } else {
+        0.0
+    };
+    let cov = (least > LEAST_EIGENVALUE)
+        .then(|| jtj.try_inverse())
+        .flatten()
         .map(|c| c * s2)
-        .ok_or_else(|| "the data do not fix the parameters (singular normal matrix)".to_string())?;
+        .ok_or_else(|| {
+            let names: Vec<&str> = free.iter().map(|&k| FIT_PARAMETERS[k]).collect();
+            let (last, rest) = names.split_last().expect("a fit has parameters");
+            format!(
+                "the data do not fix {} and {last} together: a combination of them leaves the effort unchanged (the scaled normal matrix's least eigenvalue is {least:.1e}). A push across a whole detent, toward S and back, fixes them",
+                rest.join(", ")
+            )
+        })?;
     let estimates = free
         .iter()
         .enumerate()
         .map(|(c, &k)| Estimate {
             name: FIT_PARAMETERS[k],
             value: get(&params, k),
-            std_error: Some(cov[(c, c)].max(0.0).sqrt()),
+            std_error: Some(cov[(c, c)].sqrt()),
         })
         .collect();
     Ok(Fit {
