@@ -198,3 +198,34 @@ fn a_push_at_one_lever_angle_is_refused_not_given_standard_errors_of_zero() {
         "{e}"
     );
 }
+
+#[test]
+fn a_push_too_short_to_tell_which_notch_the_ball_is_in_is_refused_naming_both_offsets() {
+    // 79 to 80 deg of the push: the flank there fits the truth and an offset a notch away
+    // (6.3 deg more) to within 20 residual variances, and the answer would be a coin toss (on
+    // the shipped sample push cut to 78 to 80 deg the fit picked the wrong one, with a standard
+    // error of 0.002 deg); from 77 deg the push tells them apart
+    let push = measured_push(true_params(), 0.05, 4);
+    let from = |deg: f64| -> Vec<EffortPoint> {
+        push.iter()
+            .copied()
+            .filter(|p| p.lever_angle >= deg * DEG && p.lever_angle <= 80.0 * DEG)
+            .collect()
+    };
+    let fit = |data: &[EffortPoint]| {
+        fit_detent(
+            &RobotParams::default(),
+            &nominal_table(),
+            DetentParams::default(),
+            data,
+        )
+    };
+    let e = fit(&from(79.0)).unwrap_err();
+    assert!(
+        e.starts_with("the push fits detent_offset = 23.50 deg and 29.78 deg about equally well"),
+        "{e}"
+    );
+    let longer = fit(&from(77.0)).unwrap();
+    assert!(longer.held.is_empty());
+    assert!((longer.params.offset - true_params().offset).abs() < 0.01 * DEG);
+}

@@ -138,11 +138,22 @@ pub fn fit_detent(
     start: DetentParams,
     data: &[EffortPoint],
 ) -> Result<Fit, String> {
-    let located = locate_offset(robot, detent, start, data).unwrap_or(start);
-    let full = levenberg_marquardt(robot, detent, located, data, &[0, 1, 2, 3]);
+    let located = locate_offset(robot, detent, start, data);
+    let from = located.as_ref().map_or(start, |l| l.best);
+    let full = levenberg_marquardt(robot, detent, from, data, &[0, 1, 2, 3]);
     if let Ok(fit) = &full {
         let offset_se = fit.estimates[3].std_error.unwrap_or(f64::INFINITY);
-        if offset_se <= 1.0 * DEG {
+        if offset_se <= OFFSET_FIXED {
+            if let Some((rival, excess)) = located.and_then(|l| l.rival) {
+                if excess <= AMBIGUOUS_EXCESS {
+                    return Err(format!(
+                        "the push fits detent_offset = {:.2} deg and {:.2} deg about equally well (the second's squared residual exceeds the first's by {:.1} residual variances, at most {AMBIGUOUS_EXCESS}): it does not tell which notch the ball is in. A push across more of the plate, toward S and back, tells them apart",
+                        fit.params.offset / DEG,
+                        rival / DEG,
+                        excess
+                    ));
+                }
+            }
             return full;
         }
     }
@@ -150,6 +161,17 @@ pub fn fit_detent(
     fit.held.push("detent_offset");
     Ok(fit)
 }
+
+/// The standard error of the offset up to which the data fix it; above, it is held.
+const OFFSET_FIXED: f64 = 1.0 * DEG;
+
+/// A fit is refused when the offset scan's cost has another minimum, OFFSET_FIXED or more away,
+/// whose squared residual exceeds the best's by at most this many residual variances (the best's
+/// squared residual over its degrees of freedom): the data would favour one offset over the
+/// other by no more than a likelihood ratio of exp(25 / 2) for Gaussian noise. Measured on the
+/// shipped push cut short: 78 to 80 deg picks an offset 6.3 deg off the truth, whose own minimum
+/// exceeds it by 7.4; 77 to 80 deg picks the truth, the other by 46.7; the whole push 295,000.
+pub const AMBIGUOUS_EXCESS: f64 = 25.0;
 
 /// How much larger than the stated measurement noise the fit's rms residual may be before the
 /// model is said not to explain the data.
@@ -241,7 +263,7 @@ fn locate_offset(
     detent: &Detent,
     start: DetentParams,
     data: &[EffortPoint],
-) -> Option<DetentParams> {
+) -> Option<Located> {
     use nalgebra::{Matrix4, Vector4};
     let weight_torque: Vec<f64> = data
         .iter()
@@ -249,7 +271,9 @@ fn locate_offset(
         .collect();
     let (half, step) = OFFSET_SCAN;
     let steps = (2.0 * half / step).round() as usize;
-    let mut best: Option<(f64, DetentParams)> = None;
+    // the cost and the start at each offset of the scan, in order, but where the data leave the
+    // plate or the linear problem has no spring
+    let mut valid: Vec<(f64, DetentParams)> = Vec::with_capacity(steps + 1);
     for i in 0..=steps {
         let offset = start.offset - half + i as f64 * step;
         let mut ata = Matrix4::zeros();
@@ -270,30 +294,53 @@ fn locate_offset(
             atb += row * y;
             yy += y * y;
         }
-        if !inside {
-            continue;
-        }
-        let Some(x) = ata.cholesky().map(|c| c.solve(&atb)) else {
-            continue;
-        };
-        let cost = yy - x.dot(&atb);
-        let (a, b) = (x[0], x[1]);
-        if b <= 0.0 {
-            continue;
-        }
-        let mu = (x[2] * a + x[3] * b) / (a * a + b * b);
-        let candidate = DetentParams {
-            k: b,
-            x0: a / b,
-            mu: mu.max(0.0),
-            offset,
-            ..start
-        };
-        if best.as_ref().is_none_or(|(c, _)| cost < *c) {
-            best = Some((cost, candidate));
-        }
+        let solved = inside
+            .then(|| ata.cholesky().map(|c| c.solve(&atb)))
+            .flatten()
+            .filter(|x| x[1] > 0.0);
+        valid.extend(solved.map(|x| {
+            let (a, b) = (x[0], x[1]);
+            let mu = (x[2] * a + x[3] * b) / (a * a + b * b);
+            let candidate = DetentParams {
+                k: b,
+                x0: a / b,
+                mu: mu.max(0.0),
+                offset,
+                ..start
+            };
+            (yy - x.dot(&atb), candidate)
+        }));
     }
-    best.map(|(_, p)| p)
+    let ibest = (0..valid.len()).reduce(|b, i| if valid[i].0 < valid[b].0 { i } else { b })?;
+    let (least, best) = valid[ibest];
+    // the lowest other minimum (among the offsets that have a cost) at least OFFSET_FIXED from
+    // the best: another notch the ball could be in
+    let variance = least / (data.len() as f64 - 4.0);
+    let rival = (1..valid.len().saturating_sub(1))
+        .filter(|&i| {
+            let c = valid[i].0;
+            c <= valid[i - 1].0
+                && c <= valid[i + 1].0
+                && (valid[i].1.offset - best.offset).abs() >= OFFSET_FIXED
+        })
+        .min_by(|&a, &b| valid[a].0.total_cmp(&valid[b].0))
+        .map(|i| {
+            let excess = if valid[i].0 <= least {
+                0.0
+            } else {
+                (valid[i].0 - least) / variance
+            };
+            (valid[i].1.offset, excess)
+        });
+    Some(Located { best, rival })
+}
+
+/// The offset scan's answer: the best start, and the lowest other minimum of its cost at least
+/// OFFSET_FIXED away, as the offset and by how many residual variances its squared residual
+/// exceeds the best's.
+struct Located {
+    best: DetentParams,
+    rival: Option<(f64, f64)>,
 }
 
 fn levenberg_marquardt(
