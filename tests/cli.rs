@@ -274,6 +274,32 @@ fn a_spec_with_no_limit_on_what_the_command_judges_is_refused() {
         &["characteristic", "--spec", &shifts],
         "`characteristic` judges the characteristic's transitions, and the spec sets no [transition] limit",
     );
+    // limits for transitions or shifts of other names: a plate of four gears (G1 to G4: the
+    // shipped plate without S's notch), a rig sequence that ends before ND
+    let shipped = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/detent_profile.csv"),
+    )
+    .unwrap();
+    let four: Vec<&str> = shipped
+        .lines()
+        .enumerate()
+        .filter(|(i, line)| {
+            let xy: Vec<f64> = line.split(',').filter_map(|c| c.parse().ok()).collect();
+            *i == 0 || f64::atan2(xy[1], xy[0]).to_degrees() >= 46.5
+        })
+        .map(|(_, line)| line)
+        .collect();
+    let four = only("four.csv", &(four.join("\n") + "\n"));
+    let pr = only("pr.toml", "[transition.PR]\nmin_snap_ratio = 1.0\n");
+    let nd = only("nd.toml", "[shift.ND]\nmax_settle_time_s = 1\n");
+    assert_refused_saying(
+        &["--profile", &four, "characteristic", "--spec", &pr],
+        "none of the spec's limits applies: it sets [transition.PR], and what is judged here is G1G2, G2G3, G3G4",
+    );
+    assert_refused_saying(
+        &["rig", "--shift-order", "PRN", "--spec", &nd],
+        "none of the spec's limits applies: it sets [shift.ND], and what is judged here is PR, RN",
+    );
     // with --report both are judged, so either spec applies
     let report = dir.join("report").display().to_string();
     for args in [

@@ -47,27 +47,44 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
     let detent = cli.detent()?;
     let robot = cli.config()?.robot;
     let c = characteristic(&robot, &detent)?;
-    // with --report, the verdict is the report's: the rig's shifts are judged too
-    let (checks, report) = match &a.report {
-        Some(dir) => {
-            let (path, checks) = crate::rig::report_with_default_rig(
-                cli,
-                detent,
-                dir,
-                &c,
-                spec.as_ref(),
-                a.spec.as_deref(),
-            )?;
-            (checks, Some(path))
-        }
-        None => (
-            spec.as_ref()
-                .map(|s| s.judge_transitions(&c.transitions))
-                .unwrap_or_default(),
-            None,
-        ),
+    // with --report, the verdict is the report's: the shifts of the rig run at its defaults
+    // are judged too
+    let rig_run = match &a.report {
+        Some(_) => Some(crate::rig::run_sequence(
+            &cli.config()?,
+            detent,
+            &crate::rig::default_args(),
+        )?),
+        None => None,
     };
-    let pass = spec.as_ref().map(|_| checks.iter().all(|k| k.pass));
+    let checks = match (&spec, &rig_run) {
+        (None, _) => Vec::new(),
+        (Some(s), Some(run)) => crate::rig::all_checks(Some(s), &c, &run.rows),
+        (Some(s), None) => s.judge_transitions(&c.transitions),
+    };
+    let judged: Vec<String> = (c.transitions.iter().map(|t| format!("{}{}", t.from, t.to)))
+        .chain(
+            rig_run
+                .iter()
+                .flat_map(|r| &r.rows)
+                .map(|r| format!("{}{}", r.from, r.to)),
+        )
+        .collect();
+    let pass = verdict(a.spec.as_deref().zip(spec.as_ref()), &checks, &judged)?;
+    if let (Some(dir), Some(run)) = (&a.report, &rig_run) {
+        let path = crate::rig::write_report(
+            &cli.settings()?,
+            &cli.profile_path()?,
+            dir,
+            &run.rows,
+            &run.summary,
+            &run.samples,
+            &c,
+            &checks,
+            a.spec.as_deref(),
+        )?;
+        eprintln!("wrote {}", path.display());
+    }
     if cli.json {
         print_json(&Report {
             transitions: &c.transitions,
@@ -103,9 +120,6 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
             );
         }
         print_checks(&checks, pass);
-    }
-    if let Some(path) = report {
-        eprintln!("wrote {}", path.display());
     }
     if let Some(dir) = &a.plot {
         let pts: Vec<(f64, f64)> = c.points.iter().map(|p| (p.0 / DEG, p.1)).collect();
@@ -150,6 +164,32 @@ pub fn load_spec(path: Option<&std::path::Path>, judged: Judged) -> Result<Optio
             path.display()
         )),
         None => Ok(Some(spec)),
+    }
+}
+
+/// Whether every judged metric passed (None without a spec at `path`). A spec none of whose
+/// limits met a metric is refused: its verdict would pass with nothing judged (`[transition.PR]`
+/// for a plate whose gears are not P, R, N, D, S, or `[shift.ND]` for a rig order without ND).
+/// `judged` names what was judged (`PR`, `G1G2`, ...).
+pub fn verdict(
+    spec: Option<(&std::path::Path, &Spec)>,
+    checks: &[Check],
+    judged: &[String],
+) -> Result<Option<bool>, String> {
+    match spec {
+        None => Ok(None),
+        Some((path, spec)) if checks.is_empty() => {
+            let tables: Vec<String> = (spec.transition.keys().map(|k| format!("[transition.{k}]")))
+                .chain(spec.shift.keys().map(|k| format!("[shift.{k}]")))
+                .collect();
+            Err(format!(
+                "{}: none of the spec's limits applies: it sets {}, and what is judged here is {}",
+                path.display(),
+                tables.join(", "),
+                judged.join(", ")
+            ))
+        }
+        Some(_) => Ok(Some(checks.iter().all(|k| k.pass))),
     }
 }
 

@@ -100,7 +100,7 @@ struct RigReport<'a> {
 
 /// One run of the rig's sequence: its shifts, its time series and how it ended.
 pub struct RigRun {
-    rows: Vec<ShiftRow>,
+    pub rows: Vec<ShiftRow>,
     pub samples: Vec<shift_robot::rig::system::RigSample>,
     pub ended: &'static str,
     pub summary: String,
@@ -264,27 +264,37 @@ fn report_and_print(
     limit: Option<f64>,
 ) -> Result<(), String> {
     // with --report, the verdict is the report's: the characteristic's transitions are judged too
-    let checks = match &a.report {
-        Some(dir) => {
-            let c = shift_robot::model::quality::characteristic(&base.robot, &detent)?;
-            let all = all_checks(spec, &c, rows);
-            let path = write_report(
-                &cli.settings()?,
-                &cli.profile_path()?,
-                dir,
-                rows,
-                summary,
-                samples,
-                &c,
-                &all,
-                a.spec.as_deref(),
-            )?;
-            eprintln!("wrote {}", path.display());
-            all
-        }
-        None => spec.map(|s| shift_checks(s, rows)).unwrap_or_default(),
+    let c = match &a.report {
+        Some(_) => Some(shift_robot::model::quality::characteristic(
+            &base.robot,
+            &detent,
+        )?),
+        None => None,
     };
-    let pass = spec.map(|_| checks.iter().all(|k| k.pass));
+    let checks = match (spec, &c) {
+        (None, _) => Vec::new(),
+        (Some(s), Some(c)) => all_checks(Some(s), c, rows),
+        (Some(s), None) => shift_checks(s, rows),
+    };
+    let judged: Vec<String> = (c.iter().flat_map(|c| &c.transitions))
+        .map(|t| format!("{}{}", t.from, t.to))
+        .chain(rows.iter().map(|r| format!("{}{}", r.from, r.to)))
+        .collect();
+    let pass = crate::characteristic::verdict(a.spec.as_deref().zip(spec), &checks, &judged)?;
+    if let (Some(dir), Some(c)) = (&a.report, &c) {
+        let path = write_report(
+            &cli.settings()?,
+            &cli.profile_path()?,
+            dir,
+            rows,
+            summary,
+            samples,
+            c,
+            &checks,
+            a.spec.as_deref(),
+        )?;
+        eprintln!("wrote {}", path.display());
+    }
     if cli.json {
         print_json(&RigReport {
             shifts: rows,
@@ -417,33 +427,6 @@ pub fn write_report(
             spec: spec.map(|p| p.display().to_string()),
         },
     )
-}
-
-/// The report for `characteristic --report`: a rig run with the rig's defaults beside it, on
-/// the detent the characteristic was found on; its path and its verdicts.
-pub fn report_with_default_rig(
-    cli: &Global,
-    detent: Arc<Detent>,
-    dir: &std::path::Path,
-    c: &shift_robot::model::quality::Characteristic,
-    spec: Option<&shift_robot::model::quality::Spec>,
-    spec_path: Option<&std::path::Path>,
-) -> Result<(PathBuf, Vec<shift_robot::model::quality::Check>), String> {
-    let base = cli.config()?;
-    let run = run_sequence(&base, detent, &default_args())?;
-    let checks = all_checks(spec, c, &run.rows);
-    let path = write_report(
-        &cli.settings()?,
-        &cli.profile_path()?,
-        dir,
-        &run.rows,
-        &run.summary,
-        &run.samples,
-        c,
-        &checks,
-        spec_path,
-    )?;
-    Ok((path, checks))
 }
 
 /// The spec's verdicts on a characteristic's transitions and a run's shifts (none without one).
