@@ -246,6 +246,13 @@ fn a_load_tests_pulse_and_settling_time_and_a_processs_end_have_a_studys_limits(
     }
 }
 
+/// Write `text` to `dir/name`; its path.
+fn file_in(dir: &std::path::Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
 /// The tool refuses `args` (a failure status) with a message that holds `says`.
 fn assert_refused_saying(args: &[&str], says: &str) {
     let (ok, _, err) = cli(args);
@@ -256,11 +263,7 @@ fn assert_refused_saying(args: &[&str], says: &str) {
 #[test]
 fn a_spec_with_no_limit_on_what_the_command_judges_is_refused() {
     let dir = scratch("cli-spec-unjudged");
-    let only = |name: &str, text: &str| {
-        let p = dir.join(name);
-        std::fs::write(&p, text).unwrap();
-        p.display().to_string()
-    };
+    let only = |name: &str, text: &str| file_in(&dir, name, text);
     let transitions = only(
         "transitions.toml",
         "[transition.all]\nmin_snap_ratio = 1.2\n",
@@ -315,13 +318,11 @@ fn a_spec_with_no_limit_on_what_the_command_judges_is_refused() {
 fn with_a_report_the_verdict_printed_is_the_reports() {
     // the shifts pass and the transitions fail: the report says FAILS, and so must the command
     let dir = scratch("cli-spec-report");
-    let spec = dir.join("spec.toml");
-    std::fs::write(
-        &spec,
+    let spec = file_in(
+        &dir,
+        "spec.toml",
         "[transition.all]\npeak_effort_Nm = [0.0, 1.0]\n[shift.all]\nmax_settle_time_s = 5\n",
-    )
-    .unwrap();
-    let spec = spec.display().to_string();
+    );
     for command in ["rig", "characteristic"] {
         let report = dir.join(command);
         let (ok, out, err) = cli(&[
