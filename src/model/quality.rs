@@ -30,16 +30,19 @@ pub struct Transition {
     #[serde(rename = "peak_effort_Nm")]
     pub peak_effort_nm: f64,
     pub peak_lever_angle_deg: f64,
-    /// The most assisting effort between the peak and the next notch (N m, negative).
+    /// The least effort between the peak and the next notch (N m): negative, the most
+    /// assisting, where the lever snaps into the next gear; positive where friction outweighs
+    /// the detent and the effort never turns to assist.
     #[serde(rename = "min_effort_Nm")]
     pub min_effort_nm: f64,
     /// peak − min (N m).
     #[serde(rename = "force_drop_Nm")]
     pub force_drop_nm: f64,
-    /// (peak − min) / peak.
+    /// (peak − min) / peak: above 1 where the lever snaps, below where it does not.
     pub snap_ratio: f64,
-    /// Where the effort crosses zero after the peak: the crest the lever snaps over (deg).
-    pub crest_lever_angle_deg: f64,
+    /// Where the effort crosses zero after the peak: the crest the lever snaps over (deg); None
+    /// where the effort never turns to assist.
+    pub crest_lever_angle_deg: Option<f64>,
     /// The integral of the positive effort over the lever angle (J = N m rad).
     #[serde(rename = "climb_work_J")]
     pub climb_work_j: f64,
@@ -128,16 +131,12 @@ pub fn metrics(from: &str, to: &str, seg: &[(f64, f64)]) -> Result<Transition, S
     }
     let after = &seg[ip..];
     let min = after.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-    if min >= 0.0 {
-        return Err(format!(
-            "{from}->{to}: the effort never turns to assist: the lever does not snap into {to}"
-        ));
-    }
+    // none where the effort never turns to assist (a shifter whose friction outweighs its
+    // detent: it does not snap, and its snap ratio is below 1)
     let crest = after
         .windows(2)
         .find(|w| w[0].1 > 0.0 && w[1].1 <= 0.0)
-        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
-        .expect("the effort goes from the positive peak to a negative minimum");
+        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1));
     let climb = seg
         .windows(2)
         .map(|w| 0.5 * (w[0].1.max(0.0) + w[1].1.max(0.0)) * (w[0].0 - w[1].0).abs())
@@ -150,7 +149,7 @@ pub fn metrics(from: &str, to: &str, seg: &[(f64, f64)]) -> Result<Transition, S
         min_effort_nm: min,
         force_drop_nm: peak - min,
         snap_ratio: (peak - min) / peak,
-        crest_lever_angle_deg: crest / DEG,
+        crest_lever_angle_deg: crest.map(|c| c / DEG),
         climb_work_j: climb,
     })
 }
@@ -445,13 +444,62 @@ mod tests {
             assert!((t.force_drop_nm - (t.peak_effort_nm - t.min_effort_nm)).abs() < 1e-12);
             assert!(t.snap_ratio > 1.0);
             let (hi, lo) = (w[0].notch / DEG, w[1].notch / DEG);
-            assert!(t.peak_lever_angle_deg < hi && t.crest_lever_angle_deg > lo);
-            assert!(t.crest_lever_angle_deg < t.peak_lever_angle_deg);
+            let at = t.crest_lever_angle_deg.expect("the shipped shifter snaps");
+            assert!(t.peak_lever_angle_deg < hi && at > lo);
+            assert!(at < t.peak_lever_angle_deg);
             // friction resists the push: the effort turns to assist only past the detent's own
             // crest (its R minimum), before the next notch
-            assert!(t.crest_lever_angle_deg < crest / DEG, "{t:?} {crest}");
+            assert!(at < crest / DEG, "{t:?} {crest}");
             assert!(t.climb_work_j > 0.0);
         }
+    }
+
+    #[test]
+    fn a_shifter_whose_friction_outweighs_its_detent_has_metrics_that_say_it_does_not_snap() {
+        // mu = 0.45: the push toward S meets more friction than the detent's pull into the next
+        // notch, so the effort stays positive: no crest, a positive least effort, a snap ratio
+        // below 1 - a shifter a spec fails, not one without a characteristic
+        let p = DetentParams {
+            mu: 0.45,
+            ..DetentParams::default()
+        };
+        let d = load_detent(&default_resources_dir().join("detent_profile.csv"), p).unwrap();
+        let c = characteristic(&RobotParams::default(), &d).unwrap();
+        assert_eq!(c.transitions.len(), 4);
+        let stuck: Vec<&Transition> = c
+            .transitions
+            .iter()
+            .filter(|t| t.crest_lever_angle_deg.is_none())
+            .collect();
+        assert!(!stuck.is_empty());
+        for t in &c.transitions {
+            // the effort between the peak and the next notch, from the characteristic's points
+            let (hi, lo) = (t.peak_lever_angle_deg * DEG, {
+                let k = d.gears.iter().position(|g| g.name == t.to).unwrap();
+                d.gears[k].notch
+            });
+            let least = c
+                .points
+                .iter()
+                .filter(|p| p.0 <= hi && p.0 >= lo)
+                .map(|p| p.1)
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(t.min_effort_nm, least, "{t:?}");
+            assert_eq!(t.crest_lever_angle_deg.is_none(), least > 0.0, "{t:?}");
+            assert_eq!(t.snap_ratio < 1.0, least > 0.0, "{t:?}");
+        }
+        let spec = Spec::parse("[transition.all]\nmin_snap_ratio = 1.0\n", "s.toml").unwrap();
+        let failed: Vec<String> = spec
+            .judge_transitions(&c.transitions)
+            .into_iter()
+            .filter(|k| !k.pass)
+            .map(|k| k.of)
+            .collect();
+        let expect: Vec<String> = stuck
+            .iter()
+            .map(|t| format!("{}{}", t.from, t.to))
+            .collect();
+        assert_eq!(failed, expect);
     }
 
     #[test]
@@ -469,7 +517,7 @@ mod tests {
         };
         let c = characteristic(&robot, &d).unwrap();
         for (t, w) in c.transitions.iter().zip(d.gears.windows(2)) {
-            let crest = t.crest_lever_angle_deg * DEG;
+            let crest = t.crest_lever_angle_deg.unwrap() * DEG;
             let du = d.at(crest).unwrap().energy - d.at(w[0].notch).unwrap().energy;
             assert!(
                 (t.climb_work_j - du).abs() < 1e-4 * du,

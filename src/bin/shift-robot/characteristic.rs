@@ -107,7 +107,7 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
         out!("shift  peak (N m)  at (deg)  min (N m)  drop (N m)  snap ratio  crest (deg)  climb work (J)");
         for t in &c.transitions {
             out!(
-                "{}->{}  {:>10.3}  {:>8.3}  {:>9.3}  {:>10.3}  {:>10.3}  {:>11.3}  {:>14.4}",
+                "{}->{}  {:>10.3}  {:>8.3}  {:>9.3}  {:>10.3}  {:>10.3}  {:>11}  {:>14.4}",
                 t.from,
                 t.to,
                 t.peak_effort_nm,
@@ -115,7 +115,7 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
                 t.min_effort_nm,
                 t.force_drop_nm,
                 t.snap_ratio,
-                t.crest_lever_angle_deg,
+                crest_text(t),
                 t.climb_work_j
             );
         }
@@ -129,6 +129,12 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// A transition's crest (deg, 3 decimals), or "none" where the effort never turns to assist.
+pub fn crest_text(t: &Transition) -> String {
+    t.crest_lever_angle_deg
+        .map_or_else(|| "none".to_string(), |c| format!("{c:.3}"))
 }
 
 /// What a command's verdict judges: the characteristic's transitions (`characteristic`), the

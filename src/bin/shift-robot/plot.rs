@@ -682,17 +682,17 @@ pub fn characteristic_figure(
         ))
         .map_err(err)?;
     for t in transitions {
-        chart
-            .draw_series(DashedLineSeries::new(
-                vec![
-                    (t.crest_lever_angle_deg, e_lo - pad),
-                    (t.crest_lever_angle_deg, e_hi + pad),
-                ],
-                6,
-                4,
-                COLORS[3].stroke_width(1),
-            ))
-            .map_err(err)?;
+        // a transition whose effort never turns to assist has no crest to mark
+        if let Some(crest) = t.crest_lever_angle_deg {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(crest, e_lo - pad), (crest, e_hi + pad)],
+                    6,
+                    4,
+                    COLORS[3].stroke_width(1),
+                ))
+                .map_err(err)?;
+        }
         let peak = (t.peak_lever_angle_deg, t.peak_effort_nm);
         chart
             .draw_series([Circle::new(peak, 5, COLORS[1].filled())])

@@ -239,8 +239,8 @@ pub fn write(dir: &Path, r: &Report) -> Result<PathBuf, String> {
     for t in &r.characteristic.transitions {
         let _ = writeln!(
             h,
-            "<tr><td>{}→{}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td><td>{:.4}</td></tr>",
-            t.from, t.to, t.peak_effort_nm, t.peak_lever_angle_deg, t.min_effort_nm, t.force_drop_nm, t.snap_ratio, t.crest_lever_angle_deg, t.climb_work_j
+            "<tr><td>{}→{}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td><td>{:.3}</td><td>{}</td><td>{:.4}</td></tr>",
+            t.from, t.to, t.peak_effort_nm, t.peak_lever_angle_deg, t.min_effort_nm, t.force_drop_nm, t.snap_ratio, crate::characteristic::crest_text(t), t.climb_work_j
         );
     }
     h.push_str("</table>\n");
