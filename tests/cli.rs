@@ -315,6 +315,23 @@ fn a_spec_with_no_limit_on_what_the_command_judges_is_refused() {
 }
 
 #[test]
+fn a_shifter_that_does_not_snap_gets_its_characteristic_with_no_crest() {
+    let dir = scratch("cli-no-snap");
+    let shifter = file_in(&dir, "shifter.toml", "mu = 0.45\n");
+    let (ok, out, err) = cli(&["--shifter", &shifter, "--json", "characteristic"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let pr = &v["transitions"][0];
+    assert_eq!(pr["from"], "P");
+    assert!(pr["crest_lever_angle_deg"].is_null(), "{pr}");
+    assert!(pr["min_effort_Nm"].as_f64().unwrap() > 0.0);
+    assert!(pr["snap_ratio"].as_f64().unwrap() < 1.0);
+    let (ok, text, _) = cli(&["--shifter", &shifter, "characteristic"]);
+    let line = text.lines().find(|l| l.starts_with("P->R")).unwrap();
+    assert!(ok && line.contains(" none "), "{line}");
+}
+
+#[test]
 fn with_a_report_the_verdict_printed_is_the_reports() {
     // the shifts pass and the transitions fail: the report says FAILS, and so must the command
     let dir = scratch("cli-spec-report");
