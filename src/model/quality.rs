@@ -427,11 +427,12 @@ mod tests {
     use crate::physics::{default_resources_dir, load_detent, DetentParams};
 
     fn shipped() -> Detent {
-        load_detent(
-            &default_resources_dir().join("detent_profile.csv"),
-            DetentParams::default(),
-        )
-        .unwrap()
+        shipped_plate_with(DetentParams::default())
+    }
+
+    /// The shipped plate with the detent parameters `p`.
+    fn shipped_plate_with(p: DetentParams) -> Detent {
+        load_detent(&default_resources_dir().join("detent_profile.csv"), p).unwrap()
     }
 
     #[test]
@@ -459,11 +460,10 @@ mod tests {
         // mu = 0.45: the push toward S meets more friction than the detent's pull into the next
         // notch, so the effort stays positive: no crest, a positive least effort, a snap ratio
         // below 1 - a shifter a spec fails, not one without a characteristic
-        let p = DetentParams {
+        let d = shipped_plate_with(DetentParams {
             mu: 0.45,
             ..DetentParams::default()
-        };
-        let d = load_detent(&default_resources_dir().join("detent_profile.csv"), p).unwrap();
+        });
         let c = characteristic(&RobotParams::default(), &d).unwrap();
         assert_eq!(c.transitions.len(), 4);
         let stuck: Vec<&Transition> = c
@@ -506,11 +506,10 @@ mod tests {
     fn the_climb_work_is_the_energy_the_push_puts_in_up_to_the_crest() {
         // without friction and gravity's change, the work up to the crest is the spring energy
         // difference: a check of the integral against an independent quantity
-        let p = DetentParams {
+        let d = shipped_plate_with(DetentParams {
             mu: 0.0,
             ..DetentParams::default()
-        };
-        let d = load_detent(&default_resources_dir().join("detent_profile.csv"), p).unwrap();
+        });
         let robot = RobotParams {
             m1: 0.0,
             ..RobotParams::default()

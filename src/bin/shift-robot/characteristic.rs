@@ -62,15 +62,12 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
         (Some(s), Some(run)) => crate::rig::all_checks(Some(s), &c, &run.rows),
         (Some(s), None) => s.judge_transitions(&c.transitions),
     };
-    let judged: Vec<String> = (c.transitions.iter().map(|t| format!("{}{}", t.from, t.to)))
-        .chain(
-            rig_run
-                .iter()
-                .flat_map(|r| &r.rows)
-                .map(|r| format!("{}{}", r.from, r.to)),
-        )
-        .collect();
-    let pass = verdict(a.spec.as_deref().zip(spec.as_ref()), &checks, &judged)?;
+    let pass = verdict(
+        a.spec.as_deref().zip(spec.as_ref()),
+        &checks,
+        &c.transitions,
+        rig_run.as_ref().map_or(&[], |r| &r.rows),
+    )?;
     if let (Some(dir), Some(run)) = (&a.report, &rig_run) {
         let path = crate::rig::write_report(
             &cli.settings()?,
@@ -173,20 +170,25 @@ pub fn load_spec(path: Option<&std::path::Path>, judged: Judged) -> Result<Optio
     }
 }
 
-/// Whether every judged metric passed (None without a spec at `path`). A spec none of whose
-/// limits met a metric is refused: its verdict would pass with nothing judged (`[transition.PR]`
-/// for a plate whose gears are not P, R, N, D, S, or `[shift.ND]` for a rig order without ND).
-/// `judged` names what was judged (`PR`, `G1G2`, ...).
+/// Whether every judged metric passed (None without a spec). A spec none of whose limits met a
+/// metric of the `transitions` and `shifts` judged is refused: its verdict would pass with
+/// nothing judged (`[transition.PR]` for a plate whose gears are not P, R, N, D, S, or
+/// `[shift.ND]` for a rig order without ND).
 pub fn verdict(
     spec: Option<(&std::path::Path, &Spec)>,
     checks: &[Check],
-    judged: &[String],
+    transitions: &[Transition],
+    shifts: &[crate::rig::ShiftRow],
 ) -> Result<Option<bool>, String> {
     match spec {
         None => Ok(None),
         Some((path, spec)) if checks.is_empty() => {
             let tables: Vec<String> = (spec.transition.keys().map(|k| format!("[transition.{k}]")))
                 .chain(spec.shift.keys().map(|k| format!("[shift.{k}]")))
+                .collect();
+            let judged: Vec<String> = (transitions.iter().map(|t| (&t.from, &t.to)))
+                .chain(shifts.iter().map(|r| (&r.from, &r.to)))
+                .map(|(from, to)| format!("{from}{to}"))
                 .collect();
             Err(format!(
                 "{}: none of the spec's limits applies: it sets {}, and what is judged here is {}",

@@ -168,11 +168,12 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
     let spec =
         crate::characteristic::load_spec(a.spec.as_deref(), crate::characteristic::Judged::Both)?;
     let checks = all_checks(spec.as_ref(), &c, &rig.shifts);
-    let judged: Vec<String> = (c.transitions.iter().map(|t| format!("{}{}", t.from, t.to)))
-        .chain(rig.shifts.iter().map(|r| format!("{}{}", r.from, r.to)))
-        .collect();
-    let pass =
-        crate::characteristic::verdict(a.spec.as_deref().zip(spec.as_ref()), &checks, &judged)?;
+    let pass = crate::characteristic::verdict(
+        a.spec.as_deref().zip(spec.as_ref()),
+        &checks,
+        &c.transitions,
+        &rig.shifts,
+    )?;
     let path = write_report(
         &settings,
         &profile,

@@ -276,11 +276,12 @@ fn report_and_print(
         (Some(s), Some(c)) => all_checks(Some(s), c, rows),
         (Some(s), None) => shift_checks(s, rows),
     };
-    let judged: Vec<String> = (c.iter().flat_map(|c| &c.transitions))
-        .map(|t| format!("{}{}", t.from, t.to))
-        .chain(rows.iter().map(|r| format!("{}{}", r.from, r.to)))
-        .collect();
-    let pass = crate::characteristic::verdict(a.spec.as_deref().zip(spec), &checks, &judged)?;
+    let pass = crate::characteristic::verdict(
+        a.spec.as_deref().zip(spec),
+        &checks,
+        c.as_ref().map_or(&[], |c| &c.transitions),
+        rows,
+    )?;
     if let (Some(dir), Some(c)) = (&a.report, &c) {
         let path = write_report(
             &cli.settings()?,
