@@ -297,11 +297,11 @@ fn a_spec_with_no_limit_on_what_the_command_judges_is_refused() {
     let nd = only("nd.toml", "[shift.ND]\nmax_settle_time_s = 1\n");
     assert_refused_saying(
         &["--profile", &four, "characteristic", "--spec", &pr],
-        "none of the spec's limits applies: it sets [transition.PR], and what is judged here is G1G2, G2G3, G3G4",
+        "none of the spec's limits applies: it sets [transition.PR], and what is judged here is the transitions G1G2, G2G3, G3G4",
     );
     assert_refused_saying(
         &["rig", "--shift-order", "PRN", "--spec", &nd],
-        "none of the spec's limits applies: it sets [shift.ND], and what is judged here is PR, RN",
+        "none of the spec's limits applies: it sets [shift.ND], and what is judged here is the shifts PR, RN",
     );
     // with --report both are judged, so either spec applies
     let report = dir.join("report").display().to_string();
@@ -329,6 +329,31 @@ fn a_shifter_that_does_not_snap_gets_its_characteristic_with_no_crest() {
     let (ok, text, _) = cli(&["--shifter", &shifter, "characteristic"]);
     let line = text.lines().find(|l| l.starts_with("P->R")).unwrap();
     assert!(ok && line.contains(" none "), "{line}");
+}
+
+#[test]
+fn a_rig_sequence_that_made_no_shift_fails_the_spec_and_keeps_its_table() {
+    // mu = 0.45: the first push never turns to assist and the controller faults before any
+    // shift; the spec's limits apply to the sequence, which judged nothing and so passed nothing
+    let dir = scratch("cli-spec-no-shift");
+    let shifter = file_in(&dir, "shifter.toml", "mu = 0.45\n");
+    let spec = file_in(&dir, "spec.toml", "[shift.all]\nmax_settle_time_s = 1\n");
+    let (ok, out, err) = cli(&["--shifter", &shifter, "rig", "--spec", &spec]);
+    assert!(ok, "{err}");
+    assert!(
+        out.contains("The sequence stopped with a fault after 0 shifts."),
+        "{out}"
+    );
+    assert!(
+        out.contains("No shift was made, so no metric was judged: the sequence FAILS the spec."),
+        "{out}"
+    );
+    let (ok, out, err) = cli(&["--shifter", &shifter, "--json", "rig", "--spec", &spec]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(
+        ok && v["pass"] == false && v["checks"] == serde_json::json!([]),
+        "{err}"
+    );
 }
 
 #[test]

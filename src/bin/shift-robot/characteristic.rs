@@ -182,19 +182,35 @@ pub fn verdict(
 ) -> Result<Option<bool>, String> {
     match spec {
         None => Ok(None),
+        // a rig sequence that made no shift (a fault at the first): nothing passed
+        Some(_) if checks.is_empty() && transitions.is_empty() && shifts.is_empty() => {
+            Ok(Some(false))
+        }
         Some((path, spec)) if checks.is_empty() => {
             let tables: Vec<String> = (spec.transition.keys().map(|k| format!("[transition.{k}]")))
                 .chain(spec.shift.keys().map(|k| format!("[shift.{k}]")))
                 .collect();
-            let judged: Vec<String> = (transitions.iter().map(|t| (&t.from, &t.to)))
-                .chain(shifts.iter().map(|r| (&r.from, &r.to)))
-                .map(|(from, to)| format!("{from}{to}"))
-                .collect();
+            let names = |kind: &str, of: Vec<(&String, &String)>| {
+                (!of.is_empty()).then(|| {
+                    let names: Vec<String> = of.iter().map(|(f, t)| format!("{f}{t}")).collect();
+                    format!("the {kind} {}", names.join(", "))
+                })
+            };
+            let judged: Vec<String> = [
+                names(
+                    "transitions",
+                    transitions.iter().map(|t| (&t.from, &t.to)).collect(),
+                ),
+                names("shifts", shifts.iter().map(|r| (&r.from, &r.to)).collect()),
+            ]
+            .into_iter()
+            .flatten()
+            .collect();
             Err(format!(
                 "{}: none of the spec's limits applies: it sets {}, and what is judged here is {}",
                 path.display(),
                 tables.join(", "),
-                judged.join(", ")
+                judged.join(" and ")
             ))
         }
         Some(_) => Ok(Some(checks.iter().all(|k| k.pass))),
@@ -218,6 +234,8 @@ pub fn print_checks(checks: &[Check], pass: Option<bool>) {
         "{}",
         if pass {
             "Every metric passes the spec."
+        } else if checks.is_empty() {
+            "No shift was made, so no metric was judged: the sequence FAILS the spec."
         } else {
             "Some metric FAILS the spec."
         }
