@@ -487,8 +487,8 @@ def main():
         print(f"characteristic through {char_ssp}:")
         for t in made["transitions"]:
             print(f"  {t['from']}->{t['to']}  peak {t['peak_effort_Nm']:.3f} N m  snap ratio {t['snap_ratio']:.3f}")
-        if made["pass"] is not None:
-            print("Every metric passes the spec." if made["pass"] else "Some metric FAILS the spec.")
+        if made["verdict"] is not None:
+            print(made["verdict"])
         print(f"wrote {made['report']}")
 
 

@@ -344,16 +344,33 @@ fn a_rig_sequence_that_made_no_shift_fails_the_spec_and_keeps_its_table() {
         out.contains("The sequence stopped with a fault after 0 shifts."),
         "{out}"
     );
-    assert!(
-        out.contains("No shift was made, so no metric was judged: the sequence FAILS the spec."),
-        "{out}"
-    );
+    let fails = "No shift was made, so no shift metric was judged: the sequence FAILS the spec.";
+    assert!(out.contains(fails), "{out}");
     let (ok, out, err) = cli(&["--shifter", &shifter, "--json", "rig", "--spec", &spec]);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(
         ok && v["pass"] == false && v["checks"] == serde_json::json!([]),
         "{err}"
     );
+    // with the report, whose characteristic is judged too (and passes): the same verdict there
+    let both = file_in(
+        &dir,
+        "both.toml",
+        "[transition.all]\nmax_climb_work_J = 5\n[shift.all]\nmax_settle_time_s = 1\n",
+    );
+    let report = dir.join("report");
+    let (ok, out, err) = cli(&[
+        "--shifter",
+        &shifter,
+        "rig",
+        "--spec",
+        &both,
+        "--report",
+        &report.display().to_string(),
+    ]);
+    assert!(ok && out.contains(fails), "{out}{err}");
+    let html = std::fs::read_to_string(report.join("report.html")).unwrap();
+    assert!(html.contains(fails));
 }
 
 #[test]

@@ -66,7 +66,7 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
         a.spec.as_deref().zip(spec.as_ref()),
         &checks,
         &c.transitions,
-        rig_run.as_ref().map_or(&[], |r| &r.rows),
+        rig_run.as_ref().map(|r| &r.rows[..]),
     )?;
     if let (Some(dir), Some(run)) = (&a.report, &rig_run) {
         let path = crate::rig::write_report(
@@ -78,7 +78,7 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
             &run.samples,
             &c,
             &checks,
-            a.spec.as_deref(),
+            a.spec.as_deref().zip(pass),
         )?;
         eprintln!("wrote {}", path.display());
     }
@@ -170,50 +170,68 @@ pub fn load_spec(path: Option<&std::path::Path>, judged: Judged) -> Result<Optio
     }
 }
 
-/// Whether every judged metric passed (None without a spec). A spec none of whose limits met a
-/// metric of the `transitions` and `shifts` judged is refused: its verdict would pass with
-/// nothing judged (`[transition.PR]` for a plate whose gears are not P, R, N, D, S, or
+/// Whether every judged metric passed (None without a spec): the `transitions` and, where the
+/// command judges them, the rig's `shifts`. A sequence that made no shift against a spec with
+/// shift limits FAILS: a shift test that could not shift. A spec none of whose limits met a
+/// metric otherwise is refused, naming its tables and what was judged: its verdict would pass
+/// with nothing judged (`[transition.PR]` for a plate whose gears are not P, R, N, D, S, or
 /// `[shift.ND]` for a rig order without ND).
 pub fn verdict(
     spec: Option<(&std::path::Path, &Spec)>,
     checks: &[Check],
     transitions: &[Transition],
-    shifts: &[crate::rig::ShiftRow],
+    shifts: Option<&[crate::rig::ShiftRow]>,
 ) -> Result<Option<bool>, String> {
-    match spec {
-        None => Ok(None),
-        // a rig sequence that made no shift (a fault at the first): nothing passed
-        Some(_) if checks.is_empty() && transitions.is_empty() && shifts.is_empty() => {
-            Ok(Some(false))
-        }
-        Some((path, spec)) if checks.is_empty() => {
-            let tables: Vec<String> = (spec.transition.keys().map(|k| format!("[transition.{k}]")))
-                .chain(spec.shift.keys().map(|k| format!("[shift.{k}]")))
-                .collect();
-            let names = |kind: &str, of: Vec<(&String, &String)>| {
-                (!of.is_empty()).then(|| {
-                    let names: Vec<String> = of.iter().map(|(f, t)| format!("{f}{t}")).collect();
-                    format!("the {kind} {}", names.join(", "))
-                })
-            };
-            let judged: Vec<String> = [
-                names(
-                    "transitions",
-                    transitions.iter().map(|t| (&t.from, &t.to)).collect(),
-                ),
-                names("shifts", shifts.iter().map(|r| (&r.from, &r.to)).collect()),
-            ]
-            .into_iter()
-            .flatten()
+    let Some((path, spec)) = spec else {
+        return Ok(None);
+    };
+    let no_shift = shifts.is_some_and(|s| s.is_empty()) && !spec.shift.is_empty();
+    if checks.is_empty() && !no_shift {
+        let tables: Vec<String> = (spec.transition.keys().map(|k| format!("[transition.{k}]")))
+            .chain(spec.shift.keys().map(|k| format!("[shift.{k}]")))
             .collect();
-            Err(format!(
-                "{}: none of the spec's limits applies: it sets {}, and what is judged here is {}",
-                path.display(),
-                tables.join(", "),
-                judged.join(" and ")
-            ))
-        }
-        Some(_) => Ok(Some(checks.iter().all(|k| k.pass))),
+        let names = |kind: &str, of: Vec<(&String, &String)>| {
+            (!of.is_empty()).then(|| {
+                let names: Vec<String> = of.iter().map(|(f, t)| format!("{f}{t}")).collect();
+                format!("the {kind} {}", names.join(", "))
+            })
+        };
+        let judged: Vec<String> = [
+            names(
+                "transitions",
+                transitions.iter().map(|t| (&t.from, &t.to)).collect(),
+            ),
+            names(
+                "shifts",
+                shifts
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|r| (&r.from, &r.to))
+                    .collect(),
+            ),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        return Err(format!(
+            "{}: none of the spec's limits applies: it sets {}, and what is judged here is {}",
+            path.display(),
+            tables.join(", "),
+            judged.join(" and ")
+        ));
+    }
+    Ok(Some(!no_shift && checks.iter().all(|k| k.pass)))
+}
+
+/// The verdict in words, for the text and the report: `pass` false while every judged metric
+/// passed means the sequence made no shift ([`verdict`]).
+pub fn verdict_text(checks: &[Check], pass: bool) -> &'static str {
+    if pass {
+        "Every metric passes the spec."
+    } else if checks.iter().all(|k| k.pass) {
+        "No shift was made, so no shift metric was judged: the sequence FAILS the spec."
+    } else {
+        "Some metric FAILS the spec."
     }
 }
 
@@ -230,14 +248,5 @@ pub fn print_checks(checks: &[Check], pass: Option<bool>) {
             if k.pass { "pass" } else { "FAIL" }
         );
     }
-    out!(
-        "{}",
-        if pass {
-            "Every metric passes the spec."
-        } else if checks.is_empty() {
-            "No shift was made, so no metric was judged: the sequence FAILS the spec."
-        } else {
-            "Some metric FAILS the spec."
-        }
-    );
+    out!("{}", verdict_text(checks, pass));
 }

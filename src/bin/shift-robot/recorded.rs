@@ -172,7 +172,7 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
         a.spec.as_deref().zip(spec.as_ref()),
         &checks,
         &c.transitions,
-        &rig.shifts,
+        Some(&rig.shifts),
     )?;
     let path = write_report(
         &settings,
@@ -183,7 +183,7 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
         &samples,
         &c,
         &checks,
-        a.spec.as_deref(),
+        a.spec.as_deref().zip(pass),
     )?;
     if cli.json {
         print_json(&serde_json::json!({
@@ -191,6 +191,7 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
             "transitions": c.transitions,
             "checks": checks,
             "pass": pass,
+            "verdict": pass.map(|p| crate::characteristic::verdict_text(&checks, p)),
         }))?;
     } else {
         out!("wrote {}", path.display());

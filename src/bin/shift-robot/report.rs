@@ -36,7 +36,8 @@ pub struct Report<'a> {
     pub characteristic: &'a Characteristic,
     /// The spec's verdicts on the characteristic and on the shifts (empty without a spec).
     pub checks: &'a [Check],
-    pub spec: Option<String>,
+    /// The spec's file and whether it passed, as the command judged it (none without a spec).
+    pub verdict: Option<(String, bool)>,
 }
 
 fn esc(s: &str) -> String {
@@ -209,21 +210,16 @@ pub fn write(dir: &Path, r: &Report) -> Result<PathBuf, String> {
         "<h1>Shift test report</h1>\n<p>shift-robot {}; plate <code>{}</code>{}.</p>",
         env!("CARGO_PKG_VERSION"),
         esc(&r.profile),
-        r.spec
+        r.verdict
             .as_ref()
-            .map(|s| format!("; spec <code>{}</code>", esc(s)))
+            .map(|(s, _)| format!("; spec <code>{}</code>", esc(s)))
             .unwrap_or_default()
     );
-    if !r.checks.is_empty() {
-        let pass = r.checks.iter().all(|k| k.pass);
+    if let Some((_, pass)) = r.verdict {
         let _ = writeln!(
             h,
             "<p class=\"verdict\">{}</p>",
-            if pass {
-                "Every metric passes the spec."
-            } else {
-                "Some metric FAILS the spec."
-            }
+            crate::characteristic::verdict_text(r.checks, pass)
         );
     }
     h.push_str("<h2>Test sequence</h2>\n<table><tr><th>shift</th><th>released at (deg)</th><th>peak effort (N m)</th><th>shift displacement (deg)</th><th>rest angle (deg)</th><th>gear reached</th><th>outcome</th><th>settle time (s)</th></tr>\n");

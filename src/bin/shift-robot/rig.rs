@@ -280,7 +280,7 @@ fn report_and_print(
         a.spec.as_deref().zip(spec),
         &checks,
         c.as_ref().map_or(&[], |c| &c.transitions),
-        rows,
+        Some(rows),
     )?;
     if let (Some(dir), Some(c)) = (&a.report, &c) {
         let path = write_report(
@@ -292,7 +292,7 @@ fn report_and_print(
             samples,
             c,
             &checks,
-            a.spec.as_deref(),
+            a.spec.as_deref().zip(pass),
         )?;
         eprintln!("wrote {}", path.display());
     }
@@ -394,7 +394,7 @@ pub fn write_report(
     samples: &[shift_robot::rig::system::RigSample],
     c: &shift_robot::model::quality::Characteristic,
     checks: &[shift_robot::model::quality::Check],
-    spec: Option<&std::path::Path>,
+    verdict: Option<(&std::path::Path, bool)>,
 ) -> Result<PathBuf, String> {
     let lines: Vec<crate::report::ShiftLine> = rows
         .iter()
@@ -425,7 +425,7 @@ pub fn write_report(
             samples,
             characteristic: c,
             checks,
-            spec: spec.map(|p| p.display().to_string()),
+            verdict: verdict.map(|(p, pass)| (p.display().to_string(), pass)),
         },
     )
 }
