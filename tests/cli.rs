@@ -1311,3 +1311,62 @@ fn a_study_whose_runs_fail_says_how_many_and_why_the_first_did() {
     ]);
     assert!(ok && !err.contains("warning"), "{err}");
 }
+
+#[test]
+fn a_plate_of_ones_own_with_the_shipped_r0_left_warns_and_plate_prints_the_spring_in_p() {
+    let dir = scratch("own-plate");
+    file_in(&dir, "plate.csv", &plates::scaled_profile_text(0.9));
+    let left = file_in(&dir, "left.toml", "profile = \"plate.csv\"\n");
+    // the shipped shifter: no warning, and x0 is the deformation in P
+    let (ok, out, err) = cli(&["--json", "plate"]);
+    assert!(ok && err.is_empty(), "{err}");
+    let shipped: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let deformation = shipped["spring"]["deformation_mm"].as_f64().unwrap();
+    assert!((deformation - 4.0).abs() < 1e-5, "{deformation}");
+    // the plate of another shifter, 0.9 times the radius, with the shipped R0 left: warned
+    let (ok, out, err) = cli(&["--shifter", &left, "plate"]);
+    assert!(ok, "{err}");
+    assert!(
+        err.starts_with(&format!("shift-robot: warning: {}: detent_R0 = 119.1100 mm, but the ball centre in P is at R = ", dir.join("plate.csv").display())),
+        "{err}"
+    );
+    let spring = out
+        .lines()
+        .find(|l| l.starts_with("spring in P: deformation x0 + R0 - R = "))
+        .unwrap_or_else(|| panic!("{out}"));
+    let (ok, json, _) = cli(&["--shifter", &left, "--json", "plate"]);
+    assert!(ok);
+    let own: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let s = &own["spring"];
+    let mm = |k: &str| s[k].as_f64().unwrap();
+    assert_eq!(s["gear"], "P");
+    assert_eq!(
+        mm("radius_mm"),
+        own["gears"][0]["radius_mm"].as_f64().unwrap()
+    );
+    assert!(
+        (mm("deformation_mm") - (mm("detent_x0_mm") + mm("detent_r0_mm") - mm("radius_mm"))).abs()
+            < 1e-9
+    );
+    assert!(mm("deformation_mm") > 15.0, "{spring}");
+    assert!(
+        spring.contains(&format!("= {:.4} mm", mm("deformation_mm"))),
+        "{spring}"
+    );
+    // the R0 the warning gives: x0 is the deformation in P, and no warning
+    let r0 = err
+        .split("Set detent_R0 = ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .unwrap();
+    let set = file_in(
+        &dir,
+        "set.toml",
+        &format!("profile = \"plate.csv\"\ndetent_R0 = {r0}\n"),
+    );
+    let (ok, json, err) = cli(&["--shifter", &set, "--json", "plate"]);
+    assert!(ok && err.is_empty(), "{err}");
+    let set: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let deformation = set["spring"]["deformation_mm"].as_f64().unwrap();
+    assert!((deformation - 4.0).abs() < 1e-4, "{deformation}");
+}

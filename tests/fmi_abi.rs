@@ -722,3 +722,50 @@ fn a_measured_plate_warns_once_in_the_log_and_profile_noise_smooths_it() {
     assert_eq!(fmu.set_real("profile_noise", 0.01), ERROR);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_plate_of_ones_own_with_the_shipped_r0_left_warns_once_and_its_own_r0_runs_clean() {
+    let dir = scratch("own-plate");
+    let path = dir.join("plate.csv");
+    std::fs::write(&path, plates::scaled_profile_text(0.9)).unwrap();
+    let preload = |log: &Log| -> Vec<String> {
+        log.messages
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|m| m.0 == 1 && m.2.contains("the spring's deformation in P")) // fmi2Warning
+            .map(|m| m.2.clone())
+            .collect()
+    };
+    let lib = Lib::load();
+    let (fmu, log) = lib.instantiate();
+    assert_eq!(fmu.set_string("detent_profile", path.to_str().unwrap()), OK);
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter_init(), WARNING);
+    assert_eq!(fmu.exit_init(), OK);
+    let said = preload(&log);
+    assert_eq!(said.len(), 1, "{said:?}");
+    assert!(
+        said[0].contains("detent_R0 = 119.1100 mm, but the ball centre in P is at R = "),
+        "{said:?}"
+    );
+    // a reset and a second run of the same shifter: said once
+    assert_eq!(fmu.reset(), OK);
+    fmu.init();
+    assert_eq!(preload(&log).len(), 1);
+    // with the R0 it gives, the same plate initializes with no warning
+    let r0: f64 = said[0]
+        .split("Set detent_R0 = ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|r| r.parse().ok())
+        .unwrap();
+    let (fmu, log) = lib.instantiate();
+    assert_eq!(fmu.set_string("detent_profile", path.to_str().unwrap()), OK);
+    assert_eq!(fmu.set_real("detent_R0", r0), OK);
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter_init(), OK);
+    assert_eq!(fmu.exit_init(), OK);
+    assert!(preload(&log).is_empty());
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -177,8 +177,9 @@ fn absurd_parameters_are_refused_with_their_name() {
 }
 
 /// The lever angle after `steps` steps of 1 ms of ND, with `values` set one call each, in
-/// this order, before initialization.
-fn nd_with(lib: &Lib, values: &[(&str, f64)], steps: usize) -> f64 {
+/// this order, before initialization, and what entering initialization returned and logged
+/// (fmi2OK, or fmi2Warning where the shifter warrants one: an odd one).
+fn nd_with(lib: &Lib, values: &[(&str, f64)], steps: usize) -> (f64, Status, Vec<String>) {
     let (f, log) = lib.instantiate();
     assert_eq!(f.set_real("phi0", 76.3f64.to_radians()), OK);
     for (name, v) in values {
@@ -189,9 +190,23 @@ fn nd_with(lib: &Lib, values: &[(&str, f64)], steps: usize) -> f64 {
             last_message(&log)
         );
     }
-    f.init();
+    assert_eq!(f.setup(0.0), OK);
+    let entered = f.enter_init();
+    assert!(
+        entered == OK || entered == WARNING,
+        "{}",
+        last_message(&log)
+    );
+    assert_eq!(f.exit_init(), OK);
+    let said = log
+        .messages
+        .lock()
+        .unwrap()
+        .iter()
+        .map(|m| m.2.clone())
+        .collect();
     steps_ok(&f, steps);
-    f.real("phi1")
+    (f.real("phi1"), entered, said)
 }
 
 #[test]
@@ -208,8 +223,15 @@ fn parameters_bound_to_each_other_are_taken_in_any_order_of_set_calls() {
         let lib = Lib::load();
         let forward = nd_with(&lib, &pair, 200);
         let backward = nd_with(&lib, &[pair[1], pair[0]], 200);
-        assert!(forward.is_finite());
-        assert_eq!(forward.to_bits(), backward.to_bits(), "{pair:?}");
+        assert!(forward.0.is_finite());
+        assert_eq!(forward.0.to_bits(), backward.0.to_bits(), "{pair:?}");
+        // the same status and the same words either way (the 3 mm ball on the plate smoothed
+        // to 2 mm warns: the ball centre in its first gear lies 2.5 mm off detent_R0)
+        assert_eq!(
+            (forward.1, &forward.2),
+            (backward.1, &backward.2),
+            "{pair:?}"
+        );
     }
 }
 
@@ -218,7 +240,7 @@ fn parameters_out_of_relation_are_refused_at_initialization_naming_both_and_can_
     let lib = Lib::load();
     for (name, bad, good, other) in [
         ("rho1", 0.5, 0.2, "l1 = 0.367"),
-        ("detent_ball_radius", 0.5, 0.002, "detent_R0 = 0.11911"),
+        ("detent_ball_radius", 0.5, 0.0018, "detent_R0 = 0.11911"),
         ("H", 0.3, 0.7, "l1 = 0.367"),
     ] {
         // set before initialization: refused on entering it, the instance still instantiated

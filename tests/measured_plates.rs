@@ -6,7 +6,7 @@ use shift_robot::model::scenario;
 use shift_robot::model::Config;
 use shift_robot::physics::{Detent, DetentParams, Profile};
 mod plates;
-use plates::{noisy_profile_text, shipped_text};
+use plates::{noisy_profile_text, scaled_profile_text, shipped_text};
 use std::sync::Arc;
 
 /// The shipped profile with Gaussian noise of `sigma` (m) on y, the points' spacing in x kept.
@@ -26,6 +26,11 @@ fn detent(profile: &Profile, noise: f64) -> Result<Detent, String> {
             ..Default::default()
         },
     )
+}
+
+/// The shipped profile, clean.
+fn shipped() -> Profile {
+    Profile::parse(&shipped_text(), "detent_profile.csv").unwrap()
 }
 
 /// The shipped profile's lines as (x_mm, y_mm).
@@ -50,7 +55,7 @@ fn csv(points: &[(f64, f64)]) -> String {
 
 #[test]
 fn noisy_plates_with_profile_noise_give_the_clean_plates_gears_and_section_8_outcomes() {
-    let clean = Profile::parse(&shipped_text(), "clean").unwrap();
+    let clean = shipped();
     let cfg = Config::default();
     let base = scenario::paper_table(&cfg, Arc::new(detent(&clean, 0.0).unwrap())).unwrap();
     for sigma in [2e-6, 5e-6, 10e-6] {
@@ -108,7 +113,7 @@ fn noisy_plates_without_profile_noise_keep_five_gears_and_report_the_noise_notch
         }
     }
     // the clean plate has none
-    let clean = detent(&Profile::parse(&shipped_text(), "clean").unwrap(), 0.0).unwrap();
+    let clean = detent(&shipped(), 0.0).unwrap();
     assert_eq!((clean.minor, clean.minor_notches_warning()), (None, None));
 }
 
@@ -261,4 +266,91 @@ fn a_plate_with_fewer_than_two_gears_is_refused() {
         e.contains("1 gear notch ") && e.contains("two or more"),
         "{e}"
     );
+}
+
+#[test]
+fn an_r0_off_the_plates_radius_in_p_warns_and_names_the_r0_that_makes_x0_the_deformation_in_p() {
+    // the shipped shifter, and a ball within the shipped study's tolerance: no warning
+    // (the paper gives R0 to 0.01 mm; R in P is 0.0009 mm off it)
+    for ball in [1.5e-3, 1.5e-3 + 15e-6] {
+        let params = DetentParams {
+            ball_radius: ball,
+            ..DetentParams::default()
+        };
+        let d = Detent::new(&shipped(), params).unwrap();
+        assert_eq!(d.preload_warning(), None, "ball {ball}");
+    }
+    // a plate of one's own, 0.9 times the shipped one's radius, with the shipped R0 left
+    let plate = Profile::parse(&scaled_profile_text(0.9), "scaled.csv").unwrap();
+    let left = Detent::new(&plate, DetentParams::default()).unwrap();
+    let (r_p, deformation, gear) = left.spring_in_first_gear();
+    assert_eq!(gear, "P");
+    let p = DetentParams::default();
+    assert!((deformation - (p.x0 + p.r0 - r_p)).abs() < 1e-15);
+    let w = left.preload_warning().expect("R0 is 12 mm off R in P");
+    let rounded = (r_p * 1e7).round() / 1e7;
+    let kept = ((deformation) * 1e7).round() / 1e7;
+    for part in [
+        format!("detent_R0 = {:.4} mm", p.r0 * 1e3),
+        format!("R = {:.4} mm", r_p * 1e3),
+        format!(
+            "deformation in P is x0 + R0 - R = {:.4} mm",
+            deformation * 1e3
+        ),
+        format!("not detent_x0 = {:.4} mm", p.x0 * 1e3),
+        format!("Set detent_R0 = {rounded} (m)"),
+        format!("detent_R0 = {rounded} with detent_x0 = {kept} keeps this spring"),
+    ] {
+        assert!(w.contains(&part), "{part:?} in {w}");
+    }
+    // the R0 it says: x0 is the deformation in P, no warning
+    let own = Detent::new(
+        &plate,
+        DetentParams {
+            r0: rounded,
+            ..DetentParams::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(own.preload_warning(), None);
+    assert!((own.spring_in_first_gear().1 - p.x0).abs() < 1e-7);
+    // the pair it says: the same spring force everywhere, to the 0.1 um it rounds to
+    let same = Detent::new(
+        &plate,
+        DetentParams {
+            r0: rounded,
+            x0: kept,
+            ..DetentParams::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(same.preload_warning(), None);
+    let (lo, hi) = left.lever_range();
+    for k in 1..100 {
+        let q = lo + (hi - lo) * k as f64 / 100.0;
+        let (a, b) = (left.at(q).unwrap(), same.at(q).unwrap());
+        assert!(
+            (a.force - b.force).abs() <= p.k * 1e-7,
+            "{q}: {} {}",
+            a.force,
+            b.force
+        );
+    }
+    // a tenth of x0 is the bound: a bigger ball on the shipped plate moves R in P by its
+    // growth (the ball centre sits that much nearer the pivot)
+    for (growth, warned) in [(0.3e-3, false), (0.5e-3, true)] {
+        let d = Detent::new(
+            &shipped(),
+            DetentParams {
+                ball_radius: 1.5e-3 + growth,
+                ..DetentParams::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(
+            d.preload_warning().is_some(),
+            warned,
+            "ball 1.5 mm + {growth}"
+        );
+    }
 }

@@ -334,6 +334,45 @@ impl Detent {
         })
     }
 
+    /// The ball-centre radius R in the first gear (P), the spring's deformation there
+    /// (x0 + R0 − R) and the first gear's name.
+    pub fn spring_in_first_gear(&self) -> (f64, f64, &str) {
+        let first = &self.gears[0];
+        let r = self
+            .table
+            .eval(first.notch - self.params.offset)
+            .expect("a gear's notch lies on the table")
+            .0;
+        (r, self.params.x0 + self.params.r0 - r, &first.name)
+    }
+
+    /// The warning a user should see once where `detent_R0` is not the ball-centre radius in P
+    /// (the first gear) of this plate and ball by more than a tenth of `detent_x0` and more
+    /// than 0.01 mm (the paper gives R0 to 0.01 mm): the spring's deformation in P is then not
+    /// `detent_x0`. Only x0 + R0 enters the force, so the shifter is a valid one, but the
+    /// usual cause is an R0 left from another plate (the default shifter's, with a plate of
+    /// one's own), which silently changes the preload. Says the R0 that makes x0 the
+    /// deformation in P, and the pair that keeps this spring (docs/model.md section 4).
+    pub fn preload_warning(&self) -> Option<String> {
+        let (r, deformation, gear) = self.spring_in_first_gear();
+        let (x0, r0) = (self.params.x0, self.params.r0);
+        if (r0 - r).abs() <= (0.1 * x0.abs()).max(1e-5) {
+            return None;
+        }
+        // to 0.1 um, as a value to write into a shifter file
+        let metres = |v: f64| format!("{}", (v * 1e7).round() / 1e7);
+        Some(format!(
+            "detent_R0 = {:.4} mm, but the ball centre in {gear} is at R = {:.4} mm on this plate with this ball: the spring's deformation in {gear} is x0 + R0 - R = {:.4} mm, not detent_x0 = {:.4} mm. Set detent_R0 = {} (m) for detent_x0 to be the deformation in {gear}; detent_R0 = {} with detent_x0 = {} keeps this spring",
+            r0 * 1e3,
+            r * 1e3,
+            deformation * 1e3,
+            x0 * 1e3,
+            metres(r),
+            metres(r),
+            metres(deformation),
+        ))
+    }
+
     /// Lever-angle range the detent covers (rad).
     pub fn lever_range(&self) -> (f64, f64) {
         let (a, b) = self.table.alpha_range();

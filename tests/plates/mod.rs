@@ -20,3 +20,15 @@ pub fn noisy_profile_text(sigma: f64, seed: u64) -> String {
     }
     out
 }
+
+/// The shipped profile scaled about the lever pivot by `factor`: the same notches, at `factor`
+/// times the radius (a plate of another shifter).
+pub fn scaled_profile_text(factor: f64) -> String {
+    let mut out = String::from("x_mm,y_mm\n");
+    for line in shipped_text().lines().skip(1) {
+        let (x, y) = line.split_once(',').unwrap();
+        let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+        out += &format!("{:.6},{:.6}\n", factor * x, factor * y);
+    }
+    out
+}

@@ -104,7 +104,10 @@ impl Global {
     pub fn detent(&self) -> Result<Arc<Detent>, String> {
         let profile = self.profile_path()?;
         let detent = Arc::new(load_detent(&profile, self.settings()?.detent)?);
-        if let Some(w) = detent.minor_notches_warning() {
+        for w in [detent.minor_notches_warning(), detent.preload_warning()]
+            .into_iter()
+            .flatten()
+        {
             eprintln!("shift-robot: warning: {}: {w}", profile.display());
         }
         // Never dropped: the exit gives its table's pages back at once, where dropping it (the

@@ -1,6 +1,6 @@
 //! `shift-robot plate`: what a plate and ball make of a shifter: every gear (its notch and
-//! depth), every crest between two gears, the lever's travel, the shallow maxima that are no
-//! gears, and the crest parameters of RigController for it.
+//! depth), every crest between two gears, the lever's travel, the spring in P, the shallow maxima
+//! that are no gears, and the crest parameters of RigController for it.
 
 use crate::common::*;
 use crate::plot;
@@ -42,6 +42,18 @@ struct Minor {
     largest_depth_mm: f64,
 }
 
+/// The spring with the ball in the first gear (P).
+#[derive(Serialize)]
+struct SpringRow<'a> {
+    gear: &'a str,
+    /// The ball-centre radius there (mm).
+    radius_mm: f64,
+    /// x0 + R0 - R (mm): detent_x0 where detent_R0 is that radius.
+    deformation_mm: f64,
+    detent_x0_mm: f64,
+    detent_r0_mm: f64,
+}
+
 #[derive(Serialize)]
 struct PlateReport<'a> {
     profile: String,
@@ -51,6 +63,7 @@ struct PlateReport<'a> {
     crests: Vec<CrestRow>,
     /// The lever angles the plate covers, P's end first (deg).
     travel_deg: [f64; 2],
+    spring: SpringRow<'a>,
     /// Maxima of R shallower than `min_depth_mm`: no gears.
     minor_notches: Option<Minor>,
     /// RigController's crest parameters (rad) for this plate; only for the five gears P to S.
@@ -103,6 +116,7 @@ fn report(d: &Detent, profile: String) -> PlateReport<'_> {
         })
         .collect();
     let (lo, hi) = d.lever_range();
+    let (radius, deformation, gear) = d.spring_in_first_gear();
     let controller = (d.crests.len() == CREST_NAMES.len() && d.gears[0].name == "P").then(|| {
         CREST_NAMES
             .iter()
@@ -117,6 +131,13 @@ fn report(d: &Detent, profile: String) -> PlateReport<'_> {
         gears,
         crests,
         travel_deg: [hi / DEG, lo / DEG],
+        spring: SpringRow {
+            gear,
+            radius_mm: radius * 1e3,
+            deformation_mm: deformation * 1e3,
+            detent_x0_mm: d.params.x0 * 1e3,
+            detent_r0_mm: d.params.r0 * 1e3,
+        },
         minor_notches: d.minor.map(|m| Minor {
             count: m.count,
             largest_depth_mm: m.largest_depth * 1e3,
@@ -155,6 +176,15 @@ fn print_text(r: &PlateReport) {
         "travel: lever angle {:.4} deg to {:.4} deg",
         r.travel_deg[0],
         r.travel_deg[1]
+    );
+    let s = &r.spring;
+    out!(
+        "spring in {}: deformation x0 + R0 - R = {:.4} mm (detent_x0 {:.4} mm, detent_R0 {:.4} mm, R {:.4} mm)",
+        s.gear,
+        s.deformation_mm,
+        s.detent_x0_mm,
+        s.detent_r0_mm,
+        s.radius_mm
     );
     match &r.minor_notches {
         None => out!("shallow maxima that are no gears: none"),

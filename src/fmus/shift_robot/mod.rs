@@ -120,19 +120,23 @@ impl FmuModel for ShiftRobot {
             cache.table_key = Some(key);
             cache.detent = None;
         }
-        let detent = match &cache.detent {
-            Some((q, d)) if *q == p => d.clone(),
+        let (detent, new) = match &cache.detent {
+            Some((q, d)) if *q == p => (d.clone(), false),
             _ => {
                 let table = cache.table.clone().expect("built above");
                 let d = Arc::new(Detent::from_table(table, p, &path.display().to_string())?);
                 cache.detent = Some((p, d.clone()));
-                d
+                (d, true)
             }
         };
         let mut model = ShiftRobot::new(settings.config.clone(), detent.clone(), settings.inputs)
             .map_err(|e| e.to_string())?;
         // said once per plate built, not on every rebuild from the cache
         if let Some(w) = detent.minor_notches_warning().filter(|_| fresh) {
+            model.warn(format!("{}: {w}", path.display()));
+        }
+        // and once per shifter
+        if let Some(w) = detent.preload_warning().filter(|_| new) {
             model.warn(format!("{}: {w}", path.display()));
         }
         Ok(model)
