@@ -1370,3 +1370,42 @@ fn a_plate_of_ones_own_with_the_shipped_r0_left_warns_and_plate_prints_the_sprin
     let deformation = set["spring"]["deformation_mm"].as_f64().unwrap();
     assert!((deformation - 4.0).abs() < 1e-4, "{deformation}");
 }
+
+#[test]
+fn a_push_that_ends_before_the_effort_turns_to_assist_names_the_overtravel_and_rig_takes_a_longer_one(
+) {
+    let (ok, json, _) = cli(&["--json", "plate"]);
+    assert!(ok);
+    let plate: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let crest = plate["crests"][0]["lever_angle_deg"].as_f64().unwrap();
+    // a tenth of a degree past P-R's crest, the effort has not turned yet
+    let (ok, out, err) = cli(&["rig", "--overtravel", "0.1"]);
+    assert!(ok, "{err}");
+    assert!(
+        err.contains(&format!(
+            "shift 1 reached the end of its push at {:.3} deg, overtravel = 0.100 deg past crest_PR = {crest:.3} deg, without the effort turning to assist; the actuators hold (a longer push: a larger overtravel)",
+            crest - 0.1
+        )),
+        "{err}"
+    );
+    assert!(
+        out.contains("The sequence stopped with a fault after 0 shifts."),
+        "{out}"
+    );
+    // nearly the longest push the crests allow: the sequence ends as at the default 2 deg
+    // (ND skips into S without a limit block), the release rule ending each push
+    let last = |out: &str| out.lines().last().unwrap_or_default().to_string();
+    let (ok, default, _) = cli(&["rig"]);
+    assert!(ok);
+    let (ok, out, err) = cli(&["rig", "--overtravel", "5.5"]);
+    assert!(ok && !err.contains("end of its push"), "{err}");
+    assert!(
+        out.contains("P->R ") && last(&out) == last(&default),
+        "{out}"
+    );
+    // past the gap between two crests: refused, in the option's degrees too
+    assert_refused_saying(
+        &["rig", "--overtravel", "10"],
+        "rad (10.000 deg) must be below the smallest gap between crests",
+    );
+}

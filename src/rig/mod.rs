@@ -174,8 +174,10 @@ impl RigParams {
             .fold(f64::INFINITY, f64::min);
         if self.overtravel >= spacing {
             return Err(format!(
-                "overtravel = {:?} rad must be below the smallest gap between crests, and below crest_DS ({spacing:?} rad): allowed (0, {spacing:?})",
-                self.overtravel
+                "overtravel = {:?} rad ({:.3} deg) must be below the smallest gap between crests, and below crest_DS ({spacing:?} rad, {:.3} deg): allowed (0, {spacing:?})",
+                self.overtravel,
+                self.overtravel / DEG,
+                spacing / DEG
             ));
         }
         Ok(())
@@ -505,10 +507,14 @@ impl RigController {
                 } else {
                     let m = self.motion.as_ref().expect("a push has a motion");
                     if t >= m.end_time() {
+                        let to = self.shifts[self.current].1;
                         self.message = Some(format!(
-                            "t = {t:.4} s: shift {} reached the end of its push at {:.3} deg without the effort turning to assist; the actuators hold",
+                            "t = {t:.4} s: shift {} reached the end of its push at {:.3} deg, overtravel = {:.3} deg past {} = {:.3} deg, without the effort turning to assist; the actuators hold (a longer push: a larger overtravel)",
                             self.current + 1,
-                            s.phi1 / DEG
+                            s.phi1 / DEG,
+                            self.params.overtravel / DEG,
+                            CREST_NAMES[to - 1],
+                            self.params.crests[to - 1] / DEG
                         ));
                         self.command.locked = true;
                         self.enter(Stage::Fault, t);

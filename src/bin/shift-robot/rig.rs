@@ -41,6 +41,10 @@ pub struct RigArgs {
     /// X slider speed limit (mm/s).
     #[arg(long, default_value_t = 40.0, value_parser = positive, allow_hyphen_values = true)]
     pub slider_speed: f64,
+    /// Each push ends this far past its crest (deg) if the release rule has not fired by then
+    /// (RigController's overtravel).
+    #[arg(long, default_value_t = 2.0, value_parser = positive, allow_hyphen_values = true)]
+    pub overtravel: f64,
     /// Release when robot_torque rises above this (N m) after the rod met resistance.
     #[arg(long, default_value_t = 0.1, value_parser = finite, allow_hyphen_values = true)]
     pub release_torque: f64,
@@ -157,6 +161,7 @@ pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<R
                 "the rig needs a plate with the five gears P, R, N, D, S".to_string()
             })?,
             slider_speed: a.slider_speed * 1e-3,
+            overtravel: a.overtravel * DEG,
             release_torque: a.release_torque,
             ..RigParams::default()
         };
