@@ -283,7 +283,7 @@ fn an_r0_off_the_plates_radius_in_p_warns_and_names_the_r0_that_makes_x0_the_def
     // a plate of one's own, 0.9 times the shipped one's radius, with the shipped R0 left
     let plate = Profile::parse(&scaled_profile_text(0.9), "scaled.csv").unwrap();
     let left = Detent::new(&plate, DetentParams::default()).unwrap();
-    let (r_p, deformation, gear) = left.spring_in_first_gear();
+    let (r_p, deformation, gear) = left.spring_in_first_gear().unwrap();
     assert_eq!(gear, "P");
     let p = DetentParams::default();
     assert!((deformation - (p.x0 + p.r0 - r_p)).abs() < 1e-15);
@@ -313,7 +313,7 @@ fn an_r0_off_the_plates_radius_in_p_warns_and_names_the_r0_that_makes_x0_the_def
     )
     .unwrap();
     assert_eq!(own.preload_warning(), None);
-    assert!((own.spring_in_first_gear().1 - p.x0).abs() < 1e-7);
+    assert!((own.spring_in_first_gear().unwrap().1 - p.x0).abs() < 1e-7);
     // the pair it says: the same spring force everywhere, to the 0.1 um it rounds to
     let same = Detent::new(
         &plate,

@@ -335,15 +335,12 @@ impl Detent {
     }
 
     /// The ball-centre radius R in the first gear (P), the spring's deformation there
-    /// (x0 + R0 − R) and the first gear's name.
-    pub fn spring_in_first_gear(&self) -> (f64, f64, &str) {
+    /// (x0 + R0 − R) and the first gear's name (`None` only if its notch left the table, which
+    /// the notches are found on).
+    pub fn spring_in_first_gear(&self) -> Option<(f64, f64, &str)> {
         let first = &self.gears[0];
-        let r = self
-            .table
-            .eval(first.notch - self.params.offset)
-            .expect("a gear's notch lies on the table")
-            .0;
-        (r, self.params.x0 + self.params.r0 - r, &first.name)
+        let r = self.at(first.notch)?.r;
+        Some((r, self.params.x0 + self.params.r0 - r, &first.name))
     }
 
     /// The warning a user should see once where `detent_R0` is not the ball-centre radius in P
@@ -354,7 +351,7 @@ impl Detent {
     /// one's own), which silently changes the preload. Says the R0 that makes x0 the
     /// deformation in P, and the pair that keeps this spring (docs/model.md section 4).
     pub fn preload_warning(&self) -> Option<String> {
-        let (r, deformation, gear) = self.spring_in_first_gear();
+        let (r, deformation, gear) = self.spring_in_first_gear()?;
         let (x0, r0) = (self.params.x0, self.params.r0);
         if (r0 - r).abs() <= (0.1 * x0.abs()).max(1e-5) {
             return None;
