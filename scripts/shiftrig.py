@@ -8,6 +8,7 @@ sequence.
 Usage: python scripts/shiftrig.py [--ssp target/fmu/ShiftRig.ssp] [--tool libcosim|ecos|fmpy]
                                   [--step 0.001] [--no-limit-block] [--out out]
                                   [--fmi3 target/fmu/3.0] [--shifter FILE]
+                                  [--slider-speed MM_S] [--overtravel DEG] [--release-torque NM]
                                   [--report DIR [--spec FILE]]
 
 With --report DIR it also runs the force-travel characteristic through the SSP beside --ssp,
@@ -19,6 +20,9 @@ report DIR`, with --spec judged there).
 With --shifter FILE (a shifter file, as the CLI's --shifter) the robot gets the file's parameters
 and plate, starts in the notch of P on that plate, and the controller gets its crests (from
 `shift-robot --json --shifter FILE plate`), as start values over the SSP's parameter set.
+
+--slider-speed, --overtravel and --release-torque set the controller's push as the command line's
+`rig` options of those names do (mm/s, deg, N m), as start values over the SSP's parameter set.
 
 With --fmi3 DIR the FMI 3.0 FMUs of DIR take the places of the SSP's FMI 2.0 ones, coupled as the
 SSD connects them and parameterized by its parameter set, through fmpy's FMI 3.0 functions (the
@@ -36,6 +40,8 @@ import shift_robot_cli
 
 DEG = math.pi / 180
 GEARS = ["P", "R", "N", "D", "S"]
+# RigController's stages (docs/fmi.md): the sequence done, and stopped by a fault
+DONE, FAULT = 3, 4
 NS = 1_000_000_000
 # the longest the sequence runs (s), and the most communication points it records (each a row
 # held in memory until it ends, as the command line's `rig`)
@@ -310,7 +316,8 @@ def report(result):
 def summary(result):
     done = len(result["shifts"])
     return (f"{done} shift(s) done, sequence ended at t = {result['t_end']:.3f} s"
-            + (" after a gear-skip" if any(s["gear_skip"] for s in result["shifts"]) else ""))
+            + (" after a gear-skip" if any(s["gear_skip"] for s in result["shifts"]) else "")
+            + (" with a fault (the controller's warning says why)" if result["stage"] == FAULT else ""))
 
 
 def parameter_sets(ssp):
@@ -417,6 +424,52 @@ def figures(result, out):
     return files
 
 
+# the controller's push options, each the controller's parameter of its name, in SI from the
+# option's unit (mm/s, deg, N m)
+PUSH_OPTIONS = {"slider_speed": 1e-3, "overtravel": DEG, "release_torque": 1.0}
+
+
+def overtravel_refusal(ssp, overrides, overtravel):
+    """Why RigController would refuse `overtravel` (rad) with the crests of the SSP's parameter set
+    and `overrides`, or None: each push ends overtravel past its crest, before the next crest and
+    above 0 (docs/model.md section 9). Said before the run, as libcosim ends the whole process
+    when an FMU refuses to initialize. An SSP whose set holds no crests leaves it to the FMU."""
+    _, sets = parameter_sets(ssp)
+    crests = {name: float(v) for name, (_, v) in sets.get("controller", ("", {}))[1].items()
+              if name.startswith("crest_")}
+    crests.update({name: v for comp, name, v in overrides if comp == "controller" and name.startswith("crest_")})
+    order = [crests.get(n) for n in ("crest_PR", "crest_RN", "crest_ND", "crest_DS")]
+    if None in order:
+        return None
+    spacing = min([a - b for a, b in zip(order, order[1:])] + [order[-1]])
+    if overtravel < spacing:
+        return None
+    return (f"--overtravel {overtravel / DEG:g} deg must be below the smallest gap between the controller's "
+            f"crests, and below crest_DS ({spacing / DEG:.3f} deg)")
+
+
+def push_overrides(args):
+    """(component, name, value) start values for the controller's push options given."""
+    return [("controller", name, getattr(args, name) * si) for name, si in PUSH_OPTIONS.items()
+            if getattr(args, name) is not None]
+
+
+def finite(text):
+    """argparse type of a finite number."""
+    value = float(text)
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text} is not a finite number")
+    return value
+
+
+def positive(text):
+    """argparse type of a finite number above 0."""
+    value = finite(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"{text} must be > 0")
+    return value
+
+
 def communication_step(text):
     """argparse type of --step: seconds, finite, and at least the engines' 1 ns resolution."""
     step = float(text)
@@ -434,6 +487,11 @@ def main():
     ap.add_argument("--out", default="out")
     ap.add_argument("--fmi3", metavar="DIR", help="the FMI 3.0 FMUs of DIR in the SSP's places (fmpy)")
     ap.add_argument("--shifter", metavar="FILE", help="a shifter file for the robot and the controller's crests")
+    ap.add_argument("--slider-speed", type=positive, metavar="MM_S", help="X slider speed limit (mm/s), as rig's")
+    ap.add_argument("--overtravel", type=positive, metavar="DEG",
+                    help="each push ends this far past its crest (deg) if the release rule has not fired, as rig's")
+    ap.add_argument("--release-torque", type=finite, metavar="NM",
+                    help="release when robot_torque rises above this (N m), as rig's")
     ap.add_argument("--report", metavar="DIR", help="also run ShiftCharacteristic.ssp and write DIR/report.html")
     ap.add_argument("--spec", metavar="FILE", help="with --report: judge the shifts and the characteristic")
     args = ap.parse_args()
@@ -454,6 +512,15 @@ def main():
             ap.error("--shifter cannot apply in Ecos: it applies the SSP's parameter set as shipped "
                      "(write an SSP for the shifter: fmu-build --ssp-shifter FILE)")
         overrides += shifter_overrides(args.shifter)
+    pushed = push_overrides(args)
+    if pushed and args.tool == "ecos":
+        given = "/".join("--" + name.replace("_", "-") for _, name, _ in pushed)
+        ap.error(f"{given} cannot apply in Ecos: it applies the SSP's parameter set as shipped")
+    overrides += pushed
+    if args.overtravel is not None:
+        refusal = overtravel_refusal(args.ssp, overrides, args.overtravel * DEG)
+        if refusal:
+            ap.error(refusal)
     if args.fmi3 and args.tool not in (None, "fmpy"):
         ap.error(f"--fmi3 runs the FMI 3.0 FMUs through fmpy, not {args.tool} (Ecos loads the FMI 3.0 SSP: "
                  "--tool ecos --ssp target/fmu/3.0/ShiftRig.ssp)")
@@ -478,7 +545,7 @@ def main():
         char_ssp = pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp")
         # the characteristic has no limit block: the rig's switch does not apply to it
         sweep = run(str(char_ssp), args.step, [o for o in overrides if o[1] != "limit_block_enabled"])
-        if sweep["stage"] != 3:
+        if sweep["stage"] != DONE:
             raise SystemExit(f"{char_ssp}: the controller's sweep did not end (stage {sweep['stage']})")
         # the report describes the robot as it ran: the SSP's parameter set and our start values
         write_recording(result, sweep, args.report, robot_parameters(args.ssp, overrides))

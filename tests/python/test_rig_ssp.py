@@ -11,7 +11,7 @@ import pytest
 from fmpy.ssp.ssd import read_ssd
 from fmpy.validation import validate_fmu
 
-from conftest import GEARS, ROOT, assert_refused_in_the_tools_words, native, noisy_plate
+from conftest import DEG, GEARS, ROOT, assert_refused_in_the_tools_words, native, noisy_plate
 
 sys.path.insert(0, str(ROOT / "scripts"))
 import shiftrig  # noqa: E402
@@ -99,6 +99,11 @@ def test_ecos_refuses_overrides_it_cannot_apply():
     (["--spec", "specs/default_shifter.toml"], "--spec judges the report"),
     (["--tool", "ecos", "--shifter", "resources/shifter.toml"], "--shifter cannot apply in Ecos"),
     (["--tool", "ecos", "--no-limit-block"], "--no-limit-block cannot apply in Ecos"),
+    (["--tool", "ecos", "--overtravel", "3", "--release-torque", "0.2"],
+     "--overtravel/--release-torque cannot apply in Ecos"),
+    (["--overtravel", "10"], "--overtravel 10 deg must be below the smallest gap between the controller's crests"),
+    (["--slider-speed", "0"], "argument --slider-speed: 0 must be > 0"),
+    (["--release-torque", "nan"], "argument --release-torque: nan is not a finite number"),
     (["--tool", "libcosim", "--fmi3", "target/fmu/3.0"], "--fmi3 runs the FMI 3.0 FMUs through fmpy"),
     (["--ssp", "target/fmu/NoSuch.ssp"], "--ssp target/fmu/NoSuch.ssp: no such file"),
     (["--fmi3", "resources"], "--fmi3 resources: no ShiftRobot.fmu or RigController.fmu in it"),
@@ -229,6 +234,33 @@ def test_shiftrig_with_a_shifter_file_runs_the_shipped_ssp_as_the_native_rig_wit
     for g, w in zip(got, want):
         assert abs(math.degrees(g["displacement"]) - w["shift_displacement_deg"]) < 0.05
         assert abs(g["settle_time"] - w["settle_time_s"]) <= 1e-3 + 1e-9
+
+
+@pytest.mark.parametrize("tool", list(RUNS))
+def test_shiftrigs_push_options_run_the_ssp_as_the_native_rigs_options_of_those_names(tool):
+    import argparse
+    push = argparse.Namespace(slider_speed=30.0, overtravel=3.0, release_torque=0.2)
+    got = RUNS[tool](SSP, 1e-3, shiftrig.push_overrides(push))
+    block = math.degrees(float(ssp_parameter("robot", "limit_block_joint_angle")))
+    want = native("rig", "--slider-speed", "30", "--overtravel", "3", "--release-torque", "0.2",
+                  "--limit-joint-angle", repr(block))["shifts"]
+    default = native("rig", "--limit-joint-angle", repr(block))["shifts"]
+    assert [GEARS[g["gear_reached"]] for g in got["shifts"]] == [w["gear_reached"] for w in want] == ["R", "N", "D", "S"]
+    # to the digits both print
+    printed = lambda released, peak, displacement, rest, settle: (  # noqa: E731
+        f"{released:.4f}", f"{peak:.3f}", f"{displacement:.4f}", f"{rest:.4f}", f"{settle:.4f}")
+    for g, w, d in zip(got["shifts"], want, default):
+        assert printed(g["released_at"] / DEG, g["peak_effort"], g["displacement"] / DEG, g["rest_angle"] / DEG,
+                       g["settle_time"]) == printed(w["released_at_deg"], w["peak_effort_nm"],
+                                                    w["shift_displacement_deg"], w["rest_angle_deg"],
+                                                    w["settle_time_s"])
+        # a slower push releases elsewhere than the default one: the options took
+        assert abs(w["released_at_deg"] - d["released_at_deg"]) > 1e-3
+    # a push too short for the effort to turn: the controller faults, and the summary says so
+    short = RUNS[tool](SSP, 1e-3, shiftrig.push_overrides(argparse.Namespace(
+        slider_speed=None, overtravel=0.1, release_torque=None)), t_max=3.0)
+    assert short["shifts"] == [] and short["stage"] == shiftrig.FAULT
+    assert shiftrig.summary(short).endswith("with a fault (the controller's warning says why)")
 
 
 def test_a_shift_order_the_lever_is_not_in_is_a_fault_not_wrong_records():
