@@ -116,9 +116,9 @@ fn report(d: &Detent, profile: String) -> PlateReport<'_> {
         })
         .collect();
     let (lo, hi) = d.lever_range();
-    let (radius, deformation, gear) = d
-        .spring_in_first_gear()
-        .unwrap_or((f64::NAN, f64::NAN, &d.gears[0].name));
+    let (radius, deformation, gear) =
+        d.spring_in_first_gear()
+            .unwrap_or((f64::NAN, f64::NAN, &d.gears[0].name));
     let controller = (d.crests.len() == CREST_NAMES.len() && d.gears[0].name == "P").then(|| {
         CREST_NAMES
             .iter()
