@@ -155,9 +155,15 @@ def test_a_recorded_run_is_reported_with_the_robot_it_ran_with_and_refuses_anoth
     assert robot["detent_k"] == 13500.0 and robot["limit_block_enabled"] is False
     first = (rec / "report.html").read_text()
     assert "<tr><td><code>detent_k</code></td><td>13500</td>" in first
-    # the tool alone, later: the same report
-    subprocess.run([EXE, "report", str(rec)], capture_output=True, check=True)
-    assert (rec / "report.html").read_text() == first
+    # the tool alone, later: the same report, and no warning for this shifter
+    again = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True, check=True)
+    assert (rec / "report.html").read_text() == first and again.stderr == ""
+    # a recorded robot whose detent_R0 is not R in P: warned as every command warns
+    kept = (rec / "rig.json").read_text()
+    (rec / "rig.json").write_text(json.dumps(dict(json.loads(kept), robot_parameters=dict(robot, detent_R0=0.1))))
+    r = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True)
+    assert r.returncode == 0 and "warning: " in r.stderr and "detent_R0 = 100.0000 mm, but the ball centre in P" in r.stderr, r.stderr
+    (rec / "rig.json").write_text(kept)
     for option in (["--shifter", str(ROOT / "resources" / "shifter.toml")], ["--rel-tol", "1e-6"]):
         r = subprocess.run([EXE, *option, "report", str(rec)], capture_output=True, text=True)
         assert r.returncode == 1 and f"{option[0]} cannot apply to `report {rec}`" in r.stderr, r.stderr

@@ -104,12 +104,7 @@ impl Global {
     pub fn detent(&self) -> Result<Arc<Detent>, String> {
         let profile = self.profile_path()?;
         let detent = Arc::new(load_detent(&profile, self.settings()?.detent)?);
-        for w in [detent.minor_notches_warning(), detent.preload_warning()]
-            .into_iter()
-            .flatten()
-        {
-            eprintln!("shift-robot: warning: {}: {w}", profile.display());
-        }
+        say_warnings(&profile, &detent);
         // Never dropped: the exit gives its table's pages back at once, where dropping it (the
         // memo's munmap and the allocator's frees) costs 0.05 to 0.2 ms here, up to a tenth of
         // an ND shift as a process (docs/validation.md, the whole process).
@@ -383,4 +378,15 @@ pub fn paper_rows(rows: &[PaperCells]) -> Vec<PaperRow<'_>> {
             without_robot: b.into(),
         })
         .collect()
+}
+
+/// A detent's warnings (shallow notches, a preload off `detent_x0`) on stderr, naming the plate:
+/// for every detent a command builds from the user's values.
+pub fn say_warnings(profile: &std::path::Path, detent: &Detent) {
+    for w in [detent.minor_notches_warning(), detent.preload_warning()]
+        .into_iter()
+        .flatten()
+    {
+        eprintln!("shift-robot: warning: {}: {w}", profile.display());
+    }
 }

@@ -160,6 +160,7 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
             let s = recorded_settings(values, &json.display().to_string())?;
             let profile = s.profile_path(&default_resources_dir());
             let detent = Arc::new(load_detent(&profile, s.detent)?);
+            say_warnings(&profile, &detent);
             (s, profile, detent)
         }
         None => (cli.settings()?, cli.profile_path()?, cli.detent()?),
