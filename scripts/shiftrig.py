@@ -341,10 +341,10 @@ def parameter_sets(ssp):
     return root, sets
 
 
-def robot_parameters(ssp, overrides=()):
-    """The robot's parameter values a run of `ssp` has where they differ from the FMU's start
-    values: its parameter set, then the robot's `overrides` (what rig.json records for the
-    report)."""
+def component_parameters(ssp, component, overrides=()):
+    """The parameter values of `component` ("robot", "controller") a run of `ssp` has where they
+    differ from the FMU's start values: its parameter set, then the component's `overrides`
+    (what rig.json records for the report)."""
     def value(tag, text):
         if tag == "Boolean":
             return text == "true"
@@ -352,16 +352,23 @@ def robot_parameters(ssp, overrides=()):
             return text
         return int(text) if tag.startswith("Int") else float(text)
 
-    values = {name: value(tag, text) for name, (tag, text) in parameter_sets(ssp)[1]["robot"][1].items()}
-    values.update({name: v for comp, name, v in overrides if comp == "robot"})
+    values = {name: value(tag, text)
+              for name, (tag, text) in parameter_sets(ssp)[1].get(component, ("", {}))[1].items()}
+    values.update({name: v for comp, name, v in overrides if comp == component})
     return values
 
 
-def write_recording(result, sweep, out, robot=None):
+def robot_parameters(ssp, overrides=()):
+    """The robot's parameter values a run of `ssp` has where they differ from the FMU's start
+    values."""
+    return component_parameters(ssp, "robot", overrides)
+
+
+def write_recording(result, sweep, out, ssp=None, overrides=(), step=None):
     """What `shift-robot report DIR` reads: the rig's shifts (rig.json, as `shift-robot --json
-    rig` names them, with `robot`, the robot's parameter values the run had where they differ
-    from the FMU's start values), its series (rig.csv) and the characteristic's sweep
-    (characteristic.csv)."""
+    rig` names them, with the robot's and the controller's parameter values a run of `ssp` with
+    `overrides` had where they differ from the FMUs' start values, and the communication `step`),
+    its series (rig.csv) and the characteristic's sweep (characteristic.csv)."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows = [dict(from_=GEARS[s["from"]], to=GEARS[s["to"]], released_at_deg=s["released_at"] / DEG,
@@ -373,8 +380,11 @@ def write_recording(result, sweep, out, robot=None):
     for r in rows:
         r["from"] = r.pop("from_")
     recorded = dict(shifts=rows, summary=summary(result))
-    if robot is not None:
-        recorded["robot_parameters"] = robot
+    if ssp is not None:
+        recorded["robot_parameters"] = component_parameters(ssp, "robot", overrides)
+        recorded["controller_parameters"] = component_parameters(ssp, "controller", overrides)
+    if step is not None:
+        recorded["communication_step_s"] = step
     (out / "rig.json").write_text(json.dumps(recorded, indent=1))
 
     def csv(path, series, names):
@@ -547,8 +557,9 @@ def main():
         sweep = run(str(char_ssp), args.step, [o for o in overrides if o[1] != "limit_block_enabled"])
         if sweep["stage"] != DONE:
             raise SystemExit(f"{char_ssp}: the controller's sweep did not end (stage {sweep['stage']})")
-        # the report describes the robot as it ran: the SSP's parameter set and our start values
-        write_recording(result, sweep, args.report, robot_parameters(args.ssp, overrides))
+        # the report describes the robot and the controller as they ran: the SSP's parameter set
+        # and our start values
+        write_recording(result, sweep, args.report, args.ssp, overrides, args.step)
         cmd = ["--json", "report", args.report] + (["--spec", args.spec] if args.spec else [])
         made = json.loads(shift_robot_cli.run(cmd))
         print(f"characteristic through {char_ssp}:")

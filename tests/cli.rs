@@ -1409,3 +1409,65 @@ fn a_push_that_ends_before_the_effort_turns_to_assist_names_the_overtravel_and_r
         "rad (10.000 deg) must be below the smallest gap between crests",
     );
 }
+
+#[test]
+fn the_rigs_report_lists_the_robot_and_the_controller_as_the_sequence_ran_them() {
+    // the robot starts in P's notch with the limit block the rig fits, and the controller
+    // pushes with the rig's options: the report's tables say so, not the global defaults
+    let dir = scratch("cli-report-as-run");
+    let (ok, plate, err) = cli(&["--json", "plate"]);
+    assert!(ok, "{err}");
+    let plate: serde_json::Value = serde_json::from_str(&plate).unwrap();
+    let p_notch = plate["gears"][0]["notch_deg"].as_f64().unwrap();
+    let row = |html: &str, name: &str| -> String {
+        let at = format!("<tr><td><code>{name}</code></td><td>");
+        let from = html.find(&at).unwrap_or_else(|| panic!("no row {name}")) + at.len();
+        html[from..].split('<').next().unwrap().to_string()
+    };
+    let report = dir.join("rig");
+    let (ok, _, err) = cli(&[
+        "rig",
+        "--limit-joint-angle",
+        "188.5",
+        "--slider-speed",
+        "30",
+        "--overtravel",
+        "3",
+        "--release-torque",
+        "0.2",
+        "--step",
+        "5e-4",
+        "--report",
+        &report.display().to_string(),
+    ]);
+    assert!(ok, "{err}");
+    let html = std::fs::read_to_string(report.join("report.html")).unwrap();
+    assert_eq!(row(&html, "phi0"), format!("{p_notch:.4} deg"));
+    assert_eq!(row(&html, "limit_block_enabled"), "true");
+    assert_eq!(row(&html, "limit_block_joint_angle"), "188.5000 deg");
+    assert_eq!(row(&html, "slider_speed"), "0.03");
+    assert_eq!(row(&html, "overtravel"), "3.0000 deg");
+    assert_eq!(row(&html, "release_torque"), "0.2");
+    let crest = |k: usize| {
+        format!(
+            "{:.4} deg",
+            plate["crests"][k]["lever_angle_deg"].as_f64().unwrap()
+        )
+    };
+    assert_eq!(row(&html, "crest_PR"), crest(0));
+    assert_eq!(row(&html, "crest_DS"), crest(3));
+    assert!(
+        html.contains("Communication step between controller and robot: 0.5 ms."),
+        "{html}"
+    );
+    // characteristic's report runs the rig at its defaults: no limit block, the default push
+    let report = dir.join("characteristic");
+    let (ok, _, err) = cli(&["characteristic", "--report", &report.display().to_string()]);
+    assert!(ok, "{err}");
+    let html = std::fs::read_to_string(report.join("report.html")).unwrap();
+    assert_eq!(row(&html, "phi0"), format!("{p_notch:.4} deg"));
+    assert_eq!(row(&html, "limit_block_enabled"), "false");
+    assert_eq!(row(&html, "slider_speed"), "0.04");
+    assert_eq!(row(&html, "overtravel"), "2.0000 deg");
+    assert!(html.contains("Communication step between controller and robot: 1 ms."));
+}

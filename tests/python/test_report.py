@@ -173,3 +173,46 @@ def test_a_recorded_run_is_reported_with_the_robot_it_ran_with_and_refuses_anoth
         (rec / "rig.json").write_text(json.dumps(dict(json.loads((rec / "rig.json").read_text()), robot_parameters=bad)))
         r = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True)
         assert r.returncode == 1 and f"{rec / 'rig.json'}: robot_parameters: {says}" in r.stderr, r.stderr
+
+
+def parameter_tables(html):
+    """The report's tables of the parameters the sequence ran with (robot's and controller's)."""
+    text = html.read_text()
+    return text[text.index("<h2>Shifter and robot parameters</h2>"):]
+
+
+def test_the_same_run_natively_and_through_the_ssp_reports_the_same_robot_and_controller(tmp_path):
+    """`rig --report` and `shiftrig.py --report` of one sequence (the SSP's limit block, the same
+    push options): the report's parameter tables are the same, the robot in P's notch with the
+    block, the controller with the push given; a recording's controller parameters are checked
+    as the FMU checks them, and one without them says so."""
+    import json
+    import math
+    push = ["--slider-speed", "30", "--overtravel", "3", "--release-torque", "0.2"]
+    rec = tmp_path / "ssp"
+    out = subprocess.run([str(ROOT / "venv" / "bin" / "python"), str(ROOT / "scripts" / "shiftrig.py"), *push,
+                          "--step", "5e-4", "--report", str(rec), "--out", str(tmp_path / "fig")],
+                         capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    recorded = json.loads((rec / "rig.json").read_text())
+    assert recorded["controller_parameters"]["slider_speed"] == 0.03 and recorded["communication_step_s"] == 5e-4
+    block = math.degrees(recorded["robot_parameters"]["limit_block_joint_angle"])
+    native = tmp_path / "native"
+    rig = subprocess.run([EXE, "rig", "--limit-joint-angle", repr(block), *push, "--step", "5e-4",
+                          "--report", str(native)], capture_output=True, text=True, check=True).stdout
+    rows = [line for line in out.splitlines() if re.match(r"^[PRNDS]->[PRNDS] ", line)]
+    assert len(rows) == 4 and rows == [line for line in rig.splitlines() if re.match(r"^[PRNDS]->[PRNDS] ", line)]
+    tables = parameter_tables(native / "report.html")
+    assert parameter_tables(rec / "report.html") == tables
+    assert "<tr><td><code>limit_block_enabled</code></td><td>true</td>" in tables
+    assert "<tr><td><code>overtravel</code></td><td>3.0000 deg</td>" in tables
+    assert "Communication step between controller and robot: 0.5 ms." in (rec / "report.html").read_text()
+    # a controller parameter RigController does not have, or one it would refuse, names rig.json
+    for bad, says in ((dict(slider=1.0), "`slider` = 1.0 is not a parameter of RigController"),
+                      (dict(overtravel=0.5), "overtravel = 0.5 rad (28.648 deg) must be below the smallest gap")):
+        (rec / "rig.json").write_text(json.dumps(dict(recorded, controller_parameters=bad)))
+        r = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True)
+        assert r.returncode == 1 and f"{rec / 'rig.json'}: controller_parameters: {says}" in r.stderr, r.stderr
+    # a recording without them (an earlier shiftrig.py's) says so rather than guess
+    (rec / "rig.json").write_text(json.dumps({k: v for k, v in recorded.items() if k != "controller_parameters"}))
+    subprocess.run([EXE, "report", str(rec)], capture_output=True, check=True)
+    assert "The recording does not name the controller's parameters" in (rec / "report.html").read_text()

@@ -14,6 +14,11 @@
 //! shifter, plate and tolerance options cannot apply. Without them, they come from those options
 //! (the shipped shifter by default).
 //!
+//! It may hold `controller_parameters` likewise, RigController's parameter values where they
+//! differ from its start values (the crests, the push, the release), and `communication_step_s`,
+//! the step between controller and robot; the report lists them. Without them, it says that the
+//! recording does not name them.
+//!
 //! The metrics of the recorded characteristic come from the same code as the quasi-static one's
 //! (between the notches of that shifter), and `--spec` judges them and the shifts as `rig
 //! --spec` does. Writes DIR/report.html.
@@ -21,8 +26,8 @@
 use crate::common::*;
 use crate::rig::{all_checks, write_report, ShiftRow};
 use clap::Args;
-use shift_robot::fmu::schema::{by_name, Causality, Kind};
-use shift_robot::fmus::shift_robot::variables::VARIABLES;
+use shift_robot::fmu::schema::{by_name, Causality, Kind, Variable};
+use shift_robot::fmus::rig_controller::RigSettings;
 use shift_robot::model::quality::Characteristic;
 use shift_robot::model::Outputs;
 use shift_robot::model::Settings;
@@ -50,18 +55,29 @@ struct RecordedRig {
     /// The robot's parameters the run had, where they differ from the FMU's start values.
     #[serde(default)]
     robot_parameters: Option<BTreeMap<String, serde_json::Value>>,
+    /// The controller's parameters the run had, where they differ from the FMU's start values.
+    #[serde(default)]
+    controller_parameters: Option<BTreeMap<String, serde_json::Value>>,
+    /// The communication step between controller and robot (s).
+    #[serde(default)]
+    communication_step_s: Option<f64>,
 }
 
-/// The settings of a recording's `robot_parameters` (`file` names rig.json in errors): each set
-/// through ShiftRobot's variable table by its name, then the settings' own checks.
-fn recorded_settings(
+/// Set a recording's `values` of `key` (`robot_parameters`, `controller_parameters`) on the
+/// start values `S::default()`, each through the variable table of the FMU `model` by its name,
+/// then `check` them as the FMU does (`file` names rig.json in errors).
+fn recorded_parameters<S: Default, O>(
+    table: &'static [Variable<S, O>],
+    model: &str,
+    check: impl Fn(&S) -> Result<(), String>,
     values: &BTreeMap<String, serde_json::Value>,
     file: &str,
-) -> Result<Settings, String> {
-    let mut s = Settings::default();
+    key: &str,
+) -> Result<S, String> {
+    let mut s = S::default();
     for (name, v) in values {
-        let bad = |what: &str| format!("{file}: robot_parameters: `{name}` = {v} is not {what}");
-        match by_name(VARIABLES, name).filter(|r| r.causality == Causality::Parameter) {
+        let bad = |what: &str| format!("{file}: {key}: `{name}` = {v} is not {what}");
+        match by_name(table, name).filter(|r| r.causality == Causality::Parameter) {
             Some(r) => match r.kind {
                 Kind::RealSetting { set, .. } => {
                     set(&mut s, v.as_f64().ok_or_else(|| bad("a number"))?)
@@ -72,13 +88,12 @@ fn recorded_settings(
                 Kind::StringSetting { set, .. } => {
                     set(&mut s, v.as_str().ok_or_else(|| bad("a string"))?)
                 }
-                _ => return Err(bad("a parameter of ShiftRobot")),
+                _ => return Err(bad(&format!("a parameter of {model}"))),
             },
-            None => return Err(bad("a parameter of ShiftRobot")),
+            None => return Err(bad(&format!("a parameter of {model}"))),
         }
     }
-    s.validate()
-        .map_err(|e| format!("{file}: robot_parameters: {e}"))?;
+    check(&s).map_err(|e| format!("{file}: {key}: {e}"))?;
     Ok(s)
 }
 
@@ -157,7 +172,14 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
                 a.dir.display(),
                 json.display()
             ))?;
-            let s = recorded_settings(values, &json.display().to_string())?;
+            let s: Settings = recorded_parameters(
+                shift_robot::fmus::shift_robot::variables::VARIABLES,
+                "ShiftRobot",
+                |s: &Settings| s.validate().map_err(|e| e.to_string()),
+                values,
+                &json.display().to_string(),
+                "robot_parameters",
+            )?;
             let profile = s.profile_path(&default_resources_dir());
             let detent = Arc::new(load_detent(&profile, s.detent)?);
             say_warnings(&profile, &detent);
@@ -165,6 +187,29 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
         }
         None => (cli.settings()?, cli.profile_path()?, cli.detent()?),
     };
+    let controller = rig
+        .controller_parameters
+        .as_ref()
+        .map(|values| {
+            recorded_parameters(
+                shift_robot::fmus::rig_controller::variables::VARIABLES,
+                "RigController",
+                |s: &RigSettings| s.params.validate(),
+                values,
+                &json.display().to_string(),
+                "controller_parameters",
+            )
+        })
+        .transpose()?
+        .map(|s| s.params);
+    if let Some(step) = rig.communication_step_s {
+        if !(step.is_finite() && step > 0.0) {
+            return Err(format!(
+                "{}: communication_step_s = {step} is not a time above 0",
+                json.display()
+            ));
+        }
+    }
     let c = Characteristic::from_points(sweep(&a.dir.join("characteristic.csv"))?, &detent.gears)?;
     let spec =
         crate::characteristic::load_spec(a.spec.as_deref(), crate::characteristic::Judged::Both)?;
@@ -179,9 +224,14 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
         &settings,
         &profile,
         &a.dir,
-        &rig.shifts,
-        &rig.summary,
-        &samples,
+        &crate::rig::Sequence {
+            rows: &rig.shifts,
+            summary: &rig.summary,
+            samples: &samples,
+            robot: &settings.config,
+            controller: controller.as_ref(),
+            step: rig.communication_step_s,
+        },
         &c,
         &checks,
         a.spec.as_deref().zip(pass),

@@ -1,11 +1,14 @@
 //! The test report (`rig --report DIR`, `characteristic --report DIR`): one self-contained HTML
 //! file, `DIR/report.html`, with inline SVG figures and no external resource, that prints well.
-//! It holds the shifter's and the robot's parameters, the rig's test sequence, the force–travel
-//! characteristic's metrics with their verdicts against a spec, and the figures: the shift-force
-//! diagram, the lever angle over the sequence and the characteristic.
+//! It holds the rig's test sequence, the force–travel characteristic's metrics with their
+//! verdicts against a spec, the figures (the shift-force diagram, the lever angle over the
+//! sequence and the characteristic), and the parameters the sequence ran with: the shifter's and
+//! the robot's (ShiftRobot's, with the robot starting in the first gear and the limit block as
+//! fitted) and the rig controller's (RigController's: the crests, the push and the release), each
+//! by the name its FMU gives it.
 
-use shift_robot::fmu::schema::{Causality, Kind};
-use shift_robot::fmus::shift_robot::variables::VARIABLES;
+use shift_robot::fmu::schema::{Causality, Kind, Variable};
+use shift_robot::fmus::rig_controller::RigSettings;
 use shift_robot::model::quality::{Characteristic, Check};
 use shift_robot::model::Settings;
 use shift_robot::physics::DEG;
@@ -28,7 +31,12 @@ pub struct ShiftLine {
 
 /// What a report shows.
 pub struct Report<'a> {
+    /// The shifter's and the robot's parameters as the sequence ran.
     pub settings: &'a Settings,
+    /// The controller's parameters as the sequence ran (none where a recording does not say).
+    pub controller: Option<&'a shift_robot::rig::RigParams>,
+    /// The communication step between controller and robot (s), where known.
+    pub step: Option<f64>,
     pub profile: String,
     pub shifts: &'a [ShiftLine],
     pub summary: &'a str,
@@ -147,19 +155,18 @@ fn svg_chart(
     s
 }
 
-fn parameters_table(settings: &Settings) -> String {
+/// The parameters of an FMU's variable `table` with their values in `settings`.
+fn parameters_table<S, O>(table: &[Variable<S, O>], settings: &S) -> String {
     let mut h = String::from(
         "<table><tr><th>parameter</th><th>value</th><th>unit</th><th>description</th></tr>\n",
     );
-    for v in VARIABLES
-        .iter()
-        .filter(|v| v.causality == Causality::Parameter)
-    {
+    for v in table.iter().filter(|v| v.causality == Causality::Parameter) {
         let value = match v.kind {
             Kind::RealSetting { get, .. } => {
                 let x = get(settings);
                 match v.display_unit {
                     Some("deg") => format!("{:.4} deg", x / DEG),
+                    Some("deg/s") => format!("{:.4} deg/s", x / DEG),
                     Some("mm") => format!("{:.4} mm", x * 1e3),
                     _ => format!("{x}"),
                 }
@@ -230,7 +237,17 @@ pub fn write(dir: &Path, r: &Report) -> Result<PathBuf, String> {
             s.shift, s.released_at_deg, s.peak_effort_nm, s.displacement_deg, s.rest_angle_deg, s.gear, s.outcome, s.settle_time_s
         );
     }
-    let _ = writeln!(h, "</table>\n<p>{}</p>", esc(r.summary));
+    let _ = writeln!(
+        h,
+        "</table>\n<p>{}{}</p>",
+        esc(r.summary),
+        r.step
+            .map(|step| format!(
+                " Communication step between controller and robot: {} ms.",
+                shift_robot::number::format_converted(step * 1e3)
+            ))
+            .unwrap_or_default()
+    );
     h.push_str("<h2>Force–travel characteristic</h2>\n<table><tr><th>transition</th><th>peak effort (N m)</th><th>at (deg)</th><th>min effort (N m)</th><th>force drop (N m)</th><th>snap ratio</th><th>crest (deg)</th><th>climb work (J)</th></tr>\n");
     for t in &r.characteristic.transitions {
         let _ = writeln!(
@@ -302,7 +319,21 @@ pub fn write(dir: &Path, r: &Report) -> Result<PathBuf, String> {
         true,
     ));
     h.push_str("<h2>Shifter and robot parameters</h2>\n");
-    h.push_str(&parameters_table(r.settings));
+    h.push_str(&parameters_table(
+        shift_robot::fmus::shift_robot::variables::VARIABLES,
+        r.settings,
+    ));
+    h.push_str("<h2>Rig controller parameters of the test sequence</h2>\n");
+    match r.controller {
+        Some(params) => h.push_str(&parameters_table(
+            shift_robot::fmus::rig_controller::variables::VARIABLES,
+            &RigSettings {
+                params: params.clone(),
+                ..RigSettings::default()
+            },
+        )),
+        None => h.push_str("<p>The recording does not name the controller's parameters (its rig.json has no <code>controller_parameters</code>).</p>\n"),
+    }
     h.push_str("</body></html>\n");
     let path = dir.join("report.html");
     std::fs::write(&path, h).map_err(|e| format!("{}: {e}", path.display()))?;

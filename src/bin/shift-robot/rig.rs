@@ -110,6 +110,13 @@ pub struct RigRun {
     pub summary: String,
     /// The limit block's joint angle (rad), if fitted.
     pub limit: Option<f64>,
+    /// The robot's configuration as it ran: starting in the first gear's notch, with the limit
+    /// block if fitted.
+    pub robot: Config,
+    /// The controller's parameters as it ran.
+    pub controller: shift_robot::rig::RigParams,
+    /// The communication step (s).
+    pub step: f64,
 }
 
 /// The rig's options at their defaults (as `shift-robot rig` with none given).
@@ -127,25 +134,8 @@ fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<
         Judged::Shifts
     };
     let spec = load_spec(a.spec.as_deref(), judged)?;
-    let RigRun {
-        rows,
-        samples,
-        ended,
-        summary,
-        limit,
-    } = run_sequence(base, detent.clone(), a)?;
-    report_and_print(
-        cli,
-        base,
-        detent,
-        a,
-        spec.as_ref(),
-        &rows,
-        &samples,
-        ended,
-        &summary,
-        limit,
-    )
+    let run = run_sequence(base, detent.clone(), a)?;
+    report_and_print(cli, base, detent, a, spec.as_ref(), &run)
 }
 
 /// Run the sequence `a` describes.
@@ -183,7 +173,7 @@ pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<R
     };
     let first = params.shifts()?[0].0;
     let mut robot = system::robot_at_start(base, detent.clone(), first, limit)?;
-    let mut ctrl = RigController::new(params, 0.0, robot.outputs().phi1)?;
+    let mut ctrl = RigController::new(params.clone(), 0.0, robot.outputs().phi1)?;
     let bar = ProgressBar::new(ctrl.shifts().len() as u64);
     bar.set_style(
         ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} shifts")
@@ -252,22 +242,29 @@ pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<R
         ended,
         summary,
         limit,
+        robot: robot.config().clone(),
+        controller: params,
+        step: a.step,
     })
 }
 
-#[allow(clippy::too_many_arguments)]
 fn report_and_print(
     cli: &Global,
     base: &Config,
     detent: Arc<Detent>,
     a: &RigArgs,
     spec: Option<&shift_robot::model::quality::Spec>,
-    rows: &[ShiftRow],
-    samples: &[shift_robot::rig::system::RigSample],
-    ended: &'static str,
-    summary: &str,
-    limit: Option<f64>,
+    run: &RigRun,
 ) -> Result<(), String> {
+    let RigRun {
+        rows,
+        samples,
+        ended,
+        summary,
+        limit,
+        ..
+    } = run;
+    let (rows, samples, ended, limit) = (&rows[..], &samples[..], *ended, *limit);
     // with --report, the verdict is the report's: the characteristic's transitions are judged too
     let c = match &a.report {
         Some(_) => Some(shift_robot::model::quality::characteristic(
@@ -292,9 +289,7 @@ fn report_and_print(
             &cli.settings()?,
             &cli.profile_path()?,
             dir,
-            rows,
-            summary,
-            samples,
+            &run.sequence(),
             c,
             &checks,
             a.spec.as_deref().zip(pass),
@@ -388,20 +383,50 @@ fn write_rig_csv(
     w.flush().map_err(io)
 }
 
-/// The test report of a rig run and a characteristic (see [`crate::report`]).
-#[allow(clippy::too_many_arguments)]
+/// What the test report shows of a rig run, natively or recorded elsewhere.
+pub struct Sequence<'a> {
+    pub rows: &'a [ShiftRow],
+    pub summary: &'a str,
+    pub samples: &'a [shift_robot::rig::system::RigSample],
+    /// The robot's configuration as it ran (the shifter's settings hold the rest).
+    pub robot: &'a Config,
+    /// The controller's parameters as it ran, where known.
+    pub controller: Option<&'a shift_robot::rig::RigParams>,
+    /// The communication step (s), where known.
+    pub step: Option<f64>,
+}
+
+impl RigRun {
+    /// What the report shows of this run.
+    pub fn sequence(&self) -> Sequence<'_> {
+        Sequence {
+            rows: &self.rows,
+            summary: &self.summary,
+            samples: &self.samples,
+            robot: &self.robot,
+            controller: Some(&self.controller),
+            step: Some(self.step),
+        }
+    }
+}
+
+/// The test report of a rig run and a characteristic (see [`crate::report`]): the shifter of
+/// `settings` with the robot as the run had it.
 pub fn write_report(
     settings: &shift_robot::model::Settings,
     profile: &std::path::Path,
     dir: &std::path::Path,
-    rows: &[ShiftRow],
-    summary: &str,
-    samples: &[shift_robot::rig::system::RigSample],
+    run: &Sequence,
     c: &shift_robot::model::quality::Characteristic,
     checks: &[shift_robot::model::quality::Check],
     verdict: Option<(&std::path::Path, bool)>,
 ) -> Result<PathBuf, String> {
-    let lines: Vec<crate::report::ShiftLine> = rows
+    let settings = shift_robot::model::Settings {
+        config: run.robot.clone(),
+        ..settings.clone()
+    };
+    let lines: Vec<crate::report::ShiftLine> = run
+        .rows
         .iter()
         .map(|r| crate::report::ShiftLine {
             shift: format!("{}→{}", r.from, r.to),
@@ -423,11 +448,13 @@ pub fn write_report(
     crate::report::write(
         dir,
         &crate::report::Report {
-            settings,
+            settings: &settings,
+            controller: run.controller,
+            step: run.step,
             profile: profile.display().to_string(),
             shifts: &lines,
-            summary,
-            samples,
+            summary: run.summary,
+            samples: run.samples,
             characteristic: c,
             checks,
             verdict: verdict.map(|(p, pass)| (p.display().to_string(), pass)),
