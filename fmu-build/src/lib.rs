@@ -672,6 +672,14 @@ fn plan_ssps(opts: &Opts, out_dir: &Path) -> Result<Vec<ssp::Ssp>, String> {
         shifter.detent_profile = abs.display().to_string();
         shifter.detent.profile_noise = opts.ssp_profile_noise;
     }
+    if opts.ssp_shifter.is_some() || opts.ssp_profile.is_some() {
+        // the user's shifter: its warnings said at the build, as the CLI says them (the FMU
+        // logs them again when the SSP runs)
+        let profile = shifter.profile_path(&shift_robot::physics::default_resources_dir());
+        for w in shift_robot::physics::load_detent(&profile, shifter.detent)?.warnings() {
+            eprintln!("fmu-build: warning: {}: {w}", profile.display());
+        }
+    }
     // each rig system planned once, for the FMI 2.0 pair, and placed beside the FMI 3.0 one
     let mut planned = [ssp::RigTest::Sequence, ssp::RigTest::Characteristic]
         .into_iter()

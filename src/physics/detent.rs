@@ -320,6 +320,15 @@ impl Detent {
         })
     }
 
+    /// Every warning a user should see once about this shifter: notches too shallow to be
+    /// gears ([`Self::minor_notches_warning`]) and a preload off its stated value
+    /// ([`Self::preload_warning`]). A tool that builds a shifter from a user's files says them.
+    pub fn warnings(&self) -> impl Iterator<Item = String> {
+        [self.minor_notches_warning(), self.preload_warning()]
+            .into_iter()
+            .flatten()
+    }
+
     /// The warning a user should see once about notches too shallow to be gears, if any.
     pub fn minor_notches_warning(&self) -> Option<String> {
         self.minor.map(|m| {

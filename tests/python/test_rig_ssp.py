@@ -206,8 +206,9 @@ def test_an_ssp_written_for_a_shifter_file_runs_as_the_native_rig_with_that_file
     import subprocess
     shifter = tmp_path / "mine.toml"
     shifter.write_text(f'profile = "{ROOT / "resources" / "detent_profile.csv"}"\ndetent_k = 11500.0\nmu = 0.13\n')
-    subprocess.run([str(ROOT / "target" / "release" / "fmu-build"), "--no-build", "--out-dir", str(tmp_path),
-                    "--ssp-shifter", str(shifter)], check=True, capture_output=True)
+    built = subprocess.run([str(ROOT / "target" / "release" / "fmu-build"), "--no-build", "--out-dir", str(tmp_path),
+                            "--ssp-shifter", str(shifter)], check=True, capture_output=True, text=True)
+    assert "warning" not in built.stderr, built.stderr
     _, sets = parameter_sets(tmp_path / "ShiftRig.ssp")
     assert sets["robot"][1]["detent_k"] == ("Real", "11500") and sets["robot"][1]["mu"] == ("Real", "0.13")
     got = shiftrig.run_libcosim(tmp_path / "ShiftRig.ssp")
@@ -219,6 +220,23 @@ def test_an_ssp_written_for_a_shifter_file_runs_as_the_native_rig_with_that_file
         assert (GEARS[g["gear_reached"]], bool(g["gear_skip"])) == (w["gear_reached"], w["gear_skip"])
         assert abs(math.degrees(g["displacement"]) - w["shift_displacement_deg"]) < 0.05
         assert abs(g["settle_time"] - w["settle_time_s"]) <= 1e-3 + 1e-9
+
+
+def test_fmu_build_warns_of_an_ssp_shifters_preload_as_the_command_line_tool_does(tmp_path):
+    """A shifter whose detent_R0 is not R in P (its spring deformed otherwise than detent_x0 in
+    P): fmu-build --ssp-shifter writes the SSP and says the warning `plate` says, at the build
+    rather than only in the FMU's log when the SSP runs."""
+    import subprocess
+    shifter = tmp_path / "off.toml"
+    shifter.write_text("detent_R0 = 0.1\n")
+    built = subprocess.run([str(ROOT / "target" / "release" / "fmu-build"), "--no-build", "--out-dir", str(tmp_path),
+                            "--ssp-shifter", str(shifter)], check=True, capture_output=True, text=True)
+    said = [line for line in built.stderr.splitlines() if line.startswith("fmu-build: warning: ")]
+    assert len(said) == 1 and "detent_R0 = 100.0000 mm, but the ball centre in P" in said[0], built.stderr
+    cli = subprocess.run([str(ROOT / "target" / "release" / "shift-robot"), "--shifter", str(shifter), "plate"],
+                         check=True, capture_output=True, text=True)
+    assert said[0].removeprefix("fmu-build: ") in cli.stderr.replace("shift-robot: ", ""), cli.stderr
+    assert (tmp_path / "ShiftRig.ssp").is_file()
 
 
 @pytest.mark.parametrize("tool", list(RUNS))

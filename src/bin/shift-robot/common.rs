@@ -383,10 +383,7 @@ pub fn paper_rows(rows: &[PaperCells]) -> Vec<PaperRow<'_>> {
 /// A detent's warnings (shallow notches, a preload off `detent_x0`) on stderr, naming the plate:
 /// for every detent a command builds from the user's values.
 pub fn say_warnings(profile: &std::path::Path, detent: &Detent) {
-    for w in [detent.minor_notches_warning(), detent.preload_warning()]
-        .into_iter()
-        .flatten()
-    {
+    for w in detent.warnings() {
         eprintln!("shift-robot: warning: {}: {w}", profile.display());
     }
 }
