@@ -9,11 +9,13 @@ Usage: python scripts/shiftrig.py [--ssp target/fmu/ShiftRig.ssp] [--tool libcos
                                   [--step 0.001] [--no-limit-block] [--out out]
                                   [--fmi3 target/fmu/3.0] [--shifter FILE]
                                   [--slider-speed MM_S] [--overtravel DEG] [--release-torque NM]
+                                  [--slider-accel MM_S2] [--rest-speed DEG_S] [--hold-time S]
+                                  [--dwell S] [--timeout S]
                                   [--report DIR [--spec FILE]]
 
 With --report DIR it also runs the force-travel characteristic through the SSP beside --ssp,
 ShiftCharacteristic.ssp (the controller's sweep from P's notch to S's), in the same tool, and
-writes what both recorded (DIR/rig.json, with the robot's parameters as the run had them,
+writes what both recorded (DIR/rig.json, with the robot's and the controller's parameters as the run had them,
 DIR/rig.csv, DIR/characteristic.csv) and the test report DIR/report.html from them (`shift-robot
 report DIR`, with --spec judged there).
 
@@ -21,8 +23,10 @@ With --shifter FILE (a shifter file, as the CLI's --shifter) the robot gets the 
 and plate, starts in the notch of P on that plate, and the controller gets its crests (from
 `shift-robot --json --shifter FILE plate`), as start values over the SSP's parameter set.
 
---slider-speed, --overtravel and --release-torque set the controller's push as the command line's
-`rig` options of those names do (mm/s, deg, N m), as start values over the SSP's parameter set.
+--slider-speed, --overtravel, --release-torque, --slider-accel, --rest-speed, --hold-time, --dwell
+and --timeout set the controller's push, release, rest judgement and timing as the command line's
+`rig` options of those names do (mm/s, deg, N m, mm/s2, deg/s, s), as start values over the SSP's
+parameter set.
 
 With --fmi3 DIR the FMI 3.0 FMUs of DIR take the places of the SSP's FMI 2.0 ones, coupled as the
 SSD connects them and parameterized by its parameter set, through fmpy's FMI 3.0 functions (the
@@ -434,9 +438,20 @@ def figures(result, out):
     return files
 
 
-# the controller's push options, each the controller's parameter of its name, in SI from the
-# option's unit (mm/s, deg, N m)
-PUSH_OPTIONS = {"slider_speed": 1e-3, "overtravel": DEG, "release_torque": 1.0}
+# the controller's options, as the native rig's of those names: each the controller's parameter
+# of its name, in SI from the option's unit; (factor to SI, metavar, whether 0 is allowed, help).
+# The values RigController refuses are refused here, before the run: libcosim ends the whole
+# process when an FMU refuses a value
+CONTROLLER_OPTIONS = {
+    "slider_speed": (1e-3, "MM_S", False, "X slider speed limit (mm/s)"),
+    "overtravel": (DEG, "DEG", False, "each push ends this far past its crest (deg) if the release rule has not fired"),
+    "release_torque": (1.0, "NM", True, "release when robot_torque rises above this (N m)"),
+    "slider_accel": (1e-3, "MM_S2", False, "X slider acceleration limit (mm/s2)"),
+    "rest_speed": (DEG, "DEG_S", False, "the lever is at rest below this measured speed (deg/s) ..."),
+    "hold_time": (1.0, "S", False, "... held for this long (s)"),
+    "dwell": (1.0, "S", True, "pause with the actuators locked before each push (s)"),
+    "timeout": (1.0, "S", False, "longest time a phase may take (s) before the sequence stops with a fault"),
+}
 
 
 def overtravel_refusal(ssp, overrides, overtravel):
@@ -458,10 +473,10 @@ def overtravel_refusal(ssp, overrides, overtravel):
             f"crests, and below crest_DS ({spacing / DEG:.3f} deg)")
 
 
-def push_overrides(args):
-    """(component, name, value) start values for the controller's push options given."""
-    return [("controller", name, getattr(args, name) * si) for name, si in PUSH_OPTIONS.items()
-            if getattr(args, name) is not None]
+def controller_overrides(args):
+    """(component, name, value) start values for the controller's options given."""
+    return [("controller", name, getattr(args, name) * si) for name, (si, *_) in CONTROLLER_OPTIONS.items()
+            if getattr(args, name, None) is not None]
 
 
 def finite(text):
@@ -469,6 +484,14 @@ def finite(text):
     value = float(text)
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"{text} is not a finite number")
+    return value
+
+
+def nonnegative(text):
+    """argparse type of a finite number of 0 or more."""
+    value = finite(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{text} must be >= 0")
     return value
 
 
@@ -497,11 +520,9 @@ def main():
     ap.add_argument("--out", default="out")
     ap.add_argument("--fmi3", metavar="DIR", help="the FMI 3.0 FMUs of DIR in the SSP's places (fmpy)")
     ap.add_argument("--shifter", metavar="FILE", help="a shifter file for the robot and the controller's crests")
-    ap.add_argument("--slider-speed", type=positive, metavar="MM_S", help="X slider speed limit (mm/s), as rig's")
-    ap.add_argument("--overtravel", type=positive, metavar="DEG",
-                    help="each push ends this far past its crest (deg) if the release rule has not fired, as rig's")
-    ap.add_argument("--release-torque", type=finite, metavar="NM",
-                    help="release when robot_torque rises above this (N m), as rig's")
+    for name, (_, metavar, zero, text) in CONTROLLER_OPTIONS.items():
+        ap.add_argument("--" + name.replace("_", "-"), type=nonnegative if zero else positive, metavar=metavar,
+                        help=text + ", as rig's")
     ap.add_argument("--report", metavar="DIR", help="also run ShiftCharacteristic.ssp and write DIR/report.html")
     ap.add_argument("--spec", metavar="FILE", help="with --report: judge the shifts and the characteristic")
     args = ap.parse_args()
@@ -522,7 +543,7 @@ def main():
             ap.error("--shifter cannot apply in Ecos: it applies the SSP's parameter set as shipped "
                      "(write an SSP for the shifter: fmu-build --ssp-shifter FILE)")
         overrides += shifter_overrides(args.shifter)
-    pushed = push_overrides(args)
+    pushed = controller_overrides(args)
     if pushed and args.tool == "ecos":
         given = "/".join("--" + name.replace("_", "-") for _, name, _ in pushed)
         ap.error(f"{given} cannot apply in Ecos: it applies the SSP's parameter set as shipped")

@@ -1471,3 +1471,43 @@ fn the_rigs_report_lists_the_robot_and_the_controller_as_the_sequence_ran_them()
     assert_eq!(row(&html, "overtravel"), "2.0000 deg");
     assert!(html.contains("Communication step between controller and robot: 1 ms."));
 }
+
+#[test]
+fn a_slow_push_that_outlasts_the_controllers_timeout_names_it_and_rig_takes_a_longer_one() {
+    // at 5 mm/s the first push takes longer than the 5 s a phase may: the fault says the
+    // timeout, and --timeout lets the same push run to its release
+    let (ok, out, err) = cli(&["rig", "--slider-speed", "5"]);
+    assert!(ok, "{err}");
+    assert!(
+        out.contains("The sequence stopped with a fault after 0 shifts."),
+        "{out}"
+    );
+    assert!(
+        err.contains("the Push phase of shift 1 took longer than timeout = 5.0 s")
+            && err.contains("a larger timeout"),
+        "{err}"
+    );
+    let (ok, out, err) = cli(&[
+        "--json",
+        "rig",
+        "--slider-speed",
+        "5",
+        "--timeout",
+        "20",
+        "--t-max",
+        "120",
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_ne!(v["ended"], "fault", "{out}");
+    assert_eq!(v["shifts"][0]["gear_reached"], "R", "{out}");
+    // the controller's other options are checked as RigController checks its parameters
+    for (option, value, says) in [
+        ("--dwell", "-1", "dwell = -1.0 must be finite and >= 0"),
+        ("--hold-time", "0", "must be > 0"),
+        ("--rest-speed", "-0.2", "must be > 0"),
+    ] {
+        let (ok, _, err) = cli(&["rig", option, value]);
+        assert!(!ok && err.contains(says), "{option} {value}: {err}");
+    }
+}

@@ -437,7 +437,7 @@ impl RigController {
         ) && t - self.stage_start > planned + self.params.timeout
         {
             self.message = Some(format!(
-                "t = {t:.4} s: the {:?} phase of shift {} took longer than timeout = {:?} s; the actuators hold",
+                "t = {t:.4} s: the {:?} phase of shift {} took longer than timeout = {:?} s; the actuators hold (a longer phase, such as a slower push: a larger timeout)",
                 self.stage,
                 self.current + 1,
                 self.params.timeout

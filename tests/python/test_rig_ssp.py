@@ -104,6 +104,10 @@ def test_ecos_refuses_overrides_it_cannot_apply():
     (["--overtravel", "10"], "--overtravel 10 deg must be below the smallest gap between the controller's crests"),
     (["--slider-speed", "0"], "argument --slider-speed: 0 must be > 0"),
     (["--release-torque", "nan"], "argument --release-torque: nan is not a finite number"),
+    (["--release-torque", "-1"], "argument --release-torque: -1 must be >= 0"),
+    (["--dwell", "-0.1"], "argument --dwell: -0.1 must be >= 0"),
+    (["--timeout", "0"], "argument --timeout: 0 must be > 0"),
+    (["--tool", "ecos", "--hold-time", "0.1"], "--hold-time cannot apply in Ecos"),
     (["--tool", "libcosim", "--fmi3", "target/fmu/3.0"], "--fmi3 runs the FMI 3.0 FMUs through fmpy"),
     (["--ssp", "target/fmu/NoSuch.ssp"], "--ssp target/fmu/NoSuch.ssp: no such file"),
     (["--fmi3", "resources"], "--fmi3 resources: no ShiftRobot.fmu or RigController.fmu in it"),
@@ -255,13 +259,16 @@ def test_shiftrig_with_a_shifter_file_runs_the_shipped_ssp_as_the_native_rig_wit
 
 
 @pytest.mark.parametrize("tool", list(RUNS))
-def test_shiftrigs_push_options_run_the_ssp_as_the_native_rigs_options_of_those_names(tool):
+def test_shiftrigs_controller_options_run_the_ssp_as_the_native_rigs_options_of_those_names(tool, tmp_path):
     import argparse
-    push = argparse.Namespace(slider_speed=30.0, overtravel=3.0, release_torque=0.2)
-    got = RUNS[tool](SSP, 1e-3, shiftrig.push_overrides(push))
+    import subprocess
+    given = dict(slider_speed=30.0, overtravel=3.0, release_torque=0.2, slider_accel=800.0, rest_speed=0.3,
+                 hold_time=0.08, dwell=0.2, timeout=8.0)
+    assert set(given) == set(shiftrig.CONTROLLER_OPTIONS), "every option of shiftrig's is given here"
+    got = RUNS[tool](SSP, 1e-3, shiftrig.controller_overrides(argparse.Namespace(**given)))
     block = math.degrees(float(ssp_parameter("robot", "limit_block_joint_angle")))
-    want = native("rig", "--slider-speed", "30", "--overtravel", "3", "--release-torque", "0.2",
-                  "--limit-joint-angle", repr(block))["shifts"]
+    options = [a for name, v in given.items() for a in ("--" + name.replace("_", "-"), repr(v))]
+    want = native("rig", *options, "--limit-joint-angle", repr(block))["shifts"]
     default = native("rig", "--limit-joint-angle", repr(block))["shifts"]
     assert [GEARS[g["gear_reached"]] for g in got["shifts"]] == [w["gear_reached"] for w in want] == ["R", "N", "D", "S"]
     # to the digits both print
@@ -274,9 +281,17 @@ def test_shiftrigs_push_options_run_the_ssp_as_the_native_rigs_options_of_those_
                                                     w["settle_time_s"])
         # a slower push releases elsewhere than the default one: the options took
         assert abs(w["released_at_deg"] - d["released_at_deg"]) > 1e-3
+    # the dwell and the hold (which the rows do not show) end the sequence at the same time as
+    # the native rig's, and not at the default's
+    ends = []
+    for args in (options, []):
+        csv = tmp_path / f"rig{len(ends)}.csv"
+        subprocess.run([str(ROOT / "target" / "release" / "shift-robot"), "rig", *args, "--limit-joint-angle",
+                        repr(block), "--csv", str(csv)], check=True, capture_output=True)
+        ends.append(float(csv.read_text().split()[-1].split(",")[0]))
+    assert f"{got['t_end']:.3f}" == f"{ends[0]:.3f}" != f"{ends[1]:.3f}"
     # a push too short for the effort to turn: the controller faults, and the summary says so
-    short = RUNS[tool](SSP, 1e-3, shiftrig.push_overrides(argparse.Namespace(
-        slider_speed=None, overtravel=0.1, release_torque=None)), t_max=3.0)
+    short = RUNS[tool](SSP, 1e-3, shiftrig.controller_overrides(argparse.Namespace(overtravel=0.1)), t_max=3.0)
     assert short["shifts"] == [] and short["stage"] == shiftrig.FAULT
     assert shiftrig.summary(short).endswith("with a fault (the controller's warning says why)")
 

@@ -48,6 +48,22 @@ pub struct RigArgs {
     /// Release when robot_torque rises above this (N m) after the rod met resistance.
     #[arg(long, default_value_t = 0.1, value_parser = finite, allow_hyphen_values = true)]
     pub release_torque: f64,
+    /// X slider acceleration limit (mm/s²) (RigController's slider_accel).
+    #[arg(long, default_value_t = 1000.0, value_parser = positive, allow_hyphen_values = true)]
+    pub slider_accel: f64,
+    /// The lever is at rest below this measured speed (deg/s) ... (RigController's rest_speed).
+    #[arg(long, default_value_t = 0.2, value_parser = positive, allow_hyphen_values = true)]
+    pub rest_speed: f64,
+    /// ... held for this long (s) (RigController's hold_time).
+    #[arg(long, default_value_t = 0.05, value_parser = positive, allow_hyphen_values = true)]
+    pub hold_time: f64,
+    /// Pause with the actuators locked before each push (s) (RigController's dwell).
+    #[arg(long, default_value_t = 0.1, value_parser = finite, allow_hyphen_values = true)]
+    pub dwell: f64,
+    /// Longest time a phase may take (s) before the sequence stops with a fault: a slow push
+    /// needs a larger one (RigController's timeout).
+    #[arg(long, default_value_t = 5.0, value_parser = positive, allow_hyphen_values = true)]
+    pub timeout: f64,
     /// Longest simulated time (s).
     #[arg(long, default_value_t = 30.0, value_parser = positive, allow_hyphen_values = true)]
     pub t_max: f64,
@@ -140,22 +156,10 @@ fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<
 
 /// Run the sequence `a` describes.
 pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<RigRun, String> {
-    use shift_robot::rig::{system, RigController, RigParams, Stage, GEARS};
+    use shift_robot::rig::{system, RigController, Stage, GEARS};
     // every communication point is kept, for the figures, the report and the CSV
     series_interval(("--step", a.step), ("--t-max", a.t_max))?;
-    let params =
-        RigParams {
-            shift_order: a.shift_order.clone(),
-            h: base.robot.h,
-            crests: detent.crests.clone().try_into().map_err(|_| {
-                "the rig needs a plate with the five gears P, R, N, D, S".to_string()
-            })?,
-            slider_speed: a.slider_speed * 1e-3,
-            overtravel: a.overtravel * DEG,
-            release_torque: a.release_torque,
-            ..RigParams::default()
-        };
-    params.validate()?;
+    let params = controller(a, base, &detent)?;
     let limit = match (a.limit_lever_angle, a.limit_joint_angle) {
         (Some(q), _) => Some(
             scenario::limit_block_for_lever(
@@ -246,6 +250,35 @@ pub fn run_sequence(base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<R
         controller: params,
         step: a.step,
     })
+}
+
+/// The controller's parameters of the options `a`, for the robot `base` on `detent`: the
+/// shifter's crests, the robot's carriage height, the options' push and timing in SI.
+fn controller(
+    a: &RigArgs,
+    base: &Config,
+    detent: &Detent,
+) -> Result<shift_robot::rig::RigParams, String> {
+    use shift_robot::rig::RigParams;
+    let params =
+        RigParams {
+            shift_order: a.shift_order.clone(),
+            h: base.robot.h,
+            crests: detent.crests.clone().try_into().map_err(|_| {
+                "the rig needs a plate with the five gears P, R, N, D, S".to_string()
+            })?,
+            slider_speed: a.slider_speed * 1e-3,
+            overtravel: a.overtravel * DEG,
+            release_torque: a.release_torque,
+            slider_accel: a.slider_accel * 1e-3,
+            rest_speed: a.rest_speed * DEG,
+            hold_time: a.hold_time,
+            dwell: a.dwell,
+            timeout: a.timeout,
+            ..RigParams::default()
+        };
+    params.validate()?;
+    Ok(params)
 }
 
 fn report_and_print(
@@ -492,4 +525,31 @@ fn shift_checks(
             )
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rigs_options_default_to_rig_controllers_start_values() {
+        // `rig` with no option pushes as RigController.fmu does with its start values: only
+        // the crests (and H) are the shifter's
+        let detent = shift_robot::physics::load_detent(
+            &shift_robot::physics::default_resources_dir().join("detent_profile.csv"),
+            shift_robot::physics::DetentParams::default(),
+        )
+        .unwrap();
+        let base = Config::default();
+        let got = controller(&default_args(), &base, &detent).unwrap();
+        let start = shift_robot::rig::RigParams::default();
+        assert_eq!(got.crests.to_vec(), detent.crests);
+        assert_eq!(got.h, base.robot.h);
+        // the options' unit conversions give the start values exactly
+        let same = shift_robot::rig::RigParams {
+            crests: start.crests,
+            ..got.clone()
+        };
+        assert_eq!(same, start, "every other parameter at its start value");
+    }
 }
