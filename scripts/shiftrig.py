@@ -447,8 +447,8 @@ CONTROLLER_OPTIONS = {
     "overtravel": (DEG, "DEG", False, "each push ends this far past its crest (deg) if the release rule has not fired"),
     "release_torque": (1.0, "NM", True, "release when robot_torque rises above this (N m)"),
     "slider_accel": (1e-3, "MM_S2", False, "X slider acceleration limit (mm/s2)"),
-    "rest_speed": (DEG, "DEG_S", False, "the lever is at rest below this measured speed (deg/s) ..."),
-    "hold_time": (1.0, "S", False, "... held for this long (s)"),
+    "rest_speed": (DEG, "DEG_S", False, "the lever is at rest when its measured speed stays below this (deg/s) for --hold-time"),
+    "hold_time": (1.0, "S", False, "how long the lever's speed stays below --rest-speed for rest (s)"),
     "dwell": (1.0, "S", True, "pause with the actuators locked before each push (s)"),
     "timeout": (1.0, "S", False, "longest time a phase may take (s) before the sequence stops with a fault"),
 }

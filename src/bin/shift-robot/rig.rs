@@ -48,13 +48,15 @@ pub struct RigArgs {
     /// Release when robot_torque rises above this (N m) after the rod met resistance.
     #[arg(long, default_value_t = 0.1, value_parser = finite, allow_hyphen_values = true)]
     pub release_torque: f64,
-    /// X slider acceleration limit (mm/s²) (RigController's slider_accel).
+    /// X slider acceleration limit, mm/s² (RigController's slider_accel).
     #[arg(long, default_value_t = 1000.0, value_parser = positive, allow_hyphen_values = true)]
     pub slider_accel: f64,
-    /// The lever is at rest below this measured speed (deg/s) ... (RigController's rest_speed).
+    /// The lever is at rest when its measured speed stays below this (deg/s) for --hold-time
+    /// (RigController's rest_speed).
     #[arg(long, default_value_t = 0.2, value_parser = positive, allow_hyphen_values = true)]
     pub rest_speed: f64,
-    /// ... held for this long (s) (RigController's hold_time).
+    /// How long the lever's speed stays below --rest-speed for rest (s) (RigController's
+    /// hold_time).
     #[arg(long, default_value_t = 0.05, value_parser = positive, allow_hyphen_values = true)]
     pub hold_time: f64,
     /// Pause with the actuators locked before each push (s) (RigController's dwell).
