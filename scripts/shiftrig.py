@@ -15,9 +15,9 @@ Usage: python scripts/shiftrig.py [--ssp target/fmu/ShiftRig.ssp] [--tool libcos
 
 With --report DIR it also runs the force-travel characteristic through the SSP beside --ssp,
 ShiftCharacteristic.ssp (the controller's sweep from P's notch to S's), in the same tool, and
-writes what both recorded (DIR/rig.json, with the robot's and the controller's parameters as the run had them,
-DIR/rig.csv, DIR/characteristic.csv) and the test report DIR/report.html from them (`shift-robot
-report DIR`, with --spec judged there).
+writes what both recorded (DIR/rig.json, with the robot's and the controller's parameters as the
+run had them and the communication step, DIR/rig.csv, DIR/characteristic.csv) and the test
+report DIR/report.html from them (`shift-robot report DIR`, with --spec judged there).
 
 With --shifter FILE (a shifter file, as the CLI's --shifter) the robot gets the file's parameters
 and plate, starts in the notch of P on that plate, and the controller gets its crests (from

@@ -212,6 +212,10 @@ def test_the_same_run_natively_and_through_the_ssp_reports_the_same_robot_and_co
         (rec / "rig.json").write_text(json.dumps(dict(recorded, controller_parameters=bad)))
         r = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True)
         assert r.returncode == 1 and f"{rec / 'rig.json'}: controller_parameters: {says}" in r.stderr, r.stderr
+    (rec / "rig.json").write_text(json.dumps(dict(recorded, communication_step_s=-1.0)))
+    r = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True)
+    assert r.returncode == 1 and f"{rec / 'rig.json'}: communication_step_s = -1 is not a time above 0" in r.stderr, \
+        r.stderr
     # a recording without them (an earlier shiftrig.py's) says so rather than guess
     (rec / "rig.json").write_text(json.dumps({k: v for k, v in recorded.items() if k != "controller_parameters"}))
     subprocess.run([EXE, "report", str(rec)], capture_output=True, check=True)
