@@ -206,6 +206,23 @@ def test_the_same_run_natively_and_through_the_ssp_reports_the_same_robot_and_co
     assert "<tr><td><code>limit_block_enabled</code></td><td>true</td>" in tables
     assert "<tr><td><code>overtravel</code></td><td>3.0000 deg</td>" in tables
     assert "Communication step between controller and robot: 0.5 ms." in (rec / "report.html").read_text()
+    # the native rig's JSON holds the same parameters, and `report` of it with the native CSV (and
+    # the SSP's characteristic, which only the SSP records) gives the same tables again
+    nat = tmp_path / "nat"
+    nat.mkdir()
+    args = ["rig", "--limit-joint-angle", repr(block), *push, "--step", "5e-4"]
+    printed = subprocess.run([EXE, "--json", *args, "--csv", str(nat / "rig.csv")], capture_output=True, text=True,
+                             check=True).stdout
+    (nat / "rig.json").write_text(printed)
+    printed = json.loads(printed)
+    assert printed["controller_parameters"] == recorded["controller_parameters"]
+    assert printed["communication_step_s"] == recorded["communication_step_s"]
+    robot = recorded["robot_parameters"]
+    assert printed["robot_parameters"].keys() == robot.keys()
+    assert all(printed["robot_parameters"][k] == pytest.approx(v, rel=1e-15) for k, v in robot.items())
+    shutil.copy(rec / "characteristic.csv", nat)
+    subprocess.run([EXE, "report", str(nat)], capture_output=True, check=True)
+    assert parameter_tables(nat / "report.html") == tables
     # a controller parameter RigController does not have, or one it would refuse, names rig.json
     for bad, says in ((dict(slider=1.0), "`slider` = 1.0 is not a parameter of RigController"),
                       (dict(overtravel=0.5), "overtravel = 0.5 rad (28.648 deg) must be below the smallest gap")):

@@ -10,7 +10,7 @@
 //! `rig.json` may also hold `robot_parameters`, the robot's parameter values the run had where
 //! they differ from the FMU's start values (name to number, Boolean or string, as the model
 //! description names them; scripts/shiftrig.py writes them from the SSP's parameter set and its
-//! own start values). The report then describes that robot and shifter, and the command line's
+//! own start values, and `shift-robot --json rig` prints them). The report then describes that robot and shifter, and the command line's
 //! shifter, plate and tolerance options cannot apply. Without them, they come from those options
 //! (the shipped shifter by default).
 //!
@@ -54,13 +54,35 @@ struct RecordedRig {
     summary: String,
     /// The robot's parameters the run had, where they differ from the FMU's start values.
     #[serde(default)]
-    robot_parameters: Option<BTreeMap<String, serde_json::Value>>,
+    robot_parameters: Option<Parameters>,
     /// The controller's parameters the run had, where they differ from the FMU's start values.
     #[serde(default)]
-    controller_parameters: Option<BTreeMap<String, serde_json::Value>>,
+    controller_parameters: Option<Parameters>,
     /// The communication step between controller and robot (s).
     #[serde(default)]
     communication_step_s: Option<f64>,
+}
+
+/// A recording's parameter values of one FMU, by name.
+pub type Parameters = BTreeMap<String, serde_json::Value>;
+
+/// The parameters of an FMU's variable `table` whose values in `s` differ from the start values
+/// `S::default()`: what a recording holds, and [`recorded_parameters`] sets back.
+pub fn changed_parameters<S: Default, O>(table: &[Variable<S, O>], s: &S) -> Parameters {
+    let start = S::default();
+    let mut changed = Parameters::new();
+    for v in table.iter().filter(|v| v.causality == Causality::Parameter) {
+        let value = match v.kind {
+            Kind::RealSetting { get, .. } if get(s).to_bits() != get(&start).to_bits() => {
+                serde_json::json!(get(s))
+            }
+            Kind::BoolSetting { get, .. } if get(s) != get(&start) => serde_json::json!(get(s)),
+            Kind::StringSetting { get, .. } if get(s) != get(&start) => serde_json::json!(get(s)),
+            _ => continue,
+        };
+        changed.insert(v.name.to_string(), value);
+    }
+    changed
 }
 
 /// Set a recording's `values` of `key` (`robot_parameters`, `controller_parameters`) on the
@@ -70,7 +92,7 @@ fn recorded_parameters<S: Default, O>(
     table: &'static [Variable<S, O>],
     model: &str,
     check: impl Fn(&S) -> Result<(), String>,
-    values: &BTreeMap<String, serde_json::Value>,
+    values: &Parameters,
     file: &str,
     key: &str,
 ) -> Result<S, String> {

@@ -118,6 +118,12 @@ struct RigReport<'a> {
     /// Every judged metric (with --spec), and whether all passed (null without it).
     checks: Vec<shift_robot::model::quality::Check>,
     pass: Option<bool>,
+    /// The robot's and the controller's parameters as the sequence ran, where they differ from
+    /// the FMUs' start values (by the names the FMUs give them), and the communication step:
+    /// what a recording's rig.json holds, and `report DIR` reads back.
+    robot_parameters: crate::recorded::Parameters,
+    controller_parameters: crate::recorded::Parameters,
+    communication_step_s: f64,
 }
 
 /// One run of the rig's sequence: its shifts, its time series and how it ended.
@@ -332,12 +338,28 @@ fn report_and_print(
         eprintln!("wrote {}", path.display());
     }
     if cli.json {
+        let robot = shift_robot::model::Settings {
+            config: run.robot.clone(),
+            ..cli.settings()?
+        };
         print_json(&RigReport {
             shifts: rows,
             ended,
             summary,
             checks,
             pass,
+            robot_parameters: crate::recorded::changed_parameters(
+                shift_robot::fmus::shift_robot::variables::VARIABLES,
+                &robot,
+            ),
+            controller_parameters: crate::recorded::changed_parameters(
+                shift_robot::fmus::rig_controller::variables::VARIABLES,
+                &shift_robot::fmus::rig_controller::RigSettings {
+                    params: run.controller.clone(),
+                    ..Default::default()
+                },
+            ),
+            communication_step_s: run.step,
         })?;
     } else {
         out!(
