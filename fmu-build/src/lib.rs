@@ -672,18 +672,19 @@ fn plan_ssps(opts: &Opts, out_dir: &Path) -> Result<Vec<ssp::Ssp>, String> {
         shifter.detent_profile = abs.display().to_string();
         shifter.detent.profile_noise = opts.ssp_profile_noise;
     }
+    // the shifter's detent, loaded once for every system; a user's shifter's warnings said at
+    // the build, as the CLI says them (the FMU logs them again when the SSP runs)
+    let profile = shifter.profile_path(&shift_robot::physics::default_resources_dir());
+    let det = shift_robot::physics::load_detent(&profile, shifter.detent)?;
     if opts.ssp_shifter.is_some() || opts.ssp_profile.is_some() {
-        // the user's shifter: its warnings said at the build, as the CLI says them (the FMU
-        // logs them again when the SSP runs)
-        let profile = shifter.profile_path(&shift_robot::physics::default_resources_dir());
-        for w in shift_robot::physics::load_detent(&profile, shifter.detent)?.warnings() {
+        for w in det.warnings() {
             eprintln!("fmu-build: warning: {}: {w}", profile.display());
         }
     }
     // each rig system planned once, for the FMI 2.0 pair, and placed beside the FMI 3.0 one
     let mut planned = [ssp::RigTest::Sequence, ssp::RigTest::Characteristic]
         .into_iter()
-        .map(|test| ssp::rig(out_dir, &opts.ssp_shift_order, &shifter, test))
+        .map(|test| ssp::rig(out_dir, &opts.ssp_shift_order, &shifter, &det, test))
         .collect::<Result<Vec<_>, _>>()?;
     let fmi3 = out_dir.join("3.0");
     let in_fmi3: Vec<ssp::Ssp> = planned.iter().map(|s| s.in_dir(&fmi3)).collect();
@@ -694,6 +695,7 @@ fn plan_ssps(opts: &Opts, out_dir: &Path) -> Result<Vec<ssp::Ssp>, String> {
             v,
             (&opts.vehicle_ax, &opts.vehicle_ay),
             &shifter,
+            &det,
             &opts.vehicle_gear,
             opts.vehicle_stop_time,
         )?);

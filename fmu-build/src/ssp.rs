@@ -18,7 +18,7 @@ use shift_robot::fmus::rig_controller::RigControllerFmu;
 use shift_robot::fmus::shift_robot::shifter;
 use shift_robot::model::scenario::{best_position, sweep_limit};
 use shift_robot::model::{Config, Settings, ShiftRobot};
-use shift_robot::physics::{default_resources_dir, load_detent, DetentParams, DEG};
+use shift_robot::physics::{default_resources_dir, load_detent, Detent, DetentParams, DEG};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -158,17 +158,15 @@ fn robot_component(shifter: &Settings, mut params: Vec<(&'static str, Value)>) -
 
 /// The two components of the shift rig with their parameter sets, for the test `test` over
 /// `order` (gears, each the next toward S) and the shifter of `shifter` (the robot's FMU
-/// settings: the defaults, or a shifter file's or a plate's): the robot starts at rest in the
-/// notch of the order's first gear, and the controller's crests are the shifter's.
+/// settings: the defaults, or a shifter file's or a plate's) with its detent `det` (loaded
+/// from the shifter's plate and detent parameters): the robot starts at rest in the notch of the order's first
+/// gear, and the controller's crests are the shifter's.
 pub fn rig_components(
     order: &str,
     shifter: &Settings,
+    det: &Detent,
     test: RigTest,
 ) -> Result<Vec<Component>, String> {
-    let det = load_detent(
-        &shifter.profile_path(&default_resources_dir()),
-        shifter.detent,
-    )?;
     if det.gears.len() != 5 {
         return Err("the rig's plate must have the five gears P, R, N, D, S".into());
     }
@@ -396,19 +394,21 @@ impl Ssp {
 }
 
 /// `<fmu_dir>/ShiftRig.ssp` or `ShiftCharacteristic.ssp` for the test `test` over `order` and
-/// the robot's shifter `shifter` (see [`rig_components`]), to hold the FMUs in `fmu_dir` (the
+/// the robot's shifter `shifter` with its detent `det` (see [`rig_components`]), to hold the FMUs in `fmu_dir` (the
 /// FMI 2.0 or the FMI 3.0 pair). The characteristic's stop time covers its sweep (the dwell,
 /// the sweep at the default rate, a second to spare).
-pub fn rig(fmu_dir: &Path, order: &str, shifter: &Settings, test: RigTest) -> Result<Ssp, String> {
-    let components = rig_components(order, shifter, test)?;
+pub fn rig(
+    fmu_dir: &Path,
+    order: &str,
+    shifter: &Settings,
+    det: &Detent,
+    test: RigTest,
+) -> Result<Ssp, String> {
+    let components = rig_components(order, shifter, det, test)?;
     let experiment = <RigControllerFmu as FmuModel>::EXPERIMENT;
     let stop_time = match test {
         RigTest::Sequence => experiment.stop_time,
         RigTest::Characteristic => {
-            let det = load_detent(
-                &shifter.profile_path(&default_resources_dir()),
-                shifter.detent,
-            )?;
             let rig = shift_robot::rig::RigParams {
                 shift_order: order.into(),
                 ..Default::default()
@@ -494,7 +494,7 @@ pub fn fmi2_real_outputs(fmu: &Path) -> Result<Vec<String>, String> {
 }
 
 /// `ShiftInVehicle.ssp` for `fmu_dir` (beside the FMI 2.0 ShiftRobot.fmu): the shifter of
-/// `shifter` (component `robot`, the lever alone at rest in the notch of `gear`, as in a car)
+/// `shifter` with its detent `det` (component `robot`, the lever alone at rest in the notch of `gear`, as in a car)
 /// on the vehicle FMU `vehicle` from any exporter (component `vehicle`), whose Real outputs
 /// `ax` and `ay` (m/s² at the shifter's mount, along the lever plane's X and Y) feed the
 /// robot's `base_ax` and `base_ay`. The default experiment runs to `stop_time`.
@@ -503,6 +503,7 @@ pub fn vehicle(
     vehicle: &Path,
     (ax, ay): (&str, &str),
     shifter: &Settings,
+    det: &Detent,
     gear: &str,
     stop_time: f64,
 ) -> Result<Ssp, String> {
@@ -521,10 +522,6 @@ pub fn vehicle(
             ));
         }
     }
-    let det = load_detent(
-        &shifter.profile_path(&default_resources_dir()),
-        shifter.detent,
-    )?;
     let g = det.gears.iter().find(|g| g.name == gear).ok_or_else(|| {
         let names: Vec<&str> = det.gears.iter().map(|g| g.name.as_str()).collect();
         format!(

@@ -327,10 +327,7 @@ pub fn write(dir: &Path, r: &Report) -> Result<PathBuf, String> {
     match r.controller {
         Some(params) => h.push_str(&parameters_table(
             shift_robot::fmus::rig_controller::variables::VARIABLES,
-            &RigSettings {
-                params: params.clone(),
-                ..RigSettings::default()
-            },
+            &RigSettings::from(params.clone()),
         )),
         None => h.push_str("<p>The recording does not name the controller's parameters (its rig.json has no <code>controller_parameters</code>).</p>\n"),
     }

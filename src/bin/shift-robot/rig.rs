@@ -297,15 +297,7 @@ fn report_and_print(
     spec: Option<&shift_robot::model::quality::Spec>,
     run: &RigRun,
 ) -> Result<(), String> {
-    let RigRun {
-        rows,
-        samples,
-        ended,
-        summary,
-        limit,
-        ..
-    } = run;
-    let (rows, samples, ended, limit) = (&rows[..], &samples[..], *ended, *limit);
+    let rows = &run.rows[..];
     // with --report, the verdict is the report's: the characteristic's transitions are judged too
     let c = match &a.report {
         Some(_) => Some(shift_robot::model::quality::characteristic(
@@ -338,26 +330,19 @@ fn report_and_print(
         eprintln!("wrote {}", path.display());
     }
     if cli.json {
-        let robot = shift_robot::model::Settings {
-            config: run.robot.clone(),
-            ..cli.settings()?
-        };
         print_json(&RigReport {
             shifts: rows,
-            ended,
-            summary,
+            ended: run.ended,
+            summary: &run.summary,
             checks,
             pass,
             robot_parameters: crate::recorded::changed_parameters(
                 shift_robot::fmus::shift_robot::variables::VARIABLES,
-                &robot,
+                &run.sequence().robot_settings(&cli.settings()?),
             ),
             controller_parameters: crate::recorded::changed_parameters(
                 shift_robot::fmus::rig_controller::variables::VARIABLES,
-                &shift_robot::fmus::rig_controller::RigSettings {
-                    params: run.controller.clone(),
-                    ..Default::default()
-                },
+                &shift_robot::fmus::rig_controller::RigSettings::from(run.controller.clone()),
             ),
             communication_step_s: run.step,
         })?;
@@ -366,7 +351,7 @@ fn report_and_print(
             "Rig test sequence {} (communication step {} ms{}): one row per shift",
             a.shift_order,
             format_converted(a.step * 1e3),
-            match limit {
+            match run.limit {
                 Some(j) => format!(", limit block at joint angle {:.3} deg", j / DEG),
                 None => ", no limit block".into(),
             }
@@ -392,15 +377,15 @@ fn report_and_print(
                 r.settle_time_s
             );
         }
-        out!("{summary}");
+        out!("{}", run.summary);
         crate::characteristic::print_checks(&checks, pass);
     }
     if let Some(path) = &a.csv {
-        write_rig_csv(path, samples)?;
-        eprintln!("wrote {} ({} rows)", path.display(), samples.len());
+        write_rig_csv(path, &run.samples)?;
+        eprintln!("wrote {} ({} rows)", path.display(), run.samples.len());
     }
     if let Some(dir) = &a.plot {
-        for f in plot::rig_figures(dir, samples)? {
+        for f in plot::rig_figures(dir, &run.samples)? {
             eprintln!("wrote {}", f.display());
         }
     }
@@ -453,6 +438,20 @@ pub struct Sequence<'a> {
     pub step: Option<f64>,
 }
 
+impl Sequence<'_> {
+    /// The robot's FMU settings as the sequence ran: the shifter of `shifter` with the run's
+    /// robot.
+    pub fn robot_settings(
+        &self,
+        shifter: &shift_robot::model::Settings,
+    ) -> shift_robot::model::Settings {
+        shift_robot::model::Settings {
+            config: self.robot.clone(),
+            ..shifter.clone()
+        }
+    }
+}
+
 impl RigRun {
     /// What the report shows of this run.
     pub fn sequence(&self) -> Sequence<'_> {
@@ -478,10 +477,7 @@ pub fn write_report(
     checks: &[shift_robot::model::quality::Check],
     verdict: Option<(&std::path::Path, bool)>,
 ) -> Result<PathBuf, String> {
-    let settings = shift_robot::model::Settings {
-        config: run.robot.clone(),
-        ..settings.clone()
-    };
+    let settings = run.robot_settings(settings);
     let lines: Vec<crate::report::ShiftLine> = run
         .rows
         .iter()

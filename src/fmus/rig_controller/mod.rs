@@ -19,6 +19,16 @@ pub struct RigSettings {
     pub sensors: Sensors,
 }
 
+impl From<RigParams> for RigSettings {
+    /// The controller with the parameters `params` and its inputs at their start values.
+    fn from(params: RigParams) -> Self {
+        RigSettings {
+            params,
+            ..RigSettings::default()
+        }
+    }
+}
+
 /// The results of one shift as outputs (-1 / 0 before the shift has ended).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SlotOutputs {
