@@ -8,11 +8,16 @@ import sys
 
 CLI = pathlib.Path(__file__).resolve().parent.parent / "target" / "release" / "shift-robot"
 
+# The tool's exit status for a verdict against a spec that FAILS, its output written all the same
+# (SPEC_FAILS in src/bin/shift-robot/main.rs); a script that judges a spec exits with it too.
+SPEC_FAILS = 3
 
-def run(args, cli=CLI, capture=True):
+
+def run(args, cli=CLI, capture=True, judged=False):
     """Run the tool with `args`: its stdout as text when `capture` (else it goes to the script's
-    stdout). Its stderr is the script's. When it fails, the script exits with its status."""
+    stdout). Its stderr is the script's. When it fails, the script exits with its status; with
+    `judged` (a command judging a spec), a FAIL verdict is the command's output and not a failure."""
     done = subprocess.run([str(cli), *map(str, args)], stdout=subprocess.PIPE if capture else None, text=True)
-    if done.returncode != 0:
+    if done.returncode != 0 and not (judged and done.returncode == SPEC_FAILS):
         sys.exit(done.returncode)
     return done.stdout

@@ -17,7 +17,8 @@ With --report DIR it also runs the force-travel characteristic through the SSP b
 ShiftCharacteristic.ssp (the controller's sweep from P's notch to S's), in the same tool, and
 writes what both recorded (DIR/rig.json, with the robot's and the controller's parameters as the
 run had them and the communication step, DIR/rig.csv, DIR/characteristic.csv) and the test
-report DIR/report.html from them (`shift-robot report DIR`, with --spec judged there).
+report DIR/report.html from them (`shift-robot report DIR`, with --spec judged there). As the
+command line's, the exit status is 3 when the verdict FAILS the spec, with everything written.
 
 With --shifter FILE (a shifter file, as the CLI's --shifter) the robot gets the file's parameters
 and plate, starts in the notch of P on that plate, and the controller gets its crests (from
@@ -38,6 +39,7 @@ import argparse
 import json
 import math
 import pathlib
+import sys
 import tomllib
 
 import shift_robot_cli
@@ -524,7 +526,7 @@ def main():
         ap.add_argument("--" + name.replace("_", "-"), type=nonnegative if zero else positive, metavar=metavar,
                         help=text + ", as rig's")
     ap.add_argument("--report", metavar="DIR", help="also run ShiftCharacteristic.ssp and write DIR/report.html")
-    ap.add_argument("--spec", metavar="FILE", help="with --report: judge the shifts and the characteristic")
+    ap.add_argument("--spec", metavar="FILE", help="with --report: judge the shifts and the characteristic (exit status 3 when some metric FAILS)")
     args = ap.parse_args()
     if T_MAX / args.step > MAX_STEPS:
         ap.error(f"--step {args.step:g} s over the sequence's {T_MAX:g} s is {T_MAX / args.step:.3e} "
@@ -582,13 +584,15 @@ def main():
         # and our start values
         write_recording(result, sweep, args.report, args.ssp, overrides, args.step)
         cmd = ["--json", "report", args.report] + (["--spec", args.spec] if args.spec else [])
-        made = json.loads(shift_robot_cli.run(cmd))
+        made = json.loads(shift_robot_cli.run(cmd, judged=True))
         print(f"characteristic through {char_ssp}:")
         for t in made["transitions"]:
             print(f"  {t['from']}->{t['to']}  peak {t['peak_effort_Nm']:.3f} N m  snap ratio {t['snap_ratio']:.3f}")
         if made["verdict"] is not None:
             print(made["verdict"])
         print(f"wrote {made['report']}")
+        if made["pass"] is False:
+            sys.exit(shift_robot_cli.SPEC_FAILS)
 
 
 if __name__ == "__main__":

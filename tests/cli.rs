@@ -8,16 +8,25 @@ mod scratch;
 use scratch::scratch;
 
 fn cli(args: &[&str]) -> (bool, String, String) {
+    let (status, out, err) = cli_status(args);
+    (status == Some(0), out, err)
+}
+
+/// The exit status (None when killed by a signal), stdout and stderr of the tool run with `args`.
+fn cli_status(args: &[&str]) -> (Option<i32>, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_shift-robot"))
         .args(args)
         .output()
         .unwrap();
     (
-        out.status.success(),
+        out.status.code(),
         String::from_utf8_lossy(&out.stdout).into_owned(),
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
 }
+
+/// The exit status of a command whose verdict FAILS its spec, its output written all the same.
+const SPEC_FAILS: Option<i32> = Some(3);
 
 #[test]
 fn each_commands_help_opens_with_its_description_and_lists_the_global_options_apart() {
@@ -303,14 +312,29 @@ fn a_spec_with_no_limit_on_what_the_command_judges_is_refused() {
         &["rig", "--shift-order", "PRN", "--spec", &nd],
         "none of the spec's limits applies: it sets [shift.ND], and what is judged here is the shifts PR, RN",
     );
-    // with --report both are judged, so either spec applies
+    // with --report both are judged, so either spec applies: it judges, and the exit status is
+    // its verdict's
     let report = dir.join("report").display().to_string();
     for args in [
-        ["rig", "--spec", &transitions, "--report", &report],
-        ["characteristic", "--spec", &shifts, "--report", &report],
+        ["--json", "rig", "--spec", &transitions, "--report", &report],
+        [
+            "--json",
+            "characteristic",
+            "--spec",
+            &shifts,
+            "--report",
+            &report,
+        ],
     ] {
-        let (ok, _, err) = cli(&args);
-        assert!(ok, "{args:?}: {err}");
+        let (status, out, err) = cli_status(&args);
+        let v: serde_json::Value = serde_json::from_str(&out).expect(&err);
+        assert!(!v["checks"].as_array().unwrap().is_empty(), "{args:?}");
+        let verdict = if v["pass"] == true {
+            Some(0)
+        } else {
+            SPEC_FAILS
+        };
+        assert_eq!(status, verdict, "{args:?}: {err}");
     }
 }
 
@@ -338,18 +362,18 @@ fn a_rig_sequence_that_made_no_shift_fails_the_spec_and_keeps_its_table() {
     let dir = scratch("cli-spec-no-shift");
     let shifter = file_in(&dir, "shifter.toml", "mu = 0.45\n");
     let spec = file_in(&dir, "spec.toml", "[shift.all]\nmax_settle_time_s = 1\n");
-    let (ok, out, err) = cli(&["--shifter", &shifter, "rig", "--spec", &spec]);
-    assert!(ok, "{err}");
+    let (status, out, err) = cli_status(&["--shifter", &shifter, "rig", "--spec", &spec]);
+    assert_eq!(status, SPEC_FAILS, "{err}");
     assert!(
         out.contains("The sequence stopped with a fault after 0 shifts."),
         "{out}"
     );
     let fails = "No shift was made, so no shift metric was judged: the sequence FAILS the spec.";
     assert!(out.contains(fails), "{out}");
-    let (ok, out, err) = cli(&["--shifter", &shifter, "--json", "rig", "--spec", &spec]);
+    let (status, out, err) = cli_status(&["--shifter", &shifter, "--json", "rig", "--spec", &spec]);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(
-        ok && v["pass"] == false && v["checks"] == serde_json::json!([]),
+        status == SPEC_FAILS && v["pass"] == false && v["checks"] == serde_json::json!([]),
         "{err}"
     );
     // with the report, whose characteristic is judged too (and passes): the same verdict there
@@ -359,7 +383,7 @@ fn a_rig_sequence_that_made_no_shift_fails_the_spec_and_keeps_its_table() {
         "[transition.all]\nmax_climb_work_J = 5\n[shift.all]\nmax_settle_time_s = 1\n",
     );
     let report = dir.join("report");
-    let (ok, out, err) = cli(&[
+    let (status, out, err) = cli_status(&[
         "--shifter",
         &shifter,
         "rig",
@@ -368,7 +392,7 @@ fn a_rig_sequence_that_made_no_shift_fails_the_spec_and_keeps_its_table() {
         "--report",
         &report.display().to_string(),
     ]);
-    assert!(ok && out.contains(fails), "{out}{err}");
+    assert!(status == SPEC_FAILS && out.contains(fails), "{out}{err}");
     let html = std::fs::read_to_string(report.join("report.html")).unwrap();
     assert!(html.contains(fails));
 }
@@ -384,7 +408,7 @@ fn with_a_report_the_verdict_printed_is_the_reports() {
     );
     for command in ["rig", "characteristic"] {
         let report = dir.join(command);
-        let (ok, out, err) = cli(&[
+        let (status, out, err) = cli_status(&[
             "--json",
             command,
             "--spec",
@@ -392,7 +416,7 @@ fn with_a_report_the_verdict_printed_is_the_reports() {
             "--report",
             &report.display().to_string(),
         ]);
-        assert!(ok, "{err}");
+        assert_eq!(status, SPEC_FAILS, "{command}: {err}");
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();
         let checks = v["checks"].as_array().unwrap();
         let of = |metric: &str| checks.iter().filter(|k| k["metric"] == metric).count();
@@ -401,7 +425,7 @@ fn with_a_report_the_verdict_printed_is_the_reports() {
         assert_eq!(v["pass"], false, "{command}");
         let html = std::fs::read_to_string(report.join("report.html")).unwrap();
         assert!(html.contains("Some metric FAILS the spec."), "{command}");
-        let (_, text, _) = cli(&[
+        let (status, text, _) = cli_status(&[
             command,
             "--spec",
             &spec,
@@ -409,7 +433,7 @@ fn with_a_report_the_verdict_printed_is_the_reports() {
             &report.display().to_string(),
         ]);
         assert!(
-            text.contains("Some metric FAILS the spec."),
+            status == SPEC_FAILS && text.contains("Some metric FAILS the spec."),
             "{command}: {text}"
         );
     }

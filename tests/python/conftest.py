@@ -86,11 +86,20 @@ def user_env():
     return env
 
 
+# The tool's exit status when a verdict FAILS its --spec, with its output written all the same.
+SPEC_FAILS = 3
+
+
 def native(*args):
+    """The tool's JSON for `args`; its exit status must be the verdict's (SPEC_FAILS for a FAIL)."""
     exe = ROOT / "target" / "release" / "shift-robot"
     assert exe.exists(), f"{exe} is missing: cargo build --release"
-    out = subprocess.run([str(exe), "--json", *args], check=True, capture_output=True, text=True)
-    return json.loads(out.stdout)
+    out = subprocess.run([str(exe), "--json", *args], capture_output=True, text=True)
+    assert out.returncode in (0, SPEC_FAILS), out.stderr
+    made = json.loads(out.stdout)
+    verdict = made.get("pass") if isinstance(made, dict) else None
+    assert (out.returncode == SPEC_FAILS) == (verdict is False), (args, out.returncode, verdict)
+    return made
 
 
 # Cross-path numerical comparisons (FMU against the native solver, 1 ms against 5 ms steps) run

@@ -8,7 +8,7 @@ import subprocess
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, SPEC_FAILS
 
 EXE = str(ROOT / "target" / "release" / "shift-robot")
 SPEC = str(ROOT / "specs" / "default_shifter.toml")
@@ -28,8 +28,10 @@ def render(html, tmp_path):
 
 @pytest.mark.parametrize("command", [["rig", "--limit-lever-angle", "72.25"], ["characteristic"]])
 def test_the_report_renders_with_the_rigs_numbers_its_figures_and_nothing_external(tmp_path, command):
-    text = subprocess.run([EXE, *command, "--spec", SPEC, "--report", str(tmp_path)], capture_output=True,
-                          text=True, check=True).stdout
+    made = subprocess.run([EXE, *command, "--spec", SPEC, "--report", str(tmp_path)], capture_output=True, text=True)
+    # the exit status is the verdict's (below), with the report written all the same
+    assert made.returncode == (0 if command[0] == "rig" else SPEC_FAILS), made.stderr
+    text = made.stdout
     html = tmp_path / "report.html"
     source = html.read_text()
     dom = render(html, tmp_path)
@@ -57,8 +59,8 @@ def test_the_report_renders_with_the_rigs_numbers_its_figures_and_nothing_extern
 def test_a_failing_metric_is_marked_in_the_report(tmp_path):
     spec = tmp_path / "strict.toml"
     spec.write_text("[transition.PR]\nmin_snap_ratio = 1.3\n")
-    subprocess.run([EXE, "characteristic", "--spec", str(spec), "--report", str(tmp_path)], check=True,
-                   capture_output=True)
+    made = subprocess.run([EXE, "characteristic", "--spec", str(spec), "--report", str(tmp_path)], capture_output=True)
+    assert made.returncode == SPEC_FAILS, made.stderr
     dom = render(tmp_path / "report.html", tmp_path)
     assert "Some metric FAILS the spec." in dom
     assert re.search(r'<tr class="fail"><td>PR</td><td>snap_ratio</td>', dom)
@@ -89,6 +91,22 @@ def test_shiftrig_report_renders_the_ssp_runs_numbers_and_the_characteristic_it_
     source = html.read_text()
     for external in ("src=", "href=", "url(", "<link", "<script"):
         assert external not in source, external
+
+
+def test_a_failing_verdict_exits_3_through_shiftrig_as_the_report_command_and_writes_the_report(tmp_path):
+    """Without the limit block ND skips into S and fails the shipped spec: shiftrig.py, as the
+    command line, exits with 3 (not 1, an error) after printing the verdict and writing the
+    report; the report command on what it recorded says the same, and without --spec, 0."""
+    out = subprocess.run([str(ROOT / "venv" / "bin" / "python"), str(ROOT / "scripts" / "shiftrig.py"),
+                          "--no-limit-block", "--report", str(tmp_path), "--spec", SPEC, "--out", str(tmp_path)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert out.returncode == SPEC_FAILS, out.stderr
+    assert "Some metric FAILS the spec." in out.stdout
+    assert "Some metric FAILS the spec." in (tmp_path / "report.html").read_text()
+    again = subprocess.run([EXE, "report", str(tmp_path), "--spec", SPEC], capture_output=True, text=True)
+    assert again.returncode == SPEC_FAILS and "Some metric FAILS the spec." in again.stdout, again.stderr
+    unjudged = subprocess.run([EXE, "report", str(tmp_path)], capture_output=True, text=True)
+    assert unjudged.returncode == 0 and "spec" not in unjudged.stdout, unjudged.stderr
 
 
 def test_report_refuses_recorded_files_it_cannot_read_naming_the_file_and_line(tmp_path):

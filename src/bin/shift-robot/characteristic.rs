@@ -15,7 +15,8 @@ use std::path::PathBuf;
 #[derive(Args)]
 pub struct CharacteristicArgs {
     /// Judge every metric against this spec (TOML: [transition.<PR|RN|ND|DS|all>] limits);
-    /// with --report, the rig's shifts too, as the report does.
+    /// with --report, the rig's shifts too, as the report does. Exit status 3 when some metric
+    /// FAILS (the output is written all the same).
     #[arg(long, value_name = "FILE")]
     pub spec: Option<PathBuf>,
     /// Write the characteristic with its metrics marked (PNG) into DIR.
@@ -37,7 +38,8 @@ struct Report<'a> {
     units: std::collections::BTreeMap<&'static str, &'static str>,
 }
 
-pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
+/// The command's verdict against its `--spec` (None without one): the exit status says it.
+pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<Option<bool>, String> {
     let judged = if a.report.is_some() {
         Judged::Both
     } else {
@@ -123,7 +125,7 @@ pub fn run(cli: &Global, a: &CharacteristicArgs) -> Result<(), String> {
             out!("wrote {}", f.display());
         }
     }
-    Ok(())
+    Ok(pass)
 }
 
 /// A transition's crest (deg, 3 decimals), or "none" where the effort never turns to assist.

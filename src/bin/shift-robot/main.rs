@@ -98,6 +98,11 @@ impl Command {
     }
 }
 
+/// The exit status of a command whose verdict against its `--spec` is FAIL, with its table,
+/// JSON and report written all the same: a script tells a failed shifter from a failed run
+/// (status 1, an error; 2, clap's usage error) and from a pass (0).
+const SPEC_FAILS: u8 = 3;
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let g = &cli.global;
@@ -106,20 +111,21 @@ fn main() -> ExitCode {
         None => Ok(()),
     }
     .and_then(|()| match &cli.command {
-        Command::Plate(a) => plate::run(g, a),
         Command::Characteristic(a) => characteristic::run(g, a),
-        Command::Paper(a) => paper::run(g, a),
-        Command::Simulate(a) => simulate::run(g, a),
-        Command::SweepLimit(a) => sweep::run(g, a),
         Command::Rig(a) => rig::run(g, a),
-        Command::Study(a) => study::run(g, a),
-        Command::Fit(a) => fit::run(g, a),
         Command::Report(a) => recorded::run(g, a),
-        Command::Shock(a) => loads::shock(g, a),
-        Command::Vibration(a) => loads::vibration(g, a),
+        Command::Plate(a) => plate::run(g, a).map(|()| None),
+        Command::Paper(a) => paper::run(g, a).map(|()| None),
+        Command::Simulate(a) => simulate::run(g, a).map(|()| None),
+        Command::SweepLimit(a) => sweep::run(g, a).map(|()| None),
+        Command::Study(a) => study::run(g, a).map(|()| None),
+        Command::Fit(a) => fit::run(g, a).map(|()| None),
+        Command::Shock(a) => loads::shock(g, a).map(|()| None),
+        Command::Vibration(a) => loads::vibration(g, a).map(|()| None),
     });
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(Some(false)) => ExitCode::from(SPEC_FAILS),
+        Ok(_) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("shift-robot: error: {e}");
             ExitCode::FAILURE

@@ -21,7 +21,8 @@
 //!
 //! The metrics of the recorded characteristic come from the same code as the quasi-static one's
 //! (between the notches of that shifter), and `--spec` judges them and the shifts as `rig
-//! --spec` does. Writes DIR/report.html.
+//! --spec` does, printing each check and the verdict (or, with --json, the JSON). Writes
+//! DIR/report.html.
 
 use crate::common::*;
 use crate::rig::{all_checks, write_report, ShiftRow};
@@ -43,7 +44,8 @@ use std::sync::Arc;
 pub struct RecordedArgs {
     /// The directory with rig.json, rig.csv and characteristic.csv; report.html goes there.
     pub dir: PathBuf,
-    /// Judge every metric and shift against this spec (TOML).
+    /// Judge every metric and shift against this spec (TOML). Exit status 3 when some metric
+    /// FAILS (the report is written all the same).
     #[arg(long, value_name = "FILE")]
     pub spec: Option<PathBuf>,
 }
@@ -182,7 +184,8 @@ fn sweep(path: &Path) -> Result<Vec<(f64, f64)>, String> {
     Ok(points)
 }
 
-pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
+/// The command's verdict against its `--spec` (None without one): the exit status says it.
+pub fn run(cli: &Global, a: &RecordedArgs) -> Result<Option<bool>, String> {
     let json = a.dir.join("rig.json");
     let rig: RecordedRig = serde_json::from_str(&read(&json)?)
         .map_err(|e| format!("{}:{}: {e}", json.display(), e.line()))?;
@@ -267,7 +270,8 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<(), String> {
             "verdict": pass.map(|p| crate::characteristic::verdict_text(&checks, p)),
         }))?;
     } else {
+        crate::characteristic::print_checks(&checks, pass);
         out!("wrote {}", path.display());
     }
-    Ok(())
+    Ok(pass)
 }

@@ -76,7 +76,8 @@ pub struct RigArgs {
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
     /// Judge every shift against this spec (TOML: [shift.<PR|RN|ND|DS|all>] limits); with
-    /// --report, the characteristic's transitions too, as the report does.
+    /// --report, the characteristic's transitions too, as the report does. Exit status 3 when
+    /// some metric FAILS (the output is written all the same).
     #[arg(long, value_name = "FILE")]
     pub spec: Option<PathBuf>,
     /// Write the test report, DIR/report.html (one self-contained file with its figures).
@@ -84,7 +85,8 @@ pub struct RigArgs {
     pub report: Option<PathBuf>,
 }
 
-pub fn run(cli: &Global, a: &RigArgs) -> Result<(), String> {
+/// The command's verdict against its `--spec` (None without one): the exit status says it.
+pub fn run(cli: &Global, a: &RigArgs) -> Result<Option<bool>, String> {
     rig(cli, &cli.config()?, cli.detent()?, a)
 }
 
@@ -150,7 +152,12 @@ pub fn default_args() -> RigArgs {
     RigArgs::from_arg_matches(&cmd.get_matches_from(["rig"])).expect("the defaults parse")
 }
 
-fn rig(cli: &Global, base: &Config, detent: Arc<Detent>, a: &RigArgs) -> Result<(), String> {
+fn rig(
+    cli: &Global,
+    base: &Config,
+    detent: Arc<Detent>,
+    a: &RigArgs,
+) -> Result<Option<bool>, String> {
     use crate::characteristic::{load_spec, Judged};
     let judged = if a.report.is_some() {
         Judged::Both
@@ -289,6 +296,8 @@ fn controller(
     Ok(params)
 }
 
+/// The verdict of `run` against `spec`, the report, the table or JSON, the CSV and the figures
+/// `a` asks for; returns the verdict.
 fn report_and_print(
     cli: &Global,
     base: &Config,
@@ -296,7 +305,7 @@ fn report_and_print(
     a: &RigArgs,
     spec: Option<&shift_robot::model::quality::Spec>,
     run: &RigRun,
-) -> Result<(), String> {
+) -> Result<Option<bool>, String> {
     let rows = &run.rows[..];
     // with --report, the verdict is the report's: the characteristic's transitions are judged too
     let c = match &a.report {
@@ -389,7 +398,7 @@ fn report_and_print(
             eprintln!("wrote {}", f.display());
         }
     }
-    Ok(())
+    Ok(pass)
 }
 
 /// The rig's time series: robot outputs the rig reads and the controller's commands.
