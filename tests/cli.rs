@@ -419,9 +419,26 @@ fn with_a_report_the_verdict_printed_is_the_reports() {
         assert_eq!(status, SPEC_FAILS, "{command}: {err}");
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();
         let checks = v["checks"].as_array().unwrap();
-        let of = |metric: &str| checks.iter().filter(|k| k["metric"] == metric).count();
-        assert_eq!(of("peak_effort_Nm"), 4, "{command}: each transition judged");
-        assert!(of("settle_time_s") >= 3, "{command}: each shift judged");
+        // each check says which table of the spec judged it: transitions and shifts share names
+        let of = |table: &str, metric: &str| {
+            (checks.iter())
+                .filter(|k| k["table"] == table && k["metric"] == metric)
+                .count()
+        };
+        assert_eq!(
+            of("transition", "peak_effort_Nm"),
+            4,
+            "{command}: each transition judged"
+        );
+        assert!(
+            of("shift", "settle_time_s") >= 3,
+            "{command}: each shift judged"
+        );
+        assert_eq!(
+            of("transition", "peak_effort_Nm") + of("shift", "settle_time_s"),
+            checks.len(),
+            "{command}: every check is of a transition or a shift, as the spec limited it"
+        );
         assert_eq!(v["pass"], false, "{command}");
         let html = std::fs::read_to_string(report.join("report.html")).unwrap();
         assert!(html.contains("Some metric FAILS the spec."), "{command}");

@@ -245,6 +245,9 @@ pub struct Spec {
 /// One judged metric.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Check {
+    /// The spec's table whose limit this is, and so what is judged: `transition` (of the
+    /// characteristic) or `shift` (of the rig's sequence), which share their names.
+    pub table: &'static str,
     /// The transition or shift (`PR`, ...).
     pub of: String,
     pub metric: &'static str,
@@ -338,21 +341,21 @@ impl Spec {
             let l = self.transition_limits(&of);
             judge(
                 &mut out,
-                &of,
+                ("transition", &of),
                 "peak_effort_Nm",
                 t.peak_effort_nm,
                 Bound::Range(l.peak_effort_nm),
             );
             judge(
                 &mut out,
-                &of,
+                ("transition", &of),
                 "snap_ratio",
                 t.snap_ratio,
                 Bound::AtLeast(l.min_snap_ratio),
             );
             judge(
                 &mut out,
-                &of,
+                ("transition", &of),
                 "climb_work_J",
                 t.climb_work_j,
                 Bound::AtMost(l.max_climb_work_j),
@@ -376,21 +379,21 @@ impl Spec {
         let mut out = Vec::new();
         judge(
             &mut out,
-            &of,
+            ("shift", &of),
             "peak_effort_Nm",
             peak,
             Bound::Range(l.peak_effort_nm),
         );
         judge(
             &mut out,
-            &of,
+            ("shift", &of),
             "displacement_deg",
             displacement_deg,
             Bound::Range(l.displacement_deg),
         );
         judge(
             &mut out,
-            &of,
+            ("shift", &of),
             "settle_time_s",
             settle,
             Bound::AtMost(l.max_settle_time_s),
@@ -405,7 +408,15 @@ enum Bound {
     AtMost(Option<f64>),
 }
 
-fn judge(out: &mut Vec<Check>, of: &str, metric: &'static str, value: f64, bound: Bound) {
+/// Push the check of `value` against `bound` (none when the spec sets no such limit) onto `out`;
+/// `table` is the spec's table (`transition`, `shift`) and `of` the transition or shift.
+fn judge(
+    out: &mut Vec<Check>,
+    (table, of): (&'static str, &str),
+    metric: &'static str,
+    value: f64,
+    bound: Bound,
+) {
     let (limit, pass) = match bound {
         Bound::Range(Some([a, b])) => (format!("[{a}, {b}]"), (a..=b).contains(&value)),
         Bound::AtLeast(Some(a)) => (format!(">= {a}"), value >= a),
@@ -413,6 +424,7 @@ fn judge(out: &mut Vec<Check>, of: &str, metric: &'static str, value: f64, bound
         _ => return,
     };
     out.push(Check {
+        table,
         of: of.to_string(),
         metric,
         value,

@@ -93,6 +93,10 @@ def test_a_spec_judges_the_characteristic_and_the_rig_and_the_json_says_so(tmp_p
     assert c["pass"] is False
     rig = native("rig", "--limit-lever-angle", "72.25", "--spec", str(spec))
     assert len(rig["checks"]) == 8 and rig["pass"] is True
+    # each check names the spec's table that judged it: the characteristic's transitions, the
+    # rig's shifts (whose names are the same)
+    assert {k["table"] for k in c["checks"]} == {"transition"}
+    assert {k["table"] for k in rig["checks"]} == {"shift"}
     assert native("rig")["pass"] is None, "no spec, no verdict"
 
 

@@ -63,7 +63,7 @@ def test_a_failing_metric_is_marked_in_the_report(tmp_path):
     assert made.returncode == SPEC_FAILS, made.stderr
     dom = render(tmp_path / "report.html", tmp_path)
     assert "Some metric FAILS the spec." in dom
-    assert re.search(r'<tr class="fail"><td>PR</td><td>snap_ratio</td>', dom)
+    assert re.search(r'<tr class="fail"><td>transition</td><td>PR</td><td>snap_ratio</td>', dom)
 
 
 def test_shiftrig_report_renders_the_ssp_runs_numbers_and_the_characteristic_it_recorded(tmp_path):

@@ -240,7 +240,8 @@ pub fn print_checks(checks: &[Check], pass: Option<bool>) {
     let Some(pass) = pass else { return };
     for k in checks {
         out!(
-            "  {:<3} {:<17} {:>10.4}  {:<14} {}",
+            "  {:<10} {:<3} {:<17} {:>10.4}  {:<14} {}",
+            k.table,
             k.of,
             k.metric,
             k.value,

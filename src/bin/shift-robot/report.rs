@@ -190,13 +190,14 @@ fn parameters_table<S, O>(table: &[Variable<S, O>], settings: &S) -> String {
 
 fn checks_table(checks: &[Check]) -> String {
     let mut h = String::from(
-        "<table><tr><th>of</th><th>metric</th><th>value</th><th>limit</th><th>verdict</th></tr>\n",
+        "<table><tr><th>judged</th><th>of</th><th>metric</th><th>value</th><th>limit</th><th>verdict</th></tr>\n",
     );
     for k in checks {
         let _ = writeln!(
             h,
-            "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{:.4}</td><td>{}</td><td>{}</td></tr>",
+            "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{:.4}</td><td>{}</td><td>{}</td></tr>",
             if k.pass { "pass" } else { "fail" },
+            k.table,
             k.of,
             k.metric,
             k.value,
