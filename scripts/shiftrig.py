@@ -539,6 +539,15 @@ def main():
             ap.error(f"--fmi3 {args.fmi3}: no {' or '.join(missing)} in it (target/fmu/3.0 holds the FMI 3.0 FMUs)")
     if args.spec and not args.report:
         ap.error("--spec judges the report: give --report DIR with it")
+    if args.spec:
+        # its limits are the report command's to check, after the runs; a file it cannot read,
+        # or that is not TOML, is refused here, before them
+        try:
+            tomllib.loads(pathlib.Path(args.spec).read_text())
+        except OSError as e:
+            ap.error(f"--spec {args.spec}: {e.strerror}")
+        except (UnicodeDecodeError, tomllib.TOMLDecodeError) as e:
+            ap.error(f"--spec {args.spec}: {e}")
     overrides = [("robot", "limit_block_enabled", False)] if args.no_limit_block else []
     if args.shifter:
         if args.tool == "ecos":

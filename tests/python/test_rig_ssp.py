@@ -111,10 +111,16 @@ def test_ecos_refuses_overrides_it_cannot_apply():
     (["--tool", "libcosim", "--fmi3", "target/fmu/3.0"], "--fmi3 runs the FMI 3.0 FMUs through fmpy"),
     (["--ssp", "target/fmu/NoSuch.ssp"], "--ssp target/fmu/NoSuch.ssp: no such file"),
     (["--fmi3", "resources"], "--fmi3 resources: no ShiftRobot.fmu or RigController.fmu in it"),
+    # a spec it cannot read or that is not TOML, refused before the runs (its limits are the
+    # report command's to check, after them)
+    (["--report", "OUT/report", "--spec", "specs/nope.toml"], "--spec specs/nope.toml: No such file or directory"),
+    (["--report", "OUT/report", "--spec", "resources/detent_profile.csv"],
+     "--spec resources/detent_profile.csv: Expected '=' after a key in a key/value pair (at line 1, column 5)"),
 ])
 def test_shiftrig_refuses_a_bad_or_inapplicable_option_before_it_runs(tmp_path, args, says):
     import subprocess
     out = tmp_path / "out"
+    args = [a.replace("OUT", str(out)) for a in args]
     res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--out", str(out), *args],
                          cwd=ROOT, capture_output=True, text=True)
     assert res.returncode == 2 and says in res.stderr, res.stderr
