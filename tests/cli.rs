@@ -823,6 +823,50 @@ fn fit_writes_a_shifter_within_2_percent_of_the_truth_that_every_command_takes()
 }
 
 #[test]
+fn fit_warns_of_a_fitted_shifter_whose_preload_the_given_one_did_not_warn_of() {
+    // detent_R0 0.5 mm above R in P: within a tenth of the given detent_x0 (8 mm), so the given
+    // shifter is silent; the push's spring has x0 + R0 = 4.2 mm + R in P, so the fitted x0 is
+    // about 3.7 mm, whose tenth R0 is off by more: the fit says so, as its written file does
+    let dir = scratch("fit-preload");
+    let push = measured_push_file(&dir);
+    let given = file_in(
+        &dir,
+        "given.toml",
+        "detent_x0 = 0.008\ndetent_R0 = 0.11961\n",
+    );
+    let (ok, _, err) = cli(&["--shifter", &given, "plate"]);
+    assert!(ok && !err.contains("warning"), "{err}");
+    let fitted = dir.join("fitted.toml").display().to_string();
+    let (ok, _, err) = cli(&[
+        "--shifter",
+        &given,
+        "fit",
+        "--effort",
+        push.to_str().unwrap(),
+        "--write-shifter",
+        &fitted,
+    ]);
+    assert!(ok, "{err}");
+    let said = |err: &str| {
+        let lines: Vec<&str> = err.lines().filter(|l| l.contains("warning")).collect();
+        assert_eq!(lines.len(), 1, "{err}");
+        let w = lines[0]
+            .split("detent_profile.csv: ")
+            .nth(1)
+            .unwrap()
+            .to_string();
+        assert!(w.starts_with("detent_R0 = 119.6100 mm"), "{w}");
+        w
+    };
+    let by_fit = said(&err);
+    assert!(err.contains("warning: the fitted shifter: "), "{err}");
+    let (ok, _, err) = cli(&["--shifter", &fitted, "plate"]);
+    assert!(ok, "{err}");
+    assert_eq!(by_fit, said(&err), "the fit warns as its shifter file does");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn fit_refuses_a_push_with_its_effort_sign_flipped_and_a_residual_far_above_the_noise() {
     let dir = scratch("fitf");
     let flipped: String = measured_push_text()

@@ -71,6 +71,15 @@ fn fit(
     let result = fit_detent(&base.robot, &detent, detent.params, &data).map_err(refused)?;
     check_fit(&result, a.noise).map_err(refused)?;
     let fitted = Arc::new(load_detent(profile, result.params)?);
+    // the fitted values can make a warning the given ones did not (a fitted detent_x0 whose
+    // tenth detent_R0 is off R in P by more): said of the fitted shifter, as its file would say it
+    let given: Vec<String> = detent.warnings().collect();
+    for w in fitted.warnings().filter(|w| !given.contains(w)) {
+        eprintln!(
+            "shift-robot: warning: the fitted shifter: {}: {w}",
+            profile.display()
+        );
+    }
     if let Some(path) = &a.write_shifter {
         let mut settings = cli.settings()?;
         settings.detent = result.params;
