@@ -398,6 +398,17 @@ fn a_rig_sequence_that_made_no_shift_fails_the_spec_and_keeps_its_table() {
 }
 
 #[test]
+fn the_help_states_the_exit_status_of_a_failing_verdict_that_the_tool_returns() {
+    let (ok, help, _) = cli(&["--help"]);
+    let says = format!("{} a verdict that FAILS its --spec", SPEC_FAILS.unwrap());
+    assert!(ok && help.contains(&says), "{help}");
+    // the shipped spec fails the rig without the limit block (ND skips into S)
+    let spec = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("specs/default_shifter.toml");
+    let (status, out, _) = cli_status(&["rig", "--spec", spec.to_str().unwrap()]);
+    assert!(status == SPEC_FAILS && out.contains("SKIP"), "{out}");
+}
+
+#[test]
 fn with_a_report_the_verdict_printed_is_the_reports() {
     // the shifts pass and the transitions fail: the report says FAILS, and so must the command
     let dir = scratch("cli-spec-report");

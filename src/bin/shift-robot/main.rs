@@ -33,7 +33,9 @@ use std::process::ExitCode;
 #[command(
     name = "shift-robot",
     version,
-    about = "Shift robot with passive joint and gear shifter (native model, no FMI)"
+    about = "Shift robot with passive joint and gear shifter (native model, no FMI)",
+    after_help = "Exit status: 0 done; 1 an error (said on stderr); 2 a usage error; 3 a verdict \
+                  that FAILS its --spec (characteristic, rig, report), with everything written."
 )]
 struct Cli {
     #[command(flatten)]
