@@ -156,11 +156,11 @@ fn robot_component(shifter: &Settings, mut params: Vec<(&'static str, Value)>) -
     }
 }
 
-/// The two components of the shift rig with their parameter sets, for the test `test` over
-/// `order` (gears, each the next toward S) and the shifter of `shifter` (the robot's FMU
-/// settings: the defaults, or a shifter file's or a plate's) with its detent `det` (loaded
-/// from the shifter's plate and detent parameters): the robot starts at rest in the notch of the order's first
-/// gear, and the controller's crests are the shifter's.
+/// The two components of the shift rig with their parameter sets, for the test `test` over `order`
+/// (gears, each the next toward S) and the shifter of `shifter` (the robot's FMU settings: the
+/// defaults, or a shifter file's or a plate's) with its detent `det` (loaded from the shifter's
+/// plate and detent parameters): the robot starts at rest in the notch of the order's first gear,
+/// and the controller's crests are the shifter's.
 pub fn rig_components(
     order: &str,
     shifter: &Settings,
@@ -393,10 +393,10 @@ impl Ssp {
     }
 }
 
-/// `<fmu_dir>/ShiftRig.ssp` or `ShiftCharacteristic.ssp` for the test `test` over `order` and
-/// the robot's shifter `shifter` with its detent `det` (see [`rig_components`]), to hold the FMUs in `fmu_dir` (the
-/// FMI 2.0 or the FMI 3.0 pair). The characteristic's stop time covers its sweep (the dwell,
-/// the sweep at the default rate, a second to spare).
+/// `<fmu_dir>/ShiftRig.ssp` or `ShiftCharacteristic.ssp` for the test `test` over `order` and the
+/// robot's shifter `shifter` with its detent `det` (see [`rig_components`]), to hold the FMUs in
+/// `fmu_dir` (the FMI 2.0 or the FMI 3.0 pair). The characteristic's stop time covers its sweep
+/// (the dwell, the sweep at the default rate, a second to spare).
 pub fn rig(
     fmu_dir: &Path,
     order: &str,
@@ -493,11 +493,11 @@ pub fn fmi2_real_outputs(fmu: &Path) -> Result<Vec<String>, String> {
     Ok(outputs)
 }
 
-/// `ShiftInVehicle.ssp` for `fmu_dir` (beside the FMI 2.0 ShiftRobot.fmu): the shifter of
-/// `shifter` with its detent `det` (component `robot`, the lever alone at rest in the notch of `gear`, as in a car)
-/// on the vehicle FMU `vehicle` from any exporter (component `vehicle`), whose Real outputs
-/// `ax` and `ay` (m/s² at the shifter's mount, along the lever plane's X and Y) feed the
-/// robot's `base_ax` and `base_ay`. The default experiment runs to `stop_time`.
+/// `ShiftInVehicle.ssp` for `fmu_dir` (beside the FMI 2.0 ShiftRobot.fmu): the shifter of `shifter`
+/// with its detent `det` (component `robot`, the lever alone at rest in the notch of `gear`, as in
+/// a car) on the vehicle FMU `vehicle` from any exporter (component `vehicle`), whose Real outputs
+/// `ax` and `ay` (m/s² at the shifter's mount, along the lever plane's X and Y) feed the robot's
+/// `base_ax` and `base_ay`. The default experiment runs to `stop_time`.
 pub fn vehicle(
     fmu_dir: &Path,
     vehicle: &Path,

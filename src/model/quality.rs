@@ -339,23 +339,24 @@ impl Spec {
         for t in ts {
             let of = format!("{}{}", t.from, t.to);
             let l = self.transition_limits(&of);
+            let at = ("transition", of.as_str());
             judge(
                 &mut out,
-                ("transition", &of),
+                at,
                 "peak_effort_Nm",
                 t.peak_effort_nm,
                 Bound::Range(l.peak_effort_nm),
             );
             judge(
                 &mut out,
-                ("transition", &of),
+                at,
                 "snap_ratio",
                 t.snap_ratio,
                 Bound::AtLeast(l.min_snap_ratio),
             );
             judge(
                 &mut out,
-                ("transition", &of),
+                at,
                 "climb_work_J",
                 t.climb_work_j,
                 Bound::AtMost(l.max_climb_work_j),
@@ -376,24 +377,25 @@ impl Spec {
     ) -> Vec<Check> {
         let of = format!("{from}{to}");
         let l = self.shift_limits(&of);
+        let at = ("shift", of.as_str());
         let mut out = Vec::new();
         judge(
             &mut out,
-            ("shift", &of),
+            at,
             "peak_effort_Nm",
             peak,
             Bound::Range(l.peak_effort_nm),
         );
         judge(
             &mut out,
-            ("shift", &of),
+            at,
             "displacement_deg",
             displacement_deg,
             Bound::Range(l.displacement_deg),
         );
         judge(
             &mut out,
-            ("shift", &of),
+            at,
             "settle_time_s",
             settle,
             Bound::AtMost(l.max_settle_time_s),

@@ -7,12 +7,12 @@
 //! - `characteristic.csv`: the characteristic's sweep (`time,phi1,effort,stage`; the rows of
 //!   stage 5, the sweep, are the curve), as ShiftCharacteristic.ssp's controller gives it.
 //!
-//! `rig.json` may also hold `robot_parameters`, the robot's parameter values the run had where
-//! they differ from the FMU's start values (name to number, Boolean or string, as the model
-//! description names them; scripts/shiftrig.py writes them from the SSP's parameter set and its
-//! own start values, and `shift-robot --json rig` prints them). The report then describes that robot and shifter, and the command line's
-//! shifter, plate and tolerance options cannot apply. Without them, they come from those options
-//! (the shipped shifter by default).
+//! `rig.json` may also hold `robot_parameters`, the robot's parameter values the run had where they
+//! differ from the FMU's start values (name to number, Boolean or string, as the model description
+//! names them; scripts/shiftrig.py writes them from the SSP's parameter set and its own start
+//! values, and `shift-robot --json rig` prints them). The report then describes that robot and
+//! shifter, and the command line's shifter, plate and tolerance options cannot apply. Without them,
+//! they come from those options (the shipped shifter by default).
 //!
 //! It may hold `controller_parameters` likewise, RigController's parameter values where they
 //! differ from its start values (the crests, the push, the release), and `communication_step_s`,

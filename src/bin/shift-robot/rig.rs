@@ -87,7 +87,7 @@ pub struct RigArgs {
 
 /// The command's verdict against its `--spec` (None without one): the exit status says it.
 pub fn run(cli: &Global, a: &RigArgs) -> Result<Option<bool>, String> {
-    rig(cli, &cli.config()?, cli.detent()?, a)
+    rig(cli, &cli.settings()?, cli.detent()?, a)
 }
 
 /// One shift of the rig's report, for `--json` (and read back by `report`).
@@ -152,9 +152,11 @@ pub fn default_args() -> RigArgs {
     RigArgs::from_arg_matches(&cmd.get_matches_from(["rig"])).expect("the defaults parse")
 }
 
+/// The sequence of `a` for the shifter `shifter` (its settings, the tolerances' included) on
+/// `detent`, judged, reported and printed.
 fn rig(
     cli: &Global,
-    base: &Config,
+    shifter: &shift_robot::model::Settings,
     detent: Arc<Detent>,
     a: &RigArgs,
 ) -> Result<Option<bool>, String> {
@@ -165,8 +167,8 @@ fn rig(
         Judged::Shifts
     };
     let spec = load_spec(a.spec.as_deref(), judged)?;
-    let run = run_sequence(base, detent.clone(), a)?;
-    report_and_print(cli, base, detent, a, spec.as_ref(), &run)
+    let run = run_sequence(&shifter.config, detent.clone(), a)?;
+    report_and_print(cli, shifter, detent, a, spec.as_ref(), &run)
 }
 
 /// Run the sequence `a` describes.
@@ -296,11 +298,11 @@ fn controller(
     Ok(params)
 }
 
-/// The verdict of `run` against `spec`, the report, the table or JSON, the CSV and the figures
-/// `a` asks for; returns the verdict.
+/// The verdict of `run` (of the shifter `shifter`) against `spec`, the report, the table or
+/// JSON, the CSV and the figures `a` asks for; returns the verdict.
 fn report_and_print(
     cli: &Global,
-    base: &Config,
+    shifter: &shift_robot::model::Settings,
     detent: Arc<Detent>,
     a: &RigArgs,
     spec: Option<&shift_robot::model::quality::Spec>,
@@ -310,7 +312,7 @@ fn report_and_print(
     // with --report, the verdict is the report's: the characteristic's transitions are judged too
     let c = match &a.report {
         Some(_) => Some(shift_robot::model::quality::characteristic(
-            &base.robot,
+            &shifter.config.robot,
             &detent,
         )?),
         None => None,
@@ -328,7 +330,7 @@ fn report_and_print(
     )?;
     if let (Some(dir), Some(c)) = (&a.report, &c) {
         let path = write_report(
-            &cli.settings()?,
+            shifter,
             &cli.profile_path()?,
             dir,
             &run.sequence(),
@@ -347,7 +349,7 @@ fn report_and_print(
             pass,
             robot_parameters: crate::recorded::changed_parameters(
                 shift_robot::fmus::shift_robot::variables::VARIABLES,
-                &run.sequence().robot_settings(&cli.settings()?),
+                &run.sequence().robot_settings(shifter),
             ),
             controller_parameters: crate::recorded::changed_parameters(
                 shift_robot::fmus::rig_controller::variables::VARIABLES,
