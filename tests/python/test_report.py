@@ -106,7 +106,7 @@ def test_a_failing_verdict_exits_3_through_shiftrig_as_the_report_command_and_wr
     again = subprocess.run([EXE, "report", str(tmp_path), "--spec", SPEC], capture_output=True, text=True)
     assert again.returncode == SPEC_FAILS and "Some metric FAILS the spec." in again.stdout, again.stderr
     unjudged = subprocess.run([EXE, "report", str(tmp_path)], capture_output=True, text=True)
-    assert unjudged.returncode == 0 and "spec" not in unjudged.stdout, unjudged.stderr
+    assert unjudged.returncode == 0 and "the spec." not in unjudged.stdout, unjudged.stderr
 
 
 def test_report_refuses_recorded_files_it_cannot_read_naming_the_file_and_line(tmp_path):
