@@ -173,3 +173,46 @@ fn the_vibration_signal_along_a_direction_carries_the_profiles_rms() {
         .samples()
         .all(|(_, a)| a.ax.abs() < 1e-12 * psd.rms() * 10.0));
 }
+
+#[test]
+fn the_vibration_tests_held_gear_and_excursion_are_converged_at_the_default_tolerance() {
+    // The ISO body vibration (seed 1, 5 s at 8192 Hz) along each axis, in every gear, with the
+    // robot and without, at the default tolerance and at one 100 times finer: whether the lever
+    // held its gear, the gear it ended in and its largest excursion are the same. (Not the end-stop
+    // count: a lever that rattles between its end stop and the self-lock block, in S with the
+    // robot, is an impact oscillator whose number of impacts a last bit changes; model.md 13.)
+    let det = detent();
+    let series = Psd::iso_16750_3_vehicle_body()
+        .synthesize(5.0, 8192.0, 1)
+        .unwrap();
+    let fine = Tolerances {
+        rel: 1e-10,
+        abs: 1e-12,
+    };
+    let mut cases = 0;
+    for dir in ["+x", "-x", "+y", "-y"] {
+        let signal = BaseSignal::along(&series, 8192.0, vehicle::direction(dir).unwrap(), 0.0);
+        for robot in [true, false] {
+            let at = |tol: Tolerances| Config {
+                robot_attached: robot,
+                tol,
+                ..Default::default()
+            };
+            let default = all_gears(&at(Tolerances::default()), &det, &signal);
+            let finer = all_gears(&at(fine), &det, &signal);
+            for (a, b) in default.iter().zip(&finer) {
+                assert_eq!(
+                    (a.held, &a.final_gear),
+                    (b.held, &b.final_gear),
+                    "{dir}: {a:?} {b:?}"
+                );
+                assert!(
+                    (a.excursion_deg - b.excursion_deg).abs() < 1e-4,
+                    "{dir}: {a:?} {b:?}"
+                );
+                cases += 1;
+            }
+        }
+    }
+    assert_eq!(cases, 4 * 2 * det.gears.len());
+}
