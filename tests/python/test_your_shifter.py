@@ -83,3 +83,21 @@ def test_step_8_writes_the_ssp_for_the_shifter_and_runs_it():
     out = step("yours-fmu-build")
     assert "4 shift(s) done" in out or "shift(s) done" in out
     assert (OUT / "fmu" / "ShiftRig.ssp").exists() and (OUT / "fmu" / "3.0" / "ShiftRig.ssp").exists()
+
+
+def test_section_2_names_every_key_a_shifter_file_takes_and_every_command_that_takes_one(tmp_path):
+    """The page's lists are the tool's: the keys its unknown-key refusal names, and every command
+    of `--help` but `report`, which refuses --shifter (test_report.py)."""
+    section = PAGE.split("## 2. The shifter file")[1].split("## 3.")[0]
+    cli = str(ROOT / "target" / "release" / "shift-robot")
+    odd = tmp_path / "odd.toml"
+    odd.write_text("colour = 1\n")
+    refused = subprocess.run([cli, "--shifter", str(odd), "plate"], capture_output=True, text=True)
+    assert refused.returncode == 1, refused.stderr
+    keys = refused.stderr.split("a shifter file sets ")[1].strip().split(", ")
+    listed = section.split("Every key is optional")[1].split("; they are defined")[0]
+    assert re.findall(r"`(\w+)`", listed) == keys
+    usage = subprocess.run([cli, "--help"], capture_output=True, text=True, check=True).stdout
+    commands = re.findall(r"^  ([a-z-]+)  ", usage.split("Commands:")[1].split("Options:")[0], re.M)
+    takes = section.split("Every command that runs the model takes it")[1].split("; and so do")[0]
+    assert re.findall(r"`([a-z-]+)`", takes) == [c for c in commands if c not in ("report", "help")]
