@@ -239,3 +239,29 @@ fn a_state_taken_in_co_simulation_event_mode_restores_into_a_fresh_instance_and_
     fmi.free(a);
     fmi.free(b);
 }
+
+/// A process through a fresh FMI 3.0 Co-Simulation instance, at 1 ms to 0.8 s: its lever angle
+/// at the end.
+fn phi1_after(fmi: &Fmi3, phi0: f64, robot_attached: bool) -> f64 {
+    let log = Mutex::new(Vec::new());
+    let i = fmi.cs(&log, false, false);
+    assert_eq!(fmi.set_bool(i, "robot_attached", robot_attached), OK);
+    init(fmi, i, phi0);
+    run_to(fmi, i, 0.0, 0.8);
+    let phi1 = fmi.f64(i, fmi.vr("phi1"));
+    fmi.free(i);
+    phi1
+}
+
+#[test]
+fn two_fmi3_instances_in_two_threads_are_independent() {
+    let fmi = &Fmi3::new();
+    let runs = [(Process::ND.phi0(), true), (Process::PR.phi0(), false)];
+    let alone = runs.map(|(phi0, robot)| phi1_after(fmi, phi0, robot));
+    let together = std::thread::scope(|s| {
+        let threads = runs.map(|(phi0, robot)| s.spawn(move || phi1_after(fmi, phi0, robot)));
+        threads.map(|t| t.join().unwrap())
+    });
+    assert_eq!(together.map(f64::to_bits), alone.map(f64::to_bits));
+    assert_ne!(alone[0], alone[1], "two different processes");
+}
