@@ -319,11 +319,21 @@ def report(result):
     return "\n".join(lines)
 
 
-def summary(result):
-    done = len(result["shifts"])
-    return (f"{done} shift(s) done, sequence ended at t = {result['t_end']:.3f} s"
-            + (" after a gear-skip" if any(s["gear_skip"] for s in result["shifts"]) else "")
-            + (" with a fault (the controller's warning says why)" if result["stage"] == FAULT else ""))
+def summary(result, ssp=None, overrides=()):
+    """How the sequence ended, in the sentence `shift-robot rig` says it with: the sequence is the
+    controller's `shift_order` in `ssp`'s parameter set and `overrides` (PRNDS by default)."""
+    order = component_parameters(ssp, "controller", overrides).get("shift_order", "PRNDS") if ssp else "PRNDS"
+    planned = sum(c in GEARS for c in order) - 1
+    shifts = result["shifts"]
+    if result["stage"] == DONE and len(shifts) < planned:
+        how = "fall-back" if shifts and outcome(shifts[-1]) == "BACK" else "gear-skip"
+        return (f"The sequence ended after shift {len(shifts)} ({how}): the next shift would start from a gear "
+                "the lever is not in.")
+    if result["stage"] == DONE:
+        return f"All {len(shifts)} shifts done."
+    if result["stage"] == FAULT:
+        return f"The sequence stopped with a fault after {len(shifts)} shifts."
+    return f"The sequence did not end within {result['t_end']:g} s."
 
 
 def parameter_sets(ssp):
@@ -385,7 +395,7 @@ def write_recording(result, sweep, out, ssp=None, overrides=(), step=None):
             for s in result["shifts"]]
     for r in rows:
         r["from"] = r.pop("from_")
-    recorded = dict(shifts=rows, summary=summary(result))
+    recorded = dict(shifts=rows, summary=summary(result, ssp, overrides))
     if ssp is not None:
         recorded["robot_parameters"] = component_parameters(ssp, "robot", overrides)
         recorded["controller_parameters"] = component_parameters(ssp, "controller", overrides)
@@ -580,7 +590,7 @@ def main():
     print(f"Rig test sequence through {args.ssp} in {args.tool}, communication step {args.step * 1e3:g} ms, "
           + ("no limit block" if args.no_limit_block else "limit block as in the SSP's parameter set"))
     print(report(result))
-    print(summary(result))
+    print(summary(result, args.ssp, overrides))
     for f in figures(result, args.out):
         print(f"wrote {f}")
     if args.report:

@@ -77,7 +77,7 @@ def test_the_ssp_carries_omsimulators_system_annotation_beside_the_standard_cont
 @pytest.mark.parametrize("step", [1e-3, 5e-3])
 def test_ecos_runs_both_ssps_as_shipped_with_their_shared_parameter_set_as_the_native_rig(native_rigs, ssp, step):
     got = shiftrig.run_ecos(ssp, step)
-    want = native_rigs[(step, True)]
+    want = native_rigs[(step, True)]["shifts"]
     assert got["stage"] == 3, "the sequence ends done"
     assert [(GEARS[s["from"]], GEARS[s["to"]], GEARS[s["gear_reached"]], s["gear_skip"]) for s in got["shifts"]] == [
         (w["from"], w["to"], w["gear_reached"], w["gear_skip"]) for w in want
@@ -151,8 +151,8 @@ def native_rigs():
     block = math.degrees(float(ssp_parameter("robot", "limit_block_joint_angle")))
     runs = {}
     for step in (1e-3, 5e-3):
-        runs[(step, True)] = native("rig", "--step", repr(step), "--limit-joint-angle", repr(block))["shifts"]
-        runs[(step, False)] = native("rig", "--step", repr(step))["shifts"]
+        runs[(step, True)] = native("rig", "--step", repr(step), "--limit-joint-angle", repr(block))
+        runs[(step, False)] = native("rig", "--step", repr(step))
     return runs
 
 
@@ -161,8 +161,10 @@ def native_rigs():
 @pytest.mark.parametrize("block", [True, False], ids=["limit-block", "no-block"])
 def test_rig_ssp_gives_the_native_rigs_gears_displacements_and_settle_times(native_rigs, tool, step, block):
     overrides = [] if block else [("robot", "limit_block_enabled", False)]
-    got = RUNS[tool](SSP, step, overrides)["shifts"]
-    want = native_rigs[(step, block)]
+    run = RUNS[tool](SSP, step, overrides)
+    got, want = run["shifts"], native_rigs[(step, block)]["shifts"]
+    # the sequence's end in the native rig's words: all four done, or ND's skip ending it
+    assert shiftrig.summary(run, SSP, overrides) == native_rigs[(step, block)]["summary"]
     assert [(GEARS[s["from"]], GEARS[s["to"]], GEARS[s["gear_reached"]], s["gear_skip"]) for s in got] == [
         (w["from"], w["to"], w["gear_reached"], w["gear_skip"]) for w in want
     ]
@@ -299,7 +301,7 @@ def test_shiftrigs_controller_options_run_the_ssp_as_the_native_rigs_options_of_
     # a push too short for the effort to turn: the controller faults, and the summary says so
     short = RUNS[tool](SSP, 1e-3, shiftrig.controller_overrides(argparse.Namespace(overtravel=0.1)), t_max=3.0)
     assert short["shifts"] == [] and short["stage"] == shiftrig.FAULT
-    assert shiftrig.summary(short).endswith("with a fault (the controller's warning says why)")
+    assert shiftrig.summary(short, SSP) == "The sequence stopped with a fault after 0 shifts."
 
 
 def test_a_shift_order_the_lever_is_not_in_is_a_fault_not_wrong_records():

@@ -81,7 +81,7 @@ def test_step_7_runs_the_study_natively_and_on_dask_to_the_same_summary():
 
 def test_step_8_writes_the_ssp_for_the_shifter_and_runs_it():
     out = step("yours-fmu-build")
-    assert "4 shift(s) done" in out or "shift(s) done" in out
+    assert "All 4 shifts done." in out, out
     assert (OUT / "fmu" / "ShiftRig.ssp").exists() and (OUT / "fmu" / "3.0" / "ShiftRig.ssp").exists()
 
 
