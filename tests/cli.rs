@@ -1516,7 +1516,7 @@ fn the_rigs_report_lists_the_robot_and_the_controller_as_the_sequence_ran_them()
     let plate: serde_json::Value = serde_json::from_str(&plate).unwrap();
     let p_notch = plate["gears"][0]["notch_deg"].as_f64().unwrap();
     let row = |html: &str, name: &str| -> String {
-        let at = format!("<tr><td><code>{name}</code></td><td>");
+        let at = format!("<tr><td><code>{name}</code></td><td class=\"v\">");
         let from = html.find(&at).unwrap_or_else(|| panic!("no row {name}")) + at.len();
         html[from..].split('<').next().unwrap().to_string()
     };
@@ -1541,9 +1541,13 @@ fn the_rigs_report_lists_the_robot_and_the_controller_as_the_sequence_ran_them()
     assert_eq!(row(&html, "phi0"), format!("{p_notch:.4} deg"));
     assert_eq!(row(&html, "limit_block_enabled"), "true");
     assert_eq!(row(&html, "limit_block_joint_angle"), "188.5000 deg");
-    assert_eq!(row(&html, "slider_speed"), "0.03");
+    assert_eq!(row(&html, "slider_speed"), "0.03 m/s");
     assert_eq!(row(&html, "overtravel"), "3.0000 deg");
-    assert_eq!(row(&html, "release_torque"), "0.2");
+    assert_eq!(row(&html, "release_torque"), "0.2 N.m");
+    // a value without a display unit reads as the FMU takes it, with its unit, and a small one
+    // as a number, not a row of zeros
+    assert_eq!(row(&html, "detent_k"), "12700 N/m");
+    assert_eq!(row(&html, "rel_tol"), "1e-8");
     let crest = |k: usize| {
         format!(
             "{:.4} deg",
@@ -1563,7 +1567,7 @@ fn the_rigs_report_lists_the_robot_and_the_controller_as_the_sequence_ran_them()
     let html = std::fs::read_to_string(report.join("report.html")).unwrap();
     assert_eq!(row(&html, "phi0"), format!("{p_notch:.4} deg"));
     assert_eq!(row(&html, "limit_block_enabled"), "false");
-    assert_eq!(row(&html, "slider_speed"), "0.04");
+    assert_eq!(row(&html, "slider_speed"), "0.04 m/s");
     assert_eq!(row(&html, "overtravel"), "2.0000 deg");
     assert!(html.contains("Communication step between controller and robot: 1 ms."));
 }

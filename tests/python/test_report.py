@@ -172,7 +172,7 @@ def test_a_recorded_run_is_reported_with_the_robot_it_ran_with_and_refuses_anoth
     robot = json.loads((rec / "rig.json").read_text())["robot_parameters"]
     assert robot["detent_k"] == 13500.0 and robot["limit_block_enabled"] is False
     first = (rec / "report.html").read_text()
-    assert "<tr><td><code>detent_k</code></td><td>13500</td>" in first
+    assert "<tr><td><code>detent_k</code></td><td class=\"v\">13500 N/m</td>" in first
     # the tool alone, later: the same report, and no warning for this shifter
     again = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True, check=True)
     assert (rec / "report.html").read_text() == first and again.stderr == ""
@@ -221,8 +221,8 @@ def test_the_same_run_natively_and_through_the_ssp_reports_the_same_robot_and_co
     assert len(rows) == 4 and rows == [line for line in rig.splitlines() if re.match(r"^[PRNDS]->[PRNDS] ", line)]
     tables = parameter_tables(native / "report.html")
     assert parameter_tables(rec / "report.html") == tables
-    assert "<tr><td><code>limit_block_enabled</code></td><td>true</td>" in tables
-    assert "<tr><td><code>overtravel</code></td><td>3.0000 deg</td>" in tables
+    assert "<tr><td><code>limit_block_enabled</code></td><td class=\"v\">true</td>" in tables
+    assert "<tr><td><code>overtravel</code></td><td class=\"v\">3.0000 deg</td>" in tables
     assert "Communication step between controller and robot: 0.5 ms." in (rec / "report.html").read_text()
     # the native rig's JSON holds the same parameters, and `report` of it with the native CSV (and
     # the SSP's characteristic, which only the SSP records) gives the same tables again

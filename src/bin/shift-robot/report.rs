@@ -11,6 +11,7 @@ use shift_robot::fmu::schema::{Causality, Kind, Variable};
 use shift_robot::fmus::rig_controller::RigSettings;
 use shift_robot::model::quality::{Characteristic, Check};
 use shift_robot::model::Settings;
+use shift_robot::number::format_real;
 use shift_robot::physics::DEG;
 use shift_robot::rig::system::RigSample;
 use shift_robot::rig::Stage;
@@ -155,20 +156,22 @@ fn svg_chart(
     s
 }
 
-/// The parameters of an FMU's variable `table` with their values in `settings`.
+/// The parameters of an FMU's variable `table` with their values in `settings`: each in its
+/// display unit where it has one (deg, mm), else as the FMU takes it, with its unit.
 fn parameters_table<S, O>(table: &[Variable<S, O>], settings: &S) -> String {
     let mut h = String::from(
-        "<table><tr><th>parameter</th><th>value</th><th>unit</th><th>description</th></tr>\n",
+        "<table><tr><th>parameter</th><th>value</th><th class=\"d\">description</th></tr>\n",
     );
     for v in table.iter().filter(|v| v.causality == Causality::Parameter) {
         let value = match v.kind {
             Kind::RealSetting { get, .. } => {
                 let x = get(settings);
-                match v.display_unit {
-                    Some("deg") => format!("{:.4} deg", x / DEG),
-                    Some("deg/s") => format!("{:.4} deg/s", x / DEG),
-                    Some("mm") => format!("{:.4} mm", x * 1e3),
-                    _ => format!("{x}"),
+                match (v.display_unit, v.unit) {
+                    (Some("deg"), _) => format!("{:.4} deg", x / DEG),
+                    (Some("deg/s"), _) => format!("{:.4} deg/s", x / DEG),
+                    (Some("mm"), _) => format!("{:.4} mm", x * 1e3),
+                    (_, Some(unit)) => format!("{} {unit}", format_real(x)),
+                    (_, None) => format_real(x),
                 }
             }
             Kind::BoolSetting { get, .. } => get(settings).to_string(),
@@ -177,10 +180,9 @@ fn parameters_table<S, O>(table: &[Variable<S, O>], settings: &S) -> String {
         };
         let _ = writeln!(
             h,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td><code>{}</code></td><td class=\"v\">{}</td><td class=\"d\">{}</td></tr>",
             v.name,
             esc(&value),
-            v.unit.unwrap_or(""),
             esc(v.description)
         );
     }
@@ -212,7 +214,7 @@ fn checks_table(checks: &[Check]) -> String {
 /// Write `dir/report.html`.
 pub fn write(dir: &Path, r: &Report) -> Result<PathBuf, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let mut h = String::from("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Shift test report</title>\n<style>\nbody{font-family:sans-serif;max-width:60em;margin:1.5em auto;color:#111}\ntable{border-collapse:collapse;margin:.6em 0}td,th{border:1px solid #bbb;padding:.15em .45em;text-align:right}th{background:#eee}td:first-child,th:first-child{text-align:left}\ntr.fail td{background:#fdd}svg{width:100%;height:auto;margin:.4em 0}svg .t{font-size:14px}svg .a{font-size:12px}svg .k{font-size:10px}\n.verdict{font-weight:bold}\n@media print{body{margin:0;max-width:none}h2{break-before:auto}figure,table,svg{break-inside:avoid}}\n</style></head><body>\n");
+    let mut h = String::from("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Shift test report</title>\n<style>\nbody{font-family:sans-serif;max-width:60em;margin:1.5em auto;color:#111}\ntable{border-collapse:collapse;margin:.6em 0}td,th{border:1px solid #bbb;padding:.15em .45em;text-align:right}th{background:#eee}td:first-child,th:first-child,.d{text-align:left}td.v{white-space:nowrap}\ntr.fail td{background:#fdd}svg{width:100%;height:auto;margin:.4em 0}svg .t{font-size:14px}svg .a{font-size:12px}svg .k{font-size:10px}\n.verdict{font-weight:bold}\n@media print{body{margin:0;max-width:none}h2{break-before:auto}figure,table,svg{break-inside:avoid}}\n</style></head><body>\n");
     let _ = writeln!(
         h,
         "<h1>Shift test report</h1>\n<p>shift-robot {}; plate <code>{}</code>{}.</p>",
