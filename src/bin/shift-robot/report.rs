@@ -108,13 +108,21 @@ fn svg_chart(
         W - L - R,
         H - T - B
     );
-    for k in 0..=5 {
-        let x = x0 + (x1 - x0) * k as f64 / 5.0;
-        let y = y0 + (y1 - y0) * k as f64 / 5.0;
+    let (xs, x_decimals) = nice_ticks(x0, x1);
+    for x in xs {
         let _ = writeln!(
             s,
-            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" class=\"k\">{:.2}</text><text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\" class=\"k\">{:.2}</text><line x1=\"{L}\" x2=\"{:.1}\" y1=\"{:.1}\" y2=\"{:.1}\" stroke=\"#ddd\"/>",
-            px(x), H - B + 16.0, x, L - 6.0, py(y) + 4.0, y, W - R, py(y), py(y)
+            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\" class=\"k\">{x:.x_decimals$}</text>",
+            px(x),
+            H - B + 16.0
+        );
+    }
+    let (ys, y_decimals) = nice_ticks(y0, y1);
+    for y in ys {
+        let _ = writeln!(
+            s,
+            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\" class=\"k\">{y:.y_decimals$}</text><line x1=\"{L}\" x2=\"{:.1}\" y1=\"{:.1}\" y2=\"{:.1}\" stroke=\"#ddd\"/>",
+            L - 6.0, py(y) + 4.0, W - R, py(y), py(y)
         );
     }
     if y0 < 0.0 && y1 > 0.0 {
@@ -154,6 +162,36 @@ fn svg_chart(
     }
     s.push_str("</svg>\n");
     s
+}
+
+/// Axis ticks for the range `lo..=hi`: the multiples in it of the smallest round step (1, 2, 2.5
+/// or 5 times a power of ten) that gives at most eight of them, and the decimals that write the
+/// step exactly.
+fn nice_ticks(lo: f64, hi: f64) -> (Vec<f64>, usize) {
+    let range = hi - lo;
+    if !(range > 0.0 && range.is_finite()) {
+        return (vec![lo], 2);
+    }
+    // a tick within a billionth of a step of an end is on the axis (0.012 / 0.002 is not 6)
+    let first = |step: f64| (lo / step - 1e-9).ceil();
+    let last = |step: f64| (hi / step + 1e-9).floor();
+    let count = |step: f64| last(step) - first(step) + 1.0;
+    let mut power = 10f64.powf(range.log10().floor() - 2.0);
+    let (mantissa, step) = loop {
+        let found = [1.0, 2.0, 2.5, 5.0]
+            .into_iter()
+            .map(|m| (m, m * power))
+            .find(|&(_, step)| count(step) <= 8.0);
+        if let Some(found) = found {
+            break found;
+        }
+        power *= 10.0;
+    };
+    let decimals = (-(step.log10().floor()) as i64 + i64::from(mantissa == 2.5)).max(0) as usize;
+    let ticks = (first(step) as i64..=last(step) as i64)
+        .map(|k| k as f64 * step)
+        .collect();
+    (ticks, decimals)
 }
 
 /// The parameters of an FMU's variable `table` with their values in `settings`: each in its
@@ -338,4 +376,51 @@ pub fn write(dir: &Path, r: &Report) -> Result<PathBuf, String> {
     let path = dir.join("report.html");
     std::fs::write(&path, h).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nice_ticks;
+
+    #[test]
+    fn axis_ticks_fall_on_round_numbers_four_to_eight_of_them_written_with_the_steps_decimals() {
+        // the rig's lever angles, its efforts, a sequence's time and a small range
+        for (lo, hi, want, decimals) in [
+            (70.71, 94.0, vec![75.0, 80.0, 85.0, 90.0], 0),
+            (-0.46, 6.04, vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0], 0),
+            (-5.83, 6.34, vec![-4.0, -2.0, 0.0, 2.0, 4.0, 6.0], 0),
+            (0.0, 8.98, vec![0.0, 2.0, 4.0, 6.0, 8.0], 0),
+            (0.0, 17.0, vec![0.0, 2.5, 5.0, 7.5, 10.0, 12.5, 15.0], 1),
+            (
+                0.0,
+                0.012,
+                vec![0.0, 0.002, 0.004, 0.006, 0.008, 0.01, 0.012],
+                3,
+            ),
+        ] {
+            let (ticks, d) = nice_ticks(lo, hi);
+            assert_eq!(d, decimals, "{lo}..{hi}");
+            assert_eq!(ticks.len(), want.len(), "{lo}..{hi}: {ticks:?}");
+            for (t, w) in ticks.iter().zip(&want) {
+                assert!((t - w).abs() < 1e-12, "{lo}..{hi}: {ticks:?}");
+            }
+        }
+        for (lo, hi) in [
+            (64.9, 95.65),
+            (1e-9, 3e-9),
+            (-1e6, 1e6),
+            (0.3, 0.31),
+            (0.0, 1.0),
+        ] {
+            let (ticks, _) = nice_ticks(lo, hi);
+            assert!((4..=8).contains(&ticks.len()), "{lo}..{hi}: {ticks:?}");
+            let slack = 1e-9 * (hi - lo);
+            assert!(
+                ticks.iter().all(|t| (lo - slack..=hi + slack).contains(t)),
+                "{lo}..{hi}: {ticks:?}"
+            );
+        }
+        // an empty range still gets a label
+        assert_eq!(nice_ticks(2.0, 2.0).0, vec![2.0]);
+    }
 }
