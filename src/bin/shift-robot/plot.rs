@@ -382,7 +382,7 @@ pub fn rig_figures(
         if effort_chart(
             &path,
             "Shift effort against lever angle (rig pushes)",
-            "effort -robot_torque (N m)",
+            "effort = -robot_torque (N m, + resists)",
             &curves,
         )? {
             files.push(path);

@@ -327,7 +327,7 @@ pub fn write(dir: &Path, r: &Report) -> Result<PathBuf, String> {
     h.push_str(&svg_chart(
         "Shift-force diagram: the rig's pushes",
         "lever angle (deg)",
-        "effort -robot_torque (N m)",
+        "effort = -robot_torque (N m, + resists)",
         &pushes,
         true,
     ));
