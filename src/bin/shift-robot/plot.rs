@@ -223,25 +223,35 @@ pub fn sweep_figure(
         .find(|g| g.name == "D")
         .map(|g| g.notch / DEG)
         .unwrap_or(73.0);
+    // each line drawn and its label once, for the chart and for the legend's place
+    let notch = vec![(0.0, d), (t_max, d)];
+    let traces: Vec<Vec<(f64, f64)>> = series
+        .iter()
+        .map(|(_, pts)| pts.iter().map(|o| (o.time, o.phi1 / DEG)).collect())
+        .collect();
+    let labels: Vec<String> = std::iter::once("D notch".to_string())
+        .chain(
+            series
+                .iter()
+                .map(|(angle, _)| format!("block at {angle:.2} deg")),
+        )
+        .collect();
     chart
         .draw_series(DashedLineSeries::new(
-            vec![(0.0, d), (t_max, d)],
+            notch.iter().copied(),
             6,
             4,
             BLACK.mix(0.4).stroke_width(1),
         ))
         .map_err(err)?
-        .label("D notch")
+        .label(&labels[0])
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.4)));
-    for (i, (angle, pts)) in series.iter().enumerate() {
+    for (i, ((_, pts), trace)) in series.iter().zip(&traces).enumerate() {
         let c = COLORS[i % COLORS.len()];
         chart
-            .draw_series(LineSeries::new(
-                pts.iter().map(|o| (o.time, o.phi1 / DEG)),
-                c.stroke_width(2),
-            ))
+            .draw_series(LineSeries::new(trace.iter().copied(), c.stroke_width(2)))
             .map_err(err)?
-            .label(format!("block at {angle:.2} deg"))
+            .label(&labels[i + 1])
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         let hits = pts
             .windows(2)
@@ -260,19 +270,11 @@ pub fn sweep_figure(
                 .map_err(err)?;
         }
     }
-    let labels: Vec<String> = std::iter::once("D notch".to_string())
-        .chain(
-            series
-                .iter()
-                .map(|(angle, _)| format!("block at {angle:.2} deg")),
-        )
-        .collect();
-    let lines: Vec<Vec<(f64, f64)>> = series
+    let lines: Vec<&[(f64, f64)]> = traces
         .iter()
-        .map(|(_, pts)| pts.iter().map(|o| (o.time, o.phi1 / DEG)).collect())
-        .chain([vec![(0.0, d), (t_max, d)]])
+        .map(Vec::as_slice)
+        .chain([notch.as_slice()])
         .collect();
-    let lines: Vec<&[(f64, f64)]> = lines.iter().map(Vec::as_slice).collect();
     legend(&mut chart, &labels, &lines)?;
     root.present().map_err(err)?;
     drop(chart);
@@ -521,9 +523,8 @@ pub fn study_figures(dir: &Path, s: &shift_robot::study::Summary) -> Result<Vec<
                 .iter()
                 .map(|p| (p.values[0].1, 100.0 * pick(p).p))
                 .collect();
-            lines.push(pts.clone());
             chart
-                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
                 .map_err(err)?
                 .label(*label)
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
@@ -540,6 +541,7 @@ pub fn study_figures(dir: &Path, s: &shift_robot::study::Summary) -> Result<Vec<
                     )
                 }))
                 .map_err(err)?;
+            lines.push(pts);
         }
         let labels: Vec<String> = series.iter().map(|(l, _)| l.to_string()).collect();
         let lines: Vec<&[(f64, f64)]> = lines.iter().map(Vec::as_slice).collect();
