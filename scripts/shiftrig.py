@@ -72,7 +72,8 @@ def shifts_from(get):
 def record(get, advance, step, t_max, from_start=True):
     """Step a system with `advance(t)` (one communication step from t) until the controller is
     done or `t_max`, recording SERIES at every communication point through `get(component,
-    name)`; the shifts, the series, the last stage and the end time. Without `from_start` the
+    name)`; the shifts, the series, the last stage, the shifts the sequence holds (the
+    controller's `shifts_planned`) and the end time. Without `from_start` the
     first point recorded is the first step's end (an engine that shows no values before it)."""
     series = {n: [] for n in ["time"] + SERIES["robot"] + SERIES["controller"]}
     t, k = 0.0, 0
@@ -90,7 +91,7 @@ def record(get, advance, step, t_max, from_start=True):
         k += 1
         t = k * step
     return dict(shifts=shifts_from(lambda n: get("controller", n)), series=series,
-                stage=get("controller", "stage"), t_end=t)
+                stage=get("controller", "stage"), planned=get("controller", "shifts_planned"), t_end=t)
 
 
 def run_libcosim(ssp, step=1e-3, overrides=(), t_max=T_MAX):
@@ -162,7 +163,7 @@ def run_ecos(ssp, step=1e-3, overrides=(), t_max=T_MAX):
                          f"{list(overrides)} cannot apply (write an SSP for them with fmu-build)")
     with EcosSimulation(step_size=step, ssp_path=str(ssp)) as sim:
         assert sim.init(0, PARAMETER_SET), "Ecos could not initialize the system"
-        ints = {"stage", "shift"} | {f"shift{k}_{f}" for k in range(1, 5) for f in ("from", "to", "gear_reached")}
+        ints = {"stage", "shift", "shifts_planned"} | {f"shift{k}_{f}" for k in range(1, 5) for f in ("from", "to", "gear_reached")}
         bools = {"locked", "done"} | {f"shift{k}_gear_skip" for k in range(1, 5)}
 
         def get(comp, name):
@@ -319,13 +320,11 @@ def report(result):
     return "\n".join(lines)
 
 
-def summary(result, ssp=None, overrides=()):
-    """How the sequence ended, in the sentence `shift-robot rig` says it with: the sequence is the
-    controller's `shift_order` in `ssp`'s parameter set and `overrides` (PRNDS by default)."""
-    order = component_parameters(ssp, "controller", overrides).get("shift_order", "PRNDS") if ssp else "PRNDS"
-    planned = sum(c in GEARS for c in order) - 1
+def summary(result):
+    """How the sequence ended, in the sentence `shift-robot rig` says it with: a sequence done
+    with fewer shifts than the controller's `shift_order` holds ended early."""
     shifts = result["shifts"]
-    if result["stage"] == DONE and len(shifts) < planned:
+    if result["stage"] == DONE and len(shifts) < result["planned"]:
         how = "fall-back" if shifts and outcome(shifts[-1]) == "BACK" else "gear-skip"
         return (f"The sequence ended after shift {len(shifts)} ({how}): the next shift would start from a gear "
                 "the lever is not in.")
@@ -395,7 +394,7 @@ def write_recording(result, sweep, out, ssp=None, overrides=(), step=None):
             for s in result["shifts"]]
     for r in rows:
         r["from"] = r.pop("from_")
-    recorded = dict(shifts=rows, summary=summary(result, ssp, overrides))
+    recorded = dict(shifts=rows, summary=summary(result))
     if ssp is not None:
         recorded["robot_parameters"] = component_parameters(ssp, "robot", overrides)
         recorded["controller_parameters"] = component_parameters(ssp, "controller", overrides)
@@ -590,7 +589,7 @@ def main():
     print(f"Rig test sequence through {args.ssp} in {args.tool}, communication step {args.step * 1e3:g} ms, "
           + ("no limit block" if args.no_limit_block else "limit block as in the SSP's parameter set"))
     print(report(result))
-    print(summary(result, args.ssp, overrides))
+    print(summary(result))
     for f in figures(result, args.out):
         print(f"wrote {f}")
     if args.report:

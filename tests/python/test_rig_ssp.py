@@ -164,7 +164,7 @@ def test_rig_ssp_gives_the_native_rigs_gears_displacements_and_settle_times(nati
     run = RUNS[tool](SSP, step, overrides)
     got, want = run["shifts"], native_rigs[(step, block)]["shifts"]
     # the sequence's end in the native rig's words: all four done, or ND's skip ending it
-    assert shiftrig.summary(run, SSP, overrides) == native_rigs[(step, block)]["summary"]
+    assert shiftrig.summary(run) == native_rigs[(step, block)]["summary"]
     assert [(GEARS[s["from"]], GEARS[s["to"]], GEARS[s["gear_reached"]], s["gear_skip"]) for s in got] == [
         (w["from"], w["to"], w["gear_reached"], w["gear_skip"]) for w in want
     ]
@@ -301,7 +301,21 @@ def test_shiftrigs_controller_options_run_the_ssp_as_the_native_rigs_options_of_
     # a push too short for the effort to turn: the controller faults, and the summary says so
     short = RUNS[tool](SSP, 1e-3, shiftrig.controller_overrides(argparse.Namespace(overtravel=0.1)), t_max=3.0)
     assert short["shifts"] == [] and short["stage"] == shiftrig.FAULT
-    assert shiftrig.summary(short, SSP) == "The sequence stopped with a fault after 0 shifts."
+    assert shiftrig.summary(short) == "The sequence stopped with a fault after 0 shifts."
+
+
+def test_a_sequence_a_gear_skip_ends_early_is_said_to_have_ended_early_however_its_shift_order_is_spelled(tmp_path):
+    # the controller parses shift_order (lower case, separators) and says how many shifts it
+    # holds (shifts_planned): the summary takes that count from the FMU, not from its own reading
+    import subprocess
+    subprocess.run([str(ROOT / "target" / "release" / "fmu-build"), "--no-build", "--out-dir", str(tmp_path),
+                    "--ssp-shift-order", "n-d-s"], check=True, capture_output=True)
+    got = shiftrig.run_libcosim(tmp_path / "ShiftRig.ssp", overrides=[("robot", "limit_block_enabled", False)])
+    want = native("rig", "--shift-order", "n-d-s")
+    assert got["planned"] == 2
+    assert [(GEARS[s["gear_reached"]], bool(s["gear_skip"])) for s in got["shifts"]] == [("S", True)]
+    assert shiftrig.summary(got) == want["summary"]
+    assert want["summary"].startswith("The sequence ended after shift 1 (gear-skip)")
 
 
 def test_a_shift_order_the_lever_is_not_in_is_a_fault_not_wrong_records():

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RigController" instantiationToken="{cf49413b-5ef7-b9d9-e978-9b313f68b34e}" description="Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RigController" instantiationToken="{b67a951b-8e62-6970-97b3-d763688d046f}" description="Test-sequence controller of the shift robot rig: trapezoidal X-slider pushes, release when the effort turns to assist, rest detection from the measured angle, shift results" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RigController" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -74,6 +74,7 @@
     <Int32 name="stage" valueReference="210" description="Sequence stage: 0 dwell, 1 push, 2 passive, 3 done, 4 fault, 5 sweep (characteristic)" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="shift" valueReference="211" description="The shift under way (1-based)" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="shifts_done" valueReference="212" description="Shifts completed" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="shifts_planned" valueReference="216" description="Shifts the sequence holds, one less than the gears of shift_order (done with fewer shifts_done: the sequence ended early)" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="done" valueReference="213" description="The sequence has ended (done or fault)" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="gear" valueReference="214" description="Gear the measured lever angle lies in" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="effort" valueReference="215" description="Measured shift effort (-robot_torque)" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
@@ -121,6 +122,7 @@
     <Output valueReference="210" dependencies="" dependenciesKind=""/>
     <Output valueReference="211" dependencies="" dependenciesKind=""/>
     <Output valueReference="212" dependencies="" dependenciesKind=""/>
+    <Output valueReference="216" dependencies="" dependenciesKind=""/>
     <Output valueReference="213" dependencies="" dependenciesKind=""/>
     <Output valueReference="214" dependencies="" dependenciesKind=""/>
     <Output valueReference="215" dependencies="" dependenciesKind=""/>
@@ -169,6 +171,7 @@
     <InitialUnknown valueReference="213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 100" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="300" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="301" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="302" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

@@ -88,6 +88,8 @@ pub struct RigOutputs {
     pub stage: i32,
     pub shift: i32,
     pub shifts_done: i32,
+    /// The shifts of `shift_order`.
+    pub shifts_planned: i32,
     pub done: bool,
     pub gear: i32,
     pub effort: f64,
@@ -221,6 +223,7 @@ impl FmuModel for RigControllerFmu {
             stage: c.stage as i32,
             shift: (c.current + 1).min(c.shifts().len()) as i32,
             shifts_done: c.records.len() as i32,
+            shifts_planned: c.shifts().len() as i32,
             done: matches!(c.stage, Stage::Done | Stage::Fault),
             gear: c.params().gear_of(self.sensors.phi1) as i32,
             // 0 - torque, not -torque: an effort of zero reads 0, never -0

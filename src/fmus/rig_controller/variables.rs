@@ -216,7 +216,7 @@ const SLOTS: [[Row; 9]; 4] = [
     ),
 ];
 
-const FIXED: [Row; 29] = [
+const FIXED: [Row; 30] = [
     Row::new(
         1,
         "shift_order",
@@ -438,6 +438,16 @@ const FIXED: [Row; 29] = [
         |o| o.shifts_done
     ),
     output!(
+        216,
+        "shifts_planned",
+        Discrete,
+        NONE,
+        NONE,
+        "Shifts the sequence holds, one less than the gears of shift_order (done with fewer shifts_done: the sequence ended early)",
+        IntegerOutput,
+        |o| o.shifts_planned
+    ),
+    output!(
         213,
         "done",
         Discrete,
@@ -469,8 +479,8 @@ const FIXED: [Row; 29] = [
     ).initial_inputs(&["robot_torque"]),
 ];
 
-const fn table() -> [Row; 65] {
-    let mut out = [FIXED[0]; 65];
+const fn table() -> [Row; 66] {
+    let mut out = [FIXED[0]; 66];
     let mut i = 0;
     while i < FIXED.len() {
         out[i] = FIXED[i];
