@@ -209,18 +209,7 @@ def run_fmpy(ssp, step=1e-3, overrides=(), t_max=T_MAX):
         fmu = c.fmu
         fmu.reset()
         fmu.setupExperiment(startTime=0.0)
-        for (comp, name), value in values.items():
-            if comp != c.name:
-                continue
-            v = c.variables[name]
-            if v.type == "Real":
-                fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Boolean":
-                fmu.setBoolean([v.valueReference], [value is True or str(value).lower() == "true"])
-            elif v.type == "Integer":
-                fmu.setInteger([v.valueReference], [int(value)])
-            else:
-                fmu.setString([v.valueReference], [str(value)])
+        set_start_values(fmu, c.variables, {n: v for (comp, n), v in values.items() if comp == c.name})
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
     connections = get_connections(ssd.system)
@@ -465,23 +454,71 @@ CONTROLLER_OPTIONS = {
 }
 
 
-def overtravel_refusal(ssp, overrides, overtravel):
-    """Why RigController would refuse `overtravel` (rad) with the crests of the SSP's parameter set
-    and `overrides`, or None: each push ends overtravel past its crest, before the next crest and
-    above 0 (docs/model.md section 9). Said before the run, as libcosim ends the whole process
-    when an FMU refuses to initialize. An SSP whose set holds no crests leaves it to the FMU."""
-    _, sets = parameter_sets(ssp)
-    crests = {name: float(v) for name, (_, v) in sets.get("controller", ("", {}))[1].items()
-              if name.startswith("crest_")}
-    crests.update({name: v for comp, name, v in overrides if comp == "controller" and name.startswith("crest_")})
-    order = [crests.get(n) for n in ("crest_PR", "crest_RN", "crest_ND", "crest_DS")]
-    if None in order:
-        return None
-    spacing = min([a - b for a, b in zip(order, order[1:])] + [order[-1]])
-    if overtravel < spacing:
-        return None
-    return (f"--overtravel {overtravel / DEG:g} deg must be below the smallest gap between the controller's "
-            f"crests, and below crest_DS ({spacing / DEG:.3f} deg)")
+def refusal(ssp, overrides):
+    """What a component of the SSP says when it refuses its start values (the SSP's parameter set,
+    then `overrides`), as "component: message", or None: each FMU initialized alone through fmpy,
+    before the run, because libcosim ends the whole process when an FMU refuses to initialize. The
+    FMU's own check, so its rules (the relations between the controller's crests and overtravel,
+    say) are written once."""
+    import tempfile
+    from ctypes import byref
+
+    import fmpy
+    from fmpy import extract, read_model_description
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import (FMU2Slave, addLoggerProxy, fmi2CallbackAllocateMemoryTYPE,
+                           fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+    from fmpy.ssp.ssd import find_components, read_ssd
+
+    components = {c.name: c for c in find_components(read_ssd(str(ssp)).system)}
+    values = parameter_values(components, overrides)
+    with tempfile.TemporaryDirectory() as tmp:
+        unzipped = pathlib.Path(extract(str(ssp), unzipdir=tmp))
+        for c in components.values():
+            path = str(unzipped / c.source)
+            md = read_model_description(path)
+            variables = {v.name: v for v in md.modelVariables}
+            said = []
+
+            def logger(env, name, status, category, message):
+                if status >= 3:  # error or fatal
+                    said.append(message.decode(errors="replace"))
+
+            callbacks = fmi2CallbackFunctions()
+            callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+            callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
+            callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
+            addLoggerProxy(byref(callbacks))
+            fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path, unzipdir=f"{tmp}/{c.name}"),
+                            modelIdentifier=md.coSimulation.modelIdentifier, instanceName=c.name)
+            fmu.instantiate(callbacks=callbacks)
+            try:
+                fmu.setupExperiment(startTime=0.0)
+                set_start_values(fmu, variables, {n: v for (comp, n), v in values.items() if comp == c.name})
+                fmu.enterInitializationMode()
+                fmu.exitInitializationMode()
+            except FMICallException:
+                # the message without the FMI function's name that the FMU puts before it
+                text = said[-1] if said else "it refused to initialize"
+                return f"{c.name}: {text.split(': ', 1)[1] if text.startswith('fmi2') else text}"
+            finally:
+                fmu.freeInstance()
+    return None
+
+
+def set_start_values(fmu, variables, values):
+    """Set an FMI 2.0 instance's variables of `values` ({name: value}; a value as the SSD gives it,
+    text or a number) by their types in `variables` ({name: fmpy variable})."""
+    for name, value in values.items():
+        v = variables[name]
+        if v.type == "Real":
+            fmu.setReal([v.valueReference], [float(value)])
+        elif v.type == "Boolean":
+            fmu.setBoolean([v.valueReference], [value is True or str(value).lower() == "true"])
+        elif v.type == "Integer":
+            fmu.setInteger([v.valueReference], [int(value)])
+        else:
+            fmu.setString([v.valueReference], [str(value)])
 
 
 def controller_overrides(args):
@@ -568,10 +605,11 @@ def main():
         given = "/".join("--" + name.replace("_", "-") for _, name, _ in pushed)
         ap.error(f"{given} cannot apply in Ecos: it applies the SSP's parameter set as shipped")
     overrides += pushed
-    if args.overtravel is not None:
-        refusal = overtravel_refusal(args.ssp, overrides, args.overtravel * DEG)
-        if refusal:
-            ap.error(refusal)
+    if overrides and args.tool != "ecos":
+        for ssp in [args.ssp] + ([pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp")] if args.report else []):
+            refused = refusal(ssp, overrides)
+            if refused:
+                ap.error(f"{ssp}: {refused}")
     if args.fmi3 and args.tool not in (None, "fmpy"):
         ap.error(f"--fmi3 runs the FMI 3.0 FMUs through fmpy, not {args.tool} (Ecos loads the FMI 3.0 SSP: "
                  "--tool ecos --ssp target/fmu/3.0/ShiftRig.ssp)")

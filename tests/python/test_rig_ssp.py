@@ -101,7 +101,9 @@ def test_ecos_refuses_overrides_it_cannot_apply():
     (["--tool", "ecos", "--no-limit-block"], "--no-limit-block cannot apply in Ecos"),
     (["--tool", "ecos", "--overtravel", "3", "--release-torque", "0.2"],
      "--overtravel/--release-torque cannot apply in Ecos"),
-    (["--overtravel", "10"], "--overtravel 10 deg must be below the smallest gap between the controller's crests"),
+    # a value the FMU refuses, in its words (each component initialized alone, before libcosim)
+    (["--overtravel", "10"], "target/fmu/ShiftRig.ssp: controller: overtravel = 0.17453292519943295 rad (10.000 deg) "
+     "must be below the smallest gap between crests, and below crest_DS"),
     (["--slider-speed", "0"], "argument --slider-speed: 0 must be > 0"),
     (["--release-torque", "nan"], "argument --release-torque: nan is not a finite number"),
     (["--release-torque", "-1"], "argument --release-torque: -1 must be >= 0"),
