@@ -1611,3 +1611,90 @@ fn a_slow_push_that_outlasts_the_controllers_timeout_names_it_and_rig_takes_a_lo
         assert!(!ok && err.contains(says), "{option} {value}: {err}");
     }
 }
+
+#[test]
+fn shock_and_vibration_json_carry_the_load_their_title_names_and_how_many_cases_held() {
+    let json = |args: &[&str]| -> serde_json::Value {
+        let (ok, out, err) = cli(&[&["--json"], args].concat());
+        assert!(ok, "{err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    // the held count is the text's "N of M cases held their gear"
+    let held_line = |args: &[&str]| -> String {
+        let (ok, out, err) = cli(args);
+        assert!(ok, "{err}");
+        out.lines().last().unwrap().to_string()
+    };
+    let shock = [
+        "shock",
+        "--peak",
+        "300",
+        "--duration-ms",
+        "4",
+        "--after",
+        "0.3",
+        "--direction",
+        "-x",
+    ];
+    let v = json(&shock);
+    assert_eq!(
+        v["load"],
+        serde_json::json!({"shape": "half-sine", "peak_m_s2": 300.0, "duration_ms": 4.0, "after_s": 0.3})
+    );
+    let cases = v["cases"].as_array().unwrap();
+    let held = cases.iter().filter(|c| c["held"] == true).count();
+    assert_eq!(cases.len(), 10, "5 gears, with the robot and without");
+    assert_eq!(v["held_cases"], held);
+    assert!(held_line(&shock).starts_with(&format!("{held} of 10 cases held their gear")));
+    // the default PSD by its name, a PSD file by its path; the signal as synthesized
+    let vibration = [
+        "vibration",
+        "--duration",
+        "0.5",
+        "--seed",
+        "7",
+        "--direction",
+        "+y",
+    ];
+    let v = json(&vibration);
+    let load = &v["load"];
+    assert_eq!(
+        load["psd"],
+        "ISO 16750-3 test IV, passenger car, sprung masses (vehicle body)"
+    );
+    assert_eq!(load["band_hz"], serde_json::json!([10.0, 1000.0]));
+    assert!((load["rms_m_s2"].as_f64().unwrap() - 27.8).abs() < 0.05);
+    assert_eq!(
+        (&load["duration_s"], &load["seed"], &load["sample_rate_hz"]),
+        (
+            &serde_json::json!(0.5),
+            &serde_json::json!(7),
+            &serde_json::json!(8192.0)
+        )
+    );
+    let held = v["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["held"] == true)
+        .count();
+    assert_eq!(v["held_cases"], held);
+    assert!(held_line(&vibration).starts_with(&format!("{held} of 10 cases held their gear")));
+    let dir = scratch("cli-vibration-psd");
+    let psd = dir.join("flat.csv");
+    std::fs::write(&psd, "frequency_hz,psd_m2_s4_per_hz\n20,0.5\n200,0.5\n").unwrap();
+    let v = json(&[
+        "vibration",
+        "--psd",
+        psd.to_str().unwrap(),
+        "--duration",
+        "0.5",
+        "--direction",
+        "+x",
+    ]);
+    assert_eq!(v["load"]["psd"], psd.to_str().unwrap());
+    assert_eq!(v["load"]["band_hz"], serde_json::json!([20.0, 200.0]));
+    // a flat PSD of 0.5 (m/s2)^2/Hz over 180 Hz: 90 (m/s2)^2, rms sqrt(90)
+    assert!((v["load"]["rms_m_s2"].as_f64().unwrap() - 90f64.sqrt()).abs() < 1e-9);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -58,7 +58,7 @@ def test_a_psd_that_is_not_positive_is_refused_with_its_file_and_line(tmp_path):
 @pytest.mark.parametrize("direction,robot", [("-x", True), ("-x", False), ("+y", True)])
 def test_the_native_shock_test_agrees_with_the_pulse_through_the_fmu(direction, robot):
     rows = json.loads(subprocess.run([CLI, "--json", "shock", "--peak", "100", "--direction", direction],
-                                     check=True, capture_output=True, text=True).stdout)
+                                     check=True, capture_output=True, text=True).stdout)["cases"]
     row = next(r for r in rows if r["gear"] == "D" and r["robot_attached"] == robot)
     # the same pulse through the FMU: the lever starts at D's notch and rests first (the
     # native test waits for that), then the half-sine acts; CS holds each 0.1 ms sample

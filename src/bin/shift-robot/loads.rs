@@ -41,6 +41,9 @@ pub struct ShockArgs {
     pub load: LoadArgs,
 }
 
+/// The default PSD's name, as `--json` gives it.
+const DEFAULT_PSD: &str = "ISO 16750-3 test IV, passenger car, sprung masses (vehicle body)";
+
 // Random vibration of the base from an acceleration PSD.
 #[derive(Args)]
 pub struct VibrationArgs {
@@ -71,6 +74,37 @@ pub struct LoadRow {
     pub direction: String,
     #[serde(flatten)]
     pub outcome: LoadOutcome,
+}
+
+/// A load test for `--json`: the load, as the text's title says it, how many of the cases held
+/// their gear, and a row per case.
+#[derive(Serialize)]
+struct LoadReport<'a, L: Serialize> {
+    load: L,
+    held_cases: usize,
+    cases: &'a [LoadRow],
+}
+
+/// The shock of `shock --json`.
+#[derive(Serialize)]
+struct ShockLoad {
+    shape: &'static str,
+    peak_m_s2: f64,
+    duration_ms: f64,
+    after_s: f64,
+}
+
+/// The vibration of `vibration --json`: the PSD (its file, or the default's name), its band and
+/// rms, and the signal synthesized from it.
+#[derive(Serialize)]
+struct VibrationLoad {
+    psd: String,
+    band_hz: (f64, f64),
+    rms_m_s2: f64,
+    duration_s: f64,
+    sample_rate_hz: f64,
+    seed: u64,
+    after_s: f64,
 }
 
 /// `--peak`: positive, and within the base acceleration the model takes (the FMU's base_ax and
@@ -164,9 +198,19 @@ fn run_all(
         .collect()
 }
 
-fn print_rows(cli: &Global, title: &str, rows: &[LoadRow]) -> Result<(), String> {
+fn print_rows(
+    cli: &Global,
+    title: &str,
+    load: impl Serialize,
+    rows: &[LoadRow],
+) -> Result<(), String> {
+    let held = rows.iter().filter(|r| r.outcome.held).count();
     if cli.json {
-        return print_json(&rows);
+        return print_json(&LoadReport {
+            load,
+            held_cases: held,
+            cases: rows,
+        });
     }
     out!("{title}");
     out!(
@@ -196,12 +240,14 @@ fn print_rows(cli: &Global, title: &str, rows: &[LoadRow]) -> Result<(), String>
             o.end_stop_hits
         );
     }
-    let failed = rows.iter().filter(|r| !r.outcome.held).count();
     out!(
-        "{} of {} cases held their gear{}",
-        rows.len() - failed,
+        "{held} of {} cases held their gear{}",
         rows.len(),
-        if failed > 0 { " (NO: jumped out)" } else { "" }
+        if held < rows.len() {
+            " (NO: jumped out)"
+        } else {
+            ""
+        }
     );
     Ok(())
 }
@@ -224,6 +270,12 @@ pub fn shock(cli: &Global, a: &ShockArgs) -> Result<(), String> {
             "Shock: half-sine {} m/s2 for {} ms on the base, the lever at rest in each gear",
             a.peak, a.duration_ms
         ),
+        ShockLoad {
+            shape: "half-sine",
+            peak_m_s2: a.peak,
+            duration_ms: a.duration_ms,
+            after_s: a.load.after,
+        },
         &rows,
     )
 }
@@ -260,6 +312,17 @@ pub fn vibration(cli: &Global, a: &VibrationArgs) -> Result<(), String> {
             a.sample_rate,
             a.seed
         ),
+        VibrationLoad {
+            psd: a.psd.as_ref().map_or(DEFAULT_PSD.to_string(), |p| {
+                p.display().to_string()
+            }),
+            band_hz: (lo, hi),
+            rms_m_s2: psd.rms(),
+            duration_s: a.duration,
+            sample_rate_hz: a.sample_rate,
+            seed: a.seed,
+            after_s: a.load.after,
+        },
         &rows,
     )
 }
