@@ -1698,3 +1698,157 @@ fn shock_and_vibration_json_carry_the_load_their_title_names_and_how_many_cases_
     assert!((v["load"]["rms_m_s2"].as_f64().unwrap() - 90f64.sqrt()).abs() < 1e-9);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn vibration_over_several_seeds_runs_each_seeds_signal_and_counts_each_case_over_them() {
+    let json = |args: &[&str]| -> serde_json::Value {
+        let (ok, out, err) = cli(&[
+            &[
+                "--json",
+                "vibration",
+                "--duration",
+                "1",
+                "--direction",
+                "+x",
+            ],
+            args,
+        ]
+        .concat());
+        assert!(ok, "{err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let v = json(&["--seed", "2", "--seeds", "3"]);
+    assert_eq!(
+        (&v["load"]["seed"], &v["load"]["seeds"]),
+        (&serde_json::json!(2), &serde_json::json!(3))
+    );
+    // the cases are those of the three seeds run one at a time
+    let one_by_one: Vec<serde_json::Value> = ["2", "3", "4"]
+        .iter()
+        .flat_map(|s| json(&["--seed", s])["cases"].as_array().unwrap().clone())
+        .collect();
+    assert_eq!(v["cases"].as_array().unwrap(), &one_by_one);
+    assert!(one_by_one.iter().all(|r| r["seed"].is_u64()));
+    // each case over its seeds
+    let by_case = v["by_case"].as_array().unwrap();
+    assert_eq!(by_case.len(), 10, "5 gears, with the robot and without");
+    for c in by_case {
+        let runs: Vec<&serde_json::Value> = one_by_one
+            .iter()
+            .filter(|r| r["gear"] == c["gear"] && r["robot_attached"] == c["robot_attached"])
+            .collect();
+        assert_eq!(runs.len(), 3);
+        assert_eq!(c["seeds"], 3);
+        assert_eq!(
+            c["held_seeds"],
+            runs.iter().filter(|r| r["held"] == true).count()
+        );
+        let mut exc: Vec<f64> = runs
+            .iter()
+            .map(|r| r["excursion_deg"].as_f64().unwrap())
+            .collect();
+        exc.sort_by(f64::total_cmp);
+        assert_eq!(
+            (
+                c["excursion_deg_median"].as_f64(),
+                c["excursion_deg_max"].as_f64()
+            ),
+            (Some(exc[1]), Some(exc[2]))
+        );
+        let hits: Vec<u64> = runs
+            .iter()
+            .map(|r| r["end_stop_hits"].as_u64().unwrap())
+            .collect();
+        assert_eq!(c["end_stop_hits_min"].as_u64(), hits.iter().min().copied());
+        assert_eq!(c["end_stop_hits_max"].as_u64(), hits.iter().max().copied());
+        let finals = c["final_gears"].as_array().unwrap();
+        for f in finals {
+            let n = runs.iter().filter(|r| r["final_gear"] == f["gear"]).count();
+            assert_eq!(f["seeds"], n, "{c}");
+        }
+        assert_eq!(
+            finals
+                .iter()
+                .map(|f| f["seeds"].as_u64().unwrap())
+                .sum::<u64>(),
+            3
+        );
+    }
+    let held = by_case.iter().filter(|c| c["held_seeds"] == 3).count();
+    assert_eq!(v["held_cases"], held);
+    let (ok, out, err) = cli(&[
+        "vibration",
+        "--duration",
+        "1",
+        "--direction",
+        "+x",
+        "--seed",
+        "2",
+        "--seeds",
+        "3",
+    ]);
+    assert!(ok, "{err}");
+    assert!(out.contains("(seeds 2 to 4)"), "{out}");
+    assert_eq!(
+        out.lines().last(),
+        Some(format!("{held} of 10 cases held their gear under all 3 seeds").as_str())
+    );
+    // what cannot apply is refused
+    for (args, says) in [
+        (
+            vec!["vibration", "--seeds", "0"],
+            "`0` is not a number of seeds from 1 to 10000",
+        ),
+        (
+            vec!["vibration", "--seeds", "10001"],
+            "`10001` is not a number of seeds from 1 to 10000",
+        ),
+        (
+            vec!["vibration", "--seeds", "2", "--write-signal", "/dev/null"],
+            "--write-signal writes one seed's signal, and --seeds 2 asks for 2",
+        ),
+        (
+            vec![
+                "vibration",
+                "--seed",
+                "18446744073709551615",
+                "--seeds",
+                "2",
+            ],
+            "runs past the largest seed",
+        ),
+    ] {
+        assert_refused_saying(&args, says);
+    }
+}
+
+#[test]
+fn under_the_default_vibration_along_x_the_bare_lever_in_d_holds_it_with_seeds_1_to_4_not_5() {
+    // docs/model.md section 13: one seed is one sample of the random load
+    let (ok, out, err) = cli(&["--json", "vibration", "--seeds", "5", "--direction", "+x"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let held: Vec<(u64, bool, &str)> = v["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["gear"] == "D" && r["robot_attached"] == false)
+        .map(|r| {
+            (
+                r["seed"].as_u64().unwrap(),
+                r["held"] == true,
+                r["final_gear"].as_str().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        held,
+        [
+            (1, true, "D"),
+            (2, true, "D"),
+            (3, true, "D"),
+            (4, true, "D"),
+            (5, false, "S")
+        ]
+    );
+}
