@@ -66,7 +66,7 @@ pub struct VibrationArgs {
     #[arg(long, default_value_t = 1, value_parser = seed_count, allow_hyphen_values = true)]
     pub seeds: u64,
     /// Write the synthesized signal along the first direction as a base-acceleration CSV
-    /// (time_s,ax_mps2,ay_mps2, what `simulate --base-acceleration` reads); one seed's.
+    /// (time_s,ax_mps2,ay_mps2, what `simulate --base-acceleration` reads); with one seed only.
     #[arg(long, value_name = "FILE")]
     pub write_signal: Option<PathBuf>,
     #[command(flatten)]
