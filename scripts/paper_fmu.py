@@ -8,6 +8,7 @@ import argparse
 import math
 import pathlib
 
+import checks
 import fmpy
 import matplotlib
 
@@ -43,6 +44,12 @@ def main():
     ap.add_argument("--fmu", default="target/fmu/ShiftRobot.fmu")
     ap.add_argument("--out", default="out")
     args = ap.parse_args()
+    problem = checks.archive_problem(args.fmu, "FMU", "target/fmu/ShiftRobot.fmu")
+    if problem:
+        ap.error(f"--fmu {problem}")
+    problem = checks.directory_problem(args.out)
+    if problem:
+        ap.error(f"--out {problem}")
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     md = fmpy.read_model_description(args.fmu)

@@ -42,6 +42,7 @@ import pathlib
 import sys
 import tomllib
 
+import checks
 import shift_robot_cli
 
 DEG = math.pi / 180
@@ -577,8 +578,19 @@ def main():
     if T_MAX / args.step > MAX_STEPS:
         ap.error(f"--step {args.step:g} s over the sequence's {T_MAX:g} s is {T_MAX / args.step:.3e} "
                  f"communication points, more than {MAX_STEPS:.0e} (each is recorded): a larger --step")
-    if not pathlib.Path(args.ssp).is_file():
-        ap.error(f"--ssp {args.ssp}: no such file (the main job writes target/fmu/ShiftRig.ssp: bash scripts/main.sh)")
+    problem = checks.archive_problem(args.ssp, "SSP", "target/fmu/ShiftRig.ssp")
+    if problem:
+        ap.error(f"--ssp {problem}")
+    for option in ("out", "report"):
+        problem = getattr(args, option) and checks.directory_problem(getattr(args, option))
+        if problem:
+            ap.error(f"--{option} {problem}")
+    if args.report:
+        # the characteristic's SSP, beside --ssp
+        problem = checks.archive_problem(pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp"), "SSP",
+                                         "target/fmu/ShiftCharacteristic.ssp beside ShiftRig.ssp")
+        if problem:
+            ap.error(f"--report runs the characteristic's SSP beside --ssp: {problem}")
     if args.fmi3:
         missing = [n for n in ("ShiftRobot.fmu", "RigController.fmu") if not (pathlib.Path(args.fmi3) / n).is_file()]
         if missing:

@@ -31,6 +31,7 @@ import threading
 import time
 import tomllib
 
+import checks
 import shift_robot_cli
 
 from dask.distributed import WorkerPlugin
@@ -185,6 +186,12 @@ def main():
     args = ap.parse_args()
     if args.scheduler and args.workers is not None:
         ap.error("--workers sizes the LocalCluster: it cannot apply to the cluster of --scheduler")
+    problem = checks.archive_problem(args.fmu, "FMU", "target/fmu/ShiftRobot.fmu")
+    if problem:
+        ap.error(f"--fmu {problem}")
+    problem = checks.directory_problem(args.out)
+    if problem:
+        ap.error(f"--out {problem}")
     cli_options = []
     for opt in CLI_OPTIONS:
         value = getattr(args, opt.lstrip("-").replace("-", "_"))

@@ -180,3 +180,41 @@ def test_win64_binary_exports_exactly_the_fmi2_and_fmi3_apis_and_needs_only_syst
     with zipfile.ZipFile(fmi3) as z:
         assert "binaries/x86_64-windows/ShiftRobot.dll" in z.namelist()
     assert "win64" in fmpy.supported_platforms(fmi3)
+
+
+def test_the_main_jobs_paper_script_prints_the_native_paper_table_and_writes_the_figures(tmp_path):
+    """scripts/paper_fmu.py, as the main job runs it: the section-8 table through the FMU in fmpy
+    is the native `shift-robot paper` table, row for row as printed."""
+    import subprocess
+    import sys
+    from conftest import ROOT, native
+
+    fmu = subprocess.run([sys.executable, str(ROOT / "scripts" / "paper_fmu.py"), "--out", str(tmp_path)],
+                         cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    cli = subprocess.run([str(ROOT / "target" / "release" / "shift-robot"), "paper"], cwd=ROOT, capture_output=True,
+                         text=True, check=True).stdout
+
+    def rows(text):
+        return [line for line in text.splitlines() if line[:2] in PROCESSES and "|" in line]
+
+    assert len(rows(fmu)) == 4 and rows(fmu) == rows(cli), (fmu, cli)
+    # and the limit block's best position is the native sweep's
+    best = native("sweep-limit")["best_lever_angle_deg"]
+    assert f"best position (closest to D without secondary collision): lever {best:.3f} deg" in fmu, fmu
+    for name in ("fig8_lever_angle_with_robot.png", "fig10_lever_angle_without_robot.png"):
+        assert (tmp_path / name).stat().st_size > 10_000, name
+
+
+@pytest.mark.parametrize("args, says", [
+    (["--fmu", "target/fmu/NoSuch.fmu"], "--fmu target/fmu/NoSuch.fmu: no such file (the main job writes"),
+    (["--fmu", "target/fmu/ShiftRig.ssp"], "--fmu target/fmu/ShiftRig.ssp: not an FMU (no modelDescription.xml in it)"),
+    (["--out", "resources/detent_profile.csv"], "--out resources/detent_profile.csv: it is a file, not a directory"),
+])
+def test_the_paper_script_refuses_what_is_not_an_fmu_or_a_directory_before_it_runs(args, says):
+    import subprocess
+    import sys
+    from conftest import ROOT
+
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "paper_fmu.py"), *args], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert res.returncode == 2 and says in res.stderr and "Traceback" not in res.stderr, res.stderr

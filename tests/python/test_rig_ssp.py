@@ -112,6 +112,11 @@ def test_ecos_refuses_overrides_it_cannot_apply():
     (["--tool", "ecos", "--hold-time", "0.1"], "--hold-time cannot apply in Ecos"),
     (["--tool", "libcosim", "--fmi3", "target/fmu/3.0"], "--fmi3 runs the FMI 3.0 FMUs through fmpy"),
     (["--ssp", "target/fmu/NoSuch.ssp"], "--ssp target/fmu/NoSuch.ssp: no such file"),
+    (["--ssp", "resources/detent_profile.csv"], "--ssp resources/detent_profile.csv: not an SSP (not a zip archive)"),
+    (["--ssp", "target/fmu/ShiftRobot.fmu"], "--ssp target/fmu/ShiftRobot.fmu: not an SSP (no SystemStructure.ssd in it)"),
+    # a directory to write that is a file, before the runs
+    (["--out", "resources/detent_profile.csv"], "--out resources/detent_profile.csv: it is a file, not a directory"),
+    (["--report", "resources/detent_profile.csv/report"], "resources/detent_profile.csv is a file, not a directory"),
     (["--fmi3", "resources"], "--fmi3 resources: no ShiftRobot.fmu or RigController.fmu in it"),
     # a spec it cannot read or that is not TOML, refused before the runs (its limits are the
     # report command's to check, after them)
@@ -127,6 +132,20 @@ def test_shiftrig_refuses_a_bad_or_inapplicable_option_before_it_runs(tmp_path, 
                          cwd=ROOT, capture_output=True, text=True)
     assert res.returncode == 2 and says in res.stderr, res.stderr
     assert not out.exists(), "nothing run or written"
+
+
+def test_shiftrig_report_refuses_an_ssp_with_no_characteristic_ssp_beside_it_before_it_runs(tmp_path):
+    import shutil
+    import subprocess
+    ssp = tmp_path / "ShiftRig.ssp"
+    shutil.copy(SSP, ssp)
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--ssp", str(ssp), "--out",
+                          str(tmp_path / "out"), "--report", str(tmp_path / "report")],
+                         cwd=ROOT, capture_output=True, text=True)
+    says = (f"--report runs the characteristic's SSP beside --ssp: {tmp_path / 'ShiftCharacteristic.ssp'}: "
+            "no such file")
+    assert res.returncode == 2 and says in res.stderr, res.stderr
+    assert not (tmp_path / "out").exists() and not (tmp_path / "report").exists(), "nothing run or written"
 
 
 @pytest.mark.parametrize("content, says", [

@@ -251,11 +251,16 @@ def test_a_gridded_base_acceleration_reaches_the_fmu_through_dask_as_the_native_
     (["--batch", "-5"], "argument --batch: -5 is not a finite number of at least 1"),
     (["--step", "nan"], "argument --step: nan is not a finite number of at least 1e-09"),
     (["--scheduler", "tcp://127.0.0.1:9", "--workers", "2"], "--workers sizes the LocalCluster"),
+    # an FMU that is not there or not an FMU, before fmpy answers it with a traceback
+    (["--fmu", "target/fmu/NoSuch.fmu"], "--fmu target/fmu/NoSuch.fmu: no such file (the main job writes "
+     "target/fmu/ShiftRobot.fmu"),
+    (["--fmu", "target/fmu/ShiftRig.ssp"], "--fmu target/fmu/ShiftRig.ssp: not an FMU (no modelDescription.xml in it)"),
+    (["--out", "resources/detent_profile.csv"], "--out resources/detent_profile.csv: it is a file, not a directory"),
 ])
 def test_study_dask_refuses_a_bad_or_inapplicable_option_before_it_plans(tmp_path, args, says):
     out = tmp_path / "out"
     res = subprocess.run([sys.executable, str(ROOT / "scripts" / "study_dask.py"), str(ROOT / "studies" / "limit_block.toml"),
-                          "--out", str(out), *args], capture_output=True, text=True)
+                          "--out", str(out), *args], cwd=ROOT, capture_output=True, text=True)
     assert res.returncode == 2 and says in res.stderr, res.stderr
     assert not out.exists(), "nothing planned or written"
 

@@ -125,11 +125,19 @@ def test_the_vehicle_ssp_of_another_shifter_measures_the_excursion_from_that_shi
     (["--step", "1e-12"], "1e-12 s is not a communication step"),
     (["--step", "0.01", "--stop", "0.001"], "--stop 0.001 s is shorter than one --step (0.01 s)"),
     (["--stop", "1e6"], "--stop 1e+06 s at --step 0.001 s is 1.000e+09 steps, more than 1e+07"),
+    # a file that is not an SSP, before libcosim answers it with an assertion
+    (["--ssp", "target/fmu/NoSuch.ssp"], "--ssp target/fmu/NoSuch.ssp: no such file (the main job writes "
+     "target/fmu/ShiftInVehicle.ssp"),
+    (["--ssp", "resources/detent_profile.csv"], "--ssp resources/detent_profile.csv: not an SSP (not a zip archive)"),
+    (["--ssp", "target/fmu/ShiftRobot.fmu"], "--ssp target/fmu/ShiftRobot.fmu: not an SSP (no SystemStructure.ssd in it)"),
+    # a CSV it could not write, before the run
+    (["--csv", "target"], "--csv target: is a directory"),
+    (["--csv", "target/no_such_dir/vehicle.csv"], "--csv target/no_such_dir/vehicle.csv: no directory"),
 ])
 def test_shiftinvehicle_refuses_a_run_it_cannot_do_before_it_starts(args, says):
     """A stop time or step the run cannot have is refused by argparse (status 2) with its reason,
     before libcosim loads the SSP: no traceback, no run of a billion steps."""
     res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftinvehicle.py"), *args],
-                         capture_output=True, text=True, timeout=60)
+                         cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert res.returncode == 2 and says in res.stderr, res.stderr
     assert "Traceback" not in res.stderr, res.stderr
