@@ -55,3 +55,19 @@ def file_problem(path):
     if not os.access(parent, os.W_OK | os.X_OK):
         return f"{path}: cannot write in {parent}"
     return None
+
+
+def refuse_unusable(ap, args, **options):
+    """End the script through argparse (status 2) at the first of `options` whose path in `args`
+    it cannot use: each option's check is ("SSP" or "FMU", the shipped one's path), "directory" or
+    "file"; an option not given is passed over."""
+    for option, check in options.items():
+        path = getattr(args, option)
+        if path is None:
+            continue
+        if isinstance(check, tuple):
+            problem = archive_problem(path, *check)
+        else:
+            problem = {"directory": directory_problem, "file": file_problem}[check](path)
+        if problem:
+            ap.error(f"--{option.replace('_', '-')} {problem}")

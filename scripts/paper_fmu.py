@@ -44,12 +44,7 @@ def main():
     ap.add_argument("--fmu", default="target/fmu/ShiftRobot.fmu")
     ap.add_argument("--out", default="out")
     args = ap.parse_args()
-    problem = checks.archive_problem(args.fmu, "FMU", "target/fmu/ShiftRobot.fmu")
-    if problem:
-        ap.error(f"--fmu {problem}")
-    problem = checks.directory_problem(args.out)
-    if problem:
-        ap.error(f"--out {problem}")
+    checks.refuse_unusable(ap, args, fmu=("FMU", "target/fmu/ShiftRobot.fmu"), out="directory")
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     md = fmpy.read_model_description(args.fmu)

@@ -63,12 +63,7 @@ def main():
     ap.add_argument("--stop", type=stop_time, default=5.0, help="stop time (s)")
     ap.add_argument("--csv", help="write the time series to this file")
     args = ap.parse_args()
-    problem = checks.archive_problem(args.ssp, "SSP", "target/fmu/ShiftInVehicle.ssp")
-    if problem:
-        ap.error(f"--ssp {problem}")
-    problem = args.csv and checks.file_problem(args.csv)
-    if problem:
-        ap.error(f"--csv {problem}")
+    checks.refuse_unusable(ap, args, ssp=("SSP", "target/fmu/ShiftInVehicle.ssp"), csv="file")
     steps = args.stop / args.step
     if steps < 1:
         ap.error(f"--stop {args.stop:g} s is shorter than one --step ({args.step:g} s)")

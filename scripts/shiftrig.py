@@ -578,13 +578,7 @@ def main():
     if T_MAX / args.step > MAX_STEPS:
         ap.error(f"--step {args.step:g} s over the sequence's {T_MAX:g} s is {T_MAX / args.step:.3e} "
                  f"communication points, more than {MAX_STEPS:.0e} (each is recorded): a larger --step")
-    problem = checks.archive_problem(args.ssp, "SSP", "target/fmu/ShiftRig.ssp")
-    if problem:
-        ap.error(f"--ssp {problem}")
-    for option in ("out", "report"):
-        problem = getattr(args, option) and checks.directory_problem(getattr(args, option))
-        if problem:
-            ap.error(f"--{option} {problem}")
+    checks.refuse_unusable(ap, args, ssp=("SSP", "target/fmu/ShiftRig.ssp"), out="directory", report="directory")
     if args.report:
         # the characteristic's SSP, beside --ssp
         problem = checks.archive_problem(pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp"), "SSP",

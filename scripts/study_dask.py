@@ -186,12 +186,7 @@ def main():
     args = ap.parse_args()
     if args.scheduler and args.workers is not None:
         ap.error("--workers sizes the LocalCluster: it cannot apply to the cluster of --scheduler")
-    problem = checks.archive_problem(args.fmu, "FMU", "target/fmu/ShiftRobot.fmu")
-    if problem:
-        ap.error(f"--fmu {problem}")
-    problem = checks.directory_problem(args.out)
-    if problem:
-        ap.error(f"--out {problem}")
+    checks.refuse_unusable(ap, args, fmu=("FMU", "target/fmu/ShiftRobot.fmu"), out="directory")
     cli_options = []
     for opt in CLI_OPTIONS:
         value = getattr(args, opt.lstrip("-").replace("-", "_"))
