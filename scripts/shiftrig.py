@@ -589,6 +589,10 @@ def main():
         missing = [n for n in ("ShiftRobot.fmu", "RigController.fmu") if not (pathlib.Path(args.fmi3) / n).is_file()]
         if missing:
             ap.error(f"--fmi3 {args.fmi3}: no {' or '.join(missing)} in it (target/fmu/3.0 holds the FMI 3.0 FMUs)")
+        for n in ("ShiftRobot.fmu", "RigController.fmu"):
+            problem = checks.archive_problem(pathlib.Path(args.fmi3) / n, "FMU", f"target/fmu/3.0/{n}")
+            if problem:
+                ap.error(f"--fmi3 {problem}")
     if args.spec and not args.report:
         ap.error("--spec judges the report: give --report DIR with it")
     if args.spec:

@@ -134,6 +134,18 @@ def test_shiftrig_refuses_a_bad_or_inapplicable_option_before_it_runs(tmp_path, 
     assert not out.exists(), "nothing run or written"
 
 
+def test_shiftrig_refuses_an_fmi3_directory_whose_fmu_is_not_one_before_it_runs(tmp_path):
+    import shutil
+    import subprocess
+    shutil.copy(ROOT / "resources" / "detent_profile.csv", tmp_path / "ShiftRobot.fmu")
+    shutil.copy(ROOT / "target" / "fmu" / "3.0" / "RigController.fmu", tmp_path)
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--fmi3", str(tmp_path), "--out",
+                          str(tmp_path / "out")], cwd=ROOT, capture_output=True, text=True)
+    says = f"--fmi3 {tmp_path / 'ShiftRobot.fmu'}: not an FMU (not a zip archive)"
+    assert res.returncode == 2 and says in res.stderr, res.stderr
+    assert not (tmp_path / "out").exists(), "nothing run or written"
+
+
 def test_shiftrig_report_refuses_an_ssp_with_no_characteristic_ssp_beside_it_before_it_runs(tmp_path):
     import shutil
     import subprocess
