@@ -508,25 +508,18 @@ def refusal(ssp, overrides):
     return None
 
 
-# fmpy's printer behind fmpy's logger proxy, kept alive: the proxy holds a bare pointer to it
-_FMPY_LOGGER = []
-
-
 def restore_fmpy_logger():
-    """Point fmpy's variadic-logger proxy back at fmpy's printer. The proxy forwards every FMU
-    message to the Python logger it was given last, and fmpy's default callbacks (those of an FMU
-    instantiated without its own) reach it only through it: left at a check's logger, freed when
-    the check returns, the next FMU message of any instance would call freed memory."""
+    """Point fmpy's variadic-logger proxy back at fmpy's printer. The proxy keeps a bare pointer to
+    the last Python logger it was given (the check's own, freed when the check returns), and
+    fmpy's default callbacks (an FMU instantiated without its own) reach their printer only
+    through it: left there, the next FMU message of any such instance would call freed memory.
+    A printer set in fmpy's default callbacks is kept alive by them."""
     from ctypes import byref
 
-    from fmpy.fmi2 import addLoggerProxy, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+    from fmpy.fmi2 import addLoggerProxy, defaultCallbacks, fmi2CallbackLoggerTYPE, printLogMessage
 
-    if not _FMPY_LOGGER:
-        _FMPY_LOGGER.append(fmi2CallbackLoggerTYPE(printLogMessage))
-    # the proxy takes the logger of callbacks whose logger is not the proxy yet: fresh ones
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = _FMPY_LOGGER[0]
-    addLoggerProxy(byref(callbacks))
+    defaultCallbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    addLoggerProxy(byref(defaultCallbacks))
 
 
 def set_start_values(fmu, variables, values):

@@ -105,10 +105,18 @@ class FmuOnWorker(WorkerPlugin):
         return slave, callbacks
 
     def teardown(self, worker):
+        from fmpy.fmi2 import addLoggerProxy, defaultCallbacks, fmi2CallbackLoggerTYPE, printLogMessage
         with self.lock:
             for slave, _ in self.instances.values():
                 slave.freeInstance()  # and fmpy unloads the library
             self.instances.clear()
+            # fmpy's logger proxy keeps a bare pointer to the last logger it was given, these
+            # instances' (freed with them), and fmpy's default callbacks reach their printer only
+            # through it: point it back at a printer that fmpy's default callbacks keep alive, so
+            # that a later FMU on this worker does not call freed memory (as shiftrig's
+            # restore_fmpy_logger, written here as the plugin has only fmpy on a worker)
+            defaultCallbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+            addLoggerProxy(byref(defaultCallbacks))
         shutil.rmtree(self.directory, ignore_errors=True)
 
 

@@ -10,6 +10,7 @@ import math
 import os
 import pathlib
 import subprocess
+import sys
 
 import pytest
 
@@ -164,3 +165,33 @@ def assert_refused_in_the_tools_words(res, says):
     assert res.returncode == 1, res.stderr
     assert res.stderr.startswith("shift-robot: error: ") and says in res.stderr, res.stderr
     assert "Traceback" not in res.stderr, res.stderr
+
+
+def assert_fmpy_still_logs_after(setup, fmu, variable, value, says, tmp_path):
+    """Run `setup` (Python code) in a process of its own, then give an instance of `fmu` on
+    fmpy's default callbacks a `variable` `value` it refuses: the process must not crash, and
+    fmpy's printer must print the FMU's message `says`. fmpy's variadic-logger proxy keeps a bare
+    pointer to the last Python logger it was given; code that leaves it at a logger of its own,
+    freed since, makes that message call freed memory (a segmentation fault)."""
+    script = f"""
+import gc, sys
+sys.path.insert(0, {str(ROOT / "scripts")!r})
+{setup}
+gc.collect()
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+md = read_model_description({str(fmu)!r})
+after = FMU2Slave(guid=md.guid, unzipDirectory=extract({str(fmu)!r}, unzipdir={str(tmp_path / "after")!r}),
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="after")
+after.instantiate()
+vr = next(v.valueReference for v in md.modelVariables if v.name == {variable!r})
+try:
+    after.setReal([vr], [{value!r}])
+except Exception:
+    pass
+after.freeInstance()
+print("done")
+"""
+    res = subprocess.run([sys.executable, "-c", script], cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 0, (res.returncode, res.stderr)
+    assert says in res.stdout and "done" in res.stdout, res.stdout

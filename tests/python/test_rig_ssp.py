@@ -11,7 +11,7 @@ import pytest
 from fmpy.ssp.ssd import read_ssd
 from fmpy.validation import validate_fmu
 
-from conftest import DEG, GEARS, ROOT, assert_refused_in_the_tools_words, native, noisy_plate
+from conftest import DEG, GEARS, ROOT, assert_fmpy_still_logs_after, assert_refused_in_the_tools_words, native, noisy_plate
 
 sys.path.insert(0, str(ROOT / "scripts"))
 import shiftrig  # noqa: E402
@@ -138,32 +138,12 @@ def test_after_shiftrigs_start_value_check_an_fmu_on_fmpys_default_callbacks_sti
     # the check logs through fmpy's variadic-logger proxy with a logger of its own, freed when
     # it returns; left there, the next FMU message of an instance on fmpy's default callbacks
     # (run_fmpy's) called freed memory: a segmentation fault. In a process of its own.
-    import subprocess
-    script = f"""
-import gc, sys
-sys.path.insert(0, {str(ROOT / "scripts")!r})
+    setup = f"""
 import shiftrig
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
 assert shiftrig.refusal({str(SSP)!r}, [("controller", "dwell", 0.5)]) is None
-gc.collect()
-path = {str(ROOT / "target" / "fmu" / "RigController.fmu")!r}
-md = read_model_description(path)
-fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path, unzipdir={str(tmp_path / "fmu")!r}),
-                modelIdentifier=md.coSimulation.modelIdentifier, instanceName="after")
-fmu.instantiate()
-dwell = next(v.valueReference for v in md.modelVariables if v.name == "dwell")
-try:
-    fmu.setReal([dwell], [-1.0])
-except Exception:
-    pass
-fmu.freeInstance()
-print("done")
 """
-    res = subprocess.run([sys.executable, "-c", script], cwd=ROOT, capture_output=True, text=True)
-    assert res.returncode == 0, (res.returncode, res.stderr)
-    # fmpy's printer got the FMU's refusal
-    assert "fmi2SetReal: `dwell`: value -1.0 is outside its range" in res.stdout and "done" in res.stdout, res.stdout
+    assert_fmpy_still_logs_after(setup, ROOT / "target" / "fmu" / "RigController.fmu", "dwell", -1.0,
+                                 "fmi2SetReal: `dwell`: value -1.0 is outside its range", tmp_path)
 
 
 def test_shiftrig_refuses_an_fmi3_directory_whose_fmu_is_not_one_before_it_runs(tmp_path):

@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, assert_refused_in_the_tools_words, noisy_plate
+from conftest import ROOT, assert_fmpy_still_logs_after, assert_refused_in_the_tools_words, noisy_plate
 
 STUDY = """
 [study]
@@ -278,3 +278,21 @@ def test_study_dask_refuses_a_missing_or_malformed_study_file_in_the_tools_words
                           "--out", str(tmp_path / "out")], capture_output=True, text=True)
     assert_refused_in_the_tools_words(res, says)
     assert not (tmp_path / "out" / "plan.csv").exists()
+
+def test_after_the_fmu_plugins_teardown_an_fmu_on_fmpys_default_callbacks_still_logs_through_fmpy(tmp_path):
+    """A worker of an existing cluster lives on after the study unregisters the plugin. The
+    plugin's instances log through fmpy's variadic-logger proxy with a logger of their own, freed
+    at the teardown; left there, the next FMU message on that worker of an instance on fmpy's
+    default callbacks called freed memory. In a process of its own."""
+    fmu = ROOT / "target" / "fmu" / "ShiftRobot.fmu"
+    setup = f"""
+import types
+import study_dask
+plugin = study_dask.FmuOnWorker(open({str(fmu)!r}, "rb").read())
+plugin.setup(types.SimpleNamespace(local_directory={str(tmp_path)!r}))
+plugin.instance()
+plugin.teardown(None)
+del plugin
+"""
+    assert_fmpy_still_logs_after(setup, fmu, "detent_k", -5.0, "fmi2SetReal: `detent_k`: value -5.0 is outside its range",
+                                 tmp_path)
