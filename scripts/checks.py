@@ -1,7 +1,8 @@
 """Checks of the paths a script was given, made before it runs anything: an SSP (a zip archive
-with SystemStructure.ssd) or an FMU (one with modelDescription.xml) to read, and a directory or
-a file to write. fmpy, libcosim and pathlib answer a missing file, one of another kind, or a
-directory that is a file with a traceback, after the runs; these say why in one line, before."""
+with SystemStructure.ssd) or an FMU (one with modelDescription.xml) to read, a directory or a
+file to write, and a program to run. fmpy, libcosim, subprocess and pathlib answer a missing
+file, one of another kind, or a directory that is a file with a traceback, some after the runs;
+these say why in one line, before."""
 
 import os
 import pathlib
@@ -57,10 +58,20 @@ def file_problem(path):
     return None
 
 
+def program_problem(path):
+    """Why `path` is not a program to run, or None."""
+    p = pathlib.Path(path)
+    if not p.is_file():
+        return f"{path}: no such program (bash scripts/build_cli.sh builds the tool)"
+    if not os.access(p, os.X_OK):
+        return f"{path}: not executable"
+    return None
+
+
 def refuse_unusable(ap, args, **options):
     """End the script through argparse (status 2) at the first of `options` whose path in `args`
-    it cannot use: each option's check is ("SSP" or "FMU", the shipped one's path), "directory" or
-    "file"; an option not given is passed over."""
+    it cannot use: each option's check is ("SSP" or "FMU", the shipped one's path), "directory",
+    "file" or "program"; an option not given is passed over."""
     for option, check in options.items():
         path = getattr(args, option)
         if path is None:
@@ -68,6 +79,6 @@ def refuse_unusable(ap, args, **options):
         if isinstance(check, tuple):
             problem = archive_problem(path, *check)
         else:
-            problem = {"directory": directory_problem, "file": file_problem}[check](path)
+            problem = {"directory": directory_problem, "file": file_problem, "program": program_problem}[check](path)
         if problem:
             ap.error(f"--{option.replace('_', '-')} {problem}")

@@ -194,7 +194,7 @@ def main():
     args = ap.parse_args()
     if args.scheduler and args.workers is not None:
         ap.error("--workers sizes the LocalCluster: it cannot apply to the cluster of --scheduler")
-    checks.refuse_unusable(ap, args, fmu=("FMU", "target/fmu/ShiftRobot.fmu"), out="directory")
+    checks.refuse_unusable(ap, args, fmu=("FMU", "target/fmu/ShiftRobot.fmu"), out="directory", cli="program")
     cli_options = []
     for opt in CLI_OPTIONS:
         value = getattr(args, opt.lstrip("-").replace("-", "_"))

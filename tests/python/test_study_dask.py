@@ -256,6 +256,8 @@ def test_a_gridded_base_acceleration_reaches_the_fmu_through_dask_as_the_native_
      "target/fmu/ShiftRobot.fmu"),
     (["--fmu", "target/fmu/ShiftRig.ssp"], "--fmu target/fmu/ShiftRig.ssp: not an FMU (no modelDescription.xml in it)"),
     (["--out", "resources/detent_profile.csv"], "--out resources/detent_profile.csv: it is a file, not a directory"),
+    (["--cli", "target/release/no-such-tool"], "--cli target/release/no-such-tool: no such program"),
+    (["--cli", "resources/detent_profile.csv"], "--cli resources/detent_profile.csv: not executable"),
 ])
 def test_study_dask_refuses_a_bad_or_inapplicable_option_before_it_plans(tmp_path, args, says):
     out = tmp_path / "out"
