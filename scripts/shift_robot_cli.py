@@ -17,7 +17,11 @@ def run(args, cli=CLI, capture=True, judged=False):
     """Run the tool with `args`: its stdout as text when `capture` (else it goes to the script's
     stdout). Its stderr is the script's. When it fails, the script exits with its status; with
     `judged` (a command judging a spec), a FAIL verdict is the command's output and not a failure."""
-    done = subprocess.run([str(cli), *map(str, args)], stdout=subprocess.PIPE if capture else None, text=True)
+    try:
+        done = subprocess.run([str(cli), *map(str, args)], stdout=subprocess.PIPE if capture else None, text=True)
+    except OSError as e:
+        # no tool there, or not a program: in one line, not a traceback
+        sys.exit(f"{cli}: {e.strerror} (bash scripts/build_cli.sh builds the tool)")
     if done.returncode != 0 and not (judged and done.returncode == SPEC_FAILS):
         sys.exit(done.returncode)
     return done.stdout

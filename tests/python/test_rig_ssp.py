@@ -386,3 +386,13 @@ def test_an_ssp_written_for_a_measured_plate_takes_its_start_and_crests_and_runs
         # the same plate and the same start: the digits the native rig prints
         assert abs(math.degrees(g["displacement"]) - w["shift_displacement_deg"]) < 5e-5
         assert abs(g["settle_time"] - w["settle_time_s"]) < 5e-5
+
+
+def test_a_script_that_runs_a_missing_tool_says_so_in_one_line_not_a_traceback():
+    import subprocess
+    code = (f"import sys; sys.path.insert(0, {str(ROOT / 'scripts')!r}); import shift_robot_cli; "
+            "shift_robot_cli.run(['--version'], cli='target/release/no-such-tool')")
+    res = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
+    assert res.stderr.strip() == ("target/release/no-such-tool: No such file or directory "
+                                  "(bash scripts/build_cli.sh builds the tool)")
