@@ -630,16 +630,21 @@ def main():
         given = "/".join("--" + name.replace("_", "-") for _, name, _ in pushed)
         ap.error(f"{given} cannot apply in Ecos: it applies the SSP's parameter set as shipped")
     overrides += pushed
-    if overrides and args.tool != "ecos":
-        for ssp in [args.ssp] + ([pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp")] if args.report else []):
-            refused = refusal(ssp, overrides)
-            if refused:
-                ap.error(f"{ssp}: {refused}")
     if args.fmi3 and args.tool not in (None, "fmpy"):
         ap.error(f"--fmi3 runs the FMI 3.0 FMUs through fmpy, not {args.tool} (Ecos loads the FMI 3.0 SSP: "
                  "--tool ecos --ssp target/fmu/3.0/ShiftRig.ssp)")
     if args.tool == "ecos" and args.no_limit_block:
         ap.error("--no-limit-block cannot apply in Ecos: it applies the SSP's parameter set as shipped")
+    # the systems to run with their start values: the rig, and with --report the characteristic,
+    # which has no limit block (the rig's switch does not apply to it)
+    char_ssp = pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp")
+    systems = [(args.ssp, overrides)] + ([(char_ssp, [o for o in overrides if o[1] != "limit_block_enabled"])]
+                                         if args.report else [])
+    if args.tool != "ecos":
+        for ssp, values in systems:
+            refused = values and refusal(ssp, values)
+            if refused:
+                ap.error(f"{ssp}: {refused}")
     args.tool = args.tool or "libcosim"
     if args.fmi3:
         args.tool = "fmpy with the FMI 3.0 FMUs of " + args.fmi3
@@ -656,9 +661,8 @@ def main():
     for f in figures(result, args.out):
         print(f"wrote {f}")
     if args.report:
-        char_ssp = pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp")
-        # the characteristic has no limit block: the rig's switch does not apply to it
-        sweep = run(str(char_ssp), args.step, [o for o in overrides if o[1] != "limit_block_enabled"])
+        char_ssp, char_overrides = systems[1]
+        sweep = run(str(char_ssp), args.step, char_overrides)
         if sweep["stage"] != DONE:
             raise SystemExit(f"{char_ssp}: the controller's sweep did not end (stage {sweep['stage']})")
         # the report describes the robot and the controller as they ran: the SSP's parameter set
