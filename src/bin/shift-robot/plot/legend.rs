@@ -2,7 +2,18 @@
 //! of what is drawn.
 
 use super::{err, Chart};
+use plotters::element::MultiLineText;
 use plotters::prelude::*;
+
+/// The legend box's padding around its text, and the room for each series' key left of its
+/// label, in pixels: given to plotters, and used to measure the box before it is drawn.
+const MARGIN: u32 = 10;
+const KEY: u32 = 30;
+
+/// The legend's font: the figures' embedded `sans-serif` at 12 pixels.
+fn font() -> TextStyle<'static> {
+    ("sans-serif", 12).into_font().into()
+}
 
 /// The legend of the labelled series (`labels`), on a translucent white box with a black border,
 /// at the place along the plotting area's edges where it covers least of the `lines` drawn (each
@@ -28,23 +39,38 @@ pub(super) fn legend<'a, 'b: 'a>(
         }
         pixels.extend(line.last().map(at));
     }
+    let size = legend_size(labels)?;
     chart
         .configure_series_labels()
+        .label_font(font())
+        .margin(MARGIN)
+        .legend_area_size(KEY)
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
-        .position(clear_place(&pixels, area, labels))
+        .position(clear_place(&pixels, area, size))
         .draw()
         .map_err(err)
 }
 
+/// The legend box of `labels` in pixels (width, height), measured in its font as plotters lays
+/// it out: the lines of text, the key's room beside them and the padding around.
+fn legend_size(labels: &[String]) -> Result<(i32, i32), String> {
+    let font = font();
+    let mut text = MultiLineText::<_, &str>::new((0, 0), &font);
+    for label in labels {
+        text.push_line(label.as_str());
+    }
+    let (w, h) = text.estimate_dimension().map_err(err)?;
+    Ok((w + (KEY + 2 * MARGIN) as i32, h + 2 * MARGIN as i32))
+}
+
 /// Of the eight places along the edges of a plotting area of `area` pixels, the one where a
-/// legend of `labels` (about 7 pixels a character and 16 a line, as plotters draws it) covers
-/// fewest of `pixels` (relative to the area); on a tie the first of upper right, upper left,
-/// lower right, lower left, upper middle, lower middle, middle right, middle left.
-fn clear_place(pixels: &[(i32, i32)], area: (u32, u32), labels: &[String]) -> SeriesLabelPosition {
+/// legend box of `size` pixels covers fewest of `pixels` (relative to the area); on a tie the
+/// first of upper right, upper left, lower right, lower left, upper middle, lower middle, middle
+/// right, middle left.
+fn clear_place(pixels: &[(i32, i32)], area: (u32, u32), size: (i32, i32)) -> SeriesLabelPosition {
     use SeriesLabelPosition::*;
-    let longest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as i32;
-    let (w, h) = (longest * 7 + 50, labels.len() as i32 * 16 + 20);
+    let (w, h) = size;
     let (aw, ah) = (area.0 as i32, area.1 as i32);
     // where plotters puts the box's corner: 5 pixels in from an edge, or centred
     let corner = |p: &SeriesLabelPosition| match p {
@@ -80,13 +106,59 @@ fn clear_place(pixels: &[(i32, i32)], area: (u32, u32), labels: &[String]) -> Se
 
 #[cfg(test)]
 mod tests {
-    use super::clear_place;
-    use plotters::prelude::SeriesLabelPosition;
+    use super::{clear_place, legend, legend_size};
+    use plotters::prelude::*;
+
+    #[test]
+    fn the_legend_box_measured_before_drawing_is_the_box_plotters_draws() {
+        super::super::register_fonts();
+        let (w, h) = (600u32, 400u32);
+        let mut image = vec![255u8; (w * h * 3) as usize];
+        let labels = [
+            "block at 72.25 deg".to_string(),
+            "D notch".to_string(),
+            "W".to_string(),
+        ];
+        {
+            let root = BitMapBackend::with_buffer(&mut image, (w, h)).into_drawing_area();
+            let mut chart = ChartBuilder::on(&root)
+                .build_cartesian_2d(0.0..1.0, 0.0..1.0)
+                .unwrap();
+            for (i, label) in labels.iter().enumerate() {
+                let y = 0.1 * i as f64;
+                chart
+                    .draw_series(LineSeries::new([(0.0, y), (0.01, y)], RED))
+                    .unwrap()
+                    .label(label)
+                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+            }
+            legend(&mut chart, &labels, &[]).unwrap();
+            root.present().unwrap();
+        }
+        // the box's border is the only black outside its text: its bounding box is the box
+        let black: Vec<(u32, u32)> = (0..w * h)
+            .filter(|&k| image[3 * k as usize..3 * k as usize + 3] == [0, 0, 0])
+            .map(|k| (k % w, k / w))
+            .collect();
+        let x = (
+            black.iter().map(|p| p.0).min(),
+            black.iter().map(|p| p.0).max(),
+        );
+        let y = (
+            black.iter().map(|p| p.1).min(),
+            black.iter().map(|p| p.1).max(),
+        );
+        let drawn = (
+            (x.1.unwrap() - x.0.unwrap()) as i32,
+            (y.1.unwrap() - y.0.unwrap()) as i32,
+        );
+        assert_eq!(drawn, legend_size(&labels).unwrap());
+    }
 
     #[test]
     fn the_legend_goes_where_it_covers_least_of_the_lines() {
         let area = (900, 500);
-        let labels = ["P->R".to_string(), "D->S".to_string()];
+        let size = (90, 52);
         let grid = |x0: i32, x1: i32, y0: i32, y1: i32| -> Vec<(i32, i32)> {
             (x0..x1)
                 .step_by(4)
@@ -95,19 +167,19 @@ mod tests {
         };
         // nothing drawn: upper right, the first place
         assert!(matches!(
-            clear_place(&[], area, &labels),
+            clear_place(&[], area, size),
             SeriesLabelPosition::UpperRight
         ));
         // a curve over the whole top half: a lower corner
         assert!(matches!(
-            clear_place(&grid(0, 900, 0, 250), area, &labels),
+            clear_place(&grid(0, 900, 0, 250), area, size),
             SeriesLabelPosition::LowerRight
         ));
         // and over the right half too: lower left
         let mut drawn = grid(0, 900, 0, 250);
         drawn.extend(grid(450, 900, 250, 500));
         assert!(matches!(
-            clear_place(&drawn, area, &labels),
+            clear_place(&drawn, area, size),
             SeriesLabelPosition::LowerLeft
         ));
     }
