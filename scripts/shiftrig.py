@@ -32,15 +32,18 @@ parameter set.
 With --fmi3 DIR the FMI 3.0 FMUs of DIR take the places of the SSP's FMI 2.0 ones, coupled as the
 SSD connects them and parameterized by its parameter set, through fmpy's FMI 3.0 functions (the
 SSP readers of libcosim 0.0.6 and fmpy 0.3.32 load FMI 1.0 and 2.0 FMUs only; Ecos loads
-target/fmu/3.0/ShiftRig.ssp itself).
+target/fmu/3.0/ShiftRig.ssp itself), each with the files the SSP's FMU carries in its resources
+beyond the built one's (the plate of an SSP that fmu-build wrote for a shifter).
 """
 
 import argparse
 import json
 import math
+import io
 import pathlib
 import sys
 import tomllib
+import zipfile
 
 import checks
 import shift_robot_cli
@@ -229,9 +232,18 @@ def run_fmpy(ssp, step=1e-3, overrides=(), t_max=T_MAX):
     return result
 
 
+def carried_resources(ssp, source):
+    """The files under `resources/` of the FMU at `source` in the SSP (`resources/ShiftRobot.fmu`):
+    {name under resources/: bytes}. An SSP fmu-build wrote for a shifter carries its plate there."""
+    with zipfile.ZipFile(ssp) as z, zipfile.ZipFile(io.BytesIO(z.read(source))) as fmu:
+        return {n.removeprefix("resources/"): fmu.read(n) for n in fmu.namelist()
+                if n.startswith("resources/") and not n.endswith("/")}
+
+
 def run_fmpy3(ssp, fmu_dir, step=1e-3, overrides=(), t_max=T_MAX):
     """The SSD's system with the FMI 3.0 FMUs of `fmu_dir` in place of its FMI 2.0 ones: the
-    same parameter set and connections, stepped together as run_fmpy does."""
+    same parameter set and connections, and the files the SSP's FMUs carry in their resources that
+    the FMI 3.0 ones lack, stepped together as run_fmpy does."""
     from fmpy import extract, read_model_description
     from fmpy.fmi3 import FMU3Slave
     from fmpy.ssp.ssd import find_components, get_connections, read_ssd
@@ -244,7 +256,12 @@ def run_fmpy3(ssp, fmu_dir, step=1e-3, overrides=(), t_max=T_MAX):
         path = str(pathlib.Path(fmu_dir) / pathlib.Path(c.source).name)
         md = read_model_description(path)
         assert md.fmiVersion == "3.0", path
-        fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+        unzipped = pathlib.Path(extract(path))
+        for name, data in carried_resources(ssp, c.source).items():
+            if not (unzipped / "resources" / name).exists():
+                (unzipped / "resources" / name).parent.mkdir(parents=True, exist_ok=True)
+                (unzipped / "resources" / name).write_bytes(data)
+        fmu = FMU3Slave(guid=md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier,
                         instanceName=c.name)
         fmu.instantiate()
         fmus[c.name], variables[c.name] = fmu, {v.name: v for v in md.modelVariables}
@@ -329,7 +346,6 @@ def parameter_sets(ssp):
     """(the SSD's root, {component: (set name, {parameter: (type, value text)})}) of an SSP's
     inline parameter sets."""
     import xml.etree.ElementTree as ET
-    import zipfile
 
     ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
           "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
@@ -373,7 +389,9 @@ def write_recording(result, sweep, out, ssp=None, overrides=(), step=None):
     """What `shift-robot report DIR` reads: the rig's shifts (rig.json, as `shift-robot --json
     rig` names them, with the robot's and the controller's parameter values a run of `ssp` with
     `overrides` had where they differ from the FMUs' start values, and the communication `step`),
-    its series (rig.csv) and the characteristic's sweep (characteristic.csv)."""
+    its series (rig.csv) and the characteristic's sweep (characteristic.csv). A plate the SSP's
+    robot carries in its FMU (a relative `detent_profile`) is copied beside them by the same
+    relative name, which the report reads there."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows = [dict(from_=GEARS[s["from"]], to=GEARS[s["to"]], released_at_deg=s["released_at"] / DEG,
@@ -386,7 +404,13 @@ def write_recording(result, sweep, out, ssp=None, overrides=(), step=None):
         r["from"] = r.pop("from_")
     recorded = dict(shifts=rows, summary=summary(result))
     if ssp is not None:
-        recorded["robot_parameters"] = component_parameters(ssp, "robot", overrides)
+        robot = recorded["robot_parameters"] = component_parameters(ssp, "robot", overrides)
+        plate = robot.get("detent_profile")
+        if plate is not None and not pathlib.Path(plate).is_absolute():
+            (source,) = [c.get("source") for c in parameter_sets(ssp)[0].iter()
+                         if c.tag.endswith("}Component") and c.get("name") == "robot"]
+            (out / plate).parent.mkdir(parents=True, exist_ok=True)
+            (out / plate).write_bytes(carried_resources(ssp, source)[plate])
         recorded["controller_parameters"] = component_parameters(ssp, "controller", overrides)
     if step is not None:
         recorded["communication_step_s"] = step

@@ -501,8 +501,8 @@ pub fn documentation<M: FmuModel>(fmi: Fmi) -> String {
     h
 }
 
-pub fn add_file(
-    zip: &mut zip::ZipWriter<std::fs::File>,
+pub fn add_file<W: std::io::Write + std::io::Seek>(
+    zip: &mut zip::ZipWriter<W>,
     name: &str,
     bytes: &[u8],
 ) -> Result<(), String> {

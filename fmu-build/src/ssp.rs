@@ -1,6 +1,7 @@
 //! The rig's SSP 1.0 packages: `ShiftRig.ssp` (the test sequence) and `ShiftCharacteristic.ssp`
 //! (the force–travel characteristic: the controller's sweep), each with the FMI 2.0 FMUs, and
-//! the same two under `3.0/` with the FMI 3.0 ones. Each holds both FMUs under `resources/`, and
+//! the same two under `3.0/` with the FMI 3.0 ones. Each holds both FMUs under `resources/` (the
+//! robot's carrying a shifter's plate where it is not the FMU's own), and
 //! a `SystemStructure.ssd` with the robot (component `robot`) and the controller (component
 //! `controller`), their connectors and connections, and inline parameter sets, all named
 //! [`PARAMETER_SET`] (engines such as Ecos apply sets by name): the start in the notch of the
@@ -68,6 +69,30 @@ pub struct Component {
     /// (variable name, causality, type, unit) of each connector.
     pub connectors: Vec<(String, Causality, VarType, Option<String>)>,
     pub parameters: Vec<(&'static str, Value)>,
+    /// Files the component's FMU carries in the package beyond the built FMU's: (the name under
+    /// the FMU's `resources/`, the file), such as a shifter's plate.
+    pub carries: Vec<(String, PathBuf)>,
+}
+
+/// Where a shifter's plate goes in the robot's FMU inside a package: `resources/plate/`, apart
+/// from the FMU's own files.
+const PLATE_DIR: &str = "plate";
+
+/// The robot's `detent_profile` in a package for `shifter`, and the files its FMU must carry for
+/// it: the FMU's own plate (the default) as it is, another plate carried in the FMU under
+/// [`PLATE_DIR`] by its file name, so that the package runs on any machine, not only beside the
+/// file it was built from.
+fn carried_plate(shifter: &Settings) -> (String, Vec<(String, PathBuf)>) {
+    let own = Settings::default().detent_profile;
+    if shifter.detent_profile == own {
+        return (own, Vec::new());
+    }
+    let file = shifter.profile_path(&default_resources_dir());
+    let base = file
+        .file_name()
+        .map_or_else(|| "plate.csv".into(), |n| n.to_string_lossy().into_owned());
+    let name = format!("{PLATE_DIR}/{base}");
+    (name.clone(), vec![(name, file)])
 }
 
 /// The connectors of a model: its inputs and outputs, from its table.
@@ -137,10 +162,8 @@ impl RigTest {
 /// differs from the FMU's default.
 fn robot_component(shifter: &Settings, mut params: Vec<(&'static str, Value)>) -> Component {
     let robot = <ShiftRobot as FmuModel>::VARIABLES;
-    params.push((
-        "detent_profile",
-        Value::String(shifter.detent_profile.clone()),
-    ));
+    let (profile, carries) = carried_plate(shifter);
+    params.push(("detent_profile", Value::String(profile)));
     for name in shifter::KEYS.iter().filter(|k| **k != "profile") {
         if let Some(Kind::RealSetting { get, .. }) =
             robot.iter().find(|v| v.name == *name).map(|v| v.kind)
@@ -153,6 +176,7 @@ fn robot_component(shifter: &Settings, mut params: Vec<(&'static str, Value)>) -
         fmu: "resources/ShiftRobot.fmu",
         connectors: connectors_of(robot),
         parameters: differing(robot, params),
+        carries,
     }
 }
 
@@ -203,6 +227,7 @@ pub fn rig_components(
             fmu: "resources/RigController.fmu",
             connectors: connectors_of(<RigControllerFmu as FmuModel>::VARIABLES),
             parameters: differing(<RigControllerFmu as FmuModel>::VARIABLES, ctrl_params),
+            carries: Vec::new(),
         },
     ])
 }
@@ -352,14 +377,53 @@ pub fn system_structure(
 }
 
 /// An SSP made from the options, before the FMUs it holds are built: where it goes, its
-/// `SystemStructure.ssd`, and its FMUs (the name in the archive, the file). Planning every SSP
-/// first refuses a bad option before anything is built or written.
+/// `SystemStructure.ssd`, and its FMUs. Planning every SSP first refuses a bad option before
+/// anything is built or written.
 #[derive(Clone, Debug)]
 pub struct Ssp {
     /// The `.ssp` file it is written to.
     pub path: PathBuf,
     ssd: String,
-    fmus: Vec<(&'static str, PathBuf)>,
+    fmus: Vec<Packed>,
+}
+
+/// An FMU of a package: its name in the archive, the built FMU, and the files it carries there
+/// besides (see [`Component::carries`]).
+#[derive(Clone, Debug)]
+struct Packed {
+    name: &'static str,
+    fmu: PathBuf,
+    carries: Vec<(String, PathBuf)>,
+}
+
+impl Packed {
+    fn of(c: &Component, fmu: PathBuf) -> Packed {
+        Packed {
+            name: c.fmu,
+            fmu,
+            carries: c.carries.clone(),
+        }
+    }
+
+    /// The FMU as the package holds it: the built one, with the carried files added under its
+    /// `resources/` (its entries copied as they are).
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        let built = crate::read(&self.fmu)?;
+        if self.carries.is_empty() {
+            return Ok(built);
+        }
+        let at = |e: zip::result::ZipError| format!("{}: {e}", self.fmu.display());
+        let mut archive = zip::ZipArchive::new(std::io::Cursor::new(built)).map_err(at)?;
+        let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+        for k in 0..archive.len() {
+            zip.raw_copy_file(archive.by_index_raw(k).map_err(at)?)
+                .map_err(at)?;
+        }
+        for (name, file) in &self.carries {
+            crate::add_file(&mut zip, &format!("resources/{name}"), &crate::read(file)?)?;
+        }
+        Ok(zip.finish().map_err(at)?.into_inner())
+    }
 }
 
 impl Ssp {
@@ -369,8 +433,8 @@ impl Ssp {
         let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
         let mut zip = zip::ZipWriter::new(file);
         crate::add_file(&mut zip, "SystemStructure.ssd", self.ssd.as_bytes())?;
-        for (name, fmu) in &self.fmus {
-            crate::add_file(&mut zip, name, &crate::read(fmu)?)?;
+        for fmu in &self.fmus {
+            crate::add_file(&mut zip, fmu.name, &fmu.bytes()?)?;
         }
         zip.finish().map_err(|e| format!("zip: {e}"))?;
         Ok(out)
@@ -388,7 +452,14 @@ impl Ssp {
         Ssp {
             path: moved(&self.path),
             ssd: self.ssd.clone(),
-            fmus: self.fmus.iter().map(|(n, p)| (*n, moved(p))).collect(),
+            fmus: self
+                .fmus
+                .iter()
+                .map(|f| Packed {
+                    fmu: moved(&f.fmu),
+                    ..f.clone()
+                })
+                .collect(),
         }
     }
 }
@@ -430,7 +501,7 @@ pub fn rig(
         ssd,
         fmus: components
             .iter()
-            .map(|c| (c.fmu, fmu_dir.join(c.fmu.trim_start_matches("resources/"))))
+            .map(|c| Packed::of(c, fmu_dir.join(c.fmu.trim_start_matches("resources/"))))
             .collect(),
     })
 }
@@ -545,6 +616,7 @@ pub fn vehicle(
                 .map(|n| (n.clone(), Causality::Output, VarType::Real, None))
                 .collect(),
             parameters: Vec::new(),
+            carries: Vec::new(),
         },
     ];
     let connections = [
@@ -557,8 +629,8 @@ pub fn vehicle(
         path: fmu_dir.join(format!("{VEHICLE_SYSTEM}.ssp")),
         ssd,
         fmus: vec![
-            ("resources/ShiftRobot.fmu", fmu_dir.join("ShiftRobot.fmu")),
-            ("resources/Vehicle.fmu", vehicle.to_path_buf()),
+            Packed::of(&components[0], fmu_dir.join("ShiftRobot.fmu")),
+            Packed::of(&components[1], vehicle.to_path_buf()),
         ],
     })
 }

@@ -396,3 +396,51 @@ def test_a_script_that_runs_a_missing_tool_says_so_in_one_line_not_a_traceback()
     assert res.returncode == 1 and "Traceback" not in res.stderr, res.stderr
     assert res.stderr.strip() == ("target/release/no-such-tool: No such file or directory "
                                   "(bash scripts/build_cli.sh builds the tool)")
+
+
+def test_an_ssp_written_for_a_shifter_carries_its_plate_and_runs_where_the_plate_file_is_gone(tmp_path):
+    """fmu-build --ssp-shifter puts the shifter's plate into the robot's FMU inside the SSP
+    (resources/plate/), so the SSP runs on a machine without the file it was built from: in
+    libcosim, in Ecos (the FMI 3.0 SSP), with fmpy and the FMI 3.0 FMUs in its places, and its
+    recording gives the report anywhere, each as the native rig with the plate."""
+    import shutil
+    import subprocess
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    noisy_plate(mine / "measured.csv", 5e-6, 4)
+    (mine / "shifter.toml").write_text('profile = "measured.csv"\nprofile_noise = 5e-6\ndetent_k = 12500.0\n')
+    built = tmp_path / "built"
+    subprocess.run([str(ROOT / "target" / "release" / "fmu-build"), "--no-build", "--out-dir", str(built),
+                    "--ssp-shifter", str(mine / "shifter.toml")], check=True, capture_output=True)
+    _, sets = parameter_sets(built / "ShiftRig.ssp")
+    assert sets["robot"][1]["detent_profile"] == ("String", "plate/measured.csv")
+    block = math.degrees(float(sets["robot"][1]["limit_block_joint_angle"][1]))
+    want = native("--shifter", str(mine / "shifter.toml"), "rig", "--limit-joint-angle", repr(block))
+    characteristic = native("--shifter", str(mine / "shifter.toml"), "characteristic")
+    # elsewhere, without the shifter's files
+    shutil.rmtree(mine)
+    moved = tmp_path / "elsewhere"
+    shutil.copytree(built, moved)
+    shutil.rmtree(built)
+    runs = {"libcosim": shiftrig.run_libcosim(moved / "ShiftRig.ssp"),
+            "ecos": shiftrig.run_ecos(moved / "3.0" / "ShiftRig.ssp"),
+            "fmpy, FMI 3.0": shiftrig.run_fmpy3(moved / "ShiftRig.ssp", moved / "3.0")}
+    assert want["ended"] == "done"
+    for tool, got in runs.items():
+        assert len(got["shifts"]) == len(want["shifts"]) == 4, tool
+        for g, w in zip(got["shifts"], want["shifts"]):
+            assert (GEARS[g["gear_reached"]], bool(g["gear_skip"])) == (w["gear_reached"], w["gear_skip"]), tool
+            assert abs(math.degrees(g["displacement"]) - w["shift_displacement_deg"]) < 5e-5, tool
+            assert abs(g["settle_time"] - w["settle_time_s"]) < 5e-5, tool
+    # the recording carries the plate too: its report reads it from beside rig.json, moved or not
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--ssp", str(moved / "ShiftRig.ssp"),
+                          "--report", str(tmp_path / "recorded"), "--out", str(tmp_path / "figures")],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert (tmp_path / "recorded" / "plate" / "measured.csv").is_file()
+    shutil.move(tmp_path / "recorded", tmp_path / "report-elsewhere")
+    report = native("report", str(tmp_path / "report-elsewhere"))
+    peaks = [t["peak_effort_Nm"] for t in report["transitions"]]
+    assert len(peaks) == 4
+    for got, w in zip(peaks, characteristic["transitions"]):
+        assert abs(got - w["peak_effort_Nm"]) <= 0.01 * abs(w["peak_effort_Nm"]) + 0.02

@@ -10,7 +10,8 @@
 //! `rig.json` may also hold `robot_parameters`, the robot's parameter values the run had where they
 //! differ from the FMU's start values (name to number, Boolean or string, as the model description
 //! names them; scripts/shiftrig.py writes them from the SSP's parameter set and its own start
-//! values, and `shift-robot --json rig` prints them). The report then describes that robot and
+//! values, and `shift-robot --json rig` prints them; a relative `detent_profile` names a file of
+//! DIR, where shiftrig.py copies the plate an SSP's robot carries). The report then describes that robot and
 //! shifter, and the command line's shifter, plate and tolerance options cannot apply. Without them,
 //! they come from those options (the shipped shifter by default).
 //!
@@ -205,7 +206,14 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<Option<bool>, String> {
                 &json.display().to_string(),
                 "robot_parameters",
             )?;
-            let profile = s.profile_path(&default_resources_dir());
+            // a plate the recording names by a relative path is one of its files (shiftrig.py
+            // copies there the plate an SSP's robot carries in its FMU); without one, the FMU's own
+            let base = if values.contains_key("detent_profile") {
+                a.dir.clone()
+            } else {
+                default_resources_dir()
+            };
+            let profile = s.profile_path(&base);
             let detent = Arc::new(load_detent(&profile, s.detent)?);
             say_warnings(&profile, &detent);
             (s, profile, detent)
