@@ -2,7 +2,8 @@
 
 The study file is the native one (studies/*.toml). `shift-robot study FILE --plan` writes every
 run's FMU parameter values (the same draws as the native runner: one sampling code for both);
-each Dask worker unzips the FMU once (a worker plugin, FmuOnWorker) and each task runs a batch
+each Dask worker unzips the FMU once (a worker plugin, FmuOnWorker), with the plates the plan
+names in its resources (a worker may be a machine without the client's files), and each task runs a batch
 of those rows through fmpy in Co-Simulation until the lever settles, each run from a reset of
 its thread's instance; the results table has the native table's columns, and
 `shift-robot study FILE --summarize` makes the same summary from it. This is the path for
@@ -46,6 +47,10 @@ PLUGIN = "shiftrobot-fmu"
 # the plan's columns that are not FMU variables: where a run sits in the study, and the grid axis
 # that places the limit block by its lever angle (the plan has its joint angle too)
 PLAN_COLUMNS = {"run", "grid_point", "sample", "limit_block_lever_angle_deg"}
+# the FMU's String parameter that names a plate file, and where a worker puts the plates under
+# the unzipped FMU's resources/
+PLATE_PARAMETER = "detent_profile"
+PLATE_DIR = "plate"
 # the CLI's global options that the plan and the summary take (a measured plate, its noise, the
 # gears' least depth, the tolerances): given here, they reach both, and the plan hands them to
 # the FMU
@@ -60,10 +65,15 @@ class FmuOnWorker(WorkerPlugin):
     unzips the FMU once per worker, in a directory of the worker's own (Dask removes it with the
     worker, or the next worker on the machine does if this one died); each thread that runs tasks
     gets its own instance (a worker of an existing cluster may run several tasks at once); the
-    teardown, when the study unregisters the plugin or the worker closes, frees them."""
+    teardown, when the study unregisters the plugin or the worker closes, frees them.
 
-    def __init__(self, fmu_bytes):
+    `plates` ({the client's path: the file's bytes}) are the plate files the plan's runs name:
+    each goes into the unzipped FMU's resources, and a run that names the client's path reads
+    that copy (`plate`), since the worker may not see the client's files."""
+
+    def __init__(self, fmu_bytes, plates=None):
         self.fmu_bytes = fmu_bytes
+        self.plate_files = dict(plates or {})
 
     def setup(self, worker):
         import fmpy
@@ -73,9 +83,21 @@ class FmuOnWorker(WorkerPlugin):
             f.write(self.fmu_bytes)
         self.md = fmpy.read_model_description(path)
         self.unzipped = fmpy.extract(path, os.path.join(self.directory, "unzipped"))
+        self.plates = {}
+        for k, (client_path, data) in enumerate(sorted(self.plate_files.items())):
+            # one directory per file: two plates of one name from two directories stay apart
+            name = f"{PLATE_DIR}/{k}/{pathlib.PurePath(client_path).name}"
+            target = pathlib.Path(self.unzipped, "resources", name)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_bytes(data)
+            self.plates[client_path] = name
         self.variables = {v.name: v for v in self.md.modelVariables}
         self.instances = {}  # thread id -> (instance, its callbacks, kept alive with it)
         self.lock = threading.Lock()
+
+    def plate(self, cell):
+        """The FMU's `detent_profile` for a plan's cell: the worker's copy of the plate it names."""
+        return self.plates.get(cell, cell)
 
     def instance(self):
         """This thread's FMU instance, instantiated on the thread's first task."""
@@ -139,7 +161,7 @@ def run_batch(names, rows, t_end, step):
                 if v.type == "Boolean":
                     slave.setBoolean([v.valueReference], [cell in ("true", "1", "1.0")])
                 elif v.type == "String":
-                    slave.setString([v.valueReference], [cell])
+                    slave.setString([v.valueReference], [fmu.plate(cell) if name == PLATE_PARAMETER else cell])
                 else:
                     slave.setReal([v.valueReference], [float(cell)])
             slave.enterInitializationMode()
@@ -163,6 +185,16 @@ def run_batch(names, rows, t_end, step):
                           error=str(e).replace(",", ";").replace("\n", " "))
         out.append(result)
     return out
+
+
+def plan_plates(names, rows):
+    """{path: bytes} of the plate files the plan's runs name (absolute paths on this machine; a
+    relative name is one of the FMU's own resources)."""
+    if PLATE_PARAMETER not in names:
+        return {}
+    k = names.index(PLATE_PARAMETER)
+    paths = {row[k] for row in rows if pathlib.Path(row[k]).is_absolute()}
+    return {p: pathlib.Path(p).read_bytes() for p in sorted(paths)}
 
 
 def at_least(kind, least):
@@ -231,7 +263,8 @@ def main():
         cluster = LocalCluster(n_workers=args.workers or os.cpu_count(), threads_per_worker=1, processes=True,
                                dashboard_address=None)
         client = Client(cluster)
-    client.register_plugin(FmuOnWorker(pathlib.Path(args.fmu).read_bytes()), name=PLUGIN)
+    plugin = FmuOnWorker(pathlib.Path(args.fmu).read_bytes(), plan_plates(names, rows))
+    client.register_plugin(plugin, name=PLUGIN)
     try:
         batches = [rows[i:i + args.batch] for i in range(0, len(rows), args.batch)]
         start = time.perf_counter()

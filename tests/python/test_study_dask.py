@@ -298,3 +298,43 @@ del plugin
 """
     assert_fmpy_still_logs_after(setup, fmu, "detent_k", -5.0, "fmi2SetReal: `detent_k`: value -5.0 is outside its range",
                                  tmp_path)
+
+
+def test_a_worker_on_a_machine_without_the_studys_plate_runs_it_from_the_plate_sent_with_the_fmu(tmp_path):
+    """A worker of an existing cluster is often another machine, without the client's files: the
+    plate of --profile (or --shifter, or a study's [fixed] detent_profile) travels with the FMU.
+    The worker here runs in a mount namespace of its own where the plate's directory is an empty
+    tmpfs, as a machine without that directory would see it."""
+    import shutil
+    import time
+    from dask.distributed import Client, LocalCluster
+    if shutil.which("unshare") is None or os.geteuid() != 0:
+        pytest.skip("a worker that cannot see the plate needs unshare and root (as the test command runs)")
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    noisy_plate(mine / "plate.csv", 5e-6, 11)
+    study = tmp_path / "nd.toml"
+    study.write_text(PHI0_NOT_SAMPLED)
+    options = ["--profile", str(mine / "plate.csv"), "--profile-noise", "5e-6"]
+    subprocess.run([CLI, *options, "study", str(study), "--out", str(tmp_path / "native")],
+                   capture_output=True, text=True, check=True)
+    with LocalCluster(n_workers=0, processes=True, dashboard_address=None) as cluster:
+        hidden = f"mount -t tmpfs tmpfs {mine} && exec {sys.executable} -m distributed.cli.dask_worker " \
+                 f"{cluster.scheduler_address} --nworkers 1 --nthreads 1 --no-dashboard"
+        worker = subprocess.Popen(["unshare", "--mount", "--propagation", "private", "sh", "-c", hidden],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            with Client(cluster) as client:
+                client.wait_for_workers(1, timeout=60)
+                seen = client.run(lambda: os.path.exists(str(mine / "plate.csv")))
+            assert list(seen.values()) == [False], "the worker must not see the plate"
+            dask(study, tmp_path / "dask", "--scheduler", cluster.scheduler_address, *options)
+        finally:
+            worker.terminate()
+            worker.wait(timeout=30)
+    native_rows, dask_rows = rows(tmp_path / "native" / "runs.csv"), rows(tmp_path / "dask" / "runs.csv")
+    assert len(dask_rows) == len(native_rows) == 1 + 40
+    errors = dask_rows[0].index("error")
+    assert all(r[errors] == "" for r in dask_rows[1:]), dask_rows[1][errors]
+    for a, b in zip(native_rows, dask_rows):
+        assert all(same_cell(x, y) for x, y in zip(a, b)), (a, b)
