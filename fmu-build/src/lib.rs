@@ -42,8 +42,9 @@ pub struct Opts {
     /// in the notch of its first gear.
     #[arg(long, default_value = "PRNDS")]
     pub ssp_shift_order: String,
-    /// A plate profile for the rig's SSP instead of the shipped one: the robot reads it (by its
-    /// absolute path), and the robot's start and the controller's crests come from it.
+    /// A plate profile for the rig's SSP instead of the shipped one: the robot reads it (the SSP
+    /// carries it, in the robot's FMU), and the robot's start and the controller's crests come
+    /// from it.
     #[arg(long, value_name = "FILE")]
     pub ssp_profile: Option<PathBuf>,
     /// The measurement noise (m) of `--ssp-profile`, as the CLI's `--profile-noise`.
@@ -55,7 +56,8 @@ pub struct Opts {
     )]
     pub ssp_profile_noise: f64,
     /// A shifter file for the rig's SSP (as the CLI's `--shifter`): the robot gets its
-    /// parameters and plate, and the controller its crests.
+    /// parameters and plate (the SSP carries it, in the robot's FMU), and the controller its
+    /// crests.
     #[arg(long, value_name = "FILE", conflicts_with = "ssp_profile")]
     pub ssp_shifter: Option<PathBuf>,
     /// A vehicle FMU (FMI 2.0 Co-Simulation, any exporter): also write ShiftInVehicle.ssp, the
