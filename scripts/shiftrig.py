@@ -389,9 +389,10 @@ def write_recording(result, sweep, out, ssp=None, overrides=(), step=None):
     """What `shift-robot report DIR` reads: the rig's shifts (rig.json, as `shift-robot --json
     rig` names them, with the robot's and the controller's parameter values a run of `ssp` with
     `overrides` had where they differ from the FMUs' start values, and the communication `step`),
-    its series (rig.csv) and the characteristic's sweep (characteristic.csv). A plate the SSP's
-    robot carries in its FMU (a relative `detent_profile`) is copied beside them by the same
-    relative name, which the report reads there."""
+    its series (rig.csv) and the characteristic's sweep (characteristic.csv). The robot's plate,
+    where it is not the FMU's own (one the SSP's robot carries in its FMU, or a start value's
+    file), is copied beside them (`plate/NAME`), and rig.json names it there: the recording
+    holds what its report reads, wherever it is moved."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows = [dict(from_=GEARS[s["from"]], to=GEARS[s["to"]], released_at_deg=s["released_at"] / DEG,
@@ -406,11 +407,15 @@ def write_recording(result, sweep, out, ssp=None, overrides=(), step=None):
     if ssp is not None:
         robot = recorded["robot_parameters"] = component_parameters(ssp, "robot", overrides)
         plate = robot.get("detent_profile")
-        if plate is not None and not pathlib.Path(plate).is_absolute():
-            (source,) = [c.get("source") for c in parameter_sets(ssp)[0].iter()
-                         if c.tag.endswith("}Component") and c.get("name") == "robot"]
-            (out / plate).parent.mkdir(parents=True, exist_ok=True)
-            (out / plate).write_bytes(carried_resources(ssp, source)[plate])
+        if plate is not None:
+            if pathlib.Path(plate).is_absolute():  # a start value: the file on this machine
+                data, robot["detent_profile"] = pathlib.Path(plate).read_bytes(), f"plate/{pathlib.Path(plate).name}"
+            else:  # the SSP's parameter set: the plate its robot's FMU carries
+                (source,) = [c.get("source") for c in parameter_sets(ssp)[0].iter()
+                             if c.tag.endswith("}Component") and c.get("name") == "robot"]
+                data = carried_resources(ssp, source)[plate]
+            (out / robot["detent_profile"]).parent.mkdir(parents=True, exist_ok=True)
+            (out / robot["detent_profile"]).write_bytes(data)
         recorded["controller_parameters"] = component_parameters(ssp, "controller", overrides)
     if step is not None:
         recorded["communication_step_s"] = step

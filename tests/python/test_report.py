@@ -160,8 +160,9 @@ def test_characteristic_report_builds_the_plate_once_and_warns_of_a_shallow_notc
 
 def test_a_recorded_run_is_reported_with_the_robot_it_ran_with_and_refuses_another_shifter(tmp_path):
     """rig.json records the robot's parameters the SSP run had (its parameter set and
-    shiftrig.py's start values): `shift-robot report DIR` describes that shifter, not the
-    shipped one, whoever runs it again, and refuses a shifter or tolerance given beside them."""
+    shiftrig.py's start values, the shifter's plate copied into the recording): `shift-robot
+    report DIR` describes that shifter, not the shipped one, whoever runs it again wherever DIR
+    is, and refuses a shifter or tolerance given beside them."""
     shifter = tmp_path / "stiff.toml"
     shifter.write_text(f'profile = "{ROOT / "resources" / "detent_profile.csv"}"\ndetent_k = 13500.0\ndetent_x0 = 0.0039\n')
     rec = tmp_path / "rec"
@@ -173,9 +174,15 @@ def test_a_recorded_run_is_reported_with_the_robot_it_ran_with_and_refuses_anoth
     assert robot["detent_k"] == 13500.0 and robot["limit_block_enabled"] is False
     first = (rec / "report.html").read_text()
     assert "<tr><td><code>detent_k</code></td><td class=\"v\">13500 N/m</td>" in first
-    # the tool alone, later: the same report, and no warning for this shifter
+    # the shifter's plate is one of the recording's files, which rig.json names
+    assert robot["detent_profile"] == "plate/detent_profile.csv"
+    assert (rec / "plate" / "detent_profile.csv").read_bytes() == (ROOT / "resources" / "detent_profile.csv").read_bytes()
+    # the tool alone, later and elsewhere: the same report, and no warning for this shifter
+    import shutil
+    was, rec = rec, shutil.move(rec, tmp_path / "moved")
     again = subprocess.run([EXE, "report", str(rec)], capture_output=True, text=True, check=True)
-    assert (rec / "report.html").read_text() == first and again.stderr == ""
+    # the same report, but for the place it says the plate was read from
+    assert (rec / "report.html").read_text() == first.replace(str(was), str(rec)) and again.stderr == ""
     # a recorded robot whose detent_R0 is not R in P: warned as every command warns
     kept = (rec / "rig.json").read_text()
     (rec / "rig.json").write_text(json.dumps(dict(json.loads(kept), robot_parameters=dict(robot, detent_R0=0.1))))
