@@ -669,9 +669,11 @@ def main():
     char_ssp = pathlib.Path(args.ssp).with_name("ShiftCharacteristic.ssp")
     systems = [(args.ssp, overrides)] + ([(char_ssp, [o for o in overrides if o[1] != "limit_block_enabled"])]
                                          if args.report else [])
+    # the SSP's own parameter set too: one fmu-build wrote, or one edited, may hold a value an
+    # FMU refuses (a plate no longer there), and libcosim would abort the process on it
     if args.tool != "ecos":
         for ssp, values in systems:
-            refused = values and refusal(ssp, values)
+            refused = refusal(ssp, values)
             if refused:
                 ap.error(f"{ssp}: {refused}")
     args.tool = args.tool or "libcosim"

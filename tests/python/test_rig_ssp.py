@@ -134,6 +134,31 @@ def test_shiftrig_refuses_a_bad_or_inapplicable_option_before_it_runs(tmp_path, 
     assert not out.exists(), "nothing run or written"
 
 
+@pytest.mark.parametrize("tool", ["libcosim", "fmpy"])
+def test_an_ssp_whose_own_parameter_set_an_fmu_refuses_is_refused_in_the_fmus_words_before_it_runs(tmp_path, tool):
+    """An SSP's parameter set may hold a value an FMU refuses (one edited by hand, or built for a
+    plate that is no longer there): shiftrig says so in one line before the run, where libcosim
+    aborted the process (status 134) and fmpy raised a traceback."""
+    import subprocess
+    import zipfile
+    bad = tmp_path / "ShiftRig.ssp"
+    with zipfile.ZipFile(SSP) as z, zipfile.ZipFile(bad, "w") as out:
+        for name in z.namelist():
+            data = z.read(name)
+            if name == "SystemStructure.ssd":
+                ssd = data.decode()
+                binding = '<ssv:Parameter name="phi0">'
+                assert binding in ssd
+                data = ssd.replace(binding, '<ssv:Parameter name="detent_profile"><ssv:String value="'
+                                   + str(tmp_path / "gone.csv") + '"/></ssv:Parameter>' + binding).encode()
+            out.writestr(name, data)
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--ssp", str(bad), "--tool", tool,
+                          "--out", str(tmp_path / "out")], cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 2, res.stderr
+    assert f"{bad}: robot: detent_profile: {tmp_path / 'gone.csv'}: cannot read profile" in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr and not (tmp_path / "out").exists()
+
+
 def test_after_shiftrigs_start_value_check_an_fmu_on_fmpys_default_callbacks_still_logs_through_fmpy(tmp_path):
     # the check logs through fmpy's variadic-logger proxy with a logger of its own, freed when
     # it returns; left there, the next FMU message of an instance on fmpy's default callbacks
