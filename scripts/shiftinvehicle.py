@@ -71,6 +71,11 @@ def main():
     if steps > shiftrig.MAX_STEPS:
         ap.error(f"--stop {args.stop:g} s at --step {args.step:g} s is {steps:.3e} steps, more than "
                  f"{shiftrig.MAX_STEPS:.0e}: a larger --step or a shorter --stop")
+    # a value of the SSP's parameter set an FMU refuses, in the FMU's words before the run:
+    # libcosim would abort the process on it
+    refused = shiftrig.refusal(args.ssp, [])
+    if refused:
+        ap.error(f"{args.ssp}: {refused}")
     rows = run(args.ssp, args.step, args.stop)
     start = rows[0][2]
     # the robot starts at rest in its gear's notch of the SSP's shifter (fmu-build --ssp-shifter

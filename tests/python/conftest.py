@@ -195,3 +195,20 @@ print("done")
     res = subprocess.run([sys.executable, "-c", script], cwd=ROOT, capture_output=True, text=True)
     assert res.returncode == 0, (res.returncode, res.stderr)
     assert says in res.stdout and "done" in res.stdout, res.stdout
+
+
+def ssp_binding_the_robots_plate(ssp, out, plate):
+    """A copy of the SSP `ssp` at `out` whose robot's parameter set binds `detent_profile` to
+    `plate` (beside its start angle, `phi0`, which every robot's set holds)."""
+    import zipfile
+    with zipfile.ZipFile(ssp) as z, zipfile.ZipFile(out, "w") as copy:
+        for name in z.namelist():
+            data = z.read(name)
+            if name == "SystemStructure.ssd":
+                ssd = data.decode()
+                binding = '<ssv:Parameter name="phi0">'
+                assert ssd.count(binding) == 1, ssp
+                data = ssd.replace(binding, f'<ssv:Parameter name="detent_profile"><ssv:String value="{plate}"/>'
+                                   f'</ssv:Parameter>{binding}').encode()
+            copy.writestr(name, data)
+    return out

@@ -11,7 +11,8 @@ import pytest
 from fmpy.ssp.ssd import read_ssd
 from fmpy.validation import validate_fmu
 
-from conftest import DEG, GEARS, ROOT, assert_fmpy_still_logs_after, assert_refused_in_the_tools_words, native, noisy_plate
+from conftest import (DEG, GEARS, ROOT, assert_fmpy_still_logs_after, assert_refused_in_the_tools_words, native, noisy_plate,
+                      ssp_binding_the_robots_plate)
 
 sys.path.insert(0, str(ROOT / "scripts"))
 import shiftrig  # noqa: E402
@@ -140,18 +141,7 @@ def test_an_ssp_whose_own_parameter_set_an_fmu_refuses_is_refused_in_the_fmus_wo
     plate that is no longer there): shiftrig says so in one line before the run, where libcosim
     aborted the process (status 134) and fmpy raised a traceback."""
     import subprocess
-    import zipfile
-    bad = tmp_path / "ShiftRig.ssp"
-    with zipfile.ZipFile(SSP) as z, zipfile.ZipFile(bad, "w") as out:
-        for name in z.namelist():
-            data = z.read(name)
-            if name == "SystemStructure.ssd":
-                ssd = data.decode()
-                binding = '<ssv:Parameter name="phi0">'
-                assert binding in ssd
-                data = ssd.replace(binding, '<ssv:Parameter name="detent_profile"><ssv:String value="'
-                                   + str(tmp_path / "gone.csv") + '"/></ssv:Parameter>' + binding).encode()
-            out.writestr(name, data)
+    bad = ssp_binding_the_robots_plate(SSP, tmp_path / "ShiftRig.ssp", tmp_path / "gone.csv")
     res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftrig.py"), "--ssp", str(bad), "--tool", tool,
                           "--out", str(tmp_path / "out")], cwd=ROOT, capture_output=True, text=True)
     assert res.returncode == 2, res.stderr

@@ -12,7 +12,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, ssp_binding_the_robots_plate
 
 SSP = ROOT / "target" / "fmu" / "ShiftInVehicle.ssp"
 CLI = str(ROOT / "target" / "release" / "shift-robot")
@@ -140,4 +140,15 @@ def test_shiftinvehicle_refuses_a_run_it_cannot_do_before_it_starts(args, says):
     res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftinvehicle.py"), *args],
                          cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert res.returncode == 2 and says in res.stderr, res.stderr
+    assert "Traceback" not in res.stderr, res.stderr
+
+
+def test_a_vehicle_ssp_whose_own_parameter_set_an_fmu_refuses_is_refused_in_the_fmus_words_before_it_runs(tmp_path):
+    """A ShiftInVehicle.ssp whose robot is bound to a plate that is not there: the FMU's message
+    in one line (status 2) before the run, where libcosim aborted the process."""
+    bad = ssp_binding_the_robots_plate(SSP, tmp_path / "ShiftInVehicle.ssp", tmp_path / "gone.csv")
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "shiftinvehicle.py"), "--ssp", str(bad)],
+                         cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2, res.stderr
+    assert f"{bad}: robot: detent_profile: {tmp_path / 'gone.csv'}: cannot read profile" in res.stderr, res.stderr
     assert "Traceback" not in res.stderr, res.stderr
