@@ -834,6 +834,41 @@ fn fit_writes_a_shifter_within_2_percent_of_the_truth_that_every_command_takes()
 }
 
 #[test]
+fn a_fitted_shifter_written_beside_its_plate_still_runs_when_their_directory_moves() {
+    let root = scratch("fit-moved");
+    let dir = root.join("mine");
+    std::fs::create_dir_all(&dir).unwrap();
+    let shipped =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/detent_profile.csv");
+    std::fs::copy(shipped, dir.join("plate.csv")).unwrap();
+    let given = file_in(&dir, "shifter.toml", "profile = \"plate.csv\"\n");
+    let push = measured_push_file(&root);
+    let fitted = dir.join("fitted.toml");
+    let (ok, _, err) = cli(&[
+        "--shifter",
+        &given,
+        "fit",
+        "--effort",
+        push.to_str().unwrap(),
+        "--write-shifter",
+        fitted.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let text = std::fs::read_to_string(&fitted).unwrap();
+    assert!(text.contains("\nprofile = \"plate.csv\"\n"), "{text}");
+    let paper = |shifter: &std::path::Path| {
+        let (ok, out, err) = cli(&["--shifter", shifter.to_str().unwrap(), "paper"]);
+        assert!(ok, "{err}");
+        out
+    };
+    let before = paper(&fitted);
+    let moved = root.join("sent");
+    std::fs::rename(&dir, &moved).unwrap();
+    assert_eq!(paper(&moved.join("fitted.toml")), before);
+    std::fs::remove_dir_all(&root).unwrap();
+}
+
+#[test]
 fn fit_warns_of_a_fitted_shifter_whose_preload_the_given_one_did_not_warn_of() {
     // detent_R0 0.5 mm above R in P: within a tenth of the given detent_x0 (8 mm), so the given
     // shifter is silent; the push's spring has x0 + R0 = 4.2 mm + R in P, so the fitted x0 is

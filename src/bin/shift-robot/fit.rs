@@ -26,7 +26,9 @@ pub struct FitArgs {
     /// than 3 times it is refused.
     #[arg(long, value_name = "SIGMA", value_parser = positive, allow_hyphen_values = true)]
     pub noise: Option<f64>,
-    /// Write the fitted shifter as a shifter file (for --shifter on every command).
+    /// Write the fitted shifter as a shifter file (for --shifter on every command). Its plate is
+    /// named relative to FILE where it lies in FILE's directory or below, else by its absolute
+    /// path.
     #[arg(long, value_name = "FILE")]
     pub write_shifter: Option<PathBuf>,
 }
@@ -86,7 +88,7 @@ fn fit(
         let resources = shift_robot::physics::default_resources_dir();
         write_file(
             path,
-            &shift_robot::fmus::shift_robot::shifter::Shifter::render(&settings, &resources),
+            &shift_robot::fmus::shift_robot::shifter::Shifter::render(&settings, &resources, path),
         )?;
         if !cli.json {
             out!("wrote the fitted shifter to {}", path.display());

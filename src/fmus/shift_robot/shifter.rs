@@ -153,16 +153,23 @@ impl Shifter {
             .map_err(|e| format!("{}: {e}", self.file.display()))
     }
 
-    /// The shifter file of `settings`' shifter: every key, the plate by its absolute path
-    /// (`fit --write-shifter`).
-    pub fn render(settings: &Settings, resources: &Path) -> String {
+    /// The shifter file of `settings`' shifter, to be written at `file` (`fit --write-shifter`):
+    /// every key, and the plate relative to the file where it lies in the file's directory or
+    /// below (the two then move together, as a shifter's directory sent to a colleague), by its
+    /// absolute path otherwise.
+    pub fn render(settings: &Settings, resources: &Path, file: &Path) -> String {
         let mut s = String::from(
             "# A gear shifter for shift-robot (--shifter): ShiftRobot's parameter names, SI units.\n",
         );
-        s.push_str(&format!(
-            "profile = {:?}\n",
-            settings.profile_path(resources).display().to_string()
-        ));
+        let plate = settings.profile_path(resources);
+        let plate = std::fs::canonicalize(&plate).unwrap_or(plate);
+        let dir = file.parent().filter(|d| !d.as_os_str().is_empty());
+        let dir = std::fs::canonicalize(dir.unwrap_or(Path::new(".")));
+        let named = match dir.as_ref().map(|d| plate.strip_prefix(d)) {
+            Ok(Ok(inside)) => inside,
+            _ => &plate,
+        };
+        s.push_str(&format!("profile = {:?}\n", named.display().to_string()));
         for name in &KEYS[1..] {
             if let Some(Kind::RealSetting { get, .. }) = by_name(VARIABLES, name).map(|r| r.kind) {
                 s.push_str(&format!("{name} = {}\n", toml_number(get(settings))));
@@ -242,15 +249,55 @@ mod tests {
     }
 
     #[test]
+    fn a_rendered_shifter_names_a_plate_in_its_directory_relative_to_itself_and_others_absolute() {
+        let dir = std::env::temp_dir().join(format!("shifter-rel-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("plates")).unwrap();
+        let resources = crate::physics::default_resources_dir();
+        let shipped = Settings::default().profile_path(&resources);
+        std::fs::copy(&shipped, dir.join("plates/mine.csv")).unwrap();
+        let mut settings = Settings {
+            detent_profile: dir.join("plates/mine.csv").display().to_string(),
+            ..Settings::default()
+        };
+        let first_line = |text: String| text.lines().nth(1).unwrap().to_string();
+        let inside = first_line(Shifter::render(&settings, &resources, &dir.join("s.toml")));
+        assert_eq!(inside, "profile = \"plates/mine.csv\"");
+        // the file below the plate's directory: the plate is not in its directory
+        let below = dir.join("plates/fits/s.toml");
+        std::fs::create_dir_all(below.parent().unwrap()).unwrap();
+        let absolute = std::fs::canonicalize(dir.join("plates/mine.csv")).unwrap();
+        let outside = first_line(Shifter::render(&settings, &resources, &below));
+        assert_eq!(
+            outside,
+            format!("profile = {:?}", absolute.display().to_string())
+        );
+        // a directory not yet made holds no plate
+        let unmade = first_line(Shifter::render(
+            &settings,
+            &resources,
+            &dir.join("new/s.toml"),
+        ));
+        assert_eq!(unmade, outside);
+        settings.detent_profile = Settings::default().detent_profile;
+        let shipped = std::fs::canonicalize(shipped).unwrap();
+        let default = first_line(Shifter::render(&settings, &resources, &dir.join("s.toml")));
+        assert_eq!(
+            default,
+            format!("profile = {:?}", shipped.display().to_string())
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
     fn a_rendered_shifter_reads_back_to_the_same_settings() {
         let mut settings = Settings::default();
         settings.detent.k = 11234.5;
         settings.detent.mu = 0.125;
         let resources = crate::physics::default_resources_dir();
-        let text = Shifter::render(&settings, &resources);
         let dir = std::env::temp_dir().join(format!("shifter-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("s.toml");
+        let text = Shifter::render(&settings, &resources, &path);
         std::fs::write(&path, &text).unwrap();
         let back = Shifter::load(&path).unwrap();
         let mut again = Settings::default();
