@@ -42,11 +42,15 @@ if [ "$win64" = yes ]; then
     fi
     cargo test --release -p fmu-build --test win64 -- --ignored
 fi
-# cargo fuzz (nightly) on the FMU-state deserializer and the plate-profile parser, 30 s each
+# cargo fuzz (nightly) on the FMU-state deserializer, the plate-profile parser and the parsers of
+# the other files a user writes (seeded with the shipped studies and spec), 30 s each
 if rustup toolchain install nightly --profile minimal >/dev/null 2>&1 && \
    { command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked --quiet; }; then
-    (cd fuzz && for t in deserialize_state profile_csv; do
-        cargo +nightly fuzz run "$t" -- -max_total_time=30 2>&1 | tail -n 1
+    (cd fuzz && for t in deserialize_state profile_csv user_files; do
+        mkdir -p "corpus/$t"
+        seeds=()
+        [ "$t" = user_files ] && seeds=(../studies ../specs)
+        cargo +nightly fuzz run "$t" "corpus/$t" "${seeds[@]}" -- -max_total_time=30 2>&1 | tail -n 1
         test "${PIPESTATUS[0]}" -eq 0
     done)
 else
