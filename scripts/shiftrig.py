@@ -258,9 +258,10 @@ def run_fmpy3(ssp, fmu_dir, step=1e-3, overrides=(), t_max=T_MAX):
         assert md.fmiVersion == "3.0", path
         unzipped = pathlib.Path(extract(path))
         for name, data in carried_resources(ssp, c.source).items():
-            if not (unzipped / "resources" / name).exists():
-                (unzipped / "resources" / name).parent.mkdir(parents=True, exist_ok=True)
-                (unzipped / "resources" / name).write_bytes(data)
+            carried = unzipped / "resources" / name
+            if not carried.exists():
+                carried.parent.mkdir(parents=True, exist_ok=True)
+                carried.write_bytes(data)
         fmu = FMU3Slave(guid=md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier,
                         instanceName=c.name)
         fmu.instantiate()
