@@ -5,9 +5,9 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
+use shift_robot::fmi2::xml::guid;
 use shift_robot::fmu::instance::{FmuKind, Instance};
 use shift_robot::fmu::machine::MachineState;
-use shift_robot::fmi2::xml::guid;
 use shift_robot::model::ShiftRobot;
 use shift_robot::physics::{default_resources_dir, DEG};
 use std::sync::{Mutex, OnceLock};
