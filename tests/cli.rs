@@ -833,6 +833,23 @@ fn fit_writes_a_shifter_within_2_percent_of_the_truth_that_every_command_takes()
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `fit` of the push in `push` from the shifter file `given`, writing the fitted one to `to`.
+fn fit_writing_shifter(
+    given: &str,
+    push: &std::path::Path,
+    to: &std::path::Path,
+) -> (bool, String, String) {
+    cli(&[
+        "--shifter",
+        given,
+        "fit",
+        "--effort",
+        push.to_str().unwrap(),
+        "--write-shifter",
+        to.to_str().unwrap(),
+    ])
+}
+
 #[test]
 fn a_fitted_shifter_written_beside_its_plate_still_runs_when_their_directory_moves() {
     let root = scratch("fit-moved");
@@ -844,15 +861,7 @@ fn a_fitted_shifter_written_beside_its_plate_still_runs_when_their_directory_mov
     let given = file_in(&dir, "shifter.toml", "profile = \"plate.csv\"\n");
     let push = measured_push_file(&root);
     let fitted = dir.join("fitted.toml");
-    let (ok, _, err) = cli(&[
-        "--shifter",
-        &given,
-        "fit",
-        "--effort",
-        push.to_str().unwrap(),
-        "--write-shifter",
-        fitted.to_str().unwrap(),
-    ]);
+    let (ok, _, err) = fit_writing_shifter(&given, &push, &fitted);
     assert!(ok, "{err}");
     let text = std::fs::read_to_string(&fitted).unwrap();
     assert!(text.contains("\nprofile = \"plate.csv\"\n"), "{text}");
@@ -883,15 +892,7 @@ fn fit_warns_of_a_fitted_shifter_whose_preload_the_given_one_did_not_warn_of() {
     let (ok, _, err) = cli(&["--shifter", &given, "plate"]);
     assert!(ok && !err.contains("warning"), "{err}");
     let fitted = dir.join("fitted.toml").display().to_string();
-    let (ok, _, err) = cli(&[
-        "--shifter",
-        &given,
-        "fit",
-        "--effort",
-        push.to_str().unwrap(),
-        "--write-shifter",
-        &fitted,
-    ]);
+    let (ok, _, err) = fit_writing_shifter(&given, &push, std::path::Path::new(&fitted));
     assert!(ok, "{err}");
     let said = |err: &str| {
         let lines: Vec<&str> = err.lines().filter(|l| l.contains("warning")).collect();
