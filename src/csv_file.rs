@@ -68,9 +68,27 @@ pub fn read(text: &str, file: &str, columns: &[&str]) -> Result<Vec<(usize, Vec<
     Ok(rows)
 }
 
+/// That column `k` (named `name`) of [`read`]'s rows increases strictly down the file, as a time
+/// series' time or a spectrum's frequency does; an error names the first line that is not
+/// `beyond` (after, above) the line before.
+pub fn increasing(
+    rows: &[(usize, Vec<f64>)],
+    file: &str,
+    (k, name): (usize, &str),
+    beyond: &str,
+) -> Result<(), String> {
+    match rows.windows(2).find(|w| w[1].1[k] <= w[0].1[k]) {
+        Some(w) => Err(format!(
+            "{file}:{}: {name} = {} is not {beyond} the line before's {}",
+            w[1].0, w[1].1[k], w[0].1[k]
+        )),
+        None => Ok(()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::read;
+    use super::{increasing, read};
 
     #[test]
     fn a_byte_order_mark_before_the_header_is_no_part_of_it() {
@@ -105,5 +123,14 @@ mod tests {
             read("", "t.csv", &["a"]).unwrap_err(),
             "t.csv: file is empty"
         );
+    }
+
+    #[test]
+    fn a_column_that_must_increase_names_the_first_line_that_does_not() {
+        let rows = read("t,x\n0,1\n1,1\n\n1,2\n0.5,3\n", "t.csv", &["t", "x"]).unwrap();
+        let e = increasing(&rows, "t.csv", (0, "t"), "after").unwrap_err();
+        assert_eq!(e, "t.csv:5: t = 1 is not after the line before's 1");
+        assert!(increasing(&rows[..2], "t.csv", (0, "t"), "after").is_ok());
+        assert!(increasing(&rows[..1], "t.csv", (0, "t"), "after").is_ok());
     }
 }

@@ -56,14 +56,7 @@ impl BaseSignal {
                 BASE_COLUMNS.join(",")
             ));
         }
-        for w in rows.windows(2) {
-            if w[1].1[0] <= w[0].1[0] {
-                return Err(format!(
-                    "{file}:{}: time_s = {} is not after the line before's {}",
-                    w[1].0, w[1].1[0], w[0].1[0]
-                ));
-            }
-        }
+        crate::csv_file::increasing(&rows, file, (0, "time_s"), "after")?;
         // the model's input range (the FMU's base_ax and base_ay)
         for (line, v) in &rows {
             for (name, a) in [("ax_mps2", v[1]), ("ay_mps2", v[2])] {
@@ -273,14 +266,7 @@ impl Psd {
                 ));
             }
         }
-        for w in rows.windows(2) {
-            if w[1].1[0] <= w[0].1[0] {
-                return Err(format!(
-                    "{file}:{}: frequency_hz = {} is not above the line before's {}",
-                    w[1].0, w[1].1[0], w[0].1[0]
-                ));
-            }
-        }
+        crate::csv_file::increasing(&rows, file, (0, "frequency_hz"), "above")?;
         Psd::new(rows.iter().map(|r| (r.1[0], r.1[1])).collect())
             .map_err(|e| format!("{file}: {e}"))
     }

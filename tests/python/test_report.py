@@ -126,7 +126,27 @@ def test_report_refuses_recorded_files_it_cannot_read_naming_the_file_and_line(t
     assert f"{char}:4: phi1 `x` is not a finite number" in error()
     char.write_text("\n".join(line for line in lines if not line.endswith(",5") and not line.endswith(",5.0")) + "\n")
     assert "no row of stage 5" in error()
+    # rows out of time order: two swapped (a copy pasted together), or the file sorted by a column
+    lines = good.splitlines()
+    lines[5], lines[6] = lines[6], lines[5]
+    char.write_text("\n".join(lines) + "\n")
+    assert f"{char}:7: time = 0.005 is not after the line before's 0.006" in error()
     char.write_text(good)
+    series = tmp_path / "rig.csv"
+    recorded = series.read_text()
+    header, *rows = recorded.splitlines()
+    series.write_text("\n".join([header, *sorted(rows, key=lambda r: float(r.split(",")[1]))]) + "\n")
+    said = error()
+    assert re.search(rf"{re.escape(str(series))}:\d+: time = [\d.]+ is not after the line before's", said), said
+    # a time series cut short: rig.json's four shifts, the rows of two
+    rows = [r for r in rows if float(r.split(",")[5]) <= 2]
+    series.write_text("\n".join([header, *rows]) + "\n")
+    assert f"{series}: the time series ends in shift 2, where {tmp_path / 'rig.json'} reports 4 shifts" in error()
+    # a shift counter that goes back
+    rows[-1] = ",".join(rows[-1].split(",")[:5] + ["1.0"])
+    series.write_text("\n".join([header, *rows]) + "\n")
+    assert f"{series}:{len(rows) + 1}: shift 1 comes after shift 2" in error()
+    series.write_text(recorded)
     rig = tmp_path / "rig.json"
     rig.write_text('{"shifts": [{"from": "P"}], "summary": ""}')
     assert f"{rig}:1:" in error() and "missing field" in error()

@@ -20,6 +20,10 @@
 //! the step between controller and robot; the report lists them. Without them, it says that the
 //! recording does not name them.
 //!
+//! Both time series must run in time order (and `rig.csv`'s shifts in theirs), and `rig.csv`
+//! must reach each shift `rig.json` reports: a recording pasted together, sorted or cut short
+//! is refused with its file and line, not reported.
+//!
 //! The metrics of the recorded characteristic come from the same code as the quasi-static one's
 //! (between the notches of that shifter), and `--spec` judges them and the shifts as `rig
 //! --spec` does, printing each check and the verdict (or, with --json, the JSON). Writes
@@ -138,6 +142,14 @@ fn samples(path: &Path) -> Result<Vec<RigSample>, String> {
         &file,
         &["time", "phi1", "robot_torque", "locked", "stage", "shift"],
     )?;
+    // a time series in the order it was recorded (not cut and pasted, nor sorted by a column)
+    shift_robot::csv_file::increasing(&rows, &file, (0, "time"), "after")?;
+    if let Some(w) = rows.windows(2).find(|w| w[1].1[5] < w[0].1[5]) {
+        return Err(format!(
+            "{file}:{}: shift {} comes after shift {}: the sequence's shifts run in order",
+            w[1].0, w[1].1[5], w[0].1[5]
+        ));
+    }
     rows.into_iter()
         .map(|(line, r)| {
             if r[5] < 1.0 || r[5].fract() != 0.0 {
@@ -171,6 +183,7 @@ fn sweep(path: &Path) -> Result<Vec<(f64, f64)>, String> {
     let file = path.display().to_string();
     let rows =
         shift_robot::csv_file::read(&read(path)?, &file, &["time", "phi1", "effort", "stage"])?;
+    shift_robot::csv_file::increasing(&rows, &file, (0, "time"), "after")?;
     let mut points = Vec::new();
     for (line, r) in rows {
         if stage(&file, line, r[3])? == Stage::Sweep {
@@ -191,6 +204,16 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<Option<bool>, String> {
     let rig: RecordedRig = serde_json::from_str(&read(&json)?)
         .map_err(|e| format!("{}:{}: {e}", json.display(), e.line()))?;
     let samples = samples(&a.dir.join("rig.csv"))?;
+    // each shift rig.json reports has its rows in the time series (a copy cut short has not)
+    let recorded = samples.last().map_or(0, |s| s.shift + 1);
+    if recorded < rig.shifts.len() {
+        return Err(format!(
+            "{}: the time series ends in shift {recorded}, where {} reports {} shifts: it is cut short",
+            a.dir.join("rig.csv").display(),
+            json.display(),
+            rig.shifts.len()
+        ));
+    }
     let (settings, profile, detent) = match &rig.robot_parameters {
         Some(values) => {
             cli.refuse_shifter_options(&format!(
