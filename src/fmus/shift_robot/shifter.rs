@@ -169,7 +169,9 @@ impl Shifter {
             Ok(Ok(inside)) => inside,
             _ => &plate,
         };
-        s.push_str(&format!("profile = {:?}\n", named.display().to_string()));
+        // a TOML string as the toml crate writes it: any character a file name may hold, escaped
+        let named = toml::Value::String(named.display().to_string());
+        s.push_str(&format!("profile = {named}\n"));
         for name in &KEYS[1..] {
             if let Some(Kind::RealSetting { get, .. }) = by_name(VARIABLES, name).map(|r| r.kind) {
                 s.push_str(&format!("{name} = {}\n", toml_number(get(settings))));
@@ -278,6 +280,14 @@ mod tests {
             &dir.join("new/s.toml"),
         ));
         assert_eq!(unmade, outside);
+        // a file name with characters a TOML string escapes reads back as that file
+        let odd = "we\"ird\\plate\t\u{1b}'s.csv";
+        std::fs::copy(&shipped, dir.join(odd)).unwrap();
+        settings.detent_profile = dir.join(odd).display().to_string();
+        let path = dir.join("odd.toml");
+        std::fs::write(&path, Shifter::render(&settings, &resources, &path)).unwrap();
+        let back = Shifter::load(&path).unwrap().profile.unwrap();
+        assert_eq!(back, std::fs::canonicalize(dir.join(odd)).unwrap());
         settings.detent_profile = Settings::default().detent_profile;
         let shipped = std::fs::canonicalize(shipped).unwrap();
         let default = first_line(Shifter::render(&settings, &resources, &dir.join("s.toml")));
