@@ -10,6 +10,45 @@ pub fn without_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
+/// The separator a line's fields seem to have (the one of `,` `;` `:` tab and space that splits
+/// it into the most non-blank fields) and that number of fields.
+fn fields(line: &str) -> (char, usize) {
+    [',', ';', ':', '\t', ' ']
+        .iter()
+        .map(|&c| (c, line.split(c).filter(|f| !f.trim().is_empty()).count()))
+        .max_by_key(|&(_, n)| n)
+        .expect("candidates")
+}
+
+/// The shape of a line, without quoting it (a message may reach a user who must not read the
+/// file: the FMU's plate): its number of fields and their separator.
+pub fn describe_fields(line: &str) -> String {
+    let line = line.trim();
+    let (sep, n) = fields(line);
+    let shown = match sep {
+        '\t' => "a tab".to_string(),
+        ' ' => "spaces".to_string(),
+        c => format!("'{c}'"),
+    };
+    match n {
+        0 => "no field".into(),
+        1 => format!("1 field of {} characters", line.chars().count()),
+        n => format!("{n} fields separated by {shown}"),
+    }
+}
+
+/// What a CSV file whose header has another separator is told.
+pub const COMMAS: &str = "the file must be comma-separated, with '.' as the decimal point";
+
+/// The header's shape ([`describe_fields`]) where its fields are separated by something other
+/// than commas: a spreadsheet's export with `;` (and, likely, decimal commas).
+pub fn other_separator(header: &str) -> Option<String> {
+    match fields(header.trim()) {
+        (sep, n) if sep != ',' && n > 1 => Some(describe_fields(header)),
+        _ => None,
+    }
+}
+
 /// The rows of `text` (the file `file`) as (1-based line, the values of `columns` in that
 /// order), for messages about a row's meaning that name its line. The header
 /// must name every column of `columns`; it may hold others, which are skipped. Blank lines are
@@ -27,8 +66,11 @@ pub fn read(text: &str, file: &str, columns: &[&str]) -> Result<Vec<(usize, Vec<
         .iter()
         .map(|c| {
             names.iter().position(|n| n == c).ok_or_else(|| {
+                let other = other_separator(header)
+                    .map(|shape| format!(" ({shape}: {COMMAS})"))
+                    .unwrap_or_default();
                 format!(
-                    "{file}:{}: header must hold the columns `{}`, found `{}`",
+                    "{file}:{}: header must hold the columns `{}`, found `{}`{other}",
                     h + 1,
                     columns.join(","),
                     header.trim()
@@ -132,5 +174,23 @@ mod tests {
         assert_eq!(e, "t.csv:5: t = 1 is not after the line before's 1");
         assert!(increasing(&rows[..2], "t.csv", (0, "t"), "after").is_ok());
         assert!(increasing(&rows[..1], "t.csv", (0, "t"), "after").is_ok());
+    }
+
+    #[test]
+    fn a_header_with_another_separator_is_said_to_need_commas() {
+        let e = read(
+            "lever_angle_deg;effort_Nm;direction\n70;1,2;-1\n",
+            "p.csv",
+            &["a"],
+        );
+        assert_eq!(
+            e.unwrap_err(),
+            "p.csv:1: header must hold the columns `a`, found `lever_angle_deg;effort_Nm;direction` (3 fields separated by ';': the file must be comma-separated, with '.' as the decimal point)"
+        );
+        let e = read("time\tphi1\n", "p.csv", &["time", "phi1"]).unwrap_err();
+        assert!(e.ends_with("(2 fields separated by a tab: the file must be comma-separated, with '.' as the decimal point)"), "{e}");
+        // a comma-separated header that lacks a column says only that
+        let e = read("a,b\n", "p.csv", &["c"]).unwrap_err();
+        assert_eq!(e, "p.csv:1: header must hold the columns `c`, found `a,b`");
     }
 }

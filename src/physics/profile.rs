@@ -102,8 +102,11 @@ impl Profile {
             return Err(err(
                 Some(hline + 1),
                 format!(
-                    "the first line has {}, expected the header `x_mm,y_mm`",
-                    describe_fields(header)
+                    "the first line has {}, expected the header `x_mm,y_mm`{}",
+                    crate::csv_file::describe_fields(header),
+                    crate::csv_file::other_separator(header)
+                        .map(|_| format!(": {}", crate::csv_file::COMMAS))
+                        .unwrap_or_default()
                 ),
             ));
         }
@@ -474,27 +477,6 @@ fn number(cell: &str) -> Option<f64> {
     Some(if negative { -value } else { value })
 }
 
-/// The shape of a line that is not the header, without quoting it (a message may reach a
-/// user who must not read the file): its number of fields and their separator.
-fn describe_fields(line: &str) -> String {
-    let line = line.trim();
-    let (sep, n) = [',', ';', ':', '\t', ' ']
-        .iter()
-        .map(|&c| (c, line.split(c).filter(|f| !f.trim().is_empty()).count()))
-        .max_by_key(|&(_, n)| n)
-        .expect("candidates");
-    let shown = match sep {
-        '\t' => "a tab".to_string(),
-        ' ' => "spaces".to_string(),
-        c => format!("'{c}'"),
-    };
-    match n {
-        0 => "no field".into(),
-        1 => format!("1 field of {} characters", line.chars().count()),
-        n => format!("{n} fields separated by {shown}"),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -671,6 +653,17 @@ mod tests {
         let e = Profile::parse(text, "p.csv").unwrap_err();
         assert_eq!(e.line, Some(5), "{e}");
         assert!(e.message.contains("crosses itself"), "{e}");
+    }
+
+    #[test]
+    fn a_spreadsheets_export_with_semicolons_is_told_to_use_commas() {
+        let e = Profile::parse("x_mm;y_mm\r\n90,667931;70,216090\r\n", "plate.csv")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.ends_with("plate.csv:1: the first line has 2 fields separated by ';', expected the header `x_mm,y_mm`: the file must be comma-separated, with '.' as the decimal point"),
+            "{e}"
+        );
     }
 
     #[test]
