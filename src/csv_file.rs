@@ -10,14 +10,20 @@ pub fn without_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
-/// The separator a line's fields seem to have (the one of `,` `;` `:` tab and space that splits
-/// it into the most non-blank fields) and that number of fields.
+/// The separator a line's fields seem to have and that number of fields: the comma where it
+/// splits the line (a name may hold spaces, `lever angle,effort`), else the one of `;` `:` tab
+/// and space that splits it into the most non-blank fields.
 fn fields(line: &str) -> (char, usize) {
-    [',', ';', ':', '\t', ' ']
-        .iter()
-        .map(|&c| (c, line.split(c).filter(|f| !f.trim().is_empty()).count()))
-        .max_by_key(|&(_, n)| n)
-        .expect("candidates")
+    let count = |c: char| line.split(c).filter(|f| !f.trim().is_empty()).count();
+    match count(',') {
+        n if n > 1 => (',', n),
+        _ => [',', ';', ':', '\t', ' ']
+            .into_iter()
+            .map(|c| (c, count(c)))
+            .rev()
+            .max_by_key(|&(_, n)| n)
+            .expect("candidates"),
+    }
 }
 
 /// The shape of a line, without quoting it (a message may reach a user who must not read the
@@ -189,8 +195,13 @@ mod tests {
         );
         let e = read("time\tphi1\n", "p.csv", &["time", "phi1"]).unwrap_err();
         assert!(e.ends_with("(2 fields separated by a tab: the file must be comma-separated, with '.' as the decimal point)"), "{e}");
-        // a comma-separated header that lacks a column says only that
+        // a comma-separated header that lacks a column says only that, names with spaces too
         let e = read("a,b\n", "p.csv", &["c"]).unwrap_err();
         assert_eq!(e, "p.csv:1: header must hold the columns `c`, found `a,b`");
+        let e = read("lever angle deg,effort Nm\n", "p.csv", &["c"]).unwrap_err();
+        assert_eq!(
+            e,
+            "p.csv:1: header must hold the columns `c`, found `lever angle deg,effort Nm`"
+        );
     }
 }

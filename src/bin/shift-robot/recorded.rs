@@ -203,13 +203,14 @@ pub fn run(cli: &Global, a: &RecordedArgs) -> Result<Option<bool>, String> {
     let json = a.dir.join("rig.json");
     let rig: RecordedRig = serde_json::from_str(&read(&json)?)
         .map_err(|e| format!("{}:{}: {e}", json.display(), e.line()))?;
-    let samples = samples(&a.dir.join("rig.csv"))?;
+    let series = a.dir.join("rig.csv");
+    let samples = samples(&series)?;
     // each shift rig.json reports has its rows in the time series (a copy cut short has not)
     let recorded = samples.last().map_or(0, |s| s.shift + 1);
     if recorded < rig.shifts.len() {
         return Err(format!(
             "{}: the time series ends in shift {recorded}, where {} reports {} shifts: it is cut short",
-            a.dir.join("rig.csv").display(),
+            series.display(),
             json.display(),
             rig.shifts.len()
         ));
