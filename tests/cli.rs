@@ -674,6 +674,40 @@ fn a_negative_value_meets_the_options_own_rule_not_taken_for_an_option() {
     );
 }
 
+/// A study whose threads cannot start (here: each thread's stack, RUST_MIN_STACK, is larger than
+/// the address space `ulimit -v` leaves the process) is refused naming `--threads`, not with the
+/// system's bare "Resource temporarily unavailable".
+#[test]
+fn a_study_whose_threads_cannot_start_says_so() {
+    let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
+    let out_dir = scratch("threads-cannot-start").join("out");
+    for (threads, says) in [
+        (Some("2"), "--threads 2: cannot start the threads: "),
+        (
+            None,
+            "cannot start the study's threads, one for each core: ",
+        ),
+    ] {
+        let mut args = vec!["study", study, "--out", out_dir.to_str().unwrap()];
+        args.extend(threads.iter().flat_map(|t| ["--threads", t]));
+        let out = Command::new("bash")
+            .args(["-c", "ulimit -v 8000000 && exec \"$0\" \"$@\""])
+            .arg(env!("CARGO_BIN_EXE_shift-robot"))
+            .args(&args)
+            .env("RUST_MIN_STACK", (16u64 << 30).to_string())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{err}");
+        assert!(err.contains(says), "{err}");
+        assert!(
+            !out_dir.exists(),
+            "a study that did not run wrote {}",
+            out_dir.display()
+        );
+    }
+}
+
 #[test]
 fn malformed_profile_error_names_the_file_and_line() {
     let dir = scratch("prof");

@@ -17,7 +17,8 @@ pub struct StudyArgs {
     /// Directory for runs.csv (one row per run) and summary.json of a native run.
     #[arg(long, value_name = "DIR", default_value = "out/study", conflicts_with_all = ["plan", "summarize"])]
     pub out: PathBuf,
-    /// Threads of a native run (default: every core).
+    /// Threads of a native run (default: every core). More threads than the machine runs at
+    /// once make a study no faster, and thousands of them far slower.
     #[arg(long, conflicts_with_all = ["plan", "summarize"], allow_hyphen_values = true)]
     pub threads: Option<NonZeroUsize>,
     /// Write the plan (every run's FMU parameter values) to FILE and run nothing: the input
@@ -93,7 +94,10 @@ fn study(
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads.unwrap_or(0))
                 .build()
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| match threads {
+                    Some(n) => format!("--threads {n}: cannot start the threads: {e}"),
+                    None => format!("cannot start the study's threads, one for each core: {e}"),
+                })?;
             let bar = ProgressBar::new(runs.len() as u64);
             bar.set_style(
                 ProgressStyle::with_template(
