@@ -674,37 +674,37 @@ fn a_negative_value_meets_the_options_own_rule_not_taken_for_an_option() {
     );
 }
 
-/// A study whose threads cannot start (here: each thread's stack, RUST_MIN_STACK, is larger than
-/// the address space `ulimit -v` leaves the process) is refused naming `--threads`, not with the
-/// system's bare "Resource temporarily unavailable".
+/// A command whose threads cannot start (here: each thread's stack, RUST_MIN_STACK, is larger
+/// than the address space `ulimit -v` leaves the process) is refused saying so, naming
+/// `--threads` where given: not with the system's bare "Resource temporarily unavailable", nor
+/// with rayon's panic (shock and vibration, which had no pool of their own).
 #[test]
-fn a_study_whose_threads_cannot_start_says_so() {
+fn a_command_whose_threads_cannot_start_says_so_and_writes_nothing() {
     let study = concat!(env!("CARGO_MANIFEST_DIR"), "/studies/limit_block.toml");
     let out_dir = scratch("threads-cannot-start").join("out");
-    for (threads, says) in [
-        (Some("2"), "--threads 2: cannot start the threads: "),
+    let out = out_dir.to_str().unwrap();
+    let each_core = "cannot start the threads, one for each core: ";
+    for (args, says) in [
         (
-            None,
-            "cannot start the study's threads, one for each core: ",
+            vec!["study", study, "--out", out, "--threads", "2"],
+            "--threads 2: cannot start the threads: ",
         ),
+        (vec!["study", study, "--out", out], each_core),
+        (vec!["shock"], each_core),
+        (vec!["vibration", "--seeds", "2"], each_core),
     ] {
-        let mut args = vec!["study", study, "--out", out_dir.to_str().unwrap()];
-        args.extend(threads.iter().flat_map(|t| ["--threads", t]));
-        let out = Command::new("bash")
+        let run = Command::new("bash")
             .args(["-c", "ulimit -v 8000000 && exec \"$0\" \"$@\""])
             .arg(env!("CARGO_BIN_EXE_shift-robot"))
             .args(&args)
             .env("RUST_MIN_STACK", (16u64 << 30).to_string())
             .output()
             .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{err}");
-        assert!(err.contains(says), "{err}");
-        assert!(
-            !out_dir.exists(),
-            "a study that did not run wrote {}",
-            out_dir.display()
-        );
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(run.stdout.is_empty(), "{args:?}");
+        assert!(!out_dir.exists(), "{args:?} wrote {out}");
     }
 }
 

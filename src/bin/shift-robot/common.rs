@@ -256,6 +256,19 @@ pub fn parse_process(s: &str) -> Result<Process, String> {
     Process::parse(s).ok_or_else(|| format!("`{s}` is not a process (PR, RN, ND, DS)"))
 }
 
+/// The threads that run a command's cases in parallel: `threads` of them (every core's when
+/// `None`), or an error naming them when the system cannot start them, where rayon's implicit
+/// global pool would panic.
+pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, String> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| match threads {
+            Some(n) => format!("--threads {n}: cannot start the threads: {e}"),
+            None => format!("cannot start the threads, one for each core: {e}"),
+        })
+}
+
 pub fn write_file(path: &std::path::Path, text: &str) -> Result<(), String> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;

@@ -259,8 +259,9 @@ fn directions(a: &LoadArgs, default: &[&str]) -> Result<Vec<(String, BaseAccel)>
 }
 
 /// Every gear, lever alone and with the robot, under each direction's signal (synthesized
-/// from `seed`, for a vibration).
+/// from `seed`, for a vibration), on `pool`.
 fn run_all(
+    pool: &rayon::ThreadPool,
     cfg: &Config,
     detent: Arc<Detent>,
     signals: &[(String, BaseSignal)],
@@ -270,30 +271,32 @@ fn run_all(
     let cases: Vec<(usize, usize, bool)> = (0..signals.len())
         .flat_map(|s| (0..detent.gears.len()).flat_map(move |g| [(s, g, true), (s, g, false)]))
         .collect();
-    cases
-        .par_iter()
-        .map(|&(s, g, robot)| {
-            let cfg = Config {
-                robot_attached: robot,
-                ..cfg.clone()
-            };
-            vehicle::load_test(&cfg, detent.clone(), g, &signals[s].1, after)
-                .map(|outcome| LoadRow {
-                    direction: signals[s].0.clone(),
-                    seed,
-                    outcome,
-                })
-                .map_err(|e| {
-                    format!(
-                        "{} along {}{}, robot {}: {e}",
-                        detent.gears[g].name,
-                        signals[s].0,
-                        seed.map_or(String::new(), |k| format!(" (seed {k})")),
-                        if robot { "attached" } else { "detached" }
-                    )
-                })
-        })
-        .collect()
+    pool.install(|| {
+        cases
+            .par_iter()
+            .map(|&(s, g, robot)| {
+                let cfg = Config {
+                    robot_attached: robot,
+                    ..cfg.clone()
+                };
+                vehicle::load_test(&cfg, detent.clone(), g, &signals[s].1, after)
+                    .map(|outcome| LoadRow {
+                        direction: signals[s].0.clone(),
+                        seed,
+                        outcome,
+                    })
+                    .map_err(|e| {
+                        format!(
+                            "{} along {}{}, robot {}: {e}",
+                            detent.gears[g].name,
+                            signals[s].0,
+                            seed.map_or(String::new(), |k| format!(" (seed {k})")),
+                            if robot { "attached" } else { "detached" }
+                        )
+                    })
+            })
+            .collect()
+    })
 }
 
 fn robot_word(attached: bool) -> &'static str {
@@ -415,7 +418,14 @@ pub fn shock(cli: &Global, a: &ShockArgs) -> Result<(), String> {
             )
         })
         .collect();
-    let rows = run_all(&cfg, detent, &signals, None, a.load.after)?;
+    let rows = run_all(
+        &thread_pool(None)?,
+        &cfg,
+        detent,
+        &signals,
+        None,
+        a.load.after,
+    )?;
     print_rows(
         cli,
         &format!(
@@ -458,7 +468,7 @@ pub fn vibration(cli: &Global, a: &VibrationArgs) -> Result<(), String> {
     };
     let (cfg, detent) = (cli.config()?, cli.detent()?);
     let dirs = directions(&a.load, &["+x", "+y"])?;
-    let mut rows = Vec::new();
+    let (pool, mut rows) = (thread_pool(None)?, Vec::new());
     for seed in a.seed..=last_seed {
         // one seed's signals at a time: a signal is 16 bytes a sample
         let series = psd.synthesize(a.duration, a.sample_rate, seed)?;
@@ -477,6 +487,7 @@ pub fn vibration(cli: &Global, a: &VibrationArgs) -> Result<(), String> {
             })
             .collect();
         rows.extend(run_all(
+            &pool,
             &cfg,
             detent.clone(),
             &signals,

@@ -91,13 +91,7 @@ fn study(
         }
         None => {
             // the native runner's table builds use the study's noise and depth (its base)
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads.unwrap_or(0))
-                .build()
-                .map_err(|e| match threads {
-                    Some(n) => format!("--threads {n}: cannot start the threads: {e}"),
-                    None => format!("cannot start the study's threads, one for each core: {e}"),
-                })?;
+            let pool = thread_pool(threads)?;
             let bar = ProgressBar::new(runs.len() as u64);
             bar.set_style(
                 ProgressStyle::with_template(
