@@ -36,6 +36,96 @@ fn a_weak_shock_leaves_every_gear_held_with_the_robot_and_without() {
     }
 }
 
+/// A pulse shorter than the event-time tolerance (1 ps, against 1e-13 s): each of its ramps
+/// spans less than the tolerance, so the time a ramp stops holding the lever is located to a
+/// bracket wider than the ramp. The lever must be released past that time, where the torques no
+/// longer hold it; released before it, a lever resting on a stop stuck there again and was
+/// released again, forever (`shock --duration-ms 1e-9 --direction -x` never ended). Such a pulse
+/// carries no impulse to speak of, so each case ends as with none at all.
+#[test]
+fn a_shock_shorter_than_the_event_tolerance_ends_and_leaves_every_gear_as_no_shock_does() {
+    let det = detent();
+    let (tx, rx) = std::sync::mpsc::channel();
+    let worker = {
+        let det = det.clone();
+        std::thread::spawn(move || {
+            for dir in ["+x", "-x", "+y", "-y"] {
+                let dir = vehicle::direction(dir).unwrap();
+                for robot in [true, false] {
+                    let cfg = Config {
+                        robot_attached: robot,
+                        ..Default::default()
+                    };
+                    let pulse = BaseSignal::half_sine(500.0, 1e-12, dir, 0.0);
+                    let none = BaseSignal::half_sine(0.0, 0.006, dir, 0.0);
+                    tx.send((all_gears(&cfg, &det, &pulse), all_gears(&cfg, &det, &none)))
+                        .unwrap();
+                }
+            }
+        })
+    };
+    for _ in 0..8 {
+        let (short, none) = rx
+            .recv_timeout(std::time::Duration::from_secs(120))
+            .expect("a 1 ps shock's load test did not end within 2 minutes");
+        for (o, n) in short.iter().zip(&none) {
+            assert!(o.held && o.settled && o.end_stop_hits == 0, "{o:?}");
+            assert!(
+                (o.final_angle_deg - n.final_angle_deg).abs() < 1e-9,
+                "{o:?} {n:?}"
+            );
+            assert!(
+                (o.excursion_deg - n.excursion_deg).abs() < 1e-9,
+                "{o:?} {n:?}"
+            );
+        }
+    }
+    worker.join().unwrap();
+}
+
+/// The load test watches the lever at its events too, where its angle has its extremes: a lever
+/// that rattles against its end stop (S with the robot, under the default vibration along +X)
+/// has the stop's distance from the notch as its largest excursion, exactly, where the samples
+/// every 0.1 ms alone came short of it by what the lever travels between two of them. And the
+/// run watched at its events is the same run as the one that is not.
+#[test]
+fn the_load_tests_excursion_reaches_the_end_stop_the_lever_hits_exactly() {
+    let det = detent();
+    let series = Psd::iso_16750_3_vehicle_body()
+        .synthesize(5.0, 8192.0, 1)
+        .unwrap();
+    let signal = BaseSignal::along(&series, 8192.0, vehicle::direction("+x").unwrap(), 0.0);
+    let s = det.gears.len() - 1;
+    let o = vehicle::load_test(&Config::default(), det.clone(), s, &signal, 0.5).unwrap();
+    assert!(o.end_stop_hits > 0 && o.lock_hits > 0, "it rattles: {o:?}");
+    let stop = (det.gears[s].notch - det.end_stops().0) / shift_robot::physics::DEG;
+    assert!(
+        (o.excursion_deg - stop).abs() < 1e-12,
+        "{o:?} against the stop at {stop} deg"
+    );
+    // the same run with and without the events watched
+    let run = |at_events: bool| {
+        let mut m = ShiftRobot::new(
+            Config {
+                phi0: det.gears[s].notch,
+                ..Default::default()
+            },
+            det.clone(),
+            Inputs::default(),
+        )
+        .unwrap();
+        let mut seen = 0;
+        vehicle::drive(&mut m, &signal, 2.0, 1e-3, at_events, |_| seen += 1).unwrap();
+        (*m.state(), seen)
+    };
+    let ((watched, with_events), (not, samples)) = (run(true), run(false));
+    assert_eq!(format!("{watched:?}"), format!("{not:?}"));
+    assert!(
+        with_events > samples + 10,
+        "{with_events} against {samples}"
+    );
+}
+
 #[test]
 fn iso_16750_3s_body_shock_throws_the_bare_lever_out_of_d_and_the_excursion_grows_with_the_peak() {
     let det = detent();
@@ -72,7 +162,7 @@ fn after_a_shock_energy_and_dissipation_balance_again_to_the_integration_accurac
         let pulse = BaseSignal::half_sine(200.0, 0.01, vehicle::direction("+y").unwrap(), 0.05);
         let mut m = ShiftRobot::new(cfg, detent(), Inputs::default()).unwrap();
         let mut after = Vec::new();
-        vehicle::drive(&mut m, &pulse, 1.0, 1e-3, |o| {
+        vehicle::drive(&mut m, &pulse, 1.0, 1e-3, false, |o| {
             if o.time > 0.07 {
                 after.push(o.energy + o.dissipated_energy)
             }
@@ -180,7 +270,8 @@ fn the_vibration_tests_held_gear_and_excursion_are_converged_at_the_default_tole
     // robot and without, at the default tolerance and at one 100 times finer: whether the lever
     // held its gear, the gear it ended in and its largest excursion are the same. (Not the end-stop
     // count: a lever that rattles between its end stop and the self-lock block, in S with the
-    // robot, is an impact oscillator whose number of impacts a last bit changes; model.md 13.)
+    // robot, is an impact oscillator whose number of impacts a last bit changes; model.md 13. Its
+    // excursion is the stop's distance, which the load test sees at the impacts.)
     let det = detent();
     let series = Psd::iso_16750_3_vehicle_body()
         .synthesize(5.0, 8192.0, 1)

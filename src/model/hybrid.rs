@@ -870,6 +870,31 @@ impl ShiftRobot {
         dt: f64,
         sample: F,
     ) -> Result<(), ModelError> {
+        self.ramped(t_end, to, dt, sample, false)
+    }
+
+    /// [`Self::advance_ramped`], calling `watch` also with the outputs just after each event
+    /// on the way (an impact, a reversal, a stick or a slip), the same run: the lever's angle has
+    /// its extremes at such events, so a watch of the samples and the events sees its exact
+    /// range, which the samples alone miss by up to the angle travelled between two of them.
+    pub fn advance_ramped_watching_events<F: FnMut(&Outputs)>(
+        &mut self,
+        t_end: f64,
+        to: BaseAccel,
+        dt: f64,
+        watch: F,
+    ) -> Result<(), ModelError> {
+        self.ramped(t_end, to, dt, watch, true)
+    }
+
+    fn ramped<F: FnMut(&Outputs)>(
+        &mut self,
+        t_end: f64,
+        to: BaseAccel,
+        dt: f64,
+        mut sample: F,
+        at_events: bool,
+    ) -> Result<(), ModelError> {
         let t0 = self.state.t;
         if !(to.ax.is_finite() && to.ay.is_finite()) {
             return Err(ModelError::Parameter(format!(
@@ -895,7 +920,13 @@ impl ShiftRobot {
             self.solver
                 .restart_keep_step(s.t, [s.q, s.qd, s.w_friction]);
         }
-        let result = self.advance_inner(t_end, dt, sample, false);
+        // stopping at each event and going on is the same run as not stopping
+        let result = loop {
+            match self.advance_inner(t_end, dt, &mut sample, at_events) {
+                Ok(Some(_)) => sample(&self.outputs()),
+                done => break done,
+            }
+        };
         self.ramp = Ramp::default();
         let result = result.map(|_| ());
         if result.is_ok() && to != from {

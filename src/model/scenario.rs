@@ -122,7 +122,7 @@ pub fn run_on_base<F: FnMut(&Outputs)>(
     if dt.is_finite() {
         sample(&m.outputs());
     }
-    super::vehicle::drive(&mut m, signal, t_end, dt, &mut sample)?;
+    super::vehicle::drive(&mut m, signal, t_end, dt, false, &mut sample)?;
     Ok(outcome(&m))
 }
 

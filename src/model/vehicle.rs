@@ -182,12 +182,14 @@ pub const MAX_SHOCK_DURATION: f64 = 10.0;
 
 /// Advance `m` to `t_end` under `signal`: the acceleration now is applied, then each piece
 /// between two samples is a linear ramp ([`ShiftRobot::advance_ramped`]), so that every sample
-/// time is a step boundary. `sample` as in [`ShiftRobot::advance_sampled`].
+/// time is a step boundary. `sample` as in [`ShiftRobot::advance_sampled`], and also just after
+/// each event where `at_events` ([`ShiftRobot::advance_ramped_watching_events`]).
 pub fn drive<F: FnMut(&super::Outputs)>(
     m: &mut ShiftRobot,
     signal: &BaseSignal,
     t_end: f64,
     dt: f64,
+    at_events: bool,
     mut sample: F,
 ) -> Result<(), ModelError> {
     let now = m.time();
@@ -199,10 +201,17 @@ pub fn drive<F: FnMut(&super::Outputs)>(
         })?;
     }
     let first = signal.times.partition_point(|&t| t <= now);
+    let mut piece = |m: &mut ShiftRobot, tb: f64| {
+        if at_events {
+            m.advance_ramped_watching_events(tb, signal.at(tb), dt, &mut sample)
+        } else {
+            m.advance_ramped(tb, signal.at(tb), dt, &mut sample)
+        }
+    };
     for &tb in signal.times[first..].iter().take_while(|&&t| t < t_end) {
-        m.advance_ramped(tb, signal.at(tb), dt, &mut sample)?;
+        piece(m, tb)?;
     }
-    m.advance_ramped(t_end, signal.at(t_end), dt, &mut sample)
+    piece(m, t_end)
 }
 
 /// An acceleration power spectral density: (frequency in Hz, density in (m/s²)²/Hz), straight
@@ -444,7 +453,14 @@ pub fn load_test(
         excursion = excursion.max((o.phi1 - notch).abs());
         left |= basin(o.phi1) != gear;
     };
-    drive(&mut m, &signal, signal.end() + after, WATCH_INTERVAL, watch)?;
+    drive(
+        &mut m,
+        &signal,
+        signal.end() + after,
+        WATCH_INTERVAL,
+        true,
+        watch,
+    )?;
     let s = *m.state();
     excursion = excursion.max((s.q - notch).abs());
     let final_gear = basin(s.q);

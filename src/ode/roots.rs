@@ -18,6 +18,8 @@ pub fn brent_root<F: FnMut(f64) -> f64>(
         return a;
     }
     debug_assert!(fa.signum() != fb.signum());
+    // the side the root is reported on: where f has the sign it has at the given b
+    let past = fb.is_sign_positive();
     let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
     // keep `b` as the best estimate and `c` as the other end of the bracket
     let (mut c, mut fc) = (a, fa);
@@ -76,7 +78,17 @@ pub fn brent_root<F: FnMut(f64) -> f64>(
         b += if d.abs() > tol { d } else { tol.copysign(m) };
         fb = f(b);
     }
-    b
+    // the final bracket is [b, c] (after the last step, c is the previous b where the step
+    // did not cross): its end on the reported side, which b, the best estimate, need not be
+    if fb != 0.0 && fb.signum() == fc.signum() {
+        (c, fc) = (a, fa);
+    }
+    if fb == 0.0 || fb.is_sign_positive() == past {
+        b
+    } else {
+        debug_assert!(fc == 0.0 || fc.is_sign_positive() == past);
+        c
+    }
 }
 
 #[cfg(test)]
@@ -87,6 +99,25 @@ mod tests {
     fn brent_finds_cosine_root_to_tolerance() {
         let r = brent_root(f64::cos, 1.0, 2.0, 1f64.cos(), 2f64.cos(), 1e-14);
         assert!((r - std::f64::consts::FRAC_PI_2).abs() < 1e-13);
+    }
+
+    /// An event is never reported before it happens: the root comes back on the side where the
+    /// function has the sign it has at `b`, also when the bracket is narrower than the
+    /// tolerance (where the best estimate is the end before the sign change) and when it is not.
+    #[test]
+    fn brent_reports_the_root_on_the_far_side_of_the_sign_change() {
+        for (root, xtol) in [(0.3, 10.0), (0.3, 1e-13), (0.7, 1e-9), (0.999, 0.5)] {
+            let f = |x: f64| root - x;
+            for (a, b) in [(0.0, 1.0), (root - 1e-15, root + 1e-15)] {
+                let r = brent_root(f, a, b, f(a), f(b), xtol);
+                assert!(f(r) <= 0.0, "root {root}, [{a}, {b}], xtol {xtol}: {r}");
+                assert!((r - root).abs() <= xtol + 4.0 * f64::EPSILON, "{r}");
+            }
+            // the other way round: f rises through zero
+            let g = |x: f64| x - root;
+            let r = brent_root(g, 0.0, 1.0, g(0.0), g(1.0), xtol);
+            assert!(g(r) >= 0.0, "root {root}, xtol {xtol}: {r}");
+        }
     }
 
     #[test]
