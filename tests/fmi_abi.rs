@@ -213,6 +213,43 @@ fn variable_communication_steps_give_the_same_trajectory() {
     }
 }
 
+/// A communication step shorter than the integrator's step floor (1e-15 s at t = 0.1 s, while
+/// the lever moves) is a step like any other: OK, the next step starts where it ended, and the
+/// run goes on with the native solver's trajectory. It had failed with "step size underflow" (Discard),
+/// leaving the instance unable to step again.
+#[test]
+fn a_communication_step_shorter_than_the_integrators_floor_is_taken() {
+    let lib = Lib::load();
+    let (fmu, _) = lib.instantiate();
+    assert_eq!(fmu.set_real("phi0", Process::ND.phi0()), OK);
+    fmu.init();
+    assert_eq!(fmu.do_step(0.0, 0.1), OK);
+    assert!(fmu.real("phi1_dot").abs() > 0.1, "the lever moves");
+    let mut t = 0.1;
+    for h in [1e-15, 1e-17, 5e-324] {
+        assert_eq!(fmu.do_step(t, h), OK, "a step of {h:e} s at {t} s");
+        t += h;
+    }
+    let mut m = shift_robot::model::ShiftRobot::new(
+        Config {
+            phi0: Process::ND.phi0(),
+            ..Default::default()
+        },
+        shifter(),
+        Default::default(),
+    )
+    .unwrap();
+    for k in 1..=5 {
+        let t_k = t + 0.1 * k as f64;
+        assert_eq!(fmu.do_step(t_k - 0.1, 0.1), OK);
+        m.advance(t_k).unwrap();
+        assert!(
+            (fmu.real("phi1") - m.outputs().phi1).abs() < 1e-6,
+            "at {t_k} s"
+        );
+    }
+}
+
 #[test]
 fn get_set_state_rollback_reproduces_identical_bits() {
     let lib = Lib::load();

@@ -316,7 +316,9 @@ impl<const N: usize> Dopri5<N> {
                 h = span;
                 last = true;
             }
-            if h <= self.min_step() {
+            // the caller's own short interval is no underflow: a step that lands on `t_stop`
+            // is taken however short (its error is far below the tolerance)
+            if h <= self.min_step() && !last {
                 return Err(SolverError::StepTooSmall { t: self.t });
             }
             match self.attempt(sys, h) {
@@ -522,6 +524,33 @@ mod tests {
             assert!((s.y()[0] - 2f64.cos()).abs() < 1e-8, "abs_tol {abs:e}");
             assert!((s.y()[1] + 2f64.sin()).abs() < 1e-8, "abs_tol {abs:e}");
         }
+    }
+
+    /// A step to a time closer than the step floor (1e-14 s at t = 0.1 s: a communication step
+    /// of 1e-15 s, or what an event leaves of an interval) lands on it, where it had failed as
+    /// an underflow; the state moves by its rate over that time. The error control's own steps
+    /// still stop at the floor.
+    #[test]
+    fn a_step_to_a_time_closer_than_the_step_floor_lands_on_it() {
+        let mut s = Dopri5::<2>::new(Tolerances::default());
+        s.reset(0.0, [1.0, 0.0]);
+        s.step(&Oscillator, 0.1).unwrap();
+        let (t0, y0) = (s.t(), *s.y());
+        for h in [1e-15, 1e-17, 5e-324] {
+            let t_stop = s.t() + h;
+            let t = s.step(&Oscillator, t_stop).unwrap();
+            assert_eq!(t, t_stop, "a step of {h:e} s");
+        }
+        let dt = s.t() - t0;
+        assert!(dt > 0.0 && dt < 2e-15, "{dt}");
+        // x' = v, v' = -x, to the rounding of x and v
+        assert!((s.y()[0] - (y0[0] + dt * y0[1])).abs() <= 2.0 * f64::EPSILON);
+        assert!((s.y()[1] - (y0[1] - dt * y0[0])).abs() <= 2.0 * f64::EPSILON);
+        // and on from there as before
+        while s.t() < 2.0 {
+            s.step(&Oscillator, 2.0).unwrap();
+        }
+        assert!((s.y()[0] - 2f64.cos()).abs() < 1e-6);
     }
 
     #[test]
