@@ -126,6 +126,66 @@ fn the_load_tests_excursion_reaches_the_end_stop_the_lever_hits_exactly() {
     );
 }
 
+/// `settled` says whether the lever is at rest now: a lever resting in D that a shock shakes
+/// loose is not settled while it moves (its settle time -1), and settles again where it next
+/// comes to rest, its settle time then that moment from the start of the passive process. It
+/// used to stay settled from the first rest on, through the whole motion the shock caused.
+#[test]
+fn a_lever_a_shock_shakes_loose_is_not_settled_while_it_moves_and_settles_again_where_it_rests() {
+    let det = detent();
+    let cfg = Config {
+        phi0: det.gears[3].notch,
+        robot_attached: false,
+        ..Default::default()
+    };
+    let mut m = ShiftRobot::new(cfg, det.clone(), Inputs::default()).unwrap();
+    m.advance(0.3).unwrap();
+    let rest = *m.state();
+    assert!(
+        rest.settled && (0.0..0.3).contains(&rest.settle_time),
+        "{rest:?}"
+    );
+    let pulse = BaseSignal::half_sine(300.0, 0.02, vehicle::direction("-x").unwrap(), 0.4);
+    let mut samples = Vec::new();
+    vehicle::drive(&mut m, &pulse, 2.0, 1e-4, true, |o| {
+        samples.push((o.time, o.phi1_dot, o.settled, o.settle_time))
+    })
+    .unwrap();
+    for &(t, qd, settled, settle_time) in &samples {
+        if qd != 0.0 {
+            assert!(
+                !settled && settle_time == -1.0,
+                "moving at t = {t}: {settled} {settle_time}"
+            );
+        }
+        if settled {
+            assert!(
+                qd == 0.0 && settle_time >= 0.0,
+                "settled at t = {t}: {qd} {settle_time}"
+            );
+        }
+    }
+    let last_moving = samples
+        .iter()
+        .rev()
+        .find(|s| s.1 != 0.0)
+        .expect("the shock moves it")
+        .0;
+    assert!(last_moving > 0.4, "{last_moving}");
+    let end = *m.state();
+    assert!(end.settled, "{end:?}");
+    let resting_again = samples
+        .iter()
+        .find(|s| s.0 > last_moving && s.2)
+        .expect("a sample at rest after the motion")
+        .0;
+    assert!(
+        (last_moving..=resting_again).contains(&end.settle_time),
+        "settled again at {} s, between {last_moving} and {resting_again} s",
+        end.settle_time
+    );
+}
+
 #[test]
 fn iso_16750_3s_body_shock_throws_the_bare_lever_out_of_d_and_the_excursion_grows_with_the_peak() {
     let det = detent();

@@ -219,8 +219,11 @@ pub struct State {
     pub limit_hits: u32,
     /// Impacts on the end stops in this process.
     pub end_hits: u32,
+    /// The lever sticks or rests on a stop: it came to rest in the passive process and has not
+    /// slipped since (the active phase after it keeps that process's value).
     pub settled: bool,
-    /// Time since the start of the passive process at which it settled (s), -1 before.
+    /// Time since the start of the passive process at which the lever last came to rest (s),
+    /// -1 while it has not or slips again.
     pub settle_time: f64,
     pub process_start: f64,
     pub target_gear: u32,
@@ -702,10 +705,10 @@ impl ShiftRobot {
                 let Some(d) = self.detent.at(q) else { return };
                 let ts = self.tau_static(q, &d, self.base_at(self.state.t));
                 self.state.qd = 0.0;
-                self.state.motion = match on {
+                self.set_motion(match on {
                     Some(stop) if stop.above() == (ts > 0.0) => Motion::Resting(stop),
                     _ => Motion::Slip(if ts > 0.0 { 1.0 } else { -1.0 }),
-                };
+                });
             }
             Motion::Resting(_) => self.set_rest(q, on),
             Motion::Slip(_) => {}
@@ -779,14 +782,25 @@ impl ShiftRobot {
                 _ => Motion::Slip(ts.signum()),
             }
         };
+        self.state.q = q;
+        self.state.qd = 0.0;
+        self.set_motion(motion);
+    }
+
+    /// The lever's motion in the passive process is now `motion`. It is settled while it does
+    /// not slip, and its settle time is when it last came to rest (from the start of the
+    /// passive process; -1 while it slips): a lever that a base acceleration shakes loose is
+    /// no longer settled, and settles again where it next comes to rest.
+    fn set_motion(&mut self, motion: Motion) {
         let s = &mut self.state;
-        s.q = q;
-        s.qd = 0.0;
-        s.motion = motion;
-        if !matches!(motion, Motion::Slip(_)) && !s.settled {
-            s.settled = true;
+        let at_rest = !matches!(motion, Motion::Slip(_));
+        if at_rest && !s.settled {
             s.settle_time = s.t - s.process_start;
+        } else if !at_rest {
+            s.settle_time = -1.0;
         }
+        s.settled = at_rest;
+        s.motion = motion;
     }
 
     /// Store the inputs for the next communication interval and apply their edges now (at the
@@ -1156,7 +1170,7 @@ impl ShiftRobot {
                     self.state.w_impact += 0.5 * m * (qd * qd - qd_plus * qd_plus);
                     self.state.q = q_stop;
                     self.state.qd = qd_plus;
-                    self.state.motion = Motion::Slip(qd_plus.signum());
+                    self.set_motion(Motion::Slip(qd_plus.signum()));
                 }
                 Ok(())
             }

@@ -108,3 +108,32 @@ def test_the_fmi3_fmu_takes_the_base_acceleration_as_the_fmi2_one_does(reference
     n = min(len(r), len(ref.t))
     worst = np.max(np.abs(r["phi1"][:n] - ref.q[:n]))
     assert worst < 1e-4, f"lever angle differs by up to {worst} rad"
+
+
+@pytest.mark.parametrize("kind", ["CoSimulation", "ModelExchange"])
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_settled_is_false_while_a_shock_moves_the_lever_and_true_again_where_it_next_rests(kind, version):
+    # the lever alone at rest in D, where ND brings it; 100 m/s2 along -X for 20 ms shakes it
+    # loose. While it moves it is not settled (settle_time -1); it settles again where it next rests
+    fmu = pathlib.Path(__file__).resolve().parents[2] / "target" / "fmu"
+    fmu = fmu / "ShiftRobot.fmu" if version == "2.0" else fmu / "3.0" / "ShiftRobot.fmu"
+    alone = dict(robot_attached=False)
+    nd = fmpy.simulate_fmu(str(fmu), start_values=dict(phi0=PROCESSES["ND"] * DEG, **alone), stop_time=1.0,
+                           output=["phi1", "gear", "settled"])[-1]
+    assert nd["settled"] and nd["gear"] == 3
+    step = 1e-4
+    t = np.arange(0.0, 1.5, step)
+    ax = np.where((t >= 0.4) & (t < 0.42), -100.0, 0.0)
+    u = np.array(list(zip(t + step / 2, ax, 0 * ax)),
+                 dtype=[("time", np.float64), ("base_ax", np.float64), ("base_ay", np.float64)])
+    extra = dict(solver="CVode", relative_tolerance=1e-8, record_events=False) if kind == "ModelExchange" else {}
+    r = fmpy.simulate_fmu(str(fmu), fmi_type=kind, start_values=dict(phi0=nd["phi1"], **alone),
+                          stop_time=t[-1], output_interval=step, input=u,
+                          output=["phi1", "phi1_dot", "settled", "settle_time"], **extra)
+    moving = r["phi1_dot"] != 0.0
+    assert np.any(moving & (r["time"] > 0.4)), "the shock moves the lever"
+    assert not np.any(moving & r["settled"]), r["time"][moving & r["settled"]][:5]
+    assert np.all(r["settle_time"][moving] == -1.0)
+    assert np.all(r["settle_time"][r["settled"]] >= 0.0)
+    last_moving = r["time"][moving][-1]
+    assert r["settled"][-1] and last_moving - 2 * step <= r["settle_time"][-1] <= last_moving + step

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ShiftRobot" instantiationToken="{b9e3be92-ba19-bb7c-4a4b-7a7c3b6b1f94}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="ShiftRobot" instantiationToken="{e5d98efe-8d5d-8895-606a-9ce7c0aeabaf}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="ShiftRobot" needsCompletedIntegratorStep="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true"/>
   <CoSimulation modelIdentifier="ShiftRobot" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
@@ -125,7 +125,7 @@
     <Float64 name="robot_torque" valueReference="211" description="Torque the robot applies to the lever (shift effort)" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
     <Float64 name="energy" valueReference="212" description="Mechanical energy T + V + U" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
     <Float64 name="dissipated_energy" valueReference="213" description="Friction work plus impact losses (energy + this is constant)" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
-    <Float64 name="settle_time" valueReference="214" description="Time from the start of the passive process to settling (-1 before)" causality="output" variability="continuous" initial="calculated" declaredType="s"/>
+    <Float64 name="settle_time" valueReference="214" description="Time from the start of the passive process to the lever&apos;s last coming to rest (-1 while it moves)" causality="output" variability="continuous" initial="calculated" declaredType="s"/>
     <Float64 name="limit_block_lever_angle" valueReference="215" description="Lever angle at which the limit block is met in this process" causality="output" variability="continuous" initial="calculated" declaredType="rad [deg]"/>
     <Int32 name="gear" valueReference="220" description="Gear basin containing the lever (0 = P ... 4 = S)" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="target_gear" valueReference="221" description="First gear below phi0 of the passive process" causality="output" variability="discrete" initial="calculated"/>

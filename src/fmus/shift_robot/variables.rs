@@ -617,7 +617,7 @@ pub static VARIABLES: &[Row] = &[
         Real,
         S,
         NONE,
-        "Time from the start of the passive process to settling (-1 before)",
+        "Time from the start of the passive process to the lever's last coming to rest (-1 while it moves)",
         settle_time
     ),
     output!(
