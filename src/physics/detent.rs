@@ -418,11 +418,12 @@ impl Detent {
         self.crests.iter().take_while(|&&c| q < c).count()
     }
 
-    /// The first gear below `phi0` (the target of a passive process from phi0).
+    /// The first gear at or below `phi0` (the target of a passive process from phi0): a lever
+    /// released in a notch is in that notch's gear.
     pub fn target_gear(&self, phi0: f64) -> usize {
         self.gears
             .iter()
-            .position(|g| g.notch < phi0)
+            .position(|g| g.notch <= phi0)
             .unwrap_or(self.gears.len() - 1)
     }
 }
@@ -683,6 +684,23 @@ mod tests {
         assert_eq!(d.target_gear(90.0 * DEG), 1);
         assert_eq!(d.target_gear(76.3 * DEG), 3);
         assert_eq!(d.gear_index(72.0 * DEG), 3);
+    }
+
+    #[test]
+    fn a_lever_released_in_a_notch_targets_that_notchs_gear_and_just_below_it_the_next() {
+        // the vehicle SSP and the load tests start the lever at rest in a gear's notch: its
+        // target is that gear, so that staying there is no fall-back
+        let d = Detent::new(&default_profile(), DetentParams::default()).unwrap();
+        let last = d.gears.len() - 1;
+        for (i, g) in d.gears.iter().enumerate() {
+            assert_eq!(d.target_gear(g.notch), i, "{}", g.name);
+            assert_eq!(
+                d.target_gear(g.notch - 1e-9),
+                (i + 1).min(last),
+                "{}",
+                g.name
+            );
+        }
     }
 
     #[test]

@@ -8,7 +8,7 @@ import fmpy
 import pytest
 from fmpy.validation import validate_fmu
 
-from conftest import ABS_TOL, DEG, GEARS, PAPER, PROCESSES, REL_TOL, TARGET, joint_angle_for_lever
+from conftest import ABS_TOL, DEG, GEARS, PAPER, PROCESSES, REL_TOL, TARGET, joint_angle_for_lever, native
 
 OUTPUTS = ["phi1", "gear", "target_gear", "settled", "gear_skip", "settle_time", "limit_hits", "lock_hits",
            "energy", "dissipated_energy"]
@@ -88,6 +88,19 @@ def test_settle_time_falls_as_the_block_approaches_d(fmu_path):
         r = simulate(fmu_path, phi0=76.3 * DEG, limit_block_enabled=True, limit_block_joint_angle=theta)
         times.append(r[-1]["settle_time"])
     assert times[0] > times[1] > times[2]
+
+
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+@pytest.mark.parametrize("robot", [True, False])
+def test_a_lever_released_in_a_gears_notch_targets_that_gear_and_is_no_fall_back(fmu_path, version, robot):
+    # the vehicle SSP starts the lever at rest in D's notch: it targets D, and staying there
+    # is neither a fall-back nor a gear-skip (the target used to be the next gear toward S)
+    fmu = fmu_path if version == "2.0" else str(pathlib.Path(fmu_path).parent / "3.0" / "ShiftRobot.fmu")
+    gears = native("plate")["gears"]
+    for i, g in enumerate(gears):
+        last = simulate(fmu, phi0=g["notch_rad"], robot_attached=robot)[-1]
+        assert last["settled"] and last["gear"] == last["target_gear"] == i, (g["name"], last)
+        assert not last["gear_skip"], g["name"]
 
 
 def test_bad_start_value_fails_with_the_fmus_message(fmu_path):

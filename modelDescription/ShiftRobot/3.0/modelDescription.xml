@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ShiftRobot" instantiationToken="{e5d98efe-8d5d-8895-606a-9ce7c0aeabaf}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="ShiftRobot" instantiationToken="{dfc7eb9d-4e08-2545-bf89-55d1b71f5cee}" description="Gear-shifter test robot with a passive joint and the gear shifter it tests (passive and active shifting, stick-slip friction, limit block)" version="0.1.0" generationTool="shift_robot 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="ShiftRobot" needsCompletedIntegratorStep="true" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true"/>
   <CoSimulation modelIdentifier="ShiftRobot" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
@@ -128,7 +128,7 @@
     <Float64 name="settle_time" valueReference="214" description="Time from the start of the passive process to the lever&apos;s last coming to rest (-1 while it moves)" causality="output" variability="continuous" initial="calculated" declaredType="s"/>
     <Float64 name="limit_block_lever_angle" valueReference="215" description="Lever angle at which the limit block is met in this process" causality="output" variability="continuous" initial="calculated" declaredType="rad [deg]"/>
     <Int32 name="gear" valueReference="220" description="Gear basin containing the lever (0 = P ... 4 = S)" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="target_gear" valueReference="221" description="First gear below phi0 of the passive process" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="target_gear" valueReference="221" description="First gear at or below phi0 of the passive process" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="limit_hits" valueReference="222" description="Impacts on the limit block in this passive process" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="lock_hits" valueReference="223" description="Impacts on the self-lock block in this passive process" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="end_stop_hits" valueReference="224" description="Impacts on the housing&apos;s end stops (beyond P and beyond S) in this passive process" causality="output" variability="discrete" initial="calculated"/>

@@ -640,7 +640,7 @@ pub static VARIABLES: &[Row] = &[
         221,
         "target_gear",
         Integer,
-        "First gear below phi0 of the passive process",
+        "First gear at or below phi0 of the passive process",
         target_gear
     ),
     output!(
