@@ -478,7 +478,7 @@ pub fn load_test(
         final_gear: name(final_gear),
         final_angle_deg: s.q / DEG,
         excursion_deg: excursion / DEG,
-        settled: !matches!(s.motion, super::Motion::Slip(_)),
+        settled: s.settled,
         end_stop_hits: s.end_hits,
         lock_hits: s.lock_hits,
     })

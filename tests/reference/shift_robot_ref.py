@@ -205,7 +205,8 @@ class Model:
         return sum(1 for c in self.crests if q < c)
 
     def target_of(self, phi0):
-        return next(i for i, n in enumerate(self.notches) if n < phi0)
+        """The first gear at or below phi0 (released in a notch, the lever is in its gear)."""
+        return next((i for i, n in enumerate(self.notches) if n <= phi0), len(self.notches) - 1)
 
     def energy(self, q, qd, x_lock, attached, base=(0.0, 0.0)):
         M, _, V, _ = self.kin.mech(q, x_lock, attached, base)
